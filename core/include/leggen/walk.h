@@ -16,6 +16,7 @@
 #include "leggen/gait.h"
 #include "leggen/params.h"
 #include "leggen/robot_model.h"
+#include "leggen/robot_pose.h"
 
 namespace leggen {
 
@@ -48,6 +49,7 @@ struct WalkSample {
   std::span<const double> joints;    ///< every joint angle, rad, leg-major (hip, knee[, ankle])
   std::span<const int> touching;     ///< per leg: 1 if its endpoint touches the ground
   std::span<const std::array<double, 3>> p_WEndpoint;  ///< per leg: endpoint centre, m
+  std::span<const PartPose> parts;   ///< every part's pose, in robotParts() order
 };
 
 struct WalkOptions {

@@ -87,4 +87,19 @@ RobotBodies buildRobotBodies(OdeWorld& world, const RobotModel& model, const V3&
   return out;
 }
 
+void readPartPoses(const RobotBodies& robot, std::vector<PartPose>& out) {
+  out.resize(robot.all.size());
+  for (std::size_t i = 0; i < robot.all.size(); ++i) {
+    const dReal* p = dBodyGetPosition(robot.all[i]);
+    const dReal* q = dBodyGetQuaternion(robot.all[i]);
+    out[i] = {{p[0], p[1], p[2]}, {q[0], q[1], q[2], q[3]}};
+  }
+}
+
+std::vector<PartPose> partPoses(const RobotBodies& robot) {
+  std::vector<PartPose> out;
+  readPartPoses(robot, out);
+  return out;
+}
+
 }  // namespace leggen::sim

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "leggen/robot_model.h"
+#include "leggen/robot_pose.h"
 #include "sim/ode_world.h"
 
 namespace leggen::sim {
@@ -34,5 +35,17 @@ struct RobotBodies {
 RobotBodies buildRobotBodies(OdeWorld& world, const RobotModel& model,
                              const std::array<double, 3>& p_WB,
                              const std::array<double, 9>& R_WB);
+
+/// Gap between the feet and the ground at the start of a walk, m.
+constexpr double kStartClearance = 0.001;
+/// Body-centre height at the start of a walk on its feet (rest pose, kStartClearance up), m.
+inline double startHeight(const RobotModel& model) {
+  return model.standingHeight() + kStartClearance;
+}
+
+/// Every body's pose, in RobotBodies::all order (= robotParts order).
+std::vector<PartPose> partPoses(const RobotBodies& robot);
+/// The same into `out` (sized to the bodies), without allocating.
+void readPartPoses(const RobotBodies& robot, std::vector<PartPose>& out);
 
 }  // namespace leggen::sim

@@ -27,8 +27,6 @@ namespace {
 
 using sim::RobotBodies;
 
-constexpr double kStartClearance = 0.001;  // m between the feet and the ground at the start
-
 // Body poses and speeds that are finite and below the limits; otherwise a reason.
 bool physicsSane(const RobotBodies& robot, const WalkParams& walk, std::string& reason) {
   for (dBodyID b : robot.all) {
@@ -73,8 +71,8 @@ class Walk {
         m_surface(sim::groundSurface(model.spec().materials.friction,
                                      params.physics.contactStiffness,
                                      params.physics.contactDamping, params.physics.timeStep)) {
-    const double height = options.upsideDown ? model.spec().body.size[1] / 2.0 + kStartClearance
-                          : model.standingHeight() + kStartClearance +
+    const double height = options.upsideDown ? model.spec().body.size[1] / 2.0 + sim::kStartClearance
+                          : sim::startHeight(model) +
                                 (options.holdBodyInAir ? WalkOptions::kHoldHeight : 0.0);
     const std::array<double, 9> identity{1, 0, 0, 0, 1, 0, 0, 0, 1};
     const std::array<double, 9> flippedAboutX{1, 0, 0, 0, -1, 0, 0, 0, -1};
@@ -91,6 +89,7 @@ class Walk {
     m_joints.assign(legs * model.jointsPerLeg(), 0.0);
     m_touching.assign(legs, 0);
     m_feet.assign(legs, {});
+    m_parts.assign(m_robot.all.size(), {});
   }
 
   WalkResult run(GaitController& controller);
@@ -110,6 +109,7 @@ class Walk {
   std::vector<double> m_driven, m_velocities, m_joints;
   std::vector<int> m_touching;
   std::vector<std::array<double, 3>> m_feet;
+  std::vector<PartPose> m_parts;
 };
 
 void Walk::readJoints() {
@@ -170,10 +170,9 @@ void Walk::emitSample(double t, const std::array<double, 3>& gyro) {
     dBodyGetRelPointPos(dGeomGetBody(leg.foot), 0.0, -leg.footHalfHeight, 0.0, p);
     m_feet[l] = {p[0], p[1], p[2]};
   }
-  const dReal* p = dBodyGetPosition(m_robot.body);
-  const dReal* q = dBodyGetQuaternion(m_robot.body);
-  m_options.onSample(WalkSample{t, {p[0], p[1], p[2]}, {q[0], q[1], q[2], q[3]}, gyro, m_joints,
-                                m_touching, m_feet});
+  sim::readPartPoses(m_robot, m_parts);
+  const PartPose& body = m_parts.front();  // the trunk is the first body
+  m_options.onSample(WalkSample{t, body.p_W, body.q_W, gyro, m_joints, m_touching, m_feet, m_parts});
 }
 
 WalkResult Walk::run(GaitController& controller) {
