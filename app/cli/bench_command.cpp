@@ -1,6 +1,9 @@
+#include <stdlib.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -11,6 +14,7 @@
 #include "leggen/bench.h"
 #include "leggen/error.h"
 #include "leggen/evaluator.h"
+#include "leggen/evolution_run.h"
 #include "leggen/genome_file.h"
 
 namespace leggen::cli {
@@ -35,6 +39,44 @@ double poolThroughput(const WalkSetupData& setup, const std::vector<std::vector<
   return static_cast<double>(genomes.size()) / (wallSeconds() - start);
 }
 
+// A whole evolution run at the configuration's parameters (the paper's: 50 × 100 × 60 s) with
+// `workers` worker processes, in a scratch folder that is removed afterwards, against its
+// bare-physics limit: the nominal budget × the bare ODE time of one complete walk ÷ workers. The
+// complete walk is the champion's, replayed by the bare loop for the whole walk time.
+nlohmann::ordered_json fullRunFigure(const WalkSetupData& setup, const RobotModel& robot, int workers) {
+  char scratch[] = "/tmp/leggen-bench-XXXXXX";
+  if (!::mkdtemp(scratch)) throw std::runtime_error("cannot make a scratch folder in /tmp");
+  const std::filesystem::path dir = std::filesystem::path(scratch) / "run";
+  nlohmann::ordered_json f;
+  try {
+    std::unique_ptr<EvolutionRun> run = EvolutionRun::create(dir.string(), RunConfig{setup, 1});
+    ProcessPoolEvaluator pool(setup, workerArgv(), workers);
+    const double start = wallSeconds();
+    run->run(pool);
+    const double seconds = wallSeconds() - start;
+    std::vector<double> commands;
+    WalkOptions record;
+    record.recordCommands = &commands;
+    runWalk(robot, setup.params, setup.method, setup.pattern, run->champion()->genes, record);
+    const long steps = std::lround(setup.params.walk.time / setup.params.physics.timeStep);
+    const double bareWalk = timeBareOdeWalk(robot, setup.params, commands, steps);
+    const double limit = static_cast<double>(run->evaluationBudget()) * bareWalk / workers;
+    f["workers"] = workers;
+    f["nominal_walks"] = run->evaluationBudget();
+    f["walks_made"] = run->evaluationsUsed();
+    f["minutes"] = seconds / 60.0;
+    f["bare_ode_cpu_seconds_per_complete_walk"] = bareWalk;
+    f["bare_physics_limit_minutes"] = limit / 60.0;
+    f["ratio_to_limit"] = seconds / limit;
+    f["champion_fitness"] = run->champion()->walk.fitness;
+  } catch (...) {
+    std::filesystem::remove_all(scratch);
+    throw;
+  }
+  std::filesystem::remove_all(scratch);
+  return f;
+}
+
 }  // namespace
 
 int benchCommand(const Args& rawArgs) {
@@ -49,8 +91,13 @@ int benchCommand(const Args& rawArgs) {
   parser.option("method", "M", "angles, locus or ellipse (default: all three).", true);
   parser.option("walk-time", "S", "Walk time, s (default 60, the paper's).");
   parser.option("walks", "N", "Walks timed per figure (default 3).");
+  parser.option("repeats", "N", "Times each walk is timed, keeping the fastest (default 3).");
   parser.option("workers", "N", "Workers for the parallel figure (default: all cores).");
+  parser.option("parallel-walks", "N", "Walks timed for the parallel figure (default 8 × workers).");
   parser.flag("no-parallel", "Skip the worker-process figures.");
+  parser.flag("full-run", "Also time a whole evolution run of each configuration at the paper's\n"
+                          "budget with all workers, against its bare-physics limit (slow: about\n"
+                          "10 minutes for TetraL3J / Angles on 2 cores).");
   parser.flag("json", "Print one JSON object with a list `configurations`.");
   if (ArgParser::wantsHelp(rawArgs)) {
     std::cout << parser.help();
@@ -68,7 +115,11 @@ int benchCommand(const Args& rawArgs) {
   if (!(walkTime > 0)) throw InputError("--walk-time: must be > 0 s");
   const long walks = args.integer("walks", 3);
   if (walks < 1) throw InputError("--walks: must be >= 1");
+  const long repeats = args.integer("repeats", 3);
+  if (repeats < 1) throw InputError("--repeats: must be >= 1");
   const int workers = workerCountFrom(args);
+  const long parallelWalks = args.integer("parallel-walks", 8L * workers);
+  if (parallelWalks < workers) throw InputError("--parallel-walks: must be >= the number of workers");
 
   nlohmann::ordered_json out;
   out["walk_time"] = walkTime;
@@ -88,23 +139,29 @@ int benchCommand(const Args& rawArgs) {
       const GenomeLayout layout = genomeLayout(method, pattern, robot, setup.params);
       std::vector<std::vector<double>> genomes;
       Rng rng(1);
-      for (long i = 0; i < std::max<long>(walks, 2L * workers); ++i) genomes.push_back(randomGenome(layout, rng));
+      for (long i = 0; i < std::max(walks, parallelWalks); ++i) genomes.push_back(randomGenome(layout, rng));
 
-      // One core, side by side: our walk and the bare ODE loop of the same world.
+      // One core, side by side: our walk and the bare ODE loop of the same world, alternately,
+      // `repeats` times each; the fastest of each is the one least disturbed by the machine.
       double ours = 0.0, bare = 0.0;
       std::vector<double> commands;
       for (long i = 0; i < walks; ++i) {
-        const double t0 = processCpuSeconds();
-        const WalkResult r = runWalk(robot, setup.params, method, pattern, genomes[i]);
-        ours += processCpuSeconds() - t0;
-        // The same walk again, recording its motor commands, then replayed by the bare loop for
-        // as many steps as the walk took.
+        // The walk once recording its motor commands, replayed by the bare loop for as many
+        // steps as the walk took.
         commands.clear();
         WalkOptions record;
         record.recordCommands = &commands;
-        runWalk(robot, setup.params, method, pattern, genomes[i], record);
+        const WalkResult r = runWalk(robot, setup.params, method, pattern, genomes[i], record);
         const long steps = std::lround(r.simulatedTime / setup.params.physics.timeStep);
-        bare += timeBareOdeWalk(robot, setup.params, commands, steps);
+        double oursBest = INFINITY, bareBest = INFINITY;
+        for (long k = 0; k < repeats; ++k) {
+          const double t0 = processCpuSeconds();
+          runWalk(robot, setup.params, method, pattern, genomes[i]);
+          oursBest = std::min(oursBest, processCpuSeconds() - t0);
+          bareBest = std::min(bareBest, timeBareOdeWalk(robot, setup.params, commands, steps));
+        }
+        ours += oursBest;
+        bare += bareBest;
       }
       ours /= walks;
       bare /= walks;
@@ -120,7 +177,7 @@ int benchCommand(const Args& rawArgs) {
       c["physics_share"] = bare / ours;
       c["workers"] = workers;
       if (!args.has("no-parallel")) {
-        const std::vector<std::vector<double>> batch(genomes.begin(), genomes.begin() + 2 * workers);
+        const std::vector<std::vector<double>> batch(genomes.begin(), genomes.begin() + parallelWalks);
         const double one = poolThroughput(setup, batch, 1);
         const double all = poolThroughput(setup, batch, workers);
         c["walks_per_second_one_worker"] = one;
@@ -130,6 +187,7 @@ int benchCommand(const Args& rawArgs) {
       if (method != GaitMethod::Angles) c["ik_solves_per_second"] = measureIkSolvesPerSecond(robot);
       c["ga_seconds_per_generation"] =
           measureGaSecondsPerGeneration(layout.size(), setup.params.optimizer.ga.population, 20);
+      if (args.has("full-run")) c["full_run"] = fullRunFigure(setup, robot, workers);
       if (!args.has("json")) {
         std::printf("%-9s %-8s %-5s %8.2f %7.0f %8.3fs %8.3fs %8.3f %7d %10s %7s %10s %9.2e\n",
                     robot.name().c_str(), toString(method).c_str(), toString(pattern).c_str(),
@@ -141,6 +199,15 @@ int benchCommand(const Args& rawArgs) {
                     c.contains("ik_solves_per_second")
                         ? std::to_string(static_cast<long>(c["ik_solves_per_second"].get<double>())).c_str() : "-",
                     c["ga_seconds_per_generation"].get<double>());
+        if (c.contains("full_run")) {
+          const auto& f = c["full_run"];
+          std::printf("  full run, %d workers: %.1f min for %lld walks (nominal %lld); bare-physics "
+                      "limit %.1f min (%.3f s per complete bare walk); ratio %.3f\n",
+                      workers, f["minutes"].get<double>(), f["walks_made"].get<long long>(),
+                      f["nominal_walks"].get<long long>(), f["bare_physics_limit_minutes"].get<double>(),
+                      f["bare_ode_cpu_seconds_per_complete_walk"].get<double>(),
+                      f["ratio_to_limit"].get<double>());
+        }
         std::fflush(stdout);
       }
       out["configurations"].push_back(std::move(c));

@@ -72,6 +72,35 @@ TEST(CliTest, BadFlagsExitWithTwo) {
   EXPECT_THAT(r.output, HasSubstr("use --pattern trot"));
 }
 
+// The benchmark's JSON (docs/benchmark.md): every key the issue names, and its derived figures
+// agree with the measured ones (no timing assertions: only how the figures relate).
+TEST(CliTest, BenchJsonHoldsConsistentFigures) {
+  const CliRun r = cli("bench --robot " + repoPath("robots/tetra_l2j.json") +
+                       " --method angles --method locus --walk-time 1 --walks 2 --repeats 1"
+                       " --workers 2 --parallel-walks 4 --json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  ASSERT_EQ(j["configurations"].size(), 2u);
+  for (const auto& c : j["configurations"]) {
+    EXPECT_EQ(c["robot"], "TetraL2J");
+    EXPECT_EQ(c["workers"], 2);
+    const double cpu = c["cpu_seconds_per_walk"], bare = c["bare_ode_cpu_seconds_per_walk"];
+    ASSERT_GT(cpu, 0.0);
+    ASSERT_GT(bare, 0.0);
+    EXPECT_DOUBLE_EQ(c["walks_per_second"].get<double>(), 1.0 / cpu);
+    EXPECT_DOUBLE_EQ(c["realtime_factor"].get<double>(), 1.0 / cpu);  // 1 s walks
+    EXPECT_DOUBLE_EQ(c["overhead_vs_bare_ode"].get<double>(), cpu / bare);
+    const double one = c["walks_per_second_one_worker"], all = c["walks_per_second_all_workers"];
+    EXPECT_DOUBLE_EQ(c["parallel_efficiency"].get<double>(), all / (2 * one));
+    EXPECT_GT(c["ga_seconds_per_generation"].get<double>(), 0.0);
+  }
+  EXPECT_FALSE(j["configurations"][0].contains("ik_solves_per_second"));  // Angles uses no IK
+  EXPECT_GT(j["configurations"][1]["ik_solves_per_second"].get<double>(), 0.0);
+  const CliRun bad = cli("bench --repeats 0");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_THAT(bad.output, HasSubstr("--repeats: must be >= 1"));
+}
+
 TEST(CliTest, ValidateReportsEachKindOfFile) {
   CliRun r = cli("validate " + repoPath("robots/hexa_l3j.json"));
   EXPECT_EQ(r.status, 0);

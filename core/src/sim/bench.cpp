@@ -32,7 +32,7 @@ double timeBareOdeWalk(const RobotModel& model, const Params& params,
     const dSurfaceParameters surface = sim::groundSurface(
         model.spec().materials.friction, ph.contactStiffness, ph.contactDamping, ph.timeStep);
     const sim::RobotBodies robot = sim::buildRobotBodies(
-        world, model, {0.0, model.standingHeight() + 0.001, 0.0}, {1, 0, 0, 0, 1, 0, 0, 0, 1});
+        world, model, {0.0, sim::startHeight(model), 0.0}, {1, 0, 0, 0, 1, 0, 0, 0, 1});
     std::vector<dJointID> joints;
     for (const sim::LegBodies& leg : robot.legs) {
       joints.push_back(leg.hip);
