@@ -59,9 +59,7 @@ int batchCommand(const Args& rawArgs) {
     if (finished) display.note("run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) +
                                " " + run.label + " seed " + std::to_string(run.seed) + ": finished before, skipped");
   };
-  progress.run.onWalk = [&](int generation, std::size_t done, std::size_t total) {
-    display.walk(generation, done, total);
-  };
+  progress.run.onWalk = [&](const WalkDone& w) { display.walk(w.generation, w.done, w.total); };
   progress.run.onGeneration = [&](const GenerationStats& s, const Champion&) {
     runWalks = static_cast<long>(s.evaluations);
     display.setDone(walksBeforeRun + runWalks);

@@ -26,9 +26,7 @@ int runToEnd(EvolutionRun& run, int workers) {
   ProgressDisplay display(static_cast<long>(run.evaluationBudget()),
                           static_cast<long>(run.evaluationsUsed()));
   RunProgress progress;
-  progress.onWalk = [&](int generation, std::size_t done, std::size_t total) {
-    display.walk(generation, done, total);
-  };
+  progress.onWalk = [&](const WalkDone& w) { display.walk(w.generation, w.done, w.total); };
   progress.onGeneration = [&](const GenerationStats& s, const Champion& c) {
     display.generation(s.generation, static_cast<long>(s.evaluations), s.best, s.mean,
                        c.walk.distance, c.walk.instability, c.walk.contacts);

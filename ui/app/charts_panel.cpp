@@ -114,6 +114,7 @@ void ChartsPanel::clear(int generations, const QString& title) {
   m_title = title;
   m_log.clear();
   m_walks.clear();
+  m_provisional = 0;
   m_champion.reset();
   for (QLineSeries* s : {m_best, m_mean, m_lower, m_upper}) s->clear();
   for (QScatterSeries* s : m_generationSeries) {
@@ -166,7 +167,26 @@ QScatterSeries* ChartsPanel::seriesForGeneration(int generation) {
   return m_generationSeries[static_cast<std::size_t>(generation)];
 }
 
+void ChartsPanel::addWalk(const WalkRecord& walk) {
+  if (walk.generation < 0) return;
+  m_walks.push_back(walk);
+  ++m_provisional;
+  seriesForGeneration(walk.generation)->append(walk.distance, walk.instability);
+  fitAxes();
+}
+
+void ChartsPanel::discardProvisionalWalks() {
+  // Provisional walks are the newest ones, one generation's, in the order they finished.
+  while (m_provisional > 0) {
+    QScatterSeries* s = seriesForGeneration(m_walks.back().generation);
+    s->removePoints(s->count() - 1, 1);
+    m_walks.pop_back();
+    --m_provisional;
+  }
+}
+
 void ChartsPanel::addWalks(const QVector<WalkRecord>& walks) {
+  discardProvisionalWalks();
   for (const WalkRecord& w : walks) {
     if (w.generation < 0) continue;
     m_walks.push_back(w);

@@ -29,7 +29,14 @@ class ChartsPanel : public QWidget {
   /// Empties both charts; `generations` (expected, for the colour ramp) and a title.
   void clear(int generations, const QString& title);
   void addGeneration(const GenerationStats& stats);
+  /// One walk as it finishes (live runs): plotted at once, provisionally, until addWalks brings
+  /// the generation's recorded rows, which replace the provisional points.
+  void addWalk(const WalkRecord& walk);
+  /// Walks as recorded in individuals.csv (a finished generation, or a run folder).
   void addWalks(const QVector<WalkRecord>& walks);
+  /// Removes the provisional walks (a generation stopped before it was recorded).
+  void discardProvisionalWalks();
+  int provisionalWalkCount() const { return m_provisional; }
   void setChampion(const WalkRecord& champion);
 
   const std::vector<GenerationStats>& log() const { return m_log; }
@@ -72,6 +79,7 @@ class ChartsPanel : public QWidget {
   std::vector<GenerationStats> m_log;
   std::vector<WalkRecord> m_walks;
   std::optional<WalkRecord> m_champion;
+  int m_provisional = 0;  // the last walks of m_walks, not yet recorded
   int m_expectedGenerations = 1;
   QString m_title;
 };

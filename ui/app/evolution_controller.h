@@ -48,7 +48,8 @@ class EvolutionController : public QObject {
  signals:
   void stateChanged(leggen::ui::EvolutionController::State state);
   void started(const leggen::ui::RunStatus& status);
-  void walkDone(int generation, int done, int total, qint64 evaluationsUsed);
+  void walkDone(int generation, int done, int total, qint64 evaluationsUsed,
+                const leggen::ui::WalkRecord& walk);
   void walksRecorded(const QVector<leggen::ui::WalkRecord>& walks);
   void generationFinished(const leggen::GenerationStats& stats,
                           const leggen::ui::WalkRecord& champion);

@@ -70,9 +70,11 @@ void EvolutionWorker::run(const RunRequest& request) {
     RunProgress progress;
     const std::int64_t usedBefore = static_cast<std::int64_t>(run->evaluationsUsed());
     std::int64_t walked = 0;  // walks of earlier generations of this session
-    progress.onWalk = [&](int generation, std::size_t done, std::size_t total) {
-      emit walkDone(generation, static_cast<int>(done), static_cast<int>(total),
-                    usedBefore + walked + static_cast<std::int64_t>(done));
+    progress.onWalk = [&](const WalkDone& w) {
+      emit walkDone(w.generation, static_cast<int>(w.done), static_cast<int>(w.total),
+                    usedBefore + walked + static_cast<std::int64_t>(w.done),
+                    WalkRecord{w.generation, static_cast<int>(w.index), w.walk.fitness,
+                               w.walk.distance, w.walk.instability, w.walk.contacts});
       // Pause after the walks in progress (the pool starts no new one while we wait here);
       // stop at once: the generation is not recorded, the folder stays at its checkpoint.
       if (!waitWhilePaused()) throw StopRequested{};

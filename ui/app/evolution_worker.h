@@ -34,8 +34,10 @@ class EvolutionWorker : public QObject {
 
  signals:
   void started(const leggen::ui::RunStatus& status);
-  /// After each walk: `done` of `total` walks of `generation`; evaluations used by the run.
-  void walkDone(int generation, int done, int total, qint64 evaluationsUsed);
+  /// After each walk: `done` of `total` walks of `generation`; evaluations used by the run; the
+  /// walk's figures (as individuals.csv will record them).
+  void walkDone(int generation, int done, int total, qint64 evaluationsUsed,
+                const leggen::ui::WalkRecord& walk);
   /// After each generation, its walks as recorded in individuals.csv, then its statistics.
   void walksRecorded(const QVector<leggen::ui::WalkRecord>& walks);
   void generationFinished(const leggen::GenerationStats& stats,

@@ -31,8 +31,10 @@ struct WalkSetupData {
   GaitPattern pattern = GaitPattern::Trot;
 };
 
-/// Called after each walk of a batch finishes (in any order), with the number finished so far.
-using WalkProgress = std::function<void(std::size_t done, std::size_t total)>;
+/// Called after each walk of a batch finishes (in any order): the genome's index in the batch,
+/// its result, and the number of walks finished so far.
+using WalkProgress = std::function<void(std::size_t index, const WalkResult& result,
+                                        std::size_t done, std::size_t total)>;
 
 class Evaluator {
  public:

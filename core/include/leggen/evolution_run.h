@@ -41,9 +41,18 @@ struct Champion {
   WalkResult walk;
 };
 
-/// Reports progress: after each walk (done/total of this generation) and after each generation.
+/// One finished walk of a generation, as it will be recorded in individuals.csv (fitness already
+/// the failure fitness if the walk's was not finite).
+struct WalkDone {
+  int generation;
+  std::size_t index;         ///< in the generation's population
+  const WalkResult& walk;
+  std::size_t done, total;   ///< walks of this generation finished so far, and to walk
+};
+
+/// Reports progress: after each walk (in the order walks finish) and after each generation.
 struct RunProgress {
-  std::function<void(int generation, std::size_t done, std::size_t total)> onWalk;
+  std::function<void(const WalkDone& walk)> onWalk;
   std::function<void(const GenerationStats& stats, const Champion& champion)> onGeneration;
 };
 

@@ -189,7 +189,11 @@ GenerationStats EvolutionRun::step(Evaluator& evaluator, const RunProgress& prog
   for (std::size_t i : pending) genomes.push_back(m_optimizer->population()[i].genes);
   WalkProgress onWalk;
   if (progress.onWalk)
-    onWalk = [&](std::size_t done, std::size_t total) { progress.onWalk(generation, done, total); };
+    onWalk = [&](std::size_t k, const WalkResult& r, std::size_t done, std::size_t total) {
+      WalkResult scored = r;
+      if (!std::isfinite(scored.fitness)) scored.fitness = failure;
+      progress.onWalk(WalkDone{generation, pending[k], scored, done, total});
+    };
   const std::vector<WalkResult> results = evaluator.evaluate(genomes, onWalk);
 
   // Score them in index order, record every walk, and keep the champion (first best found).

@@ -149,7 +149,7 @@ std::vector<WalkResult> ProcessPoolEvaluator::evaluate(
                                   m_failureFitness);
     job[w] = -1;
     ++done;
-    if (progress) progress(done, total);
+    if (progress) progress(static_cast<std::size_t>(i), results[i], done, total);
     start(m_workers[w]);
     ++m_restarts;
   };
@@ -191,9 +191,10 @@ std::vector<WalkResult> ProcessPoolEvaluator::evaluate(
         results[job[w]] = run::crashedWalk(std::string("the walk worker answered nonsense: ") + e.what(),
                                            m_failureFitness);
       }
+      const std::size_t finished = static_cast<std::size_t>(job[w]);
       job[w] = -1;
       ++done;
-      if (progress) progress(done, total);
+      if (progress) progress(finished, results[finished], done, total);
       dispatch(w);
     }
   }

@@ -50,14 +50,24 @@ TEST(EvaluatorTest, WorkerProcessesGiveBitIdenticalResults) {
   const auto here = serial.evaluate(batch);
   ProcessPoolEvaluator one(setup, kWorker, 1);
   ProcessPoolEvaluator three(setup, kWorker, 3);
+  // Progress reports every walk once, as it finishes, with the result it will return.
   std::size_t reported = 0;
-  const auto byThree = three.evaluate(batch, [&](std::size_t done, std::size_t total) {
-    EXPECT_EQ(total, 7u);
-    reported = done;
-  });
+  std::vector<WalkResult> seen(batch.size());
+  std::vector<int> times(batch.size(), 0);
+  const auto byThree = three.evaluate(
+      batch, [&](std::size_t index, const WalkResult& r, std::size_t done, std::size_t total) {
+        EXPECT_EQ(total, 7u);
+        EXPECT_EQ(done, reported + 1);
+        reported = done;
+        ASSERT_LT(index, batch.size());
+        seen[index] = r;
+        ++times[index];
+      });
   expectSameResults(here, one.evaluate(batch));
   expectSameResults(here, byThree);
+  expectSameResults(here, seen);
   EXPECT_EQ(reported, 7u);
+  for (int t : times) EXPECT_EQ(t, 1);
   EXPECT_EQ(three.parallelism(), 3);
 }
 

@@ -80,7 +80,12 @@ TEST(EvolutionRunTest, TinyRunWritesEveryFileAndBestNeverDecreases) {
   auto run = EvolutionRun::create(dir, config);
   SerialEvaluator evaluator(config.setup);
   std::vector<GenerationStats> log;
+  std::vector<std::vector<double>> reported;  // generation, index, F, D, G, B of every walk
   RunProgress progress;
+  progress.onWalk = [&](const WalkDone& w) {
+    reported.push_back({double(w.generation), double(w.index), w.walk.fitness, w.walk.distance,
+                        w.walk.instability, w.walk.contacts});
+  };
   progress.onGeneration = [&](const GenerationStats& s, const Champion& c) {
     log.push_back(s);
     EXPECT_EQ(c.walk.fitness, s.best);  // the champion is the best so far
@@ -108,6 +113,12 @@ TEST(EvolutionRunTest, TinyRunWritesEveryFileAndBestNeverDecreases) {
   EXPECT_EQ(individuals[0][8], "s0.FL.hip");
   double best = -1e300;
   for (std::size_t i = 1; i < individuals.size(); ++i) best = std::max(best, std::stod(individuals[i][2]));
+  // Each walk was reported as it finished with exactly the figures recorded for it (the CSV
+  // writes round-trip precision; a serial evaluator finishes walks in row order).
+  ASSERT_EQ(reported.size(), individuals.size() - 1);
+  for (std::size_t i = 0; i < reported.size(); ++i)
+    for (std::size_t c = 0; c < 6; ++c)
+      EXPECT_EQ(reported[i][c], std::stod(individuals[i + 1][c])) << "row " << i + 1 << " column " << c;
   EXPECT_EQ(best, log.back().best);
   // config.json records the inputs; champion.json replays to its own figures.
   const auto config_ = nlohmann::json::parse(readFile(dir + "/config.json"));

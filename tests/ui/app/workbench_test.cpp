@@ -18,6 +18,7 @@
 #include <QTest>
 #include <QTimer>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -198,6 +199,7 @@ TEST_F(WorkbenchTest, ATinyRunFillsTheChartsAndWritesTheSameFolderAsEvolutionRun
   QObject::connect(&timer, &QTimer::timeout, [&ticks] { ++ticks; });
   QSignalSpy generations(m_window->controller(), &EvolutionController::generationFinished);
   QSignalSpy ended(m_window->controller(), &EvolutionController::ended);
+  QSignalSpy walkDone(m_window->controller(), &EvolutionController::walkDone);
   QElapsedTimer clock;
   timer.start();
   clock.start();
@@ -215,6 +217,21 @@ TEST_F(WorkbenchTest, ATinyRunFillsTheChartsAndWritesTheSameFolderAsEvolutionRun
   const int walks = lineCount(dir + "/individuals.csv") - 1;
   EXPECT_GE(walks, 4);
   EXPECT_EQ(m_window->chartsPanel()->scatterPointCount(), walks);
+  EXPECT_EQ(m_window->chartsPanel()->provisionalWalkCount(), 0);
+  // Every walk was reported as it finished, with the figures recorded for it.
+  ASSERT_EQ(walkDone.count(), walks);
+  const std::vector<WalkRecord>& recorded = m_window->chartsPanel()->walks();
+  for (const QList<QVariant>& signal : walkDone) {
+    const WalkRecord w = signal.at(4).value<WalkRecord>();
+    const auto same = std::find_if(recorded.begin(), recorded.end(), [&](const WalkRecord& r) {
+      return r.generation == w.generation && r.index == w.index;
+    });
+    ASSERT_NE(same, recorded.end()) << w.generation << "/" << w.index;
+    EXPECT_EQ(same->fitness, w.fitness);
+    EXPECT_EQ(same->distance, w.distance);
+    EXPECT_EQ(same->instability, w.instability);
+    EXPECT_EQ(same->contacts, w.contacts);
+  }
 
   // The event loop turned: the worker thread does the walking, the GUI thread only receives
   // queued copies. A free event loop would tick ms/10 times; the bound asks for a quarter of that,
@@ -227,6 +244,29 @@ TEST_F(WorkbenchTest, ATinyRunFillsTheChartsAndWritesTheSameFolderAsEvolutionRun
   const QString ref = referenceRun(expectedConfig(4, 1, 1.0));
   for (const char* file : {"individuals.csv", "champion.json", "config.json"})
     EXPECT_EQ(readBytes(dir + "/" + file), readBytes(ref + "/" + file)) << file;
+}
+
+// Walks plotted as they finish are provisional: the generation's recorded rows replace them (in
+// row order), and a generation stopped before it was recorded takes them away again.
+TEST(ChartsPanelTest, ProvisionalWalksGiveWayToRecordedRows) {
+  ChartsPanel panel;
+  panel.clear(3, "test");
+  const WalkRecord a{0, 0, 0.1, 0.2, 0.3, 2.0}, b{0, 1, 0.4, 0.5, 0.6, 2.0}, c{0, 2, -0.1, -0.2, 0.7, 1.0};
+  for (const WalkRecord& w : {c, a, b}) panel.addWalk(w);  // in the order they finished
+  EXPECT_EQ(panel.scatterPointCount(), 3);
+  EXPECT_EQ(panel.provisionalWalkCount(), 3);
+  panel.addWalks({a, b, c});
+  EXPECT_EQ(panel.scatterPointCount(), 3);
+  EXPECT_EQ(panel.provisionalWalkCount(), 0);
+  ASSERT_EQ(panel.walks().size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(panel.walks()[i].index, i);
+  panel.addWalk({1, 0, 0.9, 0.9, 0.1, 2.0});
+  panel.addWalk({1, 1, 0.8, 0.8, 0.1, 2.0});
+  EXPECT_EQ(panel.scatterPointCount(), 5);
+  panel.discardProvisionalWalks();
+  EXPECT_EQ(panel.scatterPointCount(), 3);
+  EXPECT_EQ(panel.walks().size(), 3u);
+  EXPECT_EQ(panel.walks().back().index, 2);
 }
 
 TEST_F(WorkbenchTest, StopLeavesAResumableFolderThatEndsLikeAnUninterruptedRun) {
