@@ -17,7 +17,6 @@
 #include "leggen/atomic_file.h"
 #include "leggen/batch_report.h"
 #include "leggen/error.h"
-#include "leggen/stats/descriptive.h"
 
 namespace leggen::cli {
 namespace {
@@ -30,12 +29,6 @@ void quietOffscreenNotices(QtMsgType type, const QMessageLogContext& context, co
   if (message.contains("propagateSizeHints") || message.startsWith("QStandardPaths: XDG_RUNTIME_DIR"))
     return;
   std::fprintf(stderr, "%s\n", qPrintable(qFormatLogMessage(type, context, message)));
-}
-
-ui::BoxSummary boxOf(const ExperimentRecord& e) {
-  const std::vector<double> f = e.values(&RunRecord::fitness);
-  const BoxplotStats b = computeBoxplot(f);
-  return {QString::fromStdString(e.label), b.lowerWhisker, b.q1, b.median, b.q3, b.upperWhisker, b.outliers};
 }
 
 // Every walk of a run folder as (D, G, generation), and the champion's point.
@@ -65,17 +58,15 @@ class FigureWriter {
 
 void drawFigures(const BatchReport& report, FigureWriter& out) {
   // F of every experiment, and per robot.
-  std::vector<ui::BoxSummary> all;
   std::map<std::string, std::vector<ui::BoxSummary>> byRobot;
   for (const ExperimentRecord& e : report.experiments) {
     if (e.runs.empty()) continue;
-    all.push_back(boxOf(e));
-    ui::BoxSummary b = boxOf(e);
+    ui::BoxSummary b = ui::fitnessBox(e);
     b.name = QString::fromStdString(e.label + " " + e.method);
     byRobot[e.robot].push_back(b);
   }
-  if (all.empty()) return;
-  out.write(ui::createBoxPlotChart(all, "fitness F of the champions", "F per experiment"), "fitness_by_experiment");
+  if (byRobot.empty()) return;
+  out.write(ui::createFitnessBoxPlotChart(report.experiments, "F per experiment"), "fitness_by_experiment");
   for (const auto& [robot, boxes] : byRobot)
     out.write(ui::createBoxPlotChart(boxes, "fitness F of the champions", QString::fromStdString("F of " + robot)),
               "fitness_" + robot);
@@ -97,16 +88,7 @@ void drawFigures(const BatchReport& report, FigureWriter& out) {
               "scatter_" + e.label + "_" + seed);
   }
   // The champions of the whole batch, one colour per experiment.
-  std::vector<ui::WalkPoint> champions;
-  std::vector<QString> labels;
-  for (const ExperimentRecord& e : report.experiments) {
-    if (e.runs.empty()) continue;
-    labels.push_back(QString::fromStdString(e.label));
-    for (const RunRecord& r : e.runs)
-      champions.push_back({r.distance, r.instability, static_cast<int>(labels.size()) - 1});
-  }
-  out.write(ui::createCategoryScatterChart(champions, labels, "Champions: instability against distance"),
-            "champions");
+  out.write(ui::createChampionsChart(report, "Champions: instability against distance"), "champions");
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "app/charts_panel.h"
 
 #include <QCursor>
+#include <QFileInfo>
 #include <QSplitter>
 #include <QToolTip>
 #include <QVBoxLayout>
@@ -16,9 +17,11 @@
 #include <cmath>
 #include <limits>
 
+#include "charts/box_plot_chart.h"
 #include "charts/chart_style.h"
 #include "charts/fitness_chart.h"
 #include "charts/scatter_chart.h"
+#include "leggen/batch_report.h"
 
 namespace leggen::ui {
 namespace {
@@ -109,7 +112,48 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   clear(1, {});
 }
 
+ChartsPanel::~ChartsPanel() {
+  // The run charts may be off their views while a batch is shown: give them back to be deleted.
+  showRunCharts();
+}
+
+void ChartsPanel::showRunCharts() {
+  if (!m_batchFitness) return;
+  // setChart deletes nothing; the batch charts go with their report.
+  m_fitnessView->setChart(m_fitness);
+  m_scatterView->setChart(m_scatter);
+  delete m_batchFitness;
+  delete m_batchChampions;
+  m_batchFitness = m_batchChampions = nullptr;
+  m_batch.reset();
+}
+
+void ChartsPanel::showBatch(const BatchReport& report) {
+  showRunCharts();
+  m_batch = std::make_unique<BatchReport>(report);
+  const QString name = QFileInfo(QString::fromStdString(report.dir)).fileName();
+  m_batchFitness = createFitnessBoxPlotChart(report.experiments, tr("Champions' F per experiment — %1").arg(name));
+  m_batchChampions = createChampionsChart(report, tr("Champions: instability against distance — %1").arg(name));
+  m_fitnessView->setChart(m_batchFitness);
+  m_scatterView->setChart(m_batchChampions);
+}
+
+int ChartsPanel::batchBoxCount() const {
+  int n = 0;
+  if (m_batch)
+    for (const ExperimentRecord& e : m_batch->experiments) n += e.runs.empty() ? 0 : 1;
+  return n;
+}
+
+int ChartsPanel::batchChampionCount() const {
+  int n = 0;
+  if (m_batch)
+    for (const ExperimentRecord& e : m_batch->experiments) n += static_cast<int>(e.runs.size());
+  return n;
+}
+
 void ChartsPanel::clear(int generations, const QString& title) {
+  showRunCharts();
   m_expectedGenerations = std::max(1, generations);
   m_title = title;
   m_log.clear();
@@ -266,10 +310,12 @@ void ChartsPanel::fitAxes() {
 }
 
 QChart* ChartsPanel::createFitnessFigure() const {
+  if (m_batch) return createFitnessBoxPlotChart(m_batch->experiments, m_batchFitness->title());
   return createFitnessChart(m_log, m_fitness->title());
 }
 
 QChart* ChartsPanel::createScatterFigure() const {
+  if (m_batch) return createChampionsChart(*m_batch, m_batchChampions->title());
   std::vector<WalkPoint> points;
   for (const WalkRecord& w : m_walks) points.push_back({w.distance, w.instability, w.generation});
   std::optional<WalkPoint> champion;

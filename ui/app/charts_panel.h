@@ -1,11 +1,13 @@
 // The Charts panel: fitness per generation (best so far, mean, min–max band) and instability G
 // against distance D of every walk, coloured by generation, with the champion marked. Both grow
 // live from the controller's signals, or fill from a run folder. Hover shows a walk's figures;
-// a click selects it (for the replay viewport).
+// a click selects it (for the replay viewport). For a batch folder it shows the batch instead:
+// box plots of the champions' F per experiment and the champions' G against D.
 #pragma once
 
 #include <QWidget>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -18,6 +20,10 @@ class QScatterSeries;
 class QValueAxis;
 class QSplitter;
 
+namespace leggen {
+struct BatchReport;
+}
+
 namespace leggen::ui {
 
 class ChartsPanel : public QWidget {
@@ -25,6 +31,7 @@ class ChartsPanel : public QWidget {
 
  public:
   explicit ChartsPanel(QWidget* parent = nullptr);
+  ~ChartsPanel() override;
 
   /// Empties both charts; `generations` (expected, for the colour ramp) and a title.
   void clear(int generations, const QString& title);
@@ -45,7 +52,16 @@ class ChartsPanel : public QWidget {
   int fitnessPointCount() const;
   int scatterPointCount() const;
 
-  /// Fresh charts of the current data, drawn by the report code (ui/charts), for export.
+  /// Shows a batch (read by readBatchReport) in place of a run's charts, until the next clear().
+  void showBatch(const BatchReport& report);
+  bool showingBatch() const { return m_batchFitness != nullptr; }
+  /// Boxes in the batch's F chart (experiments with runs), and champions plotted.
+  int batchBoxCount() const;
+  int batchChampionCount() const;
+
+  /// Fresh charts of the current data, drawn by the report code (ui/charts), for export: the
+  /// upper chart (fitness per generation, or the batch's F per experiment) and the lower one
+  /// (the walks' scatter, or the batch's champions).
   QChart* createFitnessFigure() const;
   QChart* createScatterFigure() const;
 
@@ -60,7 +76,12 @@ class ChartsPanel : public QWidget {
   const WalkRecord* nearest(double distance, double instability) const;
   void fitAxes();
 
+  void showRunCharts();
+
   QSplitter* m_splitter = nullptr;
+  std::unique_ptr<BatchReport> m_batch;   // shown when set
+  QChart* m_batchFitness = nullptr;       // owned by their views while shown
+  QChart* m_batchChampions = nullptr;
   QChart* m_fitness = nullptr;
   QChart* m_scatter = nullptr;
   QChartView* m_fitnessView = nullptr;

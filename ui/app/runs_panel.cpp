@@ -3,29 +3,38 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
-#include <QListWidget>
 #include <QPushButton>
+#include <QSignalBlocker>
+#include <QTreeWidget>
+#include <QTreeWidgetItemIterator>
 #include <QVBoxLayout>
 
 #include "app/run_folder_reader.h"
+#include "leggen/batch_report.h"
 
 namespace leggen::ui {
 namespace {
 
 constexpr int kDirRole = Qt::UserRole;
 constexpr int kFinishedRole = Qt::UserRole + 1;
+constexpr int kBatchRole = Qt::UserRole + 2;
 
-void describe(QListWidgetItem* item, const RunFolderInfo& info, const QString& dir) {
-  const QString name = QFileInfo(dir).fileName();
-  item->setText(QStringLiteral("%1\n  %2 · %3 %4 · %5 · seed %6 · %7")
-                    .arg(name, info.robotName, info.method, info.pattern, info.optimizer)
-                    .arg(info.seed)
-                    .arg(info.finished ? QObject::tr("finished")
-                                       : QObject::tr("stopped before generation %1").arg(info.nextGeneration)));
-  item->setToolTip(dir);
-  item->setData(kDirRole, dir);
-  item->setData(kFinishedRole, info.finished);
+QString stateText(const RunFolderInfo& info) {
+  return info.finished ? QObject::tr("finished")
+                       : QObject::tr("stopped before generation %1").arg(info.nextGeneration);
+}
+
+void describeRun(QTreeWidgetItem* item, const RunFolderInfo& info, const QString& dir, const QString& name) {
+  item->setText(0, QStringLiteral("%1\n  %2 · %3 %4 · %5 · seed %6 · %7")
+                       .arg(name, info.robotName, info.method, info.pattern, info.optimizer)
+                       .arg(info.seed)
+                       .arg(stateText(info)));
+  item->setToolTip(0, dir);
+  item->setData(0, kDirRole, dir);
+  item->setData(0, kFinishedRole, info.finished);
+  item->setData(0, kBatchRole, false);
 }
 
 }  // namespace
@@ -34,7 +43,7 @@ RunsPanel::RunsPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(6, 6, 6, 6);
   auto* buttons = new QHBoxLayout;
-  auto* open = new QPushButton(tr("Open run folder…"));
+  auto* open = new QPushButton(tr("Open run or batch folder…"));
   open->setObjectName("openRun");
   m_resume = new QPushButton(tr("Resume"));
   m_resume->setObjectName("resumeRun");
@@ -43,40 +52,101 @@ RunsPanel::RunsPanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(m_resume);
   buttons->addStretch(1);
   layout->addLayout(buttons);
-  m_list = new QListWidget;
+  m_list = new QTreeWidget;
   m_list->setObjectName("runList");
+  m_list->setHeaderHidden(true);
   m_list->setAlternatingRowColors(true);
+  m_list->setRootIsDecorated(true);
   layout->addWidget(m_list, 1);
-  m_details = new QLabel(tr("Runs started here or opened from disk are listed here."));
+  m_details = new QLabel(tr("Runs and batches started here or opened from disk are listed here."));
   m_details->setWordWrap(true);
   layout->addWidget(m_details);
 
   connect(open, &QPushButton::clicked, this, &RunsPanel::openRequested);
   connect(m_resume, &QPushButton::clicked, this, [this] {
-    if (!selectedRun().isEmpty()) emit resumeRequested(selectedRun());
+    if (!selectedRun().isEmpty() && !selectedIsBatch()) emit resumeRequested(selectedRun());
   });
-  connect(m_list, &QListWidget::currentItemChanged, this, [this](QListWidgetItem* item) {
+  connect(m_list, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
     updateButtons();
-    if (item) emit runSelected(item->data(kDirRole).toString());
+    if (!item) return;
+    const QString dir = item->data(0, kDirRole).toString();
+    if (item->data(0, kBatchRole).toBool())
+      emit batchSelected(dir);
+    else
+      emit runSelected(dir);
   });
   updateButtons();
 }
 
-bool RunsPanel::addRun(const QString& dirIn, QString* error) {
-  const QString dir = QDir(dirIn).absolutePath();
-  const RunFolderInfo info = readRunFolderInfo(dir);
-  if (!info.valid) {
-    if (error) *error = info.error;
+bool RunsPanel::isBatchFolder(const QString& dir) { return QFileInfo(QDir(dir).filePath("batch.json")).isFile(); }
+
+QTreeWidgetItem* RunsPanel::topLevelItem(const QString& dir) const {
+  for (int i = 0; i < m_list->topLevelItemCount(); ++i)
+    if (m_list->topLevelItem(i)->data(0, kDirRole).toString() == dir) return m_list->topLevelItem(i);
+  return nullptr;
+}
+
+bool RunsPanel::describeBatch(QTreeWidgetItem* item, const QString& dir, QString* error) {
+  BatchReport report;
+  try {
+    report = readBatchReport(dir.toStdString());
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
     return false;
   }
-  QListWidgetItem* item = nullptr;
-  for (int i = 0; i < m_list->count(); ++i)
-    if (m_list->item(i)->data(kDirRole).toString() == dir) item = m_list->item(i);
-  if (!item) {
-    item = new QListWidgetItem;
-    m_list->insertItem(0, item);
+  int planned = 0, started = 0, finished = 0;
+  for (const ExperimentRecord& e : report.experiments) {
+    planned += e.plannedRuns;
+    started += static_cast<int>(e.runs.size());
+    for (const RunRecord& r : e.runs) finished += r.finished ? 1 : 0;
   }
-  describe(item, info, dir);
+  item->setText(0, tr("%1\n  batch · %2 experiments · %3 of %4 runs finished%5")
+                       .arg(QFileInfo(dir).fileName())
+                       .arg(report.experiments.size())
+                       .arg(finished)
+                       .arg(planned)
+                       .arg(started > finished ? tr(", %1 under way").arg(started - finished) : QString()));
+  item->setToolTip(0, dir);
+  item->setData(0, kDirRole, dir);
+  item->setData(0, kFinishedRole, finished == planned);
+  item->setData(0, kBatchRole, true);
+  // Its runs, in the batch's order.
+  qDeleteAll(item->takeChildren());
+  for (const ExperimentRecord& e : report.experiments)
+    for (const RunRecord& r : e.runs) {
+      const QString runDir = QString::fromStdString(r.dir);
+      const RunFolderInfo info = readRunFolderInfo(runDir);
+      if (!info.valid) continue;
+      auto* child = new QTreeWidgetItem(item);
+      describeRun(child, info, runDir,
+                  tr("%1 seed %2").arg(QString::fromStdString(e.label)).arg(r.seed));
+    }
+  return true;
+}
+
+bool RunsPanel::addRun(const QString& dirIn, QString* error) {
+  const QString dir = QDir(dirIn).absolutePath();
+  const bool batch = isBatchFolder(dir);
+  RunFolderInfo info;
+  if (!batch) {
+    info = readRunFolderInfo(dir);
+    if (!info.valid) {
+      if (error) *error = info.error;
+      return false;
+    }
+  }
+  QTreeWidgetItem* item = topLevelItem(dir);
+  const bool isNew = item == nullptr;
+  if (isNew) item = new QTreeWidgetItem;
+  if (batch) {
+    if (!describeBatch(item, dir, error)) {
+      if (isNew) delete item;
+      return false;
+    }
+  } else {
+    describeRun(item, info, dir, QFileInfo(dir).fileName());
+  }
+  if (isNew) m_list->insertTopLevelItem(0, item);
   m_list->setCurrentItem(item);
   updateButtons();
   return true;
@@ -84,22 +154,44 @@ bool RunsPanel::addRun(const QString& dirIn, QString* error) {
 
 QStringList RunsPanel::runs() const {
   QStringList out;
-  for (int i = 0; i < m_list->count(); ++i) out << m_list->item(i)->data(kDirRole).toString();
+  for (int i = 0; i < m_list->topLevelItemCount(); ++i)
+    out << m_list->topLevelItem(i)->data(0, kDirRole).toString();
   return out;
 }
 
 QString RunsPanel::selectedRun() const {
-  const QListWidgetItem* item = m_list->currentItem();
-  return item ? item->data(kDirRole).toString() : QString();
+  const QTreeWidgetItem* item = m_list->currentItem();
+  return item ? item->data(0, kDirRole).toString() : QString();
+}
+
+bool RunsPanel::selectedIsBatch() const {
+  const QTreeWidgetItem* item = m_list->currentItem();
+  return item && item->data(0, kBatchRole).toBool();
+}
+
+QStringList RunsPanel::batchRuns(const QString& dir) const {
+  QStringList out;
+  if (const QTreeWidgetItem* item = topLevelItem(QDir(dir).absolutePath()))
+    for (int i = 0; i < item->childCount(); ++i) out << item->child(i)->data(0, kDirRole).toString();
+  return out;
 }
 
 void RunsPanel::refresh() {
-  for (int i = 0; i < m_list->count(); ++i) {
-    QListWidgetItem* item = m_list->item(i);
-    const QString dir = item->data(kDirRole).toString();
+  // Rebuilding a batch's children must not move the selection (nor announce a new one).
+  const QString selected = selectedRun();
+  const QSignalBlocker quiet(m_list);
+  for (int i = 0; i < m_list->topLevelItemCount(); ++i) {
+    QTreeWidgetItem* item = m_list->topLevelItem(i);
+    const QString dir = item->data(0, kDirRole).toString();
+    if (item->data(0, kBatchRole).toBool()) {
+      describeBatch(item, dir, nullptr);
+      continue;
+    }
     const RunFolderInfo info = readRunFolderInfo(dir);
-    if (info.valid) describe(item, info, dir);
+    if (info.valid) describeRun(item, info, dir, QFileInfo(dir).fileName());
   }
+  for (QTreeWidgetItemIterator it(m_list); *it; ++it)
+    if ((*it)->data(0, kDirRole).toString() == selected) m_list->setCurrentItem(*it);
   updateButtons();
 }
 
@@ -109,9 +201,13 @@ void RunsPanel::setBusy(bool busy) {
 }
 
 void RunsPanel::updateButtons() {
-  const QListWidgetItem* item = m_list->currentItem();
-  m_resume->setEnabled(!m_busy && item && !item->data(kFinishedRole).toBool());
-  if (item) m_details->setText(item->data(kDirRole).toString());
+  const QTreeWidgetItem* item = m_list->currentItem();
+  const bool batch = item && item->data(0, kBatchRole).toBool();
+  m_resume->setEnabled(!m_busy && item && !batch && !item->data(0, kFinishedRole).toBool());
+  if (!item) return;
+  m_details->setText(batch ? tr("%1\nContinue a batch with: leggen-cli batch FILE --out %1")
+                                 .arg(item->data(0, kDirRole).toString())
+                           : item->data(0, kDirRole).toString());
 }
 
 }  // namespace leggen::ui

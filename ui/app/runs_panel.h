@@ -1,12 +1,14 @@
-// The Runs panel: run folders opened (and started) in this program, with their state; selecting
-// one fills the charts from its files; an unfinished one can be resumed.
+// The Runs panel: run folders and batch folders opened (and started) in this program, with their
+// state. A batch lists its runs under it. Selecting a run fills the charts from its files;
+// selecting a batch shows the batch's figures; an unfinished run can be resumed.
 #pragma once
 
 #include <QWidget>
 
-class QListWidget;
-class QPushButton;
 class QLabel;
+class QPushButton;
+class QTreeWidget;
+class QTreeWidgetItem;
 
 namespace leggen::ui {
 
@@ -16,24 +18,35 @@ class RunsPanel : public QWidget {
  public:
   explicit RunsPanel(QWidget* parent = nullptr);
 
-  /// Adds (or refreshes) a run folder in the list and selects it. Returns false (with `error`)
-  /// if it is not a run folder.
+  /// Adds (or refreshes) a run folder or a batch folder (one with batch.json) in the list and
+  /// selects it. Returns false (with `error`) if it is neither.
   bool addRun(const QString& dir, QString* error = nullptr);
+  /// The folders listed at the top level (runs and batches), newest first.
   QStringList runs() const;
+  /// The selected folder (a run, a batch's run, or a batch), or empty.
   QString selectedRun() const;
-  /// Re-reads the state of every listed run (after a run ended).
+  bool selectedIsBatch() const;
+  /// Runs listed under the batch `dir` (empty if it is not listed).
+  QStringList batchRuns(const QString& dir) const;
+  /// Re-reads the state of every listed folder (after a run ended).
   void refresh();
   void setBusy(bool busy);
+
+  /// Whether `dir` is a batch folder (holds batch.json).
+  static bool isBatchFolder(const QString& dir);
 
  signals:
   void openRequested();
   void runSelected(const QString& dir);
+  void batchSelected(const QString& dir);
   void resumeRequested(const QString& dir);
 
  private:
+  QTreeWidgetItem* topLevelItem(const QString& dir) const;
+  bool describeBatch(QTreeWidgetItem* item, const QString& dir, QString* error);
   void updateButtons();
 
-  QListWidget* m_list = nullptr;
+  QTreeWidget* m_list = nullptr;
   QPushButton* m_resume = nullptr;
   QLabel* m_details = nullptr;
   bool m_busy = false;

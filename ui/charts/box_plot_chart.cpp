@@ -10,6 +10,8 @@
 #include <algorithm>
 
 #include "charts/chart_style.h"
+#include "leggen/batch_report.h"
+#include "leggen/stats/descriptive.h"
 
 namespace leggen::ui {
 
@@ -64,6 +66,18 @@ QChart* createBoxPlotChart(const std::vector<BoxSummary>& boxes, const QString& 
   chart->legend()->hide();
   styleChart(chart, title);
   return chart;
+}
+
+BoxSummary fitnessBox(const ExperimentRecord& e) {
+  const BoxplotStats b = computeBoxplot(e.values(&RunRecord::fitness));
+  return {QString::fromStdString(e.label), b.lowerWhisker, b.q1, b.median, b.q3, b.upperWhisker, b.outliers};
+}
+
+QChart* createFitnessBoxPlotChart(const std::vector<ExperimentRecord>& experiments, const QString& title) {
+  std::vector<BoxSummary> boxes;
+  for (const ExperimentRecord& e : experiments)
+    if (!e.runs.empty()) boxes.push_back(fitnessBox(e));
+  return createBoxPlotChart(boxes, "fitness F of the champions", title);
 }
 
 }  // namespace leggen::ui

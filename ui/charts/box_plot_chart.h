@@ -7,6 +7,10 @@
 
 class QChart;
 
+namespace leggen {
+struct ExperimentRecord;
+}
+
 namespace leggen::ui {
 
 /// One box, with its statistics worked out by the caller (leggen/stats).
@@ -19,5 +23,13 @@ struct BoxSummary {
 /// Boxes side by side, labelled by name, with `valueTitle` (with its unit) on the y axis.
 QChart* createBoxPlotChart(const std::vector<BoxSummary>& boxes, const QString& valueTitle,
                            const QString& title);
+
+/// The box of the champions' F of one experiment of a batch (type-7 quartiles, 1.5 IQR
+/// whiskers), named by its label. Precondition: at least one run.
+BoxSummary fitnessBox(const ExperimentRecord& experiment);
+
+/// Box plots of the champions' F, one box per experiment that has runs (named by label).
+QChart* createFitnessBoxPlotChart(const std::vector<ExperimentRecord>& experiments,
+                                  const QString& title);
 
 }  // namespace leggen::ui

@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "charts/chart_style.h"
+#include "leggen/batch_report.h"
 
 namespace leggen::ui {
 namespace {
@@ -91,6 +92,18 @@ QChart* createCategoryScatterChart(const std::vector<WalkPoint>& points,
   styleChart(chart, title);
   chart->legend()->setAlignment(Qt::AlignRight);
   return chart;
+}
+
+QChart* createChampionsChart(const BatchReport& report, const QString& title) {
+  std::vector<WalkPoint> champions;
+  std::vector<QString> labels;
+  for (const ExperimentRecord& e : report.experiments) {
+    if (e.runs.empty()) continue;
+    labels.push_back(QString::fromStdString(e.label));
+    for (const RunRecord& r : e.runs)
+      champions.push_back({r.distance, r.instability, static_cast<int>(labels.size()) - 1});
+  }
+  return createCategoryScatterChart(champions, labels, title);
 }
 
 }  // namespace leggen::ui

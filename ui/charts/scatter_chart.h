@@ -8,6 +8,10 @@
 
 class QChart;
 
+namespace leggen {
+struct BatchReport;
+}
+
 namespace leggen::ui {
 
 struct WalkPoint {
@@ -25,5 +29,8 @@ QChart* createScatterChart(const std::vector<WalkPoint>& points, const QString& 
 /// Points coloured by category (e.g. one experiment each), with the given category names.
 QChart* createCategoryScatterChart(const std::vector<WalkPoint>& points,
                                    const std::vector<QString>& categories, const QString& title);
+
+/// The champions of every run of a batch, G against D, one colour per experiment (its label).
+QChart* createChampionsChart(const BatchReport& report, const QString& title);
 
 }  // namespace leggen::ui

@@ -17,6 +17,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QTreeWidget>
+#include <QtCharts/QBoxPlotSeries>
+#include <QtCharts/QChart>
 
 #include <algorithm>
 #include <cstdio>
@@ -28,6 +31,8 @@
 #include "app/main_window.h"
 #include "app/robot_panel.h"
 #include "app/robot_presets.h"
+#include "app/runs_panel.h"
+#include "leggen/batch_report.h"
 #include "leggen/evolution_run.h"
 #include "leggen/robot_model.h"
 #include "test_support.h"
@@ -267,6 +272,65 @@ TEST(ChartsPanelTest, ProvisionalWalksGiveWayToRecordedRows) {
   EXPECT_EQ(panel.scatterPointCount(), 3);
   EXPECT_EQ(panel.walks().size(), 3u);
   EXPECT_EQ(panel.walks().back().index, 2);
+}
+
+// A batch folder made by leggen-cli batch (2 experiments × 2 seeds, a tiny budget) in the Runs
+// panel: one entry with its four runs under it; selecting it announces a batch, selecting a run
+// announces that run. The charts panel shows its two boxes and four champions, then a run again.
+TEST(BatchInWorkbenchTest, RunsPanelListsABatchAndChartsShowIt) {
+  QTemporaryDir tmp;
+  const QString set = tmp.filePath("set.json");
+  {
+    std::ofstream out(set.toStdString());
+    const std::string robot = testing::repoPath("robots/tetra_l2j.json");
+    out << R"({"schema": "leggen.experiments/1", "name": "tiny", "seeds": 2,
+      "set": {"ga.population": 4, "ga.generations": 1, "walk.time": 1},
+      "experiments": [
+        {"label": "A", "robot": ")" << robot << R"(", "method": "angles"},
+        {"label": "B", "robot": ")" << robot << R"(", "method": "locus"}]})";
+  }
+  const QString dir = tmp.filePath("batch");
+  const std::string command = std::string(LEG_CLI_PATH) + " batch " + set.toStdString() + " --out " +
+                              dir.toStdString() + " --workers 2 --no-report > /dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+
+  RunsPanel panel;
+  QSignalSpy batchSelected(&panel, &RunsPanel::batchSelected);
+  QSignalSpy runSelected(&panel, &RunsPanel::runSelected);
+  ASSERT_TRUE(RunsPanel::isBatchFolder(dir));
+  ASSERT_TRUE(panel.addRun(dir));
+  EXPECT_EQ(panel.runs(), QStringList{dir});
+  EXPECT_TRUE(panel.selectedIsBatch());
+  ASSERT_EQ(batchSelected.count(), 1);
+  EXPECT_EQ(batchSelected.at(0).at(0).toString(), dir);
+  const QStringList runs = panel.batchRuns(dir);
+  EXPECT_EQ(runs, (QStringList{dir + "/A/seed-1", dir + "/A/seed-2", dir + "/B/seed-1", dir + "/B/seed-2"}));
+  auto* tree = panel.findChild<QTreeWidget*>("runList");
+  ASSERT_NE(tree, nullptr);
+  tree->setCurrentItem(tree->topLevelItem(0)->child(2));
+  ASSERT_EQ(runSelected.count(), 1);
+  EXPECT_EQ(runSelected.at(0).at(0).toString(), dir + "/B/seed-1");
+  EXPECT_FALSE(panel.selectedIsBatch());
+  panel.refresh();  // keeps the selection, announces nothing
+  EXPECT_EQ(panel.selectedRun(), dir + "/B/seed-1");
+  EXPECT_EQ(runSelected.count(), 1);
+  QString error;
+  EXPECT_FALSE(panel.addRun(tmp.filePath("nothing-here"), &error));
+  EXPECT_FALSE(error.isEmpty());
+
+  ChartsPanel charts;
+  charts.showBatch(readBatchReport(dir.toStdString()));
+  EXPECT_TRUE(charts.showingBatch());
+  EXPECT_EQ(charts.batchBoxCount(), 2);
+  EXPECT_EQ(charts.batchChampionCount(), 4);
+  std::unique_ptr<QChart> figure(charts.createFitnessFigure());
+  int boxes = 0;
+  for (QAbstractSeries* series : figure->series())
+    if (auto* b = qobject_cast<QBoxPlotSeries*>(series)) boxes += b->count();
+  EXPECT_EQ(boxes, 2);
+  charts.clear(2, "a run");
+  EXPECT_FALSE(charts.showingBatch());
+  EXPECT_EQ(charts.batchBoxCount(), 0);
 }
 
 TEST_F(WorkbenchTest, StopLeavesAResumableFolderThatEndsLikeAnUninterruptedRun) {
