@@ -2,15 +2,18 @@
 // through undo commands, invalid values are shown at their field and block Start, a bad robot
 // file changes nothing, and runs started through EvolutionController fill the charts, keep the
 // event loop turning, stop into resumable folders and write the same files as EvolutionRun.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <QApplication>
 #include <QComboBox>
 #include <QStandardItemModel>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -391,6 +394,53 @@ TEST_F(WorkbenchTest, ClosingTheWindowDuringARunStopsItCleanly) {
   EXPECT_FALSE(m_window->controller()->busy());
   auto run = EvolutionRun::open(dir.toStdString());
   EXPECT_FALSE(run->finished());
+}
+
+// Closing during a run asks first: "No" keeps the window and the run going; "Yes" stops the run
+// cleanly (a resumable folder) and closes.
+TEST_F(WorkbenchTest, AskOnCloseLetsTheUserKeepTheRunGoing) {
+  setTinyRun(8, 20);
+  m_window->setAskOnClose(true);
+  QSignalSpy generations(m_window->controller(), &EvolutionController::generationFinished);
+  ASSERT_TRUE(m_window->startRun());
+  ASSERT_TRUE(generations.wait(60000));
+  // Answers the question box once it is up.
+  auto answerWith = [](QMessageBox::StandardButton button, QString* text) {
+    QTimer::singleShot(50, [=] {
+      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+      if (!box) return;
+      *text = box->text();
+      box->button(button)->click();
+    });
+  };
+  QString asked;
+  answerWith(QMessageBox::No, &asked);
+  EXPECT_FALSE(m_window->close());
+  EXPECT_THAT(asked.toStdString(), ::testing::HasSubstr("Stop the run"));
+  EXPECT_TRUE(m_window->controller()->busy());
+  const QString dir = m_window->currentRunDir();
+  asked.clear();
+  answerWith(QMessageBox::Yes, &asked);
+  EXPECT_TRUE(m_window->close());
+  EXPECT_FALSE(asked.isEmpty());
+  EXPECT_FALSE(m_window->controller()->busy());
+  EXPECT_FALSE(EvolutionRun::open(dir.toStdString())->finished());  // stopped, resumable
+}
+
+// What the window keeps between sessions: its size and the runs it made.
+TEST_F(WorkbenchTest, SizeAndRecentRunsAreRestoredInTheNextSession) {
+  m_window->resize(1111, 777);
+  setTinyRun(4, 1);
+  QSignalSpy ended(m_window->controller(), &EvolutionController::ended);
+  ASSERT_TRUE(m_window->startRun());
+  ASSERT_TRUE(ended.wait(120000));
+  const QString dir = QDir(m_window->currentRunDir()).absolutePath();
+  ASSERT_TRUE(m_window->close());
+  m_window = std::make_unique<MainWindow>();
+  EXPECT_EQ(m_window->size(), QSize(1111, 777));
+  auto* runs = m_window->findChild<RunsPanel*>();
+  ASSERT_NE(runs, nullptr);
+  EXPECT_TRUE(runs->runs().contains(dir)) << runs->runs().join(", ").toStdString();
 }
 
 TEST_F(WorkbenchTest, OpeningARunFolderFillsTheCharts) {
