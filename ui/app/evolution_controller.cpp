@@ -13,6 +13,8 @@ void registerEvolutionTypes() {
   qRegisterMetaType<QVector<leggen::ui::WalkRecord>>();
   qRegisterMetaType<leggen::ui::RunRequest>();
   qRegisterMetaType<leggen::ui::RunStatus>();
+  qRegisterMetaType<leggen::ui::BatchRequest>();
+  qRegisterMetaType<leggen::ui::BatchStatus>();
 }
 
 EvolutionController::EvolutionController(QObject* parent)
@@ -24,6 +26,14 @@ EvolutionController::EvolutionController(QObject* parent)
   connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
   connect(this, &EvolutionController::runRequested, m_worker, &EvolutionWorker::run,
           Qt::QueuedConnection);
+  connect(this, &EvolutionController::batchRequested, m_worker, &EvolutionWorker::runBatch,
+          Qt::QueuedConnection);
+  connect(m_worker, &EvolutionWorker::batchRunStarted, this, &EvolutionController::batchRunStarted);
+  connect(m_worker, &EvolutionWorker::batchRunEnded, this, &EvolutionController::batchRunEnded);
+  connect(m_worker, &EvolutionWorker::batchEnded, this, [this](const BatchStatus& s) {
+    setState(State::Idle);
+    emit batchEnded(s);
+  });
   // Results: queued into this (GUI) thread, then passed on.
   connect(m_worker, &EvolutionWorker::started, this, &EvolutionController::started);
   connect(m_worker, &EvolutionWorker::walkDone, this, &EvolutionController::walkDone);
@@ -69,6 +79,15 @@ bool EvolutionController::resumeRun(const QString& dir, int workers) {
   r.dir = dir;
   r.workers = workers;
   return launch(r);
+}
+
+bool EvolutionController::startBatch(const QString& setFile, const QString& dir, int workers) {
+  if (busy()) return false;
+  BatchRequest request{setFile, dir, workers, m_workerProgram};
+  m_worker->prepareRun();
+  setState(State::Running);
+  emit batchRequested(request);
+  return true;
 }
 
 bool EvolutionController::launch(RunRequest request) {

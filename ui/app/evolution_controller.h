@@ -32,6 +32,10 @@ class EvolutionController : public QObject {
   bool start(const RunConfig& config, const QString& dir, int workers);
   /// Continues the unfinished run in `dir`.
   bool resumeRun(const QString& dir, int workers);
+  /// Runs (or continues) the experiment set `setFile` into the batch folder `dir`, as
+  /// `leggen-cli batch` does; pause and stop work as for a run (a stopped batch continues when
+  /// started again on the same folder).
+  bool startBatch(const QString& setFile, const QString& dir, int workers);
   /// Pause takes effect after the walks in progress; resume continues.
   void pause();
   void resume();
@@ -56,6 +60,12 @@ class EvolutionController : public QObject {
   void ended(const leggen::ui::RunStatus& status);
   void failed(const QString& message);
   void runRequested(const leggen::ui::RunRequest& request);  // to the worker (queued)
+  void batchRequested(const leggen::ui::BatchRequest& request);  // to the worker (queued)
+  /// A batch's run `index` of `runs` begins (or is skipped: already finished).
+  void batchRunStarted(int index, int runs, const QString& label, qint64 seed, const QString& dir,
+                       bool alreadyFinished);
+  void batchRunEnded(int index, const QString& dir, const QString& error);
+  void batchEnded(const leggen::ui::BatchStatus& status);
 
  private:
   bool launch(RunRequest request);

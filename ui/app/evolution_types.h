@@ -32,6 +32,23 @@ struct RunRequest {
   QString workerProgram;     ///< path of leggen-cli, started as `leggen-cli worker`
 };
 
+/// What the GUI asks the worker to do for a batch: run (or continue) the experiment set `setFile`
+/// into the batch folder `dir`, as `leggen-cli batch setFile --out dir` does.
+struct BatchRequest {
+  QString setFile;
+  QString dir;
+  int workers = 1;
+  QString workerProgram;
+};
+
+/// How a batch ended.
+struct BatchStatus {
+  QString dir;
+  int runs = 0;          ///< runs in the plan
+  int failed = 0;        ///< runs that could not run (bad configuration)
+  bool stopped = false;  ///< stopped before its end (run it again to continue)
+};
+
 /// Where a run stands, sent when it starts and when it ends.
 struct RunStatus {
   QString dir;
@@ -50,3 +67,5 @@ Q_DECLARE_METATYPE(leggen::GenerationStats)
 Q_DECLARE_METATYPE(leggen::ui::WalkRecord)
 Q_DECLARE_METATYPE(leggen::ui::RunRequest)
 Q_DECLARE_METATYPE(leggen::ui::RunStatus)
+Q_DECLARE_METATYPE(leggen::ui::BatchRequest)
+Q_DECLARE_METATYPE(leggen::ui::BatchStatus)

@@ -1,7 +1,9 @@
 #include "app/evolution_worker.h"
 
 #include "app/run_folder_reader.h"
+#include "leggen/batch.h"
 #include "leggen/error.h"
+#include "leggen/experiment_set.h"
 
 namespace leggen::ui {
 namespace {
@@ -20,6 +22,44 @@ RunStatus statusOf(const EvolutionRun& run) {
 }
 
 }  // namespace
+
+// Turns one run's progress into the worker's signals (for a single run and for each run of a
+// batch): every walk as it finishes, every generation's recorded rows and statistics; pauses
+// between walks and throws StopRequested when a stop is asked for.
+struct EvolutionWorker::RunReporter {
+  EvolutionWorker* worker;
+  QString dir;
+  std::int64_t usedBefore = 0;  // evaluations the run had made before this session
+  std::int64_t walked = 0;      // walks of earlier generations of this session
+  std::int64_t csvOffset = 0;   // individuals.csv bytes already sent
+
+  RunReporter(EvolutionWorker* w, const QString& runDir, std::int64_t evaluationsBefore)
+      : worker(w), dir(runDir), usedBefore(evaluationsBefore) {
+    readWalkRecords(dir, &csvOffset);  // skip the rows of earlier sessions
+  }
+
+  RunProgress progress() {
+    RunProgress p;
+    p.onWalk = [this](const WalkDone& w) {
+      emit worker->walkDone(w.generation, static_cast<int>(w.done), static_cast<int>(w.total),
+                            usedBefore + walked + static_cast<std::int64_t>(w.done),
+                            WalkRecord{w.generation, static_cast<int>(w.index), w.walk.fitness,
+                                       w.walk.distance, w.walk.instability, w.walk.contacts});
+      // Pause after the walks in progress (the pool starts no new one while we wait here);
+      // stop at once: the generation is not recorded, the folder stays at its checkpoint.
+      if (!worker->waitWhilePaused()) throw StopRequested{};
+    };
+    p.onGeneration = [this](const GenerationStats& stats, const Champion& c) {
+      walked = static_cast<std::int64_t>(stats.evaluations) - usedBefore;
+      const std::vector<WalkRecord> rows = readWalkRecords(dir, &csvOffset);
+      emit worker->walksRecorded(QVector<WalkRecord>(rows.begin(), rows.end()));
+      emit worker->generationFinished(stats, WalkRecord{c.generation, static_cast<int>(c.index),
+                                                        c.walk.fitness, c.walk.distance,
+                                                        c.walk.instability, c.walk.contacts});
+    };
+    return p;
+  }
+};
 
 void EvolutionWorker::requestStop() {
   m_stopRequested = true;
@@ -55,8 +95,6 @@ void EvolutionWorker::run(const RunRequest& request) {
     // Open or create the folder first: bad input fails here, before any walk starts.
     run = request.resume ? EvolutionRun::open(request.dir.toStdString())
                          : EvolutionRun::create(request.dir.toStdString(), request.config);
-    std::int64_t csvOffset = 0;
-    readWalkRecords(request.dir, &csvOffset);  // skip the rows of earlier sessions
     emit started(statusOf(*run));
     if (run->finished()) {
       emit ended(statusOf(*run));
@@ -66,27 +104,8 @@ void EvolutionWorker::run(const RunRequest& request) {
         run->config().setup,
         std::vector<std::string>{request.workerProgram.toStdString(), "worker"},
         std::max(1, request.workers));
-
-    RunProgress progress;
-    const std::int64_t usedBefore = static_cast<std::int64_t>(run->evaluationsUsed());
-    std::int64_t walked = 0;  // walks of earlier generations of this session
-    progress.onWalk = [&](const WalkDone& w) {
-      emit walkDone(w.generation, static_cast<int>(w.done), static_cast<int>(w.total),
-                    usedBefore + walked + static_cast<std::int64_t>(w.done),
-                    WalkRecord{w.generation, static_cast<int>(w.index), w.walk.fitness,
-                               w.walk.distance, w.walk.instability, w.walk.contacts});
-      // Pause after the walks in progress (the pool starts no new one while we wait here);
-      // stop at once: the generation is not recorded, the folder stays at its checkpoint.
-      if (!waitWhilePaused()) throw StopRequested{};
-    };
-    progress.onGeneration = [&](const GenerationStats& stats, const Champion& c) {
-      walked = static_cast<std::int64_t>(stats.evaluations) - usedBefore;
-      const std::vector<WalkRecord> rows = readWalkRecords(request.dir, &csvOffset);
-      emit walksRecorded(QVector<WalkRecord>(rows.begin(), rows.end()));
-      emit generationFinished(stats, WalkRecord{c.generation, static_cast<int>(c.index),
-                                                c.walk.fitness, c.walk.distance,
-                                                c.walk.instability, c.walk.contacts});
-    };
+    RunReporter reporter(this, request.dir, static_cast<std::int64_t>(run->evaluationsUsed()));
+    const RunProgress progress = reporter.progress();
     try {
       while (!run->finished() && waitWhilePaused()) run->step(*evaluator, progress);
       evaluator.reset();
@@ -97,6 +116,52 @@ void EvolutionWorker::run(const RunRequest& request) {
       run = EvolutionRun::open(request.dir.toStdString());
     }
     emit ended(statusOf(*run));
+  } catch (const std::exception& e) {
+    emit failed(QString::fromUtf8(e.what()));
+  }
+}
+
+void EvolutionWorker::runBatch(const BatchRequest& request) {
+  BatchStatus status;
+  status.dir = request.dir;
+  try {
+    const ExperimentSet set = loadExperimentSet(request.setFile.toStdString());
+    const std::string dir = request.dir.toStdString();
+    const std::vector<BatchRun> plan = planBatch(set, dir, {});
+    status.runs = static_cast<int>(plan.size());
+    std::unique_ptr<RunReporter> reporter;
+    BatchProgress progress;
+    progress.onRunStart = [&](std::size_t i, const BatchRun& run, bool finished) {
+      const QString runDir = QString::fromStdString(run.dir);
+      emit batchRunStarted(static_cast<int>(i), status.runs, QString::fromStdString(run.label),
+                           static_cast<qint64>(run.seed), runDir, finished);
+      if (!run.error.empty() || finished) return;
+      // individuals.csv has one row per walk: its rows are the run's evaluations so far.
+      std::int64_t none = 0;
+      const auto before = static_cast<std::int64_t>(readWalkRecords(runDir, &none).size());
+      RunStatus s;
+      s.dir = runDir;
+      s.evaluationsUsed = before;
+      s.evaluationBudget = evaluationBudget(run.config.setup.params.optimizer);
+      emit started(s);
+      reporter = std::make_unique<RunReporter>(this, runDir, before);
+      progress.run = reporter->progress();
+    };
+    progress.run = RunProgress{};
+    progress.onRunEnd = [&](std::size_t i, const BatchRun& run, const std::string& error) {
+      emit batchRunEnded(static_cast<int>(i), QString::fromStdString(run.dir), QString::fromStdString(error));
+    };
+    // onRunStart replaces progress.run before each run starts; runBatch reads it afterwards.
+    const int workers = std::max(1, request.workers);
+    const std::vector<std::string> command{request.workerProgram.toStdString(), "worker"};
+    try {
+      status.failed = leggen::runBatch(set, plan, dir, [&](const WalkSetupData& setup) {
+        return std::unique_ptr<Evaluator>(new ProcessPoolEvaluator(setup, command, workers));
+      }, progress);
+    } catch (const StopRequested&) {
+      status.stopped = true;
+    }
+    emit batchEnded(status);
   } catch (const std::exception& e) {
     emit failed(QString::fromUtf8(e.what()));
   }

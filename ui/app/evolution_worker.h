@@ -31,6 +31,10 @@ class EvolutionWorker : public QObject {
  public slots:
   /// Runs the request to its end, to a stop, or to a failure (never throws).
   void run(const leggen::ui::RunRequest& request);
+  /// Runs (or continues) a batch: every run in turn, each reported like a single run (started,
+  /// walkDone, walksRecorded, generationFinished) between batchRunStarted and batchRunEnded;
+  /// batchEnded at the end or after a stop (never throws; failed() if the set cannot be read).
+  void runBatch(const leggen::ui::BatchRequest& request);
 
  signals:
   void started(const leggen::ui::RunStatus& status);
@@ -47,8 +51,13 @@ class EvolutionWorker : public QObject {
   /// The run ended (finished or stopped); the folder is complete up to its last generation.
   void ended(const leggen::ui::RunStatus& status);
   void failed(const QString& message);
+  void batchRunStarted(int index, int runs, const QString& label, qint64 seed, const QString& dir,
+                       bool alreadyFinished);
+  void batchRunEnded(int index, const QString& dir, const QString& error);
+  void batchEnded(const leggen::ui::BatchStatus& status);
 
  private:
+  struct RunReporter;
   // Blocks while paused; returns false if a stop was requested.
   bool waitWhilePaused();
 

@@ -30,6 +30,7 @@
 #include <sstream>
 
 #include "app/charts_panel.h"
+#include "app/evolution_controller.h"
 #include "app/evolution_panel.h"
 #include "app/main_window.h"
 #include "app/robot_panel.h"
@@ -280,22 +281,30 @@ TEST(ChartsPanelTest, ProvisionalWalksGiveWayToRecordedRows) {
 // A batch folder made by leggen-cli batch (2 experiments × 2 seeds, a tiny budget) in the Runs
 // panel: one entry with its four runs under it; selecting it announces a batch, selecting a run
 // announces that run. The charts panel shows its two boxes and four champions, then a run again.
-TEST(BatchInWorkbenchTest, RunsPanelListsABatchAndChartsShowIt) {
-  QTemporaryDir tmp;
+// Two experiments × two seeds of TetraL2J, `generations` bred after the first, 1 s walks.
+QString writeTinySet(const QTemporaryDir& tmp, int generations) {
   const QString set = tmp.filePath("set.json");
-  {
-    std::ofstream out(set.toStdString());
-    const std::string robot = testing::repoPath("robots/tetra_l2j.json");
-    out << R"({"schema": "leggen.experiments/1", "name": "tiny", "seeds": 2,
-      "set": {"ga.population": 4, "ga.generations": 1, "walk.time": 1},
-      "experiments": [
-        {"label": "A", "robot": ")" << robot << R"(", "method": "angles"},
-        {"label": "B", "robot": ")" << robot << R"(", "method": "locus"}]})";
-  }
-  const QString dir = tmp.filePath("batch");
+  std::ofstream out(set.toStdString());
+  const std::string robot = testing::repoPath("robots/tetra_l2j.json");
+  out << R"({"schema": "leggen.experiments/1", "name": "tiny", "seeds": 2,
+    "set": {"ga.population": 4, "ga.generations": )" << generations << R"(, "walk.time": 1},
+    "experiments": [
+      {"label": "A", "robot": ")" << robot << R"(", "method": "angles"},
+      {"label": "B", "robot": ")" << robot << R"(", "method": "locus"}]})";
+  return set;
+}
+
+void runCliBatch(const QString& set, const QString& dir) {
   const std::string command = std::string(LEG_CLI_PATH) + " batch " + set.toStdString() + " --out " +
                               dir.toStdString() + " --workers 2 --no-report > /dev/null 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0);
+}
+
+TEST(BatchInWorkbenchTest, RunsPanelListsABatchAndChartsShowIt) {
+  QTemporaryDir tmp;
+  const QString set = writeTinySet(tmp, 1);
+  const QString dir = tmp.filePath("batch");
+  runCliBatch(set, dir);
 
   RunsPanel panel;
   QSignalSpy batchSelected(&panel, &RunsPanel::batchSelected);
@@ -334,6 +343,49 @@ TEST(BatchInWorkbenchTest, RunsPanelListsABatchAndChartsShowIt) {
   charts.clear(2, "a run");
   EXPECT_FALSE(charts.showingBatch());
   EXPECT_EQ(charts.batchBoxCount(), 0);
+}
+
+// A batch run from the GUI's controller, stopped after its first generation and started again,
+// ends with the same run folders, byte for byte, as `leggen-cli batch` makes in one go.
+TEST(BatchInWorkbenchTest, ControllerBatchStoppedAndContinuedEqualsTheCliBatch) {
+  QTemporaryDir tmp;
+  const QString set = writeTinySet(tmp, 3);
+  const QString cliDir = tmp.filePath("cli");
+  runCliBatch(set, cliDir);
+
+  EvolutionController controller;
+  controller.setWorkerProgram(QStringLiteral(LEG_CLI_PATH));
+  QSignalSpy generations(&controller, &EvolutionController::generationFinished);
+  QSignalSpy runStarted(&controller, &EvolutionController::batchRunStarted);
+  QSignalSpy ended(&controller, &EvolutionController::batchEnded);
+  const QString dir = tmp.filePath("gui");
+  ASSERT_TRUE(controller.startBatch(set, dir, 2));
+  ASSERT_TRUE(generations.wait(60000));
+  controller.stop();
+  ASSERT_TRUE(ended.wait(30000));
+  EXPECT_TRUE(ended.at(0).at(0).value<BatchStatus>().stopped);
+  EXPECT_FALSE(controller.busy());
+
+  ended.clear();
+  runStarted.clear();
+  ASSERT_TRUE(controller.startBatch(set, dir, 2));
+  ASSERT_TRUE(ended.wait(120000));
+  const BatchStatus status = ended.at(0).at(0).value<BatchStatus>();
+  EXPECT_FALSE(status.stopped);
+  EXPECT_EQ(status.runs, 4);
+  EXPECT_EQ(status.failed, 0);
+  ASSERT_EQ(runStarted.count(), 4);
+  EXPECT_EQ(runStarted.at(3).at(2).toString(), "B");
+  EXPECT_EQ(runStarted.at(3).at(3).toLongLong(), 2);
+  for (const char* run : {"A/seed-1", "A/seed-2", "B/seed-1", "B/seed-2"})
+    for (const char* file : {"individuals.csv", "champion.json", "config.json"})
+      EXPECT_EQ(readBytes(dir + "/" + run + "/" + file), readBytes(cliDir + "/" + run + "/" + file))
+          << run << "/" << file;
+  // A set that cannot be read fails with its name in the message.
+  QSignalSpy failed(&controller, &EvolutionController::failed);
+  ASSERT_TRUE(controller.startBatch(tmp.filePath("missing.json"), tmp.filePath("x"), 1));
+  ASSERT_TRUE(failed.wait(10000));
+  EXPECT_THAT(failed.at(0).at(0).toString().toStdString(), ::testing::HasSubstr("missing.json"));
 }
 
 TEST_F(WorkbenchTest, StopLeavesAResumableFolderThatEndsLikeAnUninterruptedRun) {
