@@ -93,7 +93,8 @@ int benchCommand(const Args& rawArgs) {
   parser.option("walks", "N", "Walks timed per figure (default 3).");
   parser.option("repeats", "N", "Times each walk is timed, keeping the fastest (default 3).");
   parser.option("workers", "N", "Workers for the parallel figure (default: all cores).");
-  parser.option("parallel-walks", "N", "Walks timed for the parallel figure (default 8 × workers).");
+  parser.option("parallel-walks", "N", "Walks timed for the parallel figure (default 50: one\n"
+                                       "generation of the paper's GA, tail included).");
   parser.flag("no-parallel", "Skip the worker-process figures.");
   parser.flag("full-run", "Also time a whole evolution run of each configuration at the paper's\n"
                           "budget with all workers, against its bare-physics limit (slow: about\n"
@@ -118,7 +119,7 @@ int benchCommand(const Args& rawArgs) {
   const long repeats = args.integer("repeats", 3);
   if (repeats < 1) throw InputError("--repeats: must be >= 1");
   const int workers = workerCountFrom(args);
-  const long parallelWalks = args.integer("parallel-walks", 8L * workers);
+  const long parallelWalks = args.integer("parallel-walks", 50);
   if (parallelWalks < workers) throw InputError("--parallel-walks: must be >= the number of workers");
 
   nlohmann::ordered_json out;
