@@ -23,7 +23,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Svg Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Svg Test OpenGL OpenGLWidgets Concurrent)
 qt_standard_project_setup()
 
 add_subdirectory(core)

@@ -13,8 +13,9 @@ add_executable(leggen-cli
   cli/simulate_command.cpp
   cli/validate_command.cpp
   cli/worker_pool.cpp)
-# The report draws its figures with the workbench's chart code (Qt Charts, offscreen).
-target_link_libraries(leggen-cli PRIVATE leggen::core leggen::ui_charts)
+# The report draws its figures with the workbench's chart code (Qt Charts, offscreen); replay
+# --video renders frames with the viewport's code (OpenGL, offscreen surface).
+target_link_libraries(leggen-cli PRIVATE leggen::core leggen::ui_charts leggen::ui_viewport)
 target_include_directories(leggen-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 leg_set_warnings(leggen-cli)
 

@@ -11,6 +11,27 @@ target_include_directories(leggen_ui_charts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(leggen_ui_charts PUBLIC leggen::core Qt6::Widgets Qt6::Charts Qt6::Svg)
 leg_set_warnings(leggen_ui_charts)
 
+# leggen_ui_viewport: the 3D viewport (OpenGL 3.3 core), replay, offscreen frames and video export,
+# shared by the workbench and by `leggen-cli replay --video`.
+add_library(leggen_ui_viewport STATIC
+  viewport/camera.cpp
+  viewport/offscreen_renderer.cpp
+  viewport/readout.cpp
+  viewport/replay_bar.cpp
+  viewport/replay_player.cpp
+  viewport/replay_recording.cpp
+  viewport/replay_source.cpp
+  viewport/scene_frame.cpp
+  viewport/scene_renderer.cpp
+  viewport/video_export.cpp
+  viewport/viewport_panel.cpp
+  viewport/viewport_widget.cpp)
+add_library(leggen::ui_viewport ALIAS leggen_ui_viewport)
+target_include_directories(leggen_ui_viewport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(leggen_ui_viewport PUBLIC leggen::core Qt6::Widgets Qt6::Gui Qt6::OpenGL
+                                                Qt6::OpenGLWidgets Qt6::Concurrent)
+leg_set_warnings(leggen_ui_viewport)
+
 # leggen_ui: the workbench (main window, panels, robot document, evolution controller + worker
 # thread). The compiled-in resources (presets, icon) come from resources/leggen.qrc.
 qt_add_resources(LEG_UI_RESOURCES ${PROJECT_SOURCE_DIR}/resources/leggen.qrc)
@@ -28,5 +49,5 @@ add_library(leggen_ui STATIC
   ${LEG_UI_RESOURCES})
 add_library(leggen::ui ALIAS leggen_ui)
 target_include_directories(leggen_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(leggen_ui PUBLIC leggen::ui_charts Qt6::Widgets)
+target_link_libraries(leggen_ui PUBLIC leggen::ui_charts leggen::ui_viewport Qt6::Widgets)
 leg_set_warnings(leggen_ui)

@@ -3,6 +3,10 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QFormLayout>
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
@@ -12,6 +16,8 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
+#include <QProgressDialog>
+#include <QSpinBox>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -28,8 +34,16 @@
 #include "app/run_folder_reader.h"
 #include "app/runs_panel.h"
 #include "charts/chart_export.h"
+#include "leggen/atomic_file.h"
 #include "leggen/error.h"
+#include "leggen/genome_file.h"
+#include "leggen/trajectory.h"
 #include "leggen/version.h"
+#include "viewport/replay_bar.h"
+#include "viewport/replay_source.h"
+#include "viewport/video_export.h"
+#include "viewport/viewport_panel.h"
+#include "viewport/viewport_widget.h"
 
 namespace leggen::ui {
 namespace {
@@ -64,16 +78,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_presetName = defaultRobotPreset();
   m_document.reset(robotPreset(m_presetName), {});
 
-  // Centre: the 3D viewport's place (its own issue); a plain widget works on every platform.
-  m_viewport = new QLabel;
-  m_viewport->setObjectName("viewportPlaceholder");
-  m_viewport->setAlignment(Qt::AlignCenter);
-  m_viewport->setWordWrap(true);
-  m_viewport->setMinimumSize(240, 200);
-  m_viewport->setStyleSheet(
-      "QLabel#viewportPlaceholder { background: qlineargradient(x1:0, y1:0, x2:0, y2:1, "
-      "stop:0 #2b3d52, stop:1 #101821); color: #c9d6e3; font-size: 13px; padding: 16px; }");
-  setCentralWidget(m_viewport);
+  // Centre: the 3D viewport with its replay bar. Without OpenGL (the offscreen platform, no
+  // context) it shows a message in the viewport's place, and replays still walk and read out.
+  m_viewportPanel = new ViewportPanel;
+  setCentralWidget(m_viewportPanel);
+  m_viewportPanel->showDesign(m_document.spec());
 
   createDocks();
   createActions();
@@ -109,7 +118,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&m_document, &RobotDocument::changed, this, [this] {
     updateTitle();
     updateActions();
+    m_viewportPanel->showDesign(m_document.spec());  // the robot at rest, as it is typed
   });
+  connect(m_viewportPanel, &ViewportPanel::championRequested, this, [this] { replayChampion(); });
+  connect(m_viewportPanel, &ViewportPanel::individualRequested, this,
+          [this](int generation, int index) { replayIndividual(generation, index); });
+  connect(m_viewportPanel, &ViewportPanel::replayFailed, this,
+          [this](const QString& message) { showError(tr("Cannot replay"), message); });
   connect(&m_document, &RobotDocument::modifiedChanged, this, &MainWindow::updateTitle);
   connect(&m_document, &RobotDocument::filePathChanged, this, &MainWindow::updateTitle);
   connect(m_evolutionPanel, &EvolutionPanel::settingsChanged, this, &MainWindow::updateActions);
@@ -158,10 +173,8 @@ void MainWindow::createDocks() {
     m_controller.resumeRun(dir, m_evolutionPanel->workers());
   });
   connect(m_chartsPanel, &ChartsPanel::walkSelected, this, [this](int generation, int index) {
-    statusBar()->showMessage(tr("Selected generation %1, individual %2 (replay comes with the 3D viewport)")
-                                 .arg(generation)
-                                 .arg(index),
-                             8000);
+    if (replayIndividual(generation, index))
+      statusBar()->showMessage(tr("Replaying generation %1, individual %2").arg(generation).arg(index), 8000);
   });
 }
 
@@ -225,6 +238,16 @@ void MainWindow::createMenus() {
   QMenu* exportMenu = file->addMenu(tr("&Export chart"));
   exportMenu->addAction(tr("&Fitness per generation…"), this, [this] { exportChart(true); });
   exportMenu->addAction(tr("&Instability against distance…"), this, [this] { exportChart(false); });
+  file->addAction(tr("Export &best gait…"), this, [this] {
+    QSettings settings;
+    const QString base = settings.value("paths/gaits", m_chartsDir.isEmpty() ? QDir::homePath() : m_chartsDir).toString();
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export best gait (genome JSON; the trajectory CSV goes beside it)"),
+                                                      base + "/best_gait.json", tr("Genome files (*.json)"));
+    if (path.isEmpty()) return;
+    settings.setValue("paths/gaits", QFileInfo(path).absolutePath());
+    exportBestGait(path);
+  })->setObjectName("exportBestGaitAction");
+  file->addAction(tr("Export &video…"), this, &MainWindow::exportVideoInteractively)->setObjectName("exportVideoAction");
   file->addSeparator();
   file->addAction(m_quit);
 
@@ -302,6 +325,14 @@ void MainWindow::connectController() {
           [this](const GenerationStats& stats, const WalkRecord& champion) {
             m_chartsPanel->addGeneration(stats);
             m_chartsPanel->setChampion(champion);
+            const auto& opt = m_evolutionPanel->params().optimizer;
+            m_viewportPanel->bar()->setGenerations(stats.generation, opt.kind == OptimizerKind::Ga
+                                                                         ? opt.ga.population
+                                                                         : std::max(2, opt.cmaes.population > 0 ? opt.cmaes.population : 10));
+            // Follow the champion: each new best replaces the replay.
+            if (m_viewportPanel->followChampion() &&
+                (champion.generation != m_followedGeneration || champion.index != m_followedIndex))
+              replayChampion();
             statusBar()->showMessage(tr("Generation %1: best F %2, mean F %3")
                                          .arg(stats.generation)
                                          .arg(stats.best, 0, 'f', 4)
@@ -365,6 +396,9 @@ bool MainWindow::startRun() {
   m_chartsPanel->clear(opt.kind == OptimizerKind::Ga ? opt.ga.generations + 1 : generations,
                        QString::fromStdString(m_document.spec().name));
   m_runDir = dir;
+  m_chartsDir = dir;
+  m_followedGeneration = m_followedIndex = -1;
+  m_viewportPanel->bar()->setGenerations(-1, 0);
   return m_controller.start(config, dir, m_evolutionPanel->workers());
 }
 
@@ -384,19 +418,6 @@ void MainWindow::updateRunStatus(qint64 used, qint64 budget) {
 void MainWindow::updateTitle() {
   setWindowTitle(tr("%1[*] — LegGen Workbench").arg(m_document.displayName()));
   setWindowModified(m_document.isModified());
-  m_viewport->setText(
-      tr("<h2>%1</h2><p>%2 legs · %3 joints per leg · %4 kg</p><p style='color:#8aa2ba'>The 3D "
-         "viewport (replay of the champion or of any walk picked in the scatter) takes this "
-         "place.</p>")
-          .arg(QString::fromStdString(m_document.spec().name).toHtmlEscaped())
-          .arg(m_document.spec().legs.count)
-          .arg(m_document.spec().legs.pawMode == PawMode::Parallel ? 3 : 2)
-          .arg([this] {
-            const RobotSpec& s = m_document.spec();
-            double m = s.body.mass + s.legs.count * (s.legs.thigh.mass + s.legs.shin.mass +
-                                                     (s.legs.pawMode == PawMode::Parallel ? s.legs.paw.mass : 0.0));
-            return m;
-          }(), 0, 'f', 2));
 }
 
 void MainWindow::updateActions() {
@@ -532,6 +553,13 @@ void MainWindow::showRunCharts(const QString& dir) {
   std::int64_t offset = 0;
   const std::vector<WalkRecord> walks = readWalkRecords(dir, &offset);
   const RunFolderInfo info = readRunFolderInfo(dir);
+  m_chartsDir = dir;
+  int lastGeneration = -1, population = 0;
+  for (const WalkRecord& w : walks) {
+    lastGeneration = std::max(lastGeneration, w.generation);
+    population = std::max(population, w.index + 1);
+  }
+  m_viewportPanel->bar()->setGenerations(lastGeneration, population);
   m_chartsPanel->clear(static_cast<int>(log.size()), QStringLiteral("%1 (%2)").arg(info.robotName, QFileInfo(dir).fileName()));
   for (const GenerationStats& s : log) m_chartsPanel->addGeneration(s);
   m_chartsPanel->addWalks(QVector<WalkRecord>(walks.begin(), walks.end()));
@@ -565,6 +593,141 @@ void MainWindow::writeSettings() const {
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
   settings.setValue("window/state", saveState());
+}
+
+}  // namespace leggen::ui
+
+namespace leggen::ui {
+
+bool MainWindow::replayChampion() {
+  if (m_chartsDir.isEmpty()) {
+    showError(tr("Cannot replay"), tr("No run yet: start one (F5) or open a run folder."));
+    return false;
+  }
+  try {
+    ReplayRequest request = championReplay(QDir(m_chartsDir).filePath(run_files::kChampion).toStdString());
+    m_followedGeneration = request.generation;
+    m_followedIndex = request.index;
+    m_viewportPanel->startReplay(std::move(request));
+    return true;
+  } catch (const InputError& e) {
+    showError(tr("Cannot replay the champion"), QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::replayIndividual(int generation, int index) {
+  if (m_chartsDir.isEmpty()) {
+    showError(tr("Cannot replay"), tr("No run yet: start one (F5) or open a run folder."));
+    return false;
+  }
+  try {
+    m_viewportPanel->startReplay(individualReplay(m_chartsDir.toStdString(), generation, index));
+    return true;
+  } catch (const InputError& e) {
+    showError(tr("Cannot replay"), QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::exportBestGait(const QString& genomePath) {
+  const QString csvPath = QFileInfo(genomePath).dir().filePath(QFileInfo(genomePath).completeBaseName() + ".csv");
+  try {
+    if (m_chartsDir.isEmpty()) throw InputError("no run yet: start one (F5) or open a run folder");
+    const ReplayRequest best = championReplay(QDir(m_chartsDir).filePath(run_files::kChampion).toStdString());
+    const WalkSetupData& setup = best.setup;
+    const RobotModel model = buildRobotModel(setup.robot, setup.robotSource);
+    // The trajectory first (a re-walk, every control period), then both files, each atomically.
+    TrajectoryRecorder trajectory(model, 0.0);
+    recordReplay(best, [&](const WalkSample& s) { trajectory.record(s); });
+    writeFileAtomically(genomePath.toStdString(),
+                        genomeToJsonText(model.name(), setup.method, setup.pattern,
+                                         genomeLayout(setup.method, setup.pattern, model, setup.params), best.genes));
+    trajectory.save(csvPath.toStdString());
+    m_lastMessage = tr("Exported the best gait: %1 and %2 (%3 rows)").arg(genomePath, csvPath).arg(trajectory.rows());
+    statusBar()->showMessage(m_lastMessage, 8000);
+    return true;
+  } catch (const std::exception& e) {
+    showError(tr("Cannot export the best gait"), QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::exportVideo(const VideoSettings& settings) {
+  const auto recording = m_viewportPanel->recording();
+  if (!recording) {
+    showError(tr("Cannot export video"), tr("Nothing is being replayed: replay the champion or pick a walk in the scatter first."));
+    return false;
+  }
+  const QString label = m_viewportPanel->replayRequest() ? QString::fromStdString(m_viewportPanel->replayRequest()->label) : QString();
+  QProgressDialog progress(tr("Rendering video frames…"), tr("Cancel"), 0, 1, this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(300);
+  try {
+    const VideoResult r = leggen::ui::exportVideo(*recording, label, settings, [&](int done, int total) {
+      progress.setMaximum(total);
+      progress.setValue(done);
+      return !progress.wasCanceled();
+    });
+    m_lastMessage = tr("Exported %1 frames to %2%3").arg(r.frames).arg(r.written, r.note.isEmpty() ? QString() : " (" + r.note + ")");
+    statusBar()->showMessage(m_lastMessage, 10000);
+    return true;
+  } catch (const std::exception& e) {
+    showError(tr("Cannot export video"), QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::exportVideoInteractively() {
+  if (!m_viewportPanel->recording()) {
+    showError(tr("Cannot export video"), tr("Nothing is being replayed: replay the champion or pick a walk in the scatter first."));
+    return;
+  }
+  QSettings settings;
+  const QString base = settings.value("paths/videos", m_chartsDir.isEmpty() ? QDir::homePath() : m_chartsDir).toString();
+  const QString ffmpeg = findFfmpeg();
+  QString filter = ffmpeg.isEmpty() ? tr("PNG frames (a new folder) (*)")
+                                    : tr("MP4 video (*.mp4);;WebM video (*.webm);;PNG frames (a new folder) (*)");
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export video"), base + (ffmpeg.isEmpty() ? "/replay_frames" : "/replay.mp4"),
+                                                    filter, nullptr, QFileDialog::DontConfirmOverwrite);
+  if (path.isEmpty()) return;
+  settings.setValue("paths/videos", QFileInfo(path).absolutePath());
+
+  // Size and frame rate.
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Video settings"));
+  auto* form = new QFormLayout(&dialog);
+  auto* size = new QComboBox(&dialog);
+  for (const char* s : {"640x360", "1280x720", "1920x1080", "800x800"}) size->addItem(s);
+  size->setCurrentIndex(1);
+  size->setEditable(true);
+  auto* fps = new QSpinBox(&dialog);
+  fps->setRange(1, 120);
+  fps->setValue(30);
+  fps->setSuffix(tr(" frames/s"));
+  form->addRow(tr("Size (pixels)"), size);
+  form->addRow(tr("Frame rate"), fps);
+  if (ffmpeg.isEmpty()) form->addRow(new QLabel(tr("ffmpeg is not installed: frames are written as PNG files.")));
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  form->addRow(buttons);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  if (dialog.exec() != QDialog::Accepted) return;
+
+  VideoSettings video;
+  video.output = path;
+  video.fps = fps->value();
+  if (const QString problem = parseVideoSize(size->currentText(), &video.size); !problem.isEmpty()) {
+    showError(tr("Cannot export video"), problem);
+    return;
+  }
+  if (ViewportWidget* v = m_viewportPanel->viewport()) {
+    video.camera = v->camera();
+    video.follow = v->follow();
+    video.trails = v->showTrails();
+    video.contacts = v->showContacts();
+  }
+  exportVideo(video);
 }
 
 }  // namespace leggen::ui

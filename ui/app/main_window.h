@@ -1,5 +1,5 @@
 // The workbench's main window: dockable Robot, Evolution, Charts and Runs panels around the
-// central viewport (a placeholder until the viewport issue), menus, tool bar and a status bar
+// central 3D viewport (design preview and replay, ui/viewport), menus, tool bar and a status bar
 // with the run's state, progress, walks per second and ETA. It starts with TetraL3J and the
 // paper's parameters, ready to press Start.
 #pragma once
@@ -18,6 +18,8 @@ class QProgressBar;
 namespace leggen::ui {
 
 class ChartsPanel;
+class ViewportPanel;
+struct VideoSettings;
 class EvolutionPanel;
 class RobotPanel;
 class RunsPanel;
@@ -35,6 +37,7 @@ class MainWindow : public QMainWindow {
   EvolutionPanel* evolutionPanel() { return m_evolutionPanel; }
   ChartsPanel* chartsPanel() { return m_chartsPanel; }
   RunsPanel* runsPanel() { return m_runsPanel; }
+  ViewportPanel* viewportPanel() { return m_viewportPanel; }
   QAction* startAction() { return m_start; }
   QAction* pauseAction() { return m_pause; }
   QAction* stopAction() { return m_stop; }
@@ -58,6 +61,19 @@ class MainWindow : public QMainWindow {
   bool openRunFolder(const QString& dir);
   void loadPreset(const QString& name);
 
+  /// The run whose charts are shown (the current run, or one picked in the Runs panel).
+  QString chartsRunDir() const { return m_chartsDir; }
+  /// Replays that run's champion, or its individual `index` of `generation`, in the viewport
+  /// (false with the reason shown if the run folder has no such walk).
+  bool replayChampion();
+  bool replayIndividual(int generation, int index);
+  /// Writes the best gait of that run: its genome to `genomePath` (leggen.genome/1, as
+  /// `leggen-cli genome`/`simulate --save-genome` write) and its joint trajectory next to it
+  /// (same name, .csv; as `leggen-cli replay --csv`). Both through a temporary file + rename.
+  bool exportBestGait(const QString& genomePath);
+  /// Renders the replay on screen to a video (or PNG frames) with `settings`.
+  bool exportVideo(const VideoSettings& settings);
+
  protected:
   void closeEvent(QCloseEvent* event) override;
 
@@ -80,6 +96,7 @@ class MainWindow : public QMainWindow {
   void readSettings();
   void writeSettings() const;
   QString robotSource() const;
+  void exportVideoInteractively();
 
   RobotDocument m_document;
   EvolutionController m_controller;
@@ -87,7 +104,7 @@ class MainWindow : public QMainWindow {
   EvolutionPanel* m_evolutionPanel = nullptr;
   ChartsPanel* m_chartsPanel = nullptr;
   RunsPanel* m_runsPanel = nullptr;
-  QLabel* m_viewport = nullptr;
+  ViewportPanel* m_viewportPanel = nullptr;
 
   QAction* m_openRobot = nullptr;
   QAction* m_saveRobot = nullptr;
@@ -111,6 +128,9 @@ class MainWindow : public QMainWindow {
   QString m_presetName;  // preset the document came from (while it has no file)
   QString m_runsDir;
   QString m_runDir;
+  QString m_chartsDir;
+  int m_followedGeneration = -1;  // the champion the replay follows (generation, index)
+  int m_followedIndex = -1;
   QString m_lastMessage;
   QStringList m_recentRobots;
   bool m_askOnClose = true;

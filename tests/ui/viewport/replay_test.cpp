@@ -1,0 +1,226 @@
+// Replays: a recorded champion re-walked ends with exactly its recorded figures; scrubbing to t
+// shows the pose a direct walk had at t; the player's clock, speed, loop and steps; replays of
+// individuals from a run folder; the viewport panel without OpenGL; video settings checks.
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+#include <gmock/gmock.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "leggen/evolution_run.h"
+#include "test_support.h"
+#include "viewport/readout.h"
+#include "viewport/replay_bar.h"
+#include "viewport/replay_player.h"
+#include "viewport/replay_source.h"
+#include "viewport/video_export.h"
+#include "viewport/viewport_panel.h"
+
+namespace leggen::ui {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kTrot = testing::repoPath("docs/results/tetra_l3j_angles_seed1/ga/champion.json");
+
+// The champion's replay, walked once for all the tests here (about 0.4 s).
+const ReplayRecording& trotReplay() {
+  static const ReplayRecording rec = recordReplay(championReplay(kTrot));
+  return rec;
+}
+
+TEST(ReplayRecordingTest, RecordedChampionEndsWithExactlyTheRecordedFigures) {
+  const ReplayRequest request = championReplay(kTrot);
+  ASSERT_TRUE(request.recorded.has_value());
+  const ReplayRecording& rec = trotReplay();
+  EXPECT_TRUE(rec.matchesRecorded);
+  // One frame per control period (0.01 s) plus the rest pose at t = 0.
+  ASSERT_EQ(rec.frames.size(), 6001u);
+  EXPECT_EQ(rec.frames.front().time, 0.0);
+  EXPECT_DOUBLE_EQ(rec.duration(), 60.0);
+  // The running readout at the last frame is the recorded walk's, bit for bit.
+  const RunningFigures& last = rec.frames.back().figures;
+  EXPECT_EQ(last.distance, request.recorded->distance);
+  EXPECT_EQ(last.instability, request.recorded->instability);
+  EXPECT_EQ(last.contacts, request.recorded->contacts);
+  EXPECT_EQ(last.fitness, request.recorded->fitness);
+  EXPECT_THAT(readoutLines(rec, rec.frames.size() - 1).join("\n").toStdString(),
+              HasSubstr("= the recorded figures, exactly"));
+  // D grows from 0 as the trot walks forward (23 m in 60 s).
+  EXPECT_EQ(rec.frames.front().figures.distance, 0.0);
+  EXPECT_GT(rec.frames[3000].figures.distance, 5.0);
+  EXPECT_LT(rec.frames[3000].figures.distance, last.distance);
+}
+
+TEST(ReplayRecordingTest, ScrubbingToTShowsThePoseADirectWalkHadAtT) {
+  // A direct walk of the same genome, keeping the parts' poses at t = 12.34 s.
+  const ReplayRequest request = championReplay(kTrot);
+  const RobotModel model = buildRobotModel(request.setup.robot, request.setup.robotSource);
+  constexpr double kT = 12.34;
+  std::vector<PartPose> direct;
+  double directTime = -1;
+  WalkOptions options;
+  options.onSample = [&](const WalkSample& s) {
+    if (s.time <= kT + 1e-9) {
+      direct.assign(s.parts.begin(), s.parts.end());
+      directTime = s.time;
+    }
+  };
+  runWalk(model, request.setup.params, request.setup.method, request.setup.pattern, request.genes, options);
+  ASSERT_NEAR(directTime, kT, 1e-9);
+
+  ReplayPlayer player;
+  player.setRecording(std::make_shared<ReplayRecording>(trotReplay()));
+  player.seek(kT);
+  ASSERT_NE(player.frame(), nullptr);
+  EXPECT_NEAR(player.frame()->time, kT, 1e-9);
+  ASSERT_EQ(player.frame()->parts.size(), direct.size());
+  for (std::size_t i = 0; i < direct.size(); ++i) {
+    EXPECT_EQ(player.frame()->parts[i].p_W, direct[i].p_W) << "part " << i;
+    EXPECT_EQ(player.frame()->parts[i].q_W, direct[i].q_W) << "part " << i;
+  }
+  // Halfway between two samples still shows the earlier one.
+  player.seek(kT + 0.005);
+  EXPECT_NEAR(player.frame()->time, kT, 1e-9);
+}
+
+TEST(ReplayPlayerTest, ClockSpeedLoopAndSteps) {
+  ReplayPlayer player;
+  player.setRecording(std::make_shared<ReplayRecording>(trotReplay()));
+  EXPECT_EQ(player.frameIndex(), 0u);
+  EXPECT_FALSE(player.playing());
+  player.setSpeed(0.01);
+  EXPECT_EQ(player.speed(), ReplayPlayer::kMinSpeed);
+  player.setSpeed(50);
+  EXPECT_EQ(player.speed(), ReplayPlayer::kMaxSpeed);
+  player.setSpeed(2.0);
+  player.advance(1.5);  // 1.5 s of wall time at 2× = 3 s of walk
+  EXPECT_DOUBLE_EQ(player.time(), 3.0);
+  EXPECT_NEAR(player.frame()->time, 3.0, 1e-9);
+  player.stepForward();
+  EXPECT_NEAR(player.frame()->time, 3.01, 1e-9);
+  player.stepBack();
+  player.stepBack();
+  EXPECT_NEAR(player.frame()->time, 2.99, 1e-9);
+  // Past the end: it stops on the last frame, or with loop comes round.
+  player.play();
+  EXPECT_TRUE(player.playing());
+  player.advance(100.0);
+  EXPECT_FALSE(player.playing());
+  EXPECT_EQ(player.frameIndex(), trotReplay().frames.size() - 1);
+  player.setLoop(true);
+  player.seek(59.0);
+  player.play();
+  player.advance(1.5);  // 59 + 3 = 62 → 2 s into the next round
+  EXPECT_TRUE(player.playing());
+  EXPECT_NEAR(player.time(), 2.0, 1e-9);
+  // Playing from the end starts again from 0.
+  player.pause();
+  player.setLoop(false);
+  player.seek(60.0);
+  player.play();
+  EXPECT_EQ(player.time(), 0.0);
+}
+
+TEST(ReplayRecordingTest, TrailsHoldTheRecentEndpointsOfEachLeg) {
+  const ReplayRecording& rec = trotReplay();
+  const auto trails = rec.trailsBefore(1000, 3.0);  // t = 10 s: from t = 7 s on, 301 frames
+  ASSERT_EQ(trails.size(), 4u);
+  ASSERT_EQ(trails[0].size(), 301u);
+  EXPECT_EQ(trails[2].back(), rec.frames[1000].p_WEndpoint[2]);
+  EXPECT_EQ(trails[2].front(), rec.frames[700].p_WEndpoint[2]);
+}
+
+// A tiny run folder: 4 individuals of TetraL3J, 2 s walks, the initial generation only.
+std::string tinyRun() {
+  static const std::string dir = [] {
+    const std::string d = ::testing::TempDir() + "/leggen_viewport_run";
+    std::filesystem::remove_all(d);
+    RunConfig c;
+    c.setup.robotSource = testing::repoPath("robots/tetra_l3j.json");
+    c.setup.robot = loadRobot(c.setup.robotSource).spec();
+    c.setup.params = defaultParams();
+    c.setup.params.optimizer.ga.population = 4;
+    c.setup.params.optimizer.ga.generations = 1;
+    c.setup.params.walk.time = 2.0;
+    c.seed = 11;
+    auto run = EvolutionRun::create(d, c);
+    SerialEvaluator evaluator(c.setup);
+    run->step(evaluator);
+    return d;
+  }();
+  return dir;
+}
+
+TEST(ReplaySourceTest, AnIndividualOfARunReplaysToItsRecordedFigures) {
+  const std::string dir = tinyRun();
+  for (int index = 0; index < 4; ++index) {
+    const ReplayRequest request = individualReplay(dir, 0, index);
+    EXPECT_EQ(request.label, "generation 0, individual " + std::to_string(index));
+    ASSERT_EQ(request.genes.size(), 18u);  // Angles, 2 states × (4 legs × 2 joints + k)
+    const ReplayRecording rec = recordReplay(request);
+    EXPECT_TRUE(rec.matchesRecorded) << "individual " << index;
+    EXPECT_EQ(rec.frames.back().figures.fitness, request.recorded->fitness);
+  }
+  EXPECT_THAT(testing::inputErrorOf([&] { individualReplay(dir, 0, 99); }),
+              HasSubstr("no walk of generation 0, individual 99"));
+  EXPECT_THAT(testing::inputErrorOf([&] { individualReplay(::testing::TempDir() + "/no_such_run", 0, 0); }),
+              HasSubstr("no champion.json yet"));
+}
+
+TEST(ViewportPanelTest, WithoutOpenGlShowsAMessageAndStillReplays) {
+  ViewportPanel panel;  // the offscreen platform: no OpenGL
+  EXPECT_EQ(panel.viewport(), nullptr);
+  EXPECT_THAT(panel.message().toStdString(), HasSubstr("offscreen"));
+  // The panel never widens the window: its controls fold away (the window's centre is narrow).
+  EXPECT_LE(panel.minimumSizeHint().width(), 300) << panel.bar()->minimumSizeHint().width();
+  panel.showDesign(loadRobot(testing::repoPath("robots/hexa_l3j.json")).spec());
+  EXPECT_TRUE(panel.designMode());
+  panel.startReplay(championReplay(kTrot));
+  panel.waitForReplay();
+  ASSERT_TRUE(panel.recording());
+  EXPECT_FALSE(panel.designMode());
+  EXPECT_TRUE(panel.recording()->matchesRecorded);
+  panel.player()->pause();
+  panel.player()->seek(60.0);
+  EXPECT_EQ(panel.player()->frameIndex(), panel.recording()->frames.size() - 1);
+}
+
+TEST(VideoSettingsTest, BadSizesRatesAndOutputsGiveClearMessages) {
+  QSize size;
+  EXPECT_EQ(parseVideoSize("640x360", &size), QString());
+  EXPECT_EQ(size, QSize(640, 360));
+  EXPECT_THAT(parseVideoSize("640by360", &size).toStdString(), HasSubstr("--size: must be WIDTHxHEIGHT"));
+  QTemporaryDir tmp;
+  VideoSettings s;
+  s.output = tmp.filePath("out.mp4");
+  s.size = QSize(641, 360);
+  EXPECT_THAT(checkVideoSettings(s, 10.0).toStdString(), HasSubstr("must be even"));
+  s.size = QSize(8, 8);
+  EXPECT_THAT(checkVideoSettings(s, 10.0).toStdString(), HasSubstr("16 to 4096"));
+  s.size = QSize(320, 240);
+  EXPECT_EQ(checkVideoSettings(s, 10.0), QString());
+  s.fps = 0;
+  EXPECT_THAT(checkVideoSettings(s, 10.0).toStdString(), HasSubstr("--fps"));
+  s.fps = 25;
+  EXPECT_EQ(videoFrameCount(s, 10.0), 251);  // 0, 0.04, ..., 10 s
+  s.start = 2.0;
+  s.end = 4.0;
+  EXPECT_EQ(videoFrameCount(s, 10.0), 51);
+  s.output = "/no/such/folder/out.mp4";
+  EXPECT_THAT(checkVideoSettings(s, 10.0).toStdString(), HasSubstr("does not exist"));
+  // A frames folder that already holds files is refused (nothing of the user's is overwritten).
+  QFile keep(tmp.filePath("frames/keep.txt"));
+  QDir(tmp.path()).mkdir("frames");
+  ASSERT_TRUE(keep.open(QIODevice::WriteOnly));
+  keep.close();
+  s.output = tmp.filePath("frames");
+  EXPECT_THAT(checkVideoSettings(s, 10.0).toStdString(), HasSubstr("is not empty"));
+}
+
+}  // namespace
+}  // namespace leggen::ui

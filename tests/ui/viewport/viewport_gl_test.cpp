@@ -1,0 +1,301 @@
+// The viewport with real OpenGL (Mesa llvmpipe under Xvfb; run by CTest through xvfb-run): the
+// robot's pixels appear where the camera model projects its body, and move with the camera; the
+// offscreen renderer draws the same; the window's viewport follows the robot document; replays
+// and exports from the window. With LEGGEN_SCREENSHOT_DIR set it writes the README screenshot;
+// with LEGGEN_MEASURE_FPS set it measures the viewport's frame rate during a live run.
+#include <QApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QScreen>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <gtest/gtest.h>
+#include <gmock/gmock.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "app/charts_panel.h"
+#include "app/evolution_panel.h"
+#include "app/main_window.h"
+#include "leggen/evolution_run.h"
+#include "leggen/champion_file.h"
+#include "leggen/genome_file.h"
+#include "test_support.h"
+#include "viewport/offscreen_renderer.h"
+#include "viewport/replay_source.h"
+#include "viewport/video_export.h"
+#include "viewport/viewport_panel.h"
+#include "viewport/viewport_widget.h"
+
+namespace leggen::ui {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kTrot = testing::repoPath("docs/results/tetra_l3j_angles_seed1/ga/champion.json");
+
+// The body's orange, whatever its shading: the light scales all three channels alike, so the
+// ratios stay (236, 140, 50); the ground (r < g), sky (r < b) and legs (blue) fail this.
+bool isBodyColour(QRgb c) {
+  return qRed(c) > 60 && qRed(c) > 1.3 * qGreen(c) && qGreen(c) > 1.5 * qBlue(c);
+}
+
+// The lit ground (196, 202, 190) or its grid lines: greener than red, and light.
+bool isGroundColour(QRgb c) { return qGreen(c) > qRed(c) && qGreen(c) > 100; }
+
+// Body-coloured pixels within 2 px of `p`, of the 25 there.
+int bodyPixelsAround(const QImage& image, const QPointF& p) {
+  int n = 0;
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx) {
+      const QPoint q(static_cast<int>(p.x()) + dx, static_cast<int>(p.y()) + dy);
+      if (image.rect().contains(q) && isBodyColour(image.pixel(q))) ++n;
+    }
+  return n;
+}
+
+QVector3D bodyCentre(const SceneFrame& f) {
+  return QVector3D(static_cast<float>(f.parts[0].p_W[0]), static_cast<float>(f.parts[0].p_W[1]),
+                   static_cast<float>(f.parts[0].p_W[2]));
+}
+
+struct TetraAtRest {
+  RobotModel model = loadRobot(testing::repoPath("robots/tetra_l3j.json"));
+  std::vector<RobotPart> parts = robotParts(model);
+  SceneFrame frame = restFrame(model);
+};
+
+TEST(ViewportGlTest, BodyPixelsAppearWhereTheCameraProjectsTheBodyAndMoveWithIt) {
+  ASSERT_EQ(ViewportWidget::openGlProblem(), QString()) << "no OpenGL under this X server";
+  TetraAtRest robot;
+  ViewportWidget w;
+  w.resize(480, 360);
+  w.setRobot(robot.parts);
+  w.setFrame(robot.frame);
+  w.camera().setTarget({0.0f, 0.1f, 0.0f});
+  w.camera().setView(30.0f, 55.0f, 1.4f);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  EXPECT_EQ(w.renderError(), QString());
+
+  // Where the camera model puts the body centre (its top face is in front of it, and the body is
+  // a convex box, so that pixel shows the body).
+  const QVector3D body = bodyCentre(robot.frame);
+  QImage image = w.grabFramebuffer();
+  ASSERT_EQ(image.size(), QSize(480, 360));
+  const QPointF p1 = w.camera().project(body, image.size());
+  EXPECT_EQ(bodyPixelsAround(image, p1), 25) << "at " << p1.x() << ", " << p1.y();
+  EXPECT_EQ(bodyPixelsAround(image, {10, 10}), 0);  // the sky
+  EXPECT_EQ(bodyPixelsAround(image, {240, 350}), 0);  // the ground in front
+
+  // Move the target 0.35 m forward (+x): the body moves left on screen, by what the model says.
+  w.camera().setTarget({0.35f, 0.1f, 0.0f});
+  w.update();
+  image = w.grabFramebuffer();
+  const QPointF p2 = w.camera().project(body, image.size());
+  EXPECT_LT(p2.x(), p1.x() - 40.0);
+  EXPECT_EQ(bodyPixelsAround(image, p2), 25) << "at " << p2.x() << ", " << p2.y();
+  EXPECT_EQ(bodyPixelsAround(image, p1), 0) << "the body left " << p1.x() << ", " << p1.y();
+  EXPECT_TRUE(isGroundColour(image.pixel(240, 350))) << std::hex << image.pixel(240, 350);
+
+  // Orbit to the front: again where the model says.
+  w.camera().setTarget({0.0f, 0.1f, 0.0f});
+  w.camera().setView(90.0f, 35.0f, 1.2f);
+  w.update();
+  image = w.grabFramebuffer();
+  const QPointF p3 = w.camera().project(body, image.size());
+  EXPECT_EQ(bodyPixelsAround(image, p3), 25) << "at " << p3.x() << ", " << p3.y();
+  EXPECT_GT(w.framesPainted(), 0);
+}
+
+TEST(ViewportGlTest, OffscreenFramesShowTheBodyWhereTheCameraProjectsIt) {
+  TetraAtRest robot;
+  OffscreenRenderer renderer;
+  QString error;
+  ASSERT_TRUE(renderer.create(QSize(320, 240), &error)) << error.toStdString();
+  OrbitCamera camera;
+  camera.setTarget({0.0f, 0.1f, 0.0f});
+  camera.setView(-40.0f, 45.0f, 1.3f);
+  SceneView view;
+  view.parts = &robot.parts;
+  view.frame = &robot.frame;
+  const QImage image = renderer.render(view, camera);
+  ASSERT_EQ(image.size(), QSize(320, 240));
+  const QPointF p = camera.project(bodyCentre(robot.frame), image.size());
+  EXPECT_EQ(bodyPixelsAround(image, p), 25) << "at " << p.x() << ", " << p.y();
+  EXPECT_EQ(bodyPixelsAround(image, {5, 5}), 0);
+}
+
+TEST(ViewportGlTest, VideoFramesComeInTheRequestedNumberAndSize) {
+  const ReplayRecording rec = recordReplay(championReplay(kTrot));
+  QTemporaryDir tmp;
+  VideoSettings s;
+  s.output = tmp.filePath("frames");
+  s.size = QSize(128, 96);
+  s.fps = 8;
+  s.end = 2.0;  // 0 to 2 s at 8/s: 17 frames
+  const VideoResult r = exportVideo(rec, "trot", s);
+  EXPECT_EQ(r.frames, 17);
+  EXPECT_FALSE(r.encoded);
+  EXPECT_EQ(QDir(tmp.filePath("frames")).entryList({"frame_*.png"}, QDir::Files).size(), 17);
+  EXPECT_EQ(QImage(tmp.filePath("frames/frame_00016.png")).size(), QSize(128, 96));
+  // The same folder again is refused: it is not empty now.
+  EXPECT_THAT(testing::inputErrorOf([&] { exportVideo(rec, "trot", s); }), HasSubstr("is not empty"));
+}
+
+// A tiny run folder: 4 individuals of TetraL3J, 2 s walks, the initial generation only.
+std::string tinyRun() {
+  const std::string d = ::testing::TempDir() + "/leggen_viewport_gl_run";
+  std::filesystem::remove_all(d);
+  RunConfig c;
+  c.setup.robotSource = testing::repoPath("robots/tetra_l3j.json");
+  c.setup.robot = loadRobot(c.setup.robotSource).spec();
+  c.setup.params = defaultParams();
+  c.setup.params.optimizer.ga.population = 4;
+  c.setup.params.optimizer.ga.generations = 1;
+  c.setup.params.walk.time = 2.0;
+  c.seed = 5;
+  auto run = EvolutionRun::create(d, c);
+  SerialEvaluator evaluator(c.setup);
+  run->step(evaluator);
+  return d;
+}
+
+TEST(ViewportGlTest, TheWindowPreviewsTheDesignReplaysRunsAndExports) {
+  MainWindow window;
+  window.setAskOnClose(false);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  ViewportPanel* panel = window.viewportPanel();
+  ASSERT_NE(panel->viewport(), nullptr) << panel->message().toStdString();
+  ASSERT_EQ(window.centralWidget(), panel);
+
+  // Design: the body's box is the document's, and follows an edit at once.
+  const SceneView& view = panel->viewport()->view();
+  ASSERT_FALSE(view.parts->empty());
+  EXPECT_EQ((*view.parts)[0].size, window.document()->spec().body.size);
+  RobotSpec wider = window.document()->spec();
+  wider.body.size[2] = 0.31;
+  window.document()->replaceSpec(wider, "wider");
+  EXPECT_EQ((*view.parts)[0].size[2], 0.31);
+  EXPECT_TRUE(panel->designMode());
+
+  // Replay of an individual picked in the run (as a click in the scatter does), then the champion.
+  const std::string dir = tinyRun();
+  ASSERT_TRUE(window.openRunFolder(QString::fromStdString(dir))) << window.lastMessage().toStdString();
+  emit window.chartsPanel()->walkSelected(0, 2);
+  panel->waitForReplay();
+  ASSERT_TRUE(panel->recording());
+  EXPECT_EQ(panel->replayRequest()->index, 2);
+  EXPECT_TRUE(panel->recording()->matchesRecorded);
+  ASSERT_TRUE(window.replayChampion());
+  panel->waitForReplay();
+  const ChampionFile champion = readChampionFile(dir + "/champion.json");
+  EXPECT_EQ(panel->replayRequest()->index, static_cast<int>(champion.index));
+  EXPECT_TRUE(panel->recording()->matchesRecorded);
+  panel->player()->pause();
+  panel->player()->seek(1.0);
+  EXPECT_NEAR(view.frame->time, 1.0, 1e-9);  // the viewport shows the player's frame
+
+  // Export the best gait: the genome file reads back to the champion's genes; the CSV has a row
+  // per control period (2 s / 0.01 s) under its header.
+  QTemporaryDir tmp;
+  ASSERT_TRUE(window.exportBestGait(tmp.filePath("best.json"))) << window.lastMessage().toStdString();
+  const GenomeFile genome = readGenomeFile(tmp.filePath("best.json").toStdString());
+  ASSERT_EQ(genome.genes.size(), champion.genes.size());
+  for (std::size_t i = 0; i < champion.genes.size(); ++i) EXPECT_EQ(genome.genes[i].second, champion.genes[i]);
+  std::ifstream csv(tmp.filePath("best.csv").toStdString());
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 201);
+
+  // Export a video of the replay (PNG frames: as if ffmpeg were missing).
+  qputenv("LEGGEN_FFMPEG", "");
+  VideoSettings video;
+  video.output = tmp.filePath("walk.mp4");
+  video.size = QSize(160, 120);
+  video.fps = 10;
+  ASSERT_TRUE(window.exportVideo(video)) << window.lastMessage().toStdString();
+  qunsetenv("LEGGEN_FFMPEG");
+  EXPECT_EQ(QDir(tmp.filePath("walk_frames")).entryList({"*.png"}, QDir::Files).size(), 21);
+
+  // Editing the robot goes back to the design preview.
+  window.document()->replaceSpec(wider, "again");
+  EXPECT_TRUE(panel->designMode());
+}
+
+// The README's screenshot: the window replaying the paper-budget trot, 8 s into the walk.
+TEST(ViewportGlTest, Screenshot) {
+  const QByteArray out = qgetenv("LEGGEN_SCREENSHOT_DIR");
+  if (out.isEmpty()) GTEST_SKIP() << "set LEGGEN_SCREENSHOT_DIR to write docs/screenshot-viewport.png";
+  MainWindow window;
+  window.setAskOnClose(false);
+  for (QDockWidget* d : window.findChildren<QDockWidget*>()) d->hide();  // the viewport alone
+  window.resize(960, 640);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  ViewportPanel* panel = window.viewportPanel();
+  panel->startReplay(championReplay(kTrot));
+  panel->waitForReplay();
+  panel->player()->pause();
+  panel->player()->seek(8.0);
+  panel->viewport()->setPreset(OrbitCamera::Preset::ThreeQuarter);
+  QTest::qWait(200);
+  const QImage shot = panel->grab().toImage();
+  ASSERT_TRUE(shot.save(QDir(QString::fromLocal8Bit(out)).filePath("screenshot-viewport.png")));
+}
+
+// The viewport's frame rate while a live run evolves (printed, not asserted).
+TEST(ViewportGlTest, FrameRateDuringALiveRun) {
+  if (qgetenv("LEGGEN_MEASURE_FPS").isEmpty()) GTEST_SKIP() << "set LEGGEN_MEASURE_FPS=1 to measure";
+  QTemporaryDir runs;
+  MainWindow window;
+  window.setAskOnClose(false);
+  window.setRunsDirectory(runs.path());
+  window.controller()->setWorkerProgram(QStringLiteral(LEG_CLI_PATH));
+  window.resize(1280, 800);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  Params params = defaultParams();
+  params.optimizer.ga.population = 20;
+  params.optimizer.ga.generations = 15;
+  params.walk.time = 20.0;
+  window.evolutionPanel()->setSettings(params, GaitMethod::Angles, GaitPattern::Trot, 1);
+  ASSERT_TRUE(window.startRun()) << window.lastMessage().toStdString();
+  ViewportPanel* panel = window.viewportPanel();
+  ViewportWidget* viewport = panel->viewport();
+  panel->player()->setLoop(true);  // keep playing between new champions
+  int replays = 0;
+  QObject::connect(panel, &ViewportPanel::replayStarted, [&] { ++replays; });
+  // From the first champion's replay to the end of the run (or 60 s).
+  QElapsedTimer clock;
+  clock.start();
+  while (replays == 0 && clock.elapsed() < 60000) QTest::qWait(20);
+  clock.restart();
+  const qint64 before = viewport->framesPainted();
+  while (window.controller()->busy() && clock.elapsed() < 60000) QTest::qWait(100);
+  const double seconds = clock.elapsed() / 1000.0;
+  const double fps = static_cast<double>(viewport->framesPainted() - before) / seconds;
+  std::printf("[ frame rate     ] viewport %.1f frames/s over %.1f s of a live run (%d champion replays "
+              "followed, %zu walks recorded)\n",
+              fps, seconds, replays, static_cast<std::size_t>(window.chartsPanel()->scatterPointCount()));
+  window.controller()->stopAndWait();
+}
+
+}  // namespace
+}  // namespace leggen::ui
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  QStandardPaths::setTestModeEnabled(true);  // QSettings away from the user's
+  QApplication::setOrganizationName("LegGenTest");
+  QApplication::setApplicationName("viewport_gl_test");
+  QApplication app(argc, argv);
+  return RUN_ALL_TESTS();
+}

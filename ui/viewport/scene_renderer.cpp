@@ -1,0 +1,316 @@
+#include "viewport/scene_renderer.h"
+
+#include <QFont>
+#include <QPainter>
+#include <QPainterPath>
+#include <QQuaternion>
+
+#include <algorithm>
+#include <cmath>
+
+namespace leggen::ui {
+namespace {
+
+const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 aPos;
+layout(location = 1) in vec3 aNormal;
+uniform mat4 uViewProj;
+uniform mat4 uModel;
+uniform mat3 uNormalMatrix;
+out vec3 vNormal;
+void main() {
+  vNormal = uNormalMatrix * aNormal;
+  gl_Position = uViewProj * uModel * vec4(aPos, 1.0);
+}
+)";
+
+// Soft light: a sky/ground hemisphere ambient plus one key light, wrapped so the shadow side
+// keeps its shape.
+const char* kFragmentShader = R"(#version 330 core
+in vec3 vNormal;
+uniform vec4 uColor;
+uniform int uLit;
+uniform vec3 uLightDir;
+out vec4 fragColor;
+void main() {
+  if (uLit == 0) { fragColor = uColor; return; }
+  vec3 n = normalize(vNormal);
+  float hemi = 0.5 + 0.5 * n.y;
+  float key = max(dot(n, uLightDir), 0.0);
+  float wrap = 0.5 + 0.5 * dot(n, uLightDir);
+  vec3 c = uColor.rgb * (0.30 + 0.22 * hemi + 0.40 * key + 0.12 * wrap);
+  fragColor = vec4(min(c, vec3(1.0)), uColor.a);
+}
+)";
+
+// A unit cube centred at the origin: 6 faces × 2 triangles, position and normal per vertex.
+std::vector<float> cubeVertices() {
+  std::vector<float> v;
+  const float n[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (const auto& f : n) {
+    // Two axes spanning the face, with u × w = normal so the triangles wind counter-clockwise.
+    const QVector3D nn(f[0], f[1], f[2]);
+    const QVector3D u = std::abs(f[1]) > 0.5f ? QVector3D(0, 0, 1) : QVector3D(0, 1, 0);
+    const QVector3D w = QVector3D::crossProduct(nn, u);
+    const QVector3D c = 0.5f * nn;
+    const QVector3D corners[4] = {c - 0.5f * u - 0.5f * w, c + 0.5f * u - 0.5f * w,
+                                  c + 0.5f * u + 0.5f * w, c - 0.5f * u + 0.5f * w};
+    for (int i : {0, 1, 2, 0, 2, 3})
+      v.insert(v.end(), {corners[i].x(), corners[i].y(), corners[i].z(), nn.x(), nn.y(), nn.z()});
+  }
+  return v;
+}
+
+QMatrix4x4 partMatrix(const PartPose& pose, const Vec3& size) {
+  QMatrix4x4 m;
+  m.translate(static_cast<float>(pose.p_W[0]), static_cast<float>(pose.p_W[1]), static_cast<float>(pose.p_W[2]));
+  m.rotate(QQuaternion(static_cast<float>(pose.q_W[0]), static_cast<float>(pose.q_W[1]),
+                       static_cast<float>(pose.q_W[2]), static_cast<float>(pose.q_W[3])));
+  m.scale(static_cast<float>(size[0]), static_cast<float>(size[1]), static_cast<float>(size[2]));
+  return m;
+}
+
+QMatrix4x4 groundBox(double x, double z, double sizeX, double sizeZ, double lift, double yawDeg = 0.0) {
+  QMatrix4x4 m;
+  m.translate(static_cast<float>(x), static_cast<float>(lift), static_cast<float>(z));
+  m.rotate(static_cast<float>(yawDeg), 0, 1, 0);
+  m.scale(static_cast<float>(sizeX), 0.001f, static_cast<float>(sizeZ));
+  return m;
+}
+
+// The robot's lateral half extent (for placing marks beside its track), m.
+double halfWidth(const SceneView& view) {
+  double w = 0.2;
+  if (view.frame && view.parts)
+    for (std::size_t i = 0; i < view.frame->parts.size() && i < view.parts->size(); ++i)
+      w = std::max(w, std::abs(view.frame->parts[i].p_W[2] - view.frame->parts.front().p_W[2]) +
+                          0.5 * (*view.parts)[i].size[2]);
+  return w;
+}
+
+const QColor kGround(196, 202, 190);
+const QColor kGridMinor(170, 177, 166);
+const QColor kGridMajor(120, 128, 118);
+const QColor kStart(40, 160, 80);
+const QColor kDistance(240, 180, 20);
+const QColor kArrow(30, 110, 120);
+const QColor kContact(220, 30, 30);
+const QColor kHover(255, 240, 120);
+const QColor kTrails[] = {QColor(170, 60, 200), QColor(60, 170, 200), QColor(200, 120, 40),
+                          QColor(90, 180, 70), QColor(200, 60, 120), QColor(80, 90, 200)};
+
+}  // namespace
+
+QColor partColor(PartKind kind) {
+  switch (kind) {
+    case PartKind::Body: return QColor(236, 140, 50);
+    case PartKind::Thigh: return QColor(60, 110, 190);
+    case PartKind::Shin: return QColor(90, 150, 215);
+    case PartKind::Paw: return QColor(55, 55, 65);
+  }
+  return Qt::gray;
+}
+
+bool SceneRenderer::initialize() {
+  m_gl.initializeOpenGLFunctions();
+  m_program = std::make_unique<QOpenGLShaderProgram>();
+  if (!m_program->addShaderFromSourceCode(QOpenGLShader::Vertex, kVertexShader) ||
+      !m_program->addShaderFromSourceCode(QOpenGLShader::Fragment, kFragmentShader) || !m_program->link()) {
+    m_error = QStringLiteral("OpenGL 3.3 shaders do not compile here: %1").arg(m_program->log());
+    m_program.reset();
+    return false;
+  }
+  const std::vector<float> cube = cubeVertices();
+  m_boxVao.create();
+  m_boxVao.bind();
+  m_boxVbo.create();
+  m_boxVbo.bind();
+  m_boxVbo.allocate(cube.data(), static_cast<int>(cube.size() * sizeof(float)));
+  m_gl.glEnableVertexAttribArray(0);
+  m_gl.glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  m_gl.glEnableVertexAttribArray(1);
+  m_gl.glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                             reinterpret_cast<void*>(3 * sizeof(float)));
+  m_boxVao.release();
+  m_lineVao.create();
+  m_lineVao.bind();
+  m_lineVbo.create();
+  m_lineVbo.setUsagePattern(QOpenGLBuffer::StreamDraw);
+  m_lineVbo.bind();
+  m_gl.glEnableVertexAttribArray(0);
+  m_gl.glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+  m_lineVao.release();
+  m_ready = true;
+  return true;
+}
+
+void SceneRenderer::release() {
+  m_boxVbo.destroy();
+  m_lineVbo.destroy();
+  m_boxVao.destroy();
+  m_lineVao.destroy();
+  m_program.reset();
+  m_ready = false;
+}
+
+void SceneRenderer::drawBox(const QMatrix4x4& viewProj, const QMatrix4x4& model, const QColor& color, bool lit) {
+  m_program->setUniformValue("uViewProj", viewProj);
+  m_program->setUniformValue("uModel", model);
+  m_program->setUniformValue("uNormalMatrix", model.normalMatrix());
+  m_program->setUniformValue("uColor", color);
+  m_program->setUniformValue("uLit", lit ? 1 : 0);
+  m_boxVao.bind();
+  m_gl.glDrawArrays(GL_TRIANGLES, 0, 36);
+  m_boxVao.release();
+}
+
+void SceneRenderer::drawLines(const QMatrix4x4& viewProj, const std::vector<float>& xyz, const QColor& color,
+                              unsigned mode) {
+  if (xyz.size() < 6) return;
+  m_program->setUniformValue("uViewProj", viewProj);
+  m_program->setUniformValue("uModel", QMatrix4x4());
+  m_program->setUniformValue("uColor", color);
+  m_program->setUniformValue("uLit", 0);
+  m_lineVao.bind();
+  m_lineVbo.bind();
+  m_lineVbo.allocate(xyz.data(), static_cast<int>(xyz.size() * sizeof(float)));
+  m_gl.glDrawArrays(mode, 0, static_cast<int>(xyz.size() / 3));
+  m_lineVao.release();
+}
+
+void SceneRenderer::drawGround(const QMatrix4x4& viewProj, double centreX, double centreZ) {
+  // The ground plane, then a grid: lines every 0.25 m, every metre darker, around the view.
+  drawBox(viewProj, groundBox(centreX, centreZ, 400.0, 400.0, -0.0005), kGround, true);
+  constexpr int kHalf = 16;  // m of grid each way
+  const double x0 = std::floor(centreX) - kHalf, z0 = std::floor(centreZ) - kHalf;
+  std::vector<float> minor, major;
+  for (int i = 0; i <= 8 * kHalf; ++i) {
+    const double offset = 0.25 * i;
+    std::vector<float>& out = i % 4 == 0 ? major : minor;
+    const float x = static_cast<float>(x0 + offset), z = static_cast<float>(z0 + offset);
+    const float lo = static_cast<float>(z0), hiZ = static_cast<float>(z0 + 2 * kHalf);
+    const float loX = static_cast<float>(x0), hiX = static_cast<float>(x0 + 2 * kHalf);
+    out.insert(out.end(), {x, 0.002f, lo, x, 0.002f, hiZ});
+    out.insert(out.end(), {loX, 0.002f, z, hiX, 0.002f, z});
+  }
+  drawLines(viewProj, minor, kGridMinor, GL_LINES);
+  drawLines(viewProj, major, kGridMajor, GL_LINES);
+}
+
+void SceneRenderer::render(const SceneView& view, const OrbitCamera& camera, const QSize& pixels) {
+  // Whatever state others left (QPainter, Qt's compositor), clear everything this frame needs.
+  m_gl.glViewport(0, 0, pixels.width(), pixels.height());
+  m_gl.glDisable(GL_SCISSOR_TEST);
+  m_gl.glDisable(GL_STENCIL_TEST);
+  m_gl.glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  m_gl.glDepthMask(GL_TRUE);
+  m_gl.glClearColor(0.80f, 0.86f, 0.92f, 1.0f);
+  m_gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (!m_ready) return;
+  m_gl.glEnable(GL_DEPTH_TEST);
+  m_gl.glDepthFunc(GL_LEQUAL);
+  m_gl.glDisable(GL_CULL_FACE);
+  m_gl.glEnable(GL_BLEND);
+  m_gl.glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  m_program->bind();
+  m_program->setUniformValue("uLightDir", QVector3D(0.35f, 1.0f, 0.55f).normalized());
+  const QMatrix4x4 viewProj =
+      camera.projectionMatrix(static_cast<float>(pixels.width()) / std::max(1, pixels.height())) * camera.viewMatrix();
+
+  // Ground, grid, start line and the walking direction (an arrow beside the start, pointing +x).
+  drawGround(viewProj, camera.target().x(), camera.target().z());
+  const double side = halfWidth(view) + 0.25;
+  drawBox(viewProj, groundBox(0.0, 0.0, 0.025, 2.0 * side + 0.5, 0.003), kStart, false);
+  const auto arrow = [&](double tipX, double z, double length) {
+    drawBox(viewProj, groundBox(tipX - 0.5 * length, z, length, 0.03, 0.003), kArrow, false);
+    // The head: two bars meeting at the tip (a yaw of θ turns +x towards −z).
+    drawBox(viewProj, groundBox(tipX - 0.055, z - 0.035, 0.14, 0.03, 0.0031, -35.0), kArrow, false);
+    drawBox(viewProj, groundBox(tipX - 0.055, z + 0.035, 0.14, 0.03, 0.0031, 35.0), kArrow, false);
+  };
+  arrow(-0.12, side, 0.40);
+
+  if (view.frame && view.parts) {
+    const SceneFrame& f = *view.frame;
+    const std::size_t n = std::min(view.parts->size(), f.parts.size());
+    // The distance walked: a line across the track at the body's x.
+    if (view.showDistance && n > 0)
+      drawBox(viewProj, groundBox(f.parts[0].p_W[0], f.parts[0].p_W[2], 0.02, 2.0 * side, 0.0035), kDistance,
+              false);
+    // The walking direction, on the ground just ahead of the body.
+    if (n > 0) arrow(f.parts[0].p_W[0] + 0.5 * (*view.parts)[0].size[0] + 0.30, f.parts[0].p_W[2], 0.22);
+    // Foot trails, then contact markers on the ground.
+    if (view.showTrails && view.trails)
+      for (std::size_t leg = 0; leg < view.trails->size(); ++leg) {
+        std::vector<float> xyz;
+        for (const auto& p : (*view.trails)[leg])
+          xyz.insert(xyz.end(), {static_cast<float>(p[0]), static_cast<float>(std::max(p[1], 0.004)),
+                                 static_cast<float>(p[2])});
+        drawLines(viewProj, xyz, kTrails[leg % std::size(kTrails)], GL_LINE_STRIP);
+      }
+    if (view.showContacts)
+      for (std::size_t leg = 0; leg < f.touching.size() && leg < f.p_WEndpoint.size(); ++leg)
+        if (f.touching[leg]) {
+          const auto& p = f.p_WEndpoint[leg];
+          drawBox(viewProj, groundBox(p[0], p[2], 0.09, 0.09, 0.004, 45.0), kContact, false);
+        }
+    // Soft shadows: every part flattened straight down onto the ground.
+    QMatrix4x4 flatten;
+    flatten.translate(0.0f, 0.0015f, 0.0f);
+    flatten.scale(1.0f, 0.0f, 1.0f);
+    m_gl.glDepthMask(GL_FALSE);
+    for (std::size_t i = 0; i < n; ++i)
+      drawBox(viewProj, flatten * partMatrix(f.parts[i], (*view.parts)[i].size), QColor(0, 0, 0, 40), false);
+    m_gl.glDepthMask(GL_TRUE);
+    // The robot.
+    for (std::size_t i = 0; i < n; ++i) {
+      const RobotPart& part = (*view.parts)[i];
+      drawBox(viewProj, partMatrix(f.parts[i], part.size),
+              static_cast<int>(i) == view.hoveredPart ? kHover : partColor(part.kind), true);
+    }
+  }
+  m_program->release();
+  m_gl.glDisable(GL_BLEND);
+  m_gl.glDisable(GL_DEPTH_TEST);
+}
+
+void SceneRenderer::paintLabels(QPainter& painter, const SceneView& view, const OrbitCamera& camera,
+                                const QSize& size) {
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.setRenderHint(QPainter::TextAntialiasing);
+  QFont font = painter.font();
+  font.setPixelSize(std::max(11, size.height() / 45));
+  painter.setFont(font);
+  const double side = halfWidth(view) + 0.4;
+  auto label = [&](const QVector3D& p, const QString& text, const QColor& color) {
+    bool inFront = false;
+    const QPointF at = camera.project(p, size, &inFront);
+    if (!inFront || !QRectF(QPointF(0, 0), QSizeF(size)).contains(at)) return;
+    const QRectF box = painter.fontMetrics().boundingRect(text).adjusted(-3, -1, 3, 1).translated(at.toPoint());
+    painter.fillRect(box.translated(-box.width() / 2, 0), QColor(255, 255, 255, 170));
+    painter.setPen(color);
+    painter.drawText(box.translated(-box.width() / 2, 0), Qt::AlignCenter, text);
+  };
+  // Metre marks along the track, on the near side.
+  const int x0 = static_cast<int>(std::floor(camera.target().x())) - 12;
+  for (int x = x0; x <= x0 + 24; ++x)
+    if (x != 0) label(QVector3D(static_cast<float>(x), 0, static_cast<float>(side)), QStringLiteral("%1 m").arg(x), QColor(60, 66, 58));
+  label(QVector3D(0, 0, static_cast<float>(side)), QStringLiteral("start → x"), kStart.darker(140));
+  if (view.showDistance && view.frame && !view.frame->parts.empty()) {
+    const auto& p = view.frame->parts.front().p_W;
+    label(QVector3D(static_cast<float>(p[0]), 0, static_cast<float>(-side)),
+          QStringLiteral("D %1 m").arg(view.frame->figures.distance, 0, 'f', 2), QColor(150, 100, 0));
+  }
+  // The readout.
+  if (!view.hud.isEmpty()) {
+    const int lineHeight = painter.fontMetrics().height();
+    int width = 0;
+    for (const QString& line : view.hud) width = std::max(width, painter.fontMetrics().horizontalAdvance(line));
+    const QRect box(8, 8, std::min(size.width() - 16, width + 16), lineHeight * static_cast<int>(view.hud.size()) + 10);
+    painter.fillRect(box, QColor(20, 28, 36, 170));
+    painter.setPen(QColor(235, 240, 245));
+    for (int i = 0; i < view.hud.size(); ++i)
+      painter.drawText(QPoint(box.left() + 8, box.top() + 5 + painter.fontMetrics().ascent() + i * lineHeight), view.hud[i]);
+  }
+}
+
+}  // namespace leggen::ui

@@ -1,0 +1,82 @@
+// Draws a robot scene with OpenGL 3.3 core (Mesa's llvmpipe offers it): the parts as shaded boxes
+// with soft shadows, the ground with a grid and metre marks, the start line, the walking direction,
+// the distance walked, contact markers and foot trails. Shared by the window's viewport
+// (QOpenGLWidget) and the offscreen video renderer, so frames look the same in both.
+//
+// Thread and context rules: every call needs the OpenGL context that initialize() ran in to be
+// current; release() frees the GPU objects (call it with the context current, before the context
+// goes away).
+#pragma once
+
+#include <QColor>
+#include <QOpenGLBuffer>
+#include <QOpenGLExtraFunctions>
+#include <QOpenGLShaderProgram>
+#include <QOpenGLVertexArrayObject>
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "viewport/camera.h"
+#include "viewport/scene_frame.h"
+
+class QPainter;
+
+namespace leggen::ui {
+
+/// Everything one picture shows.
+struct SceneView {
+  const std::vector<RobotPart>* parts = nullptr;
+  const SceneFrame* frame = nullptr;
+  /// Per leg: endpoint positions of the recent past, oldest first (m); empty for none.
+  const std::vector<std::vector<std::array<double, 3>>>* trails = nullptr;
+  bool showContacts = true;
+  bool showTrails = true;
+  bool showDistance = true;  ///< the distance line and its label (off in the design preview)
+  int hoveredPart = -1;      ///< drawn highlighted
+  QStringList hud;           ///< lines of text drawn in the top left corner (readout)
+};
+
+/// The colours of the parts (tests look for them in the picture).
+QColor partColor(PartKind kind);
+
+class SceneRenderer {
+ public:
+  SceneRenderer() = default;
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  /// Compiles the shaders and builds the buffers. Returns false (with the reason in error())
+  /// when the context cannot run them.
+  bool initialize();
+  bool initialized() const { return m_ready; }
+  QString error() const { return m_error; }
+  void release();
+
+  /// Draws `view` into the currently bound framebuffer of `pixels` size.
+  void render(const SceneView& view, const OrbitCamera& camera, const QSize& pixels);
+  /// Draws the labels (metre marks, start, distance walked) with `painter` over a picture of
+  /// `size` logical pixels rendered with `camera`.
+  static void paintLabels(QPainter& painter, const SceneView& view, const OrbitCamera& camera,
+                          const QSize& size);
+
+ private:
+  void drawBox(const QMatrix4x4& viewProj, const QMatrix4x4& model, const QColor& color, bool lit);
+  void drawLines(const QMatrix4x4& viewProj, const std::vector<float>& xyz, const QColor& color,
+                 unsigned mode);
+  void drawGround(const QMatrix4x4& viewProj, double centreX, double centreZ);
+
+  QOpenGLExtraFunctions m_gl;
+  std::unique_ptr<QOpenGLShaderProgram> m_program;
+  QOpenGLVertexArrayObject m_boxVao, m_lineVao;
+  QOpenGLBuffer m_boxVbo{QOpenGLBuffer::VertexBuffer};
+  QOpenGLBuffer m_lineVbo{QOpenGLBuffer::VertexBuffer};
+  bool m_ready = false;
+  QString m_error;
+};
+
+}  // namespace leggen::ui

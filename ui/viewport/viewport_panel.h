@@ -1,0 +1,81 @@
+// The centre of the workbench: the 3D viewport with its replay bar. Two modes:
+//  - design: the robot being edited, at its rest pose, redrawn on every edit (showDesign);
+//  - replay: a genome re-walked (on a worker thread, so the window never waits) and played.
+// Without OpenGL (the offscreen platform, or no context) a message takes the viewport's place and
+// everything else still works: replays are walked and the readout runs.
+#pragma once
+
+#include <QFutureWatcher>
+#include <QWidget>
+
+#include <memory>
+#include <optional>
+
+#include "leggen/robot_spec.h"
+#include "viewport/replay_player.h"
+#include "viewport/replay_recording.h"
+
+class QLabel;
+
+namespace leggen::ui {
+
+class ReplayBar;
+class ViewportWidget;
+
+class ViewportPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  /// `allowOpenGl` false forces the message (tests); otherwise OpenGL is used when it works.
+  explicit ViewportPanel(QWidget* parent = nullptr, bool allowOpenGl = true);
+  ~ViewportPanel() override;
+
+  /// The GL viewport, or nullptr when OpenGL is not available (see message()).
+  ViewportWidget* viewport() { return m_viewport; }
+  QString message() const;
+  ReplayPlayer* player() { return &m_player; }
+  ReplayBar* bar() { return m_bar; }
+
+  /// Shows `spec` at rest (design mode). An invalid spec keeps the last valid shape on screen.
+  void showDesign(const RobotSpec& spec);
+  bool designMode() const { return !m_replaying; }
+
+  /// Re-walks `request` and plays it from the start (replay mode). A request made while one is
+  /// being walked replaces any waiting one; the newest wins.
+  void startReplay(ReplayRequest request);
+  /// Whether a replay is being walked now.
+  bool replayPending() const { return m_watcher.isRunning() || m_next.has_value(); }
+  /// Blocks until no replay is being walked (tests).
+  void waitForReplay();
+  /// The replay on screen, if any, and what it is.
+  const std::shared_ptr<const ReplayRecording>& recording() const { return m_player.recording(); }
+  const std::optional<ReplayRequest>& replayRequest() const { return m_shown; }
+  bool followChampion() const;
+
+ signals:
+  void replayStarted(const QString& label);
+  void replayFailed(const QString& message);
+  void championRequested();
+  void individualRequested(int generation, int index);
+
+ private:
+  void launchNext();
+  void replayWalked();
+  void showFrame();
+  void setDesignHud();
+
+  ReplayPlayer m_player;
+  ViewportWidget* m_viewport = nullptr;
+  QLabel* m_message = nullptr;
+  ReplayBar* m_bar = nullptr;
+  bool m_replaying = false;
+  std::vector<RobotPart> m_designParts;
+  QString m_designSummary;
+  QFutureWatcher<std::shared_ptr<ReplayRecording>> m_watcher;
+  std::optional<ReplayRequest> m_running;  // being walked
+  std::optional<ReplayRequest> m_next;     // waiting
+  std::optional<ReplayRequest> m_shown;    // on screen
+  QString m_lastError;
+};
+
+}  // namespace leggen::ui

@@ -1,0 +1,90 @@
+// The 3D viewport (QOpenGLWidget): draws a SceneView with SceneRenderer and lets the mouse move
+// the OrbitCamera — left drag orbits, right or middle drag (or Shift + left) pans, the wheel
+// zooms; hovering a part shows its name and size. The camera can follow the robot's body.
+//
+// Needs a real OpenGL context: under QT_QPA_PLATFORM=offscreen a shown QOpenGLWidget crashes, so
+// callers check openGlProblem() first and show a message instead (ViewportPanel does).
+#pragma once
+
+#include <QOpenGLWidget>
+#include <QStringList>
+
+#include "viewport/camera.h"
+#include "viewport/scene_renderer.h"
+
+namespace leggen::ui {
+
+class ViewportWidget : public QOpenGLWidget {
+  Q_OBJECT
+
+ public:
+  explicit ViewportWidget(QWidget* parent = nullptr);
+  ~ViewportWidget() override;
+
+  /// Why OpenGL 3.3 cannot be used in this process (empty: it can): the offscreen platform, or a
+  /// context that cannot be created. Checked once, then cached.
+  static QString openGlProblem();
+  /// The surface format asked for (3.3 core, depth, 4× multisampling).
+  static QSurfaceFormat surfaceFormat();
+
+  /// What to draw: the parts, their frame, the trails (per leg, oldest first), the readout.
+  void setRobot(std::vector<RobotPart> parts);
+  void setFrame(const SceneFrame& frame);
+  void setTrails(std::vector<std::vector<std::array<double, 3>>> trails);
+  void setHud(const QStringList& lines);
+  void setShowDistance(bool on);
+  void setShowContacts(bool on);
+  void setShowTrails(bool on);
+  bool showContacts() const { return m_view.showContacts; }
+  bool showTrails() const { return m_view.showTrails; }
+
+  OrbitCamera& camera() { return m_camera; }
+  const OrbitCamera& camera() const { return m_camera; }
+  /// Keeps the camera's target over the body (x and z) as the robot walks.
+  void setFollow(bool on);
+  bool follow() const { return m_follow; }
+  /// Back to the three-quarter view of the robot where it stands now.
+  void resetView();
+  void setPreset(OrbitCamera::Preset preset);
+
+  /// The scene as the renderer sees it (for the offscreen video renderer).
+  const SceneView& view() const { return m_view; }
+  /// Frames painted since the widget was made (to measure the frame rate).
+  qint64 framesPainted() const { return m_framesPainted; }
+  /// The renderer's problem, if initialising it failed (shaders).
+  QString renderError() const { return m_renderer.error(); }
+
+ signals:
+  void partHovered(const QString& description);
+
+ protected:
+  void initializeGL() override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void leaveEvent(QEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+
+ private:
+  void refresh();
+  void updateFollow();
+  void updateHover(const QPointF& pos);
+  float sceneSize() const;
+
+  SceneRenderer m_renderer;
+  OrbitCamera m_camera;
+  std::vector<RobotPart> m_parts;
+  SceneFrame m_frame;
+  std::vector<std::vector<std::array<double, 3>>> m_trails;
+  SceneView m_view;
+  bool m_follow = false;
+  QPoint m_lastMouse;
+  Qt::MouseButtons m_dragButtons;
+  bool m_panning = false;
+  qint64 m_framesPainted = 0;
+  QWidget* m_labels = nullptr;  // child widget drawing the labels (raster), on top of the GL view
+};
+
+}  // namespace leggen::ui
