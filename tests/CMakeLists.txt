@@ -25,3 +25,7 @@ endfunction()
 add_subdirectory(core)
 add_subdirectory(app)
 add_subdirectory(ui)
+# The MuJoCo yardstick's model (bench/mujoco), only where MuJoCo was found.
+if(TARGET leggen_mujoco_bench)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+leg_add_test(mujoco_model_test SOURCES mujoco_model_test.cpp LIBS leggen_mujoco_bench)
