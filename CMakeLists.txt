@@ -30,6 +30,13 @@ add_subdirectory(core)
 add_subdirectory(ui)
 add_subdirectory(app)
 
+# The MuJoCo yardstick of the benchmark (docs/benchmark.md), only where MuJoCo is installed
+# (Debian: libmujoco-dev, not in scripts/packages.txt; without it everything else builds as before).
+find_package(mujoco CONFIG QUIET)
+if(mujoco_FOUND)
+  add_subdirectory(bench/mujoco)
+endif()
+
 if(LEG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
