@@ -34,7 +34,8 @@ struct Options {
 const char* const kUsage =
     "usage: leggen-mujoco-bench [--robot FILE ...] [--genomes N] [--walk-time S] [--repeats N]\n"
     "                           [--dt S] [--kv KV] [--euler] [--bounded-servo]\n"
-    "                           [--accuracy-time S] [--no-accuracy] [--json]\n"
+    "                           [--impratio R] [--elliptic] [--accuracy-time S] [--no-accuracy]\n"
+    "                           [--json]\n"
     "For each robot (default: the four in robots/) and N random Angles genomes (seeds 1..N,\n"
     "default 3), plus the hand-written tripod trot on the hexapods: CPU seconds of our ODE walk,\n"
     "of the bare ODE loop replaying its motor commands, and of MuJoCo replaying the same commands\n"
@@ -44,7 +45,7 @@ const char* const kUsage =
     "MuJoCo: --dt (default 0.01); velocity actuator gain --kv (default 100 N m s/rad), clamped\n"
     "to the maximum torque; implicit integrator (--euler: MuJoCo's default Euler); solver,\n"
     "contacts and the rest MuJoCo's defaults. --bounded-servo: the step-wise bounded servo tried\n"
-    "instead (see mujoco_walk.h).\n"
+    "instead (see mujoco_walk.h). For diagnosis only: --impratio R, --elliptic (friction cone).\n"
     "Run it on free cores.\n";
 
 Options parseOptions(int argc, char** argv) {
@@ -66,6 +67,8 @@ Options parseOptions(int argc, char** argv) {
     else if (a == "--kv") o.mujoco.kv = std::stod(value());
     else if (a == "--bounded-servo") o.mujoco.motor = MotorModel::Bounded;
     else if (a == "--euler") o.mujoco.implicit = false;
+    else if (a == "--impratio") o.mujoco.impratio = std::stod(value());
+    else if (a == "--elliptic") o.mujoco.ellipticCone = true;
     else if (a == "--accuracy-time") o.accuracyTime = std::stod(value());
     else if (a == "--no-accuracy") o.accuracy = false;
     else if (a == "--json") o.json = true;
@@ -223,6 +226,8 @@ int run(const Options& o) {
   out["mujoco"] = {{"dt", o.mujoco.timeStep}, {"kv", o.mujoco.kv},
                    {"integrator", o.mujoco.implicit ? "implicit" : "Euler"},
                    {"motor", o.mujoco.motor == MotorModel::Bounded ? "bounded" : "clamped"},
+                   {"impratio", o.mujoco.impratio},
+                   {"cone", o.mujoco.ellipticCone ? "elliptic" : "pyramidal"},
                    {"solver", "Newton (MuJoCo default)"}};
   out["walk_time"] = o.walkTime;
   out["repeats"] = o.repeats;

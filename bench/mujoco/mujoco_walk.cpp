@@ -43,7 +43,8 @@ std::string mujocoModelXml(const RobotModel& model, const Params& params,
     << "  <compiler angle=\"radian\" inertiafromgeom=\"true\"/>\n"
     << "  <option timestep=\"" << num(settings.timeStep) << "\" gravity=\""
     << vec(0.0, -params.physics.gravity, 0.0) << "\" integrator=\""
-    << (settings.implicit ? "implicit" : "Euler") << "\"/>\n"
+    << (settings.implicit ? "implicit" : "Euler") << "\" impratio=\"" << num(settings.impratio)
+    << "\" cone=\"" << (settings.ellipticCone ? "elliptic" : "pyramidal") << "\"/>\n"
     // Parts touch the ground only: contype 1 / conaffinity 0 on the robot, the reverse on the
     // ground. MuJoCo's default friction triple with the spec's sliding coefficient.
     << "  <default>\n"

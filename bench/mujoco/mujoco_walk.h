@@ -50,6 +50,10 @@ struct MujocoSettings {
   double kv = 100.0;       ///< velocity servo gain, N·m·s/rad
   bool implicit = true;    ///< integrator "implicit" (else MuJoCo's default, Euler: unstable here)
   MotorModel motor = MotorModel::Clamped;
+  /// For diagnosis only (the yardstick keeps MuJoCo's defaults, 1 and pyramidal): MuJoCo's
+  /// friction-to-normal impedance ratio and an elliptic friction cone.
+  double impratio = 1.0;
+  bool ellipticCone = false;
 };
 
 /// The MJCF text of `model` under `params` (gravity, friction from the spec) and `settings`.
