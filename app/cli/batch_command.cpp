@@ -52,8 +52,10 @@ int batchCommand(const Args& rawArgs) {
                workers, workers == 1 ? "" : "s", dir.c_str());
   ProgressDisplay display(budget, 0);
   long walksBeforeRun = 0, runWalks = 0;
+  bool skipped = false;  // the current run was finished before
   BatchProgress progress;
   progress.onRunStart = [&](std::size_t i, const BatchRun& run, bool finished) {
+    skipped = finished;
     display.setLabel("run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) + " " +
                      run.label + " seed " + std::to_string(run.seed));
     if (finished) display.note("run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) +
@@ -70,7 +72,8 @@ int batchCommand(const Args& rawArgs) {
     display.setDone(walksBeforeRun);
     const std::string name = "run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) + " " +
                              run.label + " seed " + std::to_string(run.seed);
-    display.note(error.empty() ? name + ": done (" + run.dir + ")" : name + ": FAILED: " + error);
+    if (!skipped || !error.empty())
+      display.note(error.empty() ? name + ": done (" + run.dir + ")" : name + ": FAILED: " + error);
   };
   const int failed = runBatch(set, plan, dir, [&](const WalkSetupData& setup) {
     return std::unique_ptr<Evaluator>(new ProcessPoolEvaluator(setup, workerArgv(), workers));

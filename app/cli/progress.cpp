@@ -9,13 +9,15 @@ namespace leggen::cli {
 
 ProgressDisplay::ProgressDisplay(long totalWalks, long walksDone, std::FILE* out)
     : m_out(out), m_live(::isatty(::fileno(out)) != 0), m_total(totalWalks),
-      m_startDone(walksDone), m_done(walksDone), m_start(std::chrono::steady_clock::now()),
+      m_done(walksDone), m_start(std::chrono::steady_clock::now()),
       m_lastDraw(m_start) {}
 
 double ProgressDisplay::walksPerSecond() const {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
-  return seconds > 0 ? static_cast<double>(m_done - m_startDone) / seconds : 0.0;
+  // Only walks made here count: runs finished or half-done before (a resumed batch) would
+  // otherwise show thousands of walks per second.
+  return seconds > 0 ? static_cast<double>(m_walked) / seconds : 0.0;
 }
 
 std::string ProgressDisplay::eta(long walksDone) const {
@@ -32,6 +34,7 @@ std::string ProgressDisplay::eta(long walksDone) const {
 
 void ProgressDisplay::walk(int generation, std::size_t done, std::size_t total) {
   ++m_done;
+  ++m_walked;
   if (!m_live) return;
   const auto now = std::chrono::steady_clock::now();
   if (done < total && now - m_lastDraw < std::chrono::milliseconds(100)) return;

@@ -27,6 +27,7 @@ class ProgressDisplay {
   /// Prints a line of its own above the live line.
   void note(const std::string& text);
 
+  /// Walks made since the display started (walk() calls), per second of wall time.
   double walksPerSecond() const;
 
  private:
@@ -34,7 +35,8 @@ class ProgressDisplay {
 
   std::FILE* m_out;
   bool m_live;
-  long m_total, m_startDone, m_done;
+  long m_total, m_done;
+  long m_walked = 0;  // walks made since this display started
   double m_best = 0.0, m_mean = 0.0;
   bool m_haveStats = false;
   std::string m_label;
