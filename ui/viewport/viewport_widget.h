@@ -24,8 +24,12 @@ class ViewportWidget : public QOpenGLWidget {
   /// Why OpenGL 3.3 cannot be used in this process (empty: it can): the offscreen platform, or a
   /// context that cannot be created. Checked once, then cached.
   static QString openGlProblem();
-  /// The surface format asked for (3.3 core, depth, 4× multisampling).
-  static QSurfaceFormat surfaceFormat();
+  /// The surface format asked for: 3.3 core, depth, 4× multisampling (none in the window on a
+  /// software renderer, `interactive`; see the .cpp).
+  static QSurfaceFormat surfaceFormat(bool interactive = false);
+  /// The OpenGL renderer's name (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"); empty without OpenGL.
+  static QString openGlRenderer();
+  static bool softwareRenderer();
 
   /// What to draw: the parts, their frame, the trails (per leg, oldest first), the readout.
   void setRobot(std::vector<RobotPart> parts);

@@ -262,6 +262,21 @@ TEST(ViewportGlTest, FrameRateDuringALiveRun) {
   window.resize(1280, 800);
   window.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  // Baseline: the same window replaying the trot with no run going, for 4 s.
+  {
+    ViewportPanel* panel = window.viewportPanel();
+    panel->startReplay(championReplay(kTrot));
+    panel->waitForReplay();
+    panel->player()->setLoop(true);
+    const qint64 before = panel->viewport()->framesPainted();
+    QElapsedTimer idle;
+    idle.start();
+    QTest::qWait(4000);
+    std::printf("[ frame rate     ] viewport %.1f frames/s replaying with no run going (%dx%d pixels, %s, %d samples)\n",
+                static_cast<double>(panel->viewport()->framesPainted() - before) / (idle.elapsed() / 1000.0),
+                panel->viewport()->width(), panel->viewport()->height(),
+                qPrintable(ViewportWidget::openGlRenderer()), panel->viewport()->format().samples());
+  }
   Params params = defaultParams();
   params.optimizer.ga.population = 20;
   params.optimizer.ga.generations = 15;
