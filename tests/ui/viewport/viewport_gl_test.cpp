@@ -10,6 +10,7 @@
 #include <QFile>
 #include <QScreen>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -112,6 +113,16 @@ TEST(ViewportGlTest, BodyPixelsAppearWhereTheCameraProjectsTheBodyAndMoveWithIt)
   const QPointF p3 = w.camera().project(body, image.size());
   EXPECT_EQ(bodyPixelsAround(image, p3), 25) << "at " << p3.x() << ", " << p3.y();
   EXPECT_GT(w.framesPainted(), 0);
+
+  // Hovering the body names it with its size; the ground names nothing.
+  QString hovered;
+  QObject::connect(&w, &ViewportWidget::partHovered, [&](const QString& text) { hovered = text; });
+  QTest::mouseMove(&w, p3.toPoint());
+  EXPECT_EQ(hovered.toStdString(), "body: 0.450 \u00d7 0.150 \u00d7 0.250 m");  // robots/tetra_l3j.json
+  EXPECT_EQ(w.view().hoveredPart, 0);
+  QTest::mouseMove(&w, QPoint(240, 350));
+  EXPECT_EQ(hovered, QString());
+  EXPECT_EQ(w.view().hoveredPart, -1);
 }
 
 TEST(ViewportGlTest, OffscreenFramesShowTheBodyWhereTheCameraProjectsIt) {
@@ -228,6 +239,36 @@ TEST(ViewportGlTest, TheWindowPreviewsTheDesignReplaysRunsAndExports) {
   // Editing the robot goes back to the design preview.
   window.document()->replaceSpec(wider, "again");
   EXPECT_TRUE(panel->designMode());
+}
+
+// During a live run the replay follows the champion: when the run ends, the replay on screen is
+// the run's champion, re-walked to its recorded figures.
+TEST(ViewportGlTest, FollowTheChampionDuringALiveRun) {
+  QTemporaryDir runs;
+  MainWindow window;
+  window.setAskOnClose(false);
+  window.setRunsDirectory(runs.path());
+  window.controller()->setWorkerProgram(QStringLiteral(LEG_CLI_PATH));
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  Params params = defaultParams();
+  params.optimizer.ga.population = 6;
+  params.optimizer.ga.generations = 3;
+  params.walk.time = 2.0;
+  window.evolutionPanel()->setSettings(params, GaitMethod::Angles, GaitPattern::Trot, 3);
+  QSignalSpy ended(window.controller(), &EvolutionController::ended);
+  ViewportPanel* panel = window.viewportPanel();
+  ASSERT_TRUE(panel->followChampion());
+  ASSERT_TRUE(window.startRun()) << window.lastMessage().toStdString();
+  ASSERT_TRUE(ended.wait(60000));
+  QTest::qWait(50);  // the last generation's signal
+  panel->waitForReplay();
+  const ChampionFile champion = readChampionFile(window.currentRunDir().toStdString() + "/champion.json");
+  ASSERT_TRUE(panel->replayRequest().has_value());
+  EXPECT_EQ(panel->replayRequest()->generation, champion.generation);
+  EXPECT_EQ(panel->replayRequest()->index, static_cast<int>(champion.index));
+  ASSERT_TRUE(panel->recording());
+  EXPECT_TRUE(panel->recording()->matchesRecorded);
 }
 
 // The README's screenshot: the window replaying the paper-budget trot, 8 s into the walk.
