@@ -308,6 +308,8 @@ void MainWindow::connectController() {
       const QSignalBlocker block(m_pause);
       m_pause->setChecked(false);
     }
+    // While walks run, the replay draws at most 15 frames/s so the walk workers keep the cores.
+    m_viewportPanel->player()->setFrameInterval(st == EvolutionController::State::Idle ? 15 : 66);
     updateActions();
   });
   connect(&m_controller, &EvolutionController::started, this, [this](const RunStatus& s) {

@@ -43,6 +43,10 @@ class ReplayPlayer : public QObject {
   void seek(double t);
   void setSpeed(double speed);  ///< clamped to [kMinSpeed, kMaxSpeed]
   void setLoop(bool loop);
+  /// Wall time between frames while playing, ms (default 15, about 66 frames/s at most; the
+  /// window asks for 33 while an evolution runs, so drawing leaves the cores to the walks).
+  void setFrameInterval(int ms) { m_timer.setInterval(ms); }
+  int frameInterval() const { return m_timer.interval(); }
   /// Moves the clock by `wallSeconds` × speed: at the end it stops, or with loop starts again.
   void advance(double wallSeconds);
 

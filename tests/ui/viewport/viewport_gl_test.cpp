@@ -4,6 +4,7 @@
 // and exports from the window. With LEGGEN_SCREENSHOT_DIR set it writes the README screenshot;
 // with LEGGEN_MEASURE_FPS set it measures the viewport's frame rate during a live run.
 #include <QApplication>
+#include <QCheckBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
@@ -24,6 +25,7 @@
 #include "app/charts_panel.h"
 #include "app/evolution_panel.h"
 #include "app/main_window.h"
+#include "viewport/replay_bar.h"
 #include "leggen/evolution_run.h"
 #include "leggen/champion_file.h"
 #include "leggen/genome_file.h"
@@ -323,24 +325,31 @@ TEST(ViewportGlTest, FrameRateDuringALiveRun) {
   params.optimizer.ga.generations = 15;
   params.walk.time = 20.0;
   window.evolutionPanel()->setSettings(params, GaitMethod::Angles, GaitPattern::Trot, 1);
-  ASSERT_TRUE(window.startRun()) << window.lastMessage().toStdString();
+  // LEGGEN_MEASURE_FPS=still: the same run with nothing replaying (to compare walks per second).
+  const bool still = qgetenv("LEGGEN_MEASURE_FPS") == "still";
   ViewportPanel* panel = window.viewportPanel();
   ViewportWidget* viewport = panel->viewport();
   panel->player()->setLoop(true);  // keep playing between new champions
+  panel->player()->pause();
+  panel->bar()->followChampionBox()->setChecked(!still);
   int replays = 0;
   QObject::connect(panel, &ViewportPanel::replayStarted, [&] { ++replays; });
-  // From the first champion's replay to the end of the run (or 60 s).
+  QElapsedTimer runClock;
+  runClock.start();
+  ASSERT_TRUE(window.startRun()) << window.lastMessage().toStdString();
+  // From the first champion's replay to the end of the run (or 90 s).
   QElapsedTimer clock;
   clock.start();
-  while (replays == 0 && clock.elapsed() < 60000) QTest::qWait(20);
+  while (!still && replays == 0 && clock.elapsed() < 60000) QTest::qWait(20);
   clock.restart();
   const qint64 before = viewport->framesPainted();
-  while (window.controller()->busy() && clock.elapsed() < 60000) QTest::qWait(100);
+  while (window.controller()->busy() && runClock.elapsed() < 90000) QTest::qWait(100);
   const double seconds = clock.elapsed() / 1000.0;
   const double fps = static_cast<double>(viewport->framesPainted() - before) / seconds;
+  const int walks = window.chartsPanel()->scatterPointCount();
   std::printf("[ frame rate     ] viewport %.1f frames/s over %.1f s of a live run (%d champion replays "
-              "followed, %zu walks recorded)\n",
-              fps, seconds, replays, static_cast<std::size_t>(window.chartsPanel()->scatterPointCount()));
+              "followed); the run: %d walks in %.1f s, %.2f walks/s\n",
+              fps, seconds, replays, walks, runClock.elapsed() / 1000.0, walks / (runClock.elapsed() / 1000.0));
   window.controller()->stopAndWait();
 }
 
