@@ -43,6 +43,22 @@ void main() {
 }
 )";
 
+const char* kOverlayVertexShader = R"(#version 330 core
+layout(location = 0) in vec2 aPos;
+out vec2 vUv;
+void main() {
+  vUv = vec2(0.5 * aPos.x + 0.5, 0.5 - 0.5 * aPos.y);  // image row 0 is the top
+  gl_Position = vec4(aPos, 0.0, 1.0);
+}
+)";
+
+const char* kOverlayFragmentShader = R"(#version 330 core
+in vec2 vUv;
+uniform sampler2D uImage;
+out vec4 fragColor;
+void main() { fragColor = texture(uImage, vUv); }
+)";
+
 // A unit cube centred at the origin: 6 faces × 2 triangles, position and normal per vertex.
 std::vector<float> cubeVertices() {
   std::vector<float> v;
@@ -140,11 +156,63 @@ bool SceneRenderer::initialize() {
   m_gl.glEnableVertexAttribArray(0);
   m_gl.glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
   m_lineVao.release();
+
+  // The overlay: a screen-filling quad textured with the labels.
+  m_overlayProgram = std::make_unique<QOpenGLShaderProgram>();
+  if (!m_overlayProgram->addShaderFromSourceCode(QOpenGLShader::Vertex, kOverlayVertexShader) ||
+      !m_overlayProgram->addShaderFromSourceCode(QOpenGLShader::Fragment, kOverlayFragmentShader) ||
+      !m_overlayProgram->link()) {
+    m_error = QStringLiteral("OpenGL 3.3 shaders do not compile here: %1").arg(m_overlayProgram->log());
+    return false;
+  }
+  const float quad[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
+  m_quadVao.create();
+  m_quadVao.bind();
+  m_quadVbo.create();
+  m_quadVbo.bind();
+  m_quadVbo.allocate(quad, sizeof quad);
+  m_gl.glEnableVertexAttribArray(0);
+  m_gl.glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  m_quadVao.release();
+  m_gl.glGenTextures(1, &m_overlayTexture);
+  m_gl.glBindTexture(GL_TEXTURE_2D, m_overlayTexture);
+  m_gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  m_gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  m_gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  m_gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  m_gl.glBindTexture(GL_TEXTURE_2D, 0);
   m_ready = true;
   return true;
 }
 
+void SceneRenderer::drawOverlay(const QImage& overlay) {
+  if (!m_ready || overlay.isNull()) return;
+  const QImage rgba = overlay.convertToFormat(QImage::Format_RGBA8888_Premultiplied);
+  m_gl.glViewport(0, 0, rgba.width(), rgba.height());
+  m_gl.glDisable(GL_DEPTH_TEST);
+  m_gl.glEnable(GL_BLEND);
+  m_gl.glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied alpha
+  m_gl.glActiveTexture(GL_TEXTURE0);
+  m_gl.glBindTexture(GL_TEXTURE_2D, m_overlayTexture);
+  m_gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  m_gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, rgba.width(), rgba.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                    rgba.constBits());
+  m_overlayProgram->bind();
+  m_overlayProgram->setUniformValue("uImage", 0);
+  m_quadVao.bind();
+  m_gl.glDrawArrays(GL_TRIANGLES, 0, 6);
+  m_quadVao.release();
+  m_overlayProgram->release();
+  m_gl.glBindTexture(GL_TEXTURE_2D, 0);
+  m_gl.glDisable(GL_BLEND);
+}
+
 void SceneRenderer::release() {
+  if (m_overlayTexture) m_gl.glDeleteTextures(1, &m_overlayTexture);
+  m_overlayTexture = 0;
+  m_quadVbo.destroy();
+  m_quadVao.destroy();
+  m_overlayProgram.reset();
   m_boxVbo.destroy();
   m_lineVbo.destroy();
   m_boxVao.destroy();
@@ -259,7 +327,7 @@ void SceneRenderer::render(const SceneView& view, const OrbitCamera& camera, con
     flatten.scale(1.0f, 0.0f, 1.0f);
     m_gl.glDepthMask(GL_FALSE);
     for (std::size_t i = 0; i < n; ++i)
-      drawBox(viewProj, flatten * partMatrix(f.parts[i], (*view.parts)[i].size), QColor(0, 0, 0, 40), false);
+      drawBox(viewProj, flatten * partMatrix(f.parts[i], (*view.parts)[i].size), QColor(0, 0, 0, 22), false);
     m_gl.glDepthMask(GL_TRUE);
     // The robot.
     for (std::size_t i = 0; i < n; ++i) {

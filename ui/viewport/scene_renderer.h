@@ -1,7 +1,7 @@
 // Draws a robot scene with OpenGL 3.3 core (Mesa's llvmpipe offers it): the parts as shaded boxes
 // with soft shadows, the ground with a grid and metre marks, the start line, the walking direction,
 // the distance walked, contact markers and foot trails. Shared by the window's viewport
-// (QOpenGLWidget) and the offscreen video renderer, so frames look the same in both.
+// (an OpenGL window) and the offscreen video renderer, so frames look the same in both.
 //
 // Thread and context rules: every call needs the OpenGL context that initialize() ran in to be
 // current; release() frees the GPU objects (call it with the context current, before the context
@@ -9,6 +9,7 @@
 #pragma once
 
 #include <QColor>
+#include <QImage>
 #include <QOpenGLBuffer>
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLShaderProgram>
@@ -59,6 +60,9 @@ class SceneRenderer {
 
   /// Draws `view` into the currently bound framebuffer of `pixels` size.
   void render(const SceneView& view, const OrbitCamera& camera, const QSize& pixels);
+  /// Blends `overlay` (premultiplied ARGB, the framebuffer's size) over the picture: the labels,
+  /// painted by the raster engine, on an OpenGL view.
+  void drawOverlay(const QImage& overlay);
   /// Draws the labels (metre marks, start, distance walked) with `painter` over a picture of
   /// `size` logical pixels rendered with `camera`.
   static void paintLabels(QPainter& painter, const SceneView& view, const OrbitCamera& camera,
@@ -72,6 +76,10 @@ class SceneRenderer {
 
   QOpenGLExtraFunctions m_gl;
   std::unique_ptr<QOpenGLShaderProgram> m_program;
+  std::unique_ptr<QOpenGLShaderProgram> m_overlayProgram;
+  QOpenGLVertexArrayObject m_quadVao;
+  QOpenGLBuffer m_quadVbo{QOpenGLBuffer::VertexBuffer};
+  unsigned m_overlayTexture = 0;
   QOpenGLVertexArrayObject m_boxVao, m_lineVao;
   QOpenGLBuffer m_boxVbo{QOpenGLBuffer::VertexBuffer};
   QOpenGLBuffer m_lineVbo{QOpenGLBuffer::VertexBuffer};

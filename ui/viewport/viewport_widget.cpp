@@ -3,6 +3,8 @@
 #include <QGuiApplication>
 #include <QMouseEvent>
 #include <QOffscreenSurface>
+#include <QOpenGLWindow>
+#include <QVBoxLayout>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QPainter>
@@ -13,53 +15,70 @@
 #include <cmath>
 
 namespace leggen::ui {
-namespace {
 
-// The labels and readout, painted with the raster engine in a transparent child widget that Qt
-// composes over the OpenGL picture (mixing QPainter into the 3.3 core context is fragile).
-class LabelOverlay : public QWidget {
+// The OpenGL window inside the viewport: it draws and forwards the mouse to its ViewportWidget.
+class ViewportGlWindow : public QOpenGLWindow {
  public:
-  LabelOverlay(ViewportWidget* viewport) : QWidget(viewport), m_viewport(viewport) {
-    setAttribute(Qt::WA_TransparentForMouseEvents);
-    setAttribute(Qt::WA_NoSystemBackground);
-    setAttribute(Qt::WA_TranslucentBackground);
+  explicit ViewportGlWindow(ViewportWidget* owner) : m_owner(owner) {
+    setFormat(ViewportWidget::surfaceFormat(true));
   }
 
  protected:
-  void paintEvent(QPaintEvent*) override {
-    QPainter painter(this);
-    if (!m_viewport->renderError().isEmpty()) {
-      painter.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, m_viewport->renderError());
-      return;
-    }
-    SceneRenderer::paintLabels(painter, m_viewport->view(), m_viewport->camera(), size());
+  void initializeGL() override { m_owner->initializeGl(); }
+  void paintGL() override {
+    m_owner->paintGl(QSize(static_cast<int>(width() * devicePixelRatio()), static_cast<int>(height() * devicePixelRatio())),
+                     devicePixelRatio());
+  }
+  void mousePressEvent(QMouseEvent* e) override { m_owner->mousePressed(e); }
+  void mouseMoveEvent(QMouseEvent* e) override { m_owner->mouseMoved(e); }
+  void mouseReleaseEvent(QMouseEvent*) override { m_owner->m_panning = false; }
+  void wheelEvent(QWheelEvent* e) override { m_owner->wheelTurned(e); }
+  bool event(QEvent* e) override {
+    if (e->type() == QEvent::Leave) m_owner->left();
+    return QOpenGLWindow::event(e);
   }
 
  private:
-  ViewportWidget* m_viewport;
+  ViewportWidget* m_owner;
 };
 
-}  // namespace
-
-ViewportWidget::ViewportWidget(QWidget* parent) : QOpenGLWidget(parent) {
+ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent) {
   setObjectName("viewport");
-  setFormat(surfaceFormat(true));
-  setMouseTracking(true);
   setMinimumSize(240, 200);
-  setFocusPolicy(Qt::StrongFocus);
   m_view.parts = &m_parts;
   m_view.frame = &m_frame;
   m_view.trails = &m_trails;
-  m_labels = new LabelOverlay(this);
+  m_window = new ViewportGlWindow(this);
+  QWidget* container = QWidget::createWindowContainer(m_window, this);
+  container->setFocusPolicy(Qt::StrongFocus);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(container);
 }
 
 ViewportWidget::~ViewportWidget() {
-  if (m_renderer.initialized() && context()) {
-    makeCurrent();
+  if (m_renderer.initialized() && m_window->context()) {
+    m_window->makeCurrent();
     m_renderer.release();
-    doneCurrent();
+    m_window->doneCurrent();
   }
 }
+
+QString ViewportWidget::renderError() const { return m_renderer.error(); }
+
+QImage ViewportWidget::grabFramebuffer() {
+  // Draw the current state into the back buffer now, then read it (QOpenGLWindow's grab reads
+  // what is there without drawing).
+  if (!m_window->isExposed() || !m_window->context()) return m_window->grabFramebuffer();
+  m_window->makeCurrent();
+  const qreal dpr = m_window->devicePixelRatio();
+  paintGl(QSize(static_cast<int>(m_window->width() * dpr), static_cast<int>(m_window->height() * dpr)), dpr);
+  return m_window->grabFramebuffer();
+}
+
+QWindow* ViewportWidget::glWindow() { return m_window; }
+
+QSurfaceFormat ViewportWidget::format() const { return m_window->format(); }
 
 namespace {
 
@@ -198,34 +217,34 @@ void ViewportWidget::updateFollow() {
                                static_cast<float>(m_frame.parts[0].p_W[2])));
 }
 
-void ViewportWidget::refresh() {
-  update();
-  m_labels->update();
-}
+void ViewportWidget::refresh() { m_window->update(); }
 
-void ViewportWidget::initializeGL() {
+void ViewportWidget::initializeGl() {
   if (!m_renderer.initialize()) qWarning("viewport: %s", qPrintable(m_renderer.error()));
 }
 
-void ViewportWidget::paintGL() {
+void ViewportWidget::paintGl(const QSize& pixels, qreal dpr) {
   ++m_framesPainted;
-  const qreal dpr = devicePixelRatioF();
-  m_renderer.render(m_view, m_camera, QSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr)));
+  m_renderer.render(m_view, m_camera, pixels);
+  // The labels: painted by the raster engine into an image, blended over the picture.
+  QImage labels(pixels, QImage::Format_ARGB32_Premultiplied);
+  labels.setDevicePixelRatio(dpr);
+  labels.fill(Qt::transparent);
+  QPainter painter(&labels);
+  if (!m_renderer.initialized())
+    painter.drawText(QRect(QPoint(0, 0), m_window->size()), Qt::AlignCenter | Qt::TextWordWrap, m_renderer.error());
+  else SceneRenderer::paintLabels(painter, m_view, m_camera, m_window->size());
+  painter.end();
+  m_renderer.drawOverlay(labels);
 }
 
-void ViewportWidget::resizeEvent(QResizeEvent* event) {
-  QOpenGLWidget::resizeEvent(event);
-  m_labels->setGeometry(rect());
-}
-
-void ViewportWidget::mousePressEvent(QMouseEvent* event) {
+void ViewportWidget::mousePressed(QMouseEvent* event) {
   m_lastMouse = event->position().toPoint();
-  m_dragButtons = event->buttons();
   m_panning = event->button() == Qt::RightButton || event->button() == Qt::MiddleButton ||
               (event->modifiers() & Qt::ShiftModifier);
 }
 
-void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
+void ViewportWidget::mouseMoved(QMouseEvent* event) {
   const QPoint pos = event->position().toPoint();
   if (event->buttons() == Qt::NoButton) {
     updateHover(event->position());
@@ -233,22 +252,17 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
   }
   const QPoint d = pos - m_lastMouse;
   m_lastMouse = pos;
-  if (m_panning) m_camera.pan(static_cast<float>(d.x()), static_cast<float>(d.y()), size());
+  if (m_panning) m_camera.pan(static_cast<float>(d.x()), static_cast<float>(d.y()), m_window->size());
   else m_camera.orbit(static_cast<float>(d.x()), static_cast<float>(d.y()));
   refresh();
 }
 
-void ViewportWidget::mouseReleaseEvent(QMouseEvent*) {
-  m_dragButtons = Qt::NoButton;
-  m_panning = false;
-}
-
-void ViewportWidget::wheelEvent(QWheelEvent* event) {
+void ViewportWidget::wheelTurned(QWheelEvent* event) {
   m_camera.zoom(static_cast<float>(event->angleDelta().y()) / 120.0f);
   refresh();
 }
 
-void ViewportWidget::leaveEvent(QEvent*) {
+void ViewportWidget::left() {
   if (m_view.hoveredPart >= 0) {
     m_view.hoveredPart = -1;
     refresh();
@@ -256,14 +270,14 @@ void ViewportWidget::leaveEvent(QEvent*) {
 }
 
 void ViewportWidget::updateHover(const QPointF& pos) {
-  const Ray ray = m_camera.rayThrough(pos, size());
+  const Ray ray = m_camera.rayThrough(pos, m_window->size());
   const int part = pickPart(m_parts, m_frame.parts, {ray.origin.x(), ray.origin.y(), ray.origin.z()},
                             {ray.direction.x(), ray.direction.y(), ray.direction.z()});
   if (part == m_view.hoveredPart) return;
   m_view.hoveredPart = part;
   refresh();
   const QString text = part >= 0 ? QString::fromStdString(describePart(m_parts[part])) : QString();
-  if (part >= 0) QToolTip::showText(mapToGlobal(pos.toPoint()), text, this);
+  if (part >= 0) QToolTip::showText(m_window->mapToGlobal(pos.toPoint()), text, this);
   else QToolTip::hideText();
   emit partHovered(text);
 }

@@ -1,12 +1,18 @@
-// The 3D viewport (QOpenGLWidget): draws a SceneView with SceneRenderer and lets the mouse move
-// the OrbitCamera — left drag orbits, right or middle drag (or Shift + left) pans, the wheel
-// zooms; hovering a part shows its name and size. The camera can follow the robot's body.
+// The 3D viewport: draws a SceneView with SceneRenderer and lets the mouse move the OrbitCamera —
+// left drag orbits, right or middle drag (or Shift + left) pans, the wheel zooms; hovering a part
+// shows its name and size. The camera can follow the robot's body.
 //
-// Needs a real OpenGL context: under QT_QPA_PLATFORM=offscreen a shown QOpenGLWidget crashes, so
-// callers check openGlProblem() first and show a message instead (ViewportPanel does).
+// The OpenGL drawing happens in a QOpenGLWindow of its own inside this widget (a window
+// container), not in a QOpenGLWidget: a QOpenGLWidget makes Qt compose the whole main window with
+// OpenGL on every frame, which on a software renderer (llvmpipe) cost the walk workers about a
+// third of their throughput during a live run (measured; see docs/viewport.md).
+//
+// Needs a real OpenGL context: under QT_QPA_PLATFORM=offscreen OpenGL windows crash, so callers
+// check openGlProblem() first and show a message instead (ViewportPanel does).
 #pragma once
 
-#include <QOpenGLWidget>
+#include <QImage>
+#include <QWidget>
 #include <QStringList>
 
 #include "viewport/camera.h"
@@ -14,7 +20,9 @@
 
 namespace leggen::ui {
 
-class ViewportWidget : public QOpenGLWidget {
+class ViewportGlWindow;
+
+class ViewportWidget : public QWidget {
   Q_OBJECT
 
  public:
@@ -56,22 +64,25 @@ class ViewportWidget : public QOpenGLWidget {
   /// Frames painted since the widget was made (to measure the frame rate).
   qint64 framesPainted() const { return m_framesPainted; }
   /// The renderer's problem, if initialising it failed (shaders).
-  QString renderError() const { return m_renderer.error(); }
+  QString renderError() const;
+  /// The picture of the current state, labels included (the OpenGL framebuffer); device pixels.
+  QImage grabFramebuffer();
+  /// The OpenGL window inside (mouse events for tests go there).
+  QWindow* glWindow();
+  /// The surface format the window got.
+  QSurfaceFormat format() const;
 
  signals:
   void partHovered(const QString& description);
 
- protected:
-  void initializeGL() override;
-  void paintGL() override;
-  void mousePressEvent(QMouseEvent* event) override;
-  void mouseMoveEvent(QMouseEvent* event) override;
-  void mouseReleaseEvent(QMouseEvent* event) override;
-  void wheelEvent(QWheelEvent* event) override;
-  void leaveEvent(QEvent* event) override;
-  void resizeEvent(QResizeEvent* event) override;
-
  private:
+  friend class ViewportGlWindow;
+  void initializeGl();
+  void paintGl(const QSize& pixels, qreal dpr);
+  void mousePressed(QMouseEvent* event);
+  void mouseMoved(QMouseEvent* event);
+  void wheelTurned(QWheelEvent* event);
+  void left();
   void refresh();
   void updateFollow();
   void updateHover(const QPointF& pos);
@@ -85,10 +96,9 @@ class ViewportWidget : public QOpenGLWidget {
   SceneView m_view;
   bool m_follow = false;
   QPoint m_lastMouse;
-  Qt::MouseButtons m_dragButtons;
   bool m_panning = false;
   qint64 m_framesPainted = 0;
-  QWidget* m_labels = nullptr;  // child widget drawing the labels (raster), on top of the GL view
+  ViewportGlWindow* m_window = nullptr;  // owned by the container
 };
 
 }  // namespace leggen::ui

@@ -119,10 +119,10 @@ TEST(ViewportGlTest, BodyPixelsAppearWhereTheCameraProjectsTheBodyAndMoveWithIt)
   // Hovering the body names it with its size; the ground names nothing.
   QString hovered;
   QObject::connect(&w, &ViewportWidget::partHovered, [&](const QString& text) { hovered = text; });
-  QTest::mouseMove(&w, p3.toPoint());
+  QTest::mouseMove(w.glWindow(), p3.toPoint());
   EXPECT_EQ(hovered.toStdString(), "body: 0.450 \u00d7 0.150 \u00d7 0.250 m");  // robots/tetra_l3j.json
   EXPECT_EQ(w.view().hoveredPart, 0);
-  QTest::mouseMove(&w, QPoint(240, 350));
+  QTest::mouseMove(w.glWindow(), QPoint(240, 350));
   EXPECT_EQ(hovered, QString());
   EXPECT_EQ(w.view().hoveredPart, -1);
 }
@@ -290,7 +290,10 @@ TEST(ViewportGlTest, Screenshot) {
   panel->player()->seek(8.0);
   panel->viewport()->setPreset(OrbitCamera::Preset::ThreeQuarter);
   QTest::qWait(200);
-  const QImage shot = panel->grab().toImage();
+  // The screen's pixels (the viewport is a native OpenGL window: QWidget::grab would miss it).
+  const QRect area(panel->mapTo(&window, QPoint(0, 0)), panel->size());
+  const QImage shot = window.screen()->grabWindow(window.winId()).toImage().copy(area);
+  ASSERT_EQ(shot.size(), panel->size());
   ASSERT_TRUE(shot.save(QDir(QString::fromLocal8Bit(out)).filePath("screenshot-viewport.png")));
 }
 
