@@ -33,6 +33,7 @@
 #include "app/robot_presets.h"
 #include "app/run_folder_reader.h"
 #include "app/runs_panel.h"
+#include "leggen/batch_report.h"
 #include "charts/chart_export.h"
 #include "leggen/atomic_file.h"
 #include "leggen/error.h"
@@ -166,6 +167,9 @@ void MainWindow::createDocks() {
   connect(m_runsPanel, &RunsPanel::runSelected, this, [this](const QString& dir) {
     if (!m_controller.busy()) showRunCharts(dir);
   });
+  connect(m_runsPanel, &RunsPanel::batchSelected, this, [this](const QString& dir) {
+    if (!m_controller.busy()) showBatch(dir);
+  });
   connect(m_runsPanel, &RunsPanel::resumeRequested, this, [this](const QString& dir) {
     if (m_controller.busy()) return;
     m_runDir = dir;
@@ -224,6 +228,17 @@ void MainWindow::createActions() {
   m_stop->setShortcuts({QKeySequence(Qt::Key_Escape), QKeySequence(Qt::SHIFT | Qt::Key_F5)});
   m_stop->setToolTip(tr("Stop: the run folder keeps every finished generation and can be resumed (Esc)"));
   connect(m_stop, &QAction::triggered, &m_controller, &EvolutionController::stop);
+  m_runBatch = new QAction(tr("Run &batch…"), this);
+  m_runBatch->setObjectName("runBatchAction");
+  m_runBatch->setToolTip(tr("Run every experiment × seed of an experiment-set file (as leggen-cli batch); "
+                            "choosing a batch folder that already exists continues it"));
+  connect(m_runBatch, &QAction::triggered, this, [this] {
+    const QString set = QFileDialog::getOpenFileName(this, tr("Experiment set"), QDir(m_runsDir).filePath("../experiments"),
+                                                     tr("Experiment sets (*.json)"));
+    if (set.isEmpty()) return;
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Batch folder (new or to continue)"), m_runsDir);
+    if (!dir.isEmpty()) startBatch(set, dir);
+  });
   m_evolutionPanel->setRunActions({m_start, m_pause, m_stop});
 }
 
@@ -270,6 +285,8 @@ void MainWindow::createMenus() {
   run->addAction(m_start);
   run->addAction(m_pause);
   run->addAction(m_stop);
+  run->addSeparator();
+  run->addAction(m_runBatch);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About LegGen Workbench"), this, [this] {
@@ -321,7 +338,10 @@ void MainWindow::connectController() {
     statusBar()->showMessage(tr("Evolving in %1").arg(s.dir));
   });
   connect(&m_controller, &EvolutionController::walkDone, this,
-          [this](int, int, int, qint64 used) { updateRunStatus(used, m_budget); });
+          [this](int, int, int, qint64 used, const WalkRecord& walk) {
+            updateRunStatus(used, m_budget);
+            m_chartsPanel->addWalk(walk);  // provisional until the generation's rows arrive
+          });
   connect(&m_controller, &EvolutionController::walksRecorded, m_chartsPanel, &ChartsPanel::addWalks);
   connect(&m_controller, &EvolutionController::generationFinished, this,
           [this](const GenerationStats& stats, const WalkRecord& champion) {
@@ -341,6 +361,7 @@ void MainWindow::connectController() {
                                          .arg(stats.mean, 0, 'f', 4));
           });
   connect(&m_controller, &EvolutionController::ended, this, [this](const RunStatus& s) {
+    m_chartsPanel->discardProvisionalWalks();  // a stopped generation was not recorded
     m_runsPanel->addRun(s.dir);
     m_etaLabel->clear();
     m_lastMessage = s.finished ? tr("Run finished: %1").arg(s.dir)
@@ -348,11 +369,27 @@ void MainWindow::connectController() {
                                      .arg(s.nextGeneration)
                                      .arg(s.dir);
     statusBar()->showMessage(m_lastMessage);
-    QSettings settings;
-    QStringList runs = settings.value("recent/runs").toStringList();
-    runs.removeAll(s.dir);
-    runs.prepend(s.dir);
-    settings.setValue("recent/runs", runs.mid(0, kMaxRecent));
+    addRecentRun(s.dir);
+  });
+  // Batches: each run gets fresh charts; at the end the batch's figures and its entry in Runs.
+  connect(&m_controller, &EvolutionController::batchRunStarted, this,
+          [this](int index, int runs, const QString& label, qint64 seed, const QString& dir, bool finished) {
+            const QString what = tr("Batch run %1 of %2: %3 seed %4").arg(index + 1).arg(runs).arg(label).arg(seed);
+            statusBar()->showMessage(finished ? what + tr(" (finished before, skipped)") : what);
+            if (finished) return;
+            m_runDir = m_chartsDir = dir;
+            m_followedGeneration = m_followedIndex = -1;
+            m_chartsPanel->clear(1, QStringLiteral("%1 seed %2").arg(label).arg(seed));
+          });
+  connect(&m_controller, &EvolutionController::batchEnded, this, [this](const BatchStatus& s) {
+    m_chartsPanel->discardProvisionalWalks();
+    m_etaLabel->clear();
+    m_runsPanel->addRun(s.dir);
+    showBatch(s.dir);
+    m_lastMessage = s.stopped ? tr("Batch stopped; start it again on the same folder to continue: %1").arg(s.dir)
+                              : tr("Batch finished: %1 (%2 runs, %3 failed)").arg(s.dir).arg(s.runs).arg(s.failed);
+    statusBar()->showMessage(m_lastMessage);
+    addRecentRun(s.dir);
   });
   connect(&m_controller, &EvolutionController::failed, this,
           [this](const QString& message) { showError(tr("The run failed"), message); });
@@ -431,6 +468,7 @@ void MainWindow::updateActions() {
   m_pause->setEnabled(busy && m_controller.state() != EvolutionController::State::Stopping);
   m_stop->setEnabled(busy && m_controller.state() != EvolutionController::State::Stopping);
   m_openRobot->setEnabled(!busy);
+  m_runBatch->setEnabled(!busy);
   m_robotPanel->setEnabled(!busy);
   m_evolutionPanel->setLocked(busy);
   m_runsPanel->setBusy(busy);
@@ -546,8 +584,40 @@ bool MainWindow::openRunFolder(const QString& dir) {
     return false;
   }
   QSettings().setValue("paths/runs", dir);
-  showRunCharts(QDir(dir).absolutePath());
+  if (RunsPanel::isBatchFolder(dir))
+    showBatch(QDir(dir).absolutePath());
+  else
+    showRunCharts(QDir(dir).absolutePath());
+  addRecentRun(QDir(dir).absolutePath());
   return true;
+}
+
+bool MainWindow::showBatch(const QString& dir) {
+  try {
+    m_chartsPanel->showBatch(readBatchReport(dir.toStdString()));
+    m_chartsDir.clear();  // no single run: nothing to replay from the charts
+    return true;
+  } catch (const std::exception& e) {
+    showError(tr("Cannot show the batch"), QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::startBatch(const QString& setFile, const QString& dir) {
+  if (m_controller.busy()) {
+    showError(tr("Cannot start"), tr("The batch cannot start: a run is already going"));
+    return false;
+  }
+  m_chartsPanel->clear(1, QString());
+  return m_controller.startBatch(setFile, dir, m_evolutionPanel->workers());
+}
+
+void MainWindow::addRecentRun(const QString& dir) {
+  QSettings settings;
+  QStringList runs = settings.value("recent/runs").toStringList();
+  runs.removeAll(dir);
+  runs.prepend(dir);
+  settings.setValue("recent/runs", runs.mid(0, kMaxRecent));
 }
 
 void MainWindow::showRunCharts(const QString& dir) {

@@ -58,7 +58,11 @@ class MainWindow : public QMainWindow {
   /// Starts a run of the current robot and settings; false (with the reason shown) if refused.
   bool startRun();
   bool openRobot(const QString& path);
+  /// Opens a run folder, or a batch folder (its F box plots and champions in the charts).
   bool openRunFolder(const QString& dir);
+  /// Runs (or continues) the experiment set `setFile` into the batch folder `dir` with the
+  /// Evolution panel's number of workers; false (with the reason shown) if refused.
+  bool startBatch(const QString& setFile, const QString& dir);
   void loadPreset(const QString& name);
 
   /// The run whose charts are shown (the current run, or one picked in the Runs panel).
@@ -93,6 +97,8 @@ class MainWindow : public QMainWindow {
   void addRecentRobot(const QString& path);
   void rebuildRecentMenu();
   void showRunCharts(const QString& dir);
+  bool showBatch(const QString& dir);
+  void addRecentRun(const QString& dir);
   void readSettings();
   void writeSettings() const;
   QString robotSource() const;
@@ -113,6 +119,7 @@ class MainWindow : public QMainWindow {
   QAction* m_start = nullptr;
   QAction* m_pause = nullptr;
   QAction* m_stop = nullptr;
+  QAction* m_runBatch = nullptr;
   QAction* m_quit = nullptr;
   QMenu* m_recentMenu = nullptr;
   QMenu* m_viewMenu = nullptr;

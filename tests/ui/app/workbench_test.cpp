@@ -209,6 +209,10 @@ TEST_F(WorkbenchTest, ATinyRunFillsTheChartsAndWritesTheSameFolderAsEvolutionRun
   QSignalSpy generations(m_window->controller(), &EvolutionController::generationFinished);
   QSignalSpy ended(m_window->controller(), &EvolutionController::ended);
   QSignalSpy walkDone(m_window->controller(), &EvolutionController::walkDone);
+  // Scatter points when each walk is reported (the window's own handler has run by then).
+  std::vector<int> pointsAtWalk;
+  QObject::connect(m_window->controller(), &EvolutionController::walkDone, m_window.get(),
+                   [&] { pointsAtWalk.push_back(m_window->chartsPanel()->scatterPointCount()); });
   QElapsedTimer clock;
   timer.start();
   clock.start();
@@ -227,6 +231,10 @@ TEST_F(WorkbenchTest, ATinyRunFillsTheChartsAndWritesTheSameFolderAsEvolutionRun
   EXPECT_GE(walks, 4);
   EXPECT_EQ(m_window->chartsPanel()->scatterPointCount(), walks);
   EXPECT_EQ(m_window->chartsPanel()->provisionalWalkCount(), 0);
+  // Every walk was plotted as it finished: the first walk's point was up before its generation
+  // was recorded, and each later walk added one.
+  ASSERT_EQ(pointsAtWalk.size(), static_cast<std::size_t>(walks));
+  for (std::size_t i = 0; i < pointsAtWalk.size(); ++i) EXPECT_EQ(pointsAtWalk[i], static_cast<int>(i) + 1);
   // Every walk was reported as it finished, with the figures recorded for it.
   ASSERT_EQ(walkDone.count(), walks);
   const std::vector<WalkRecord>& recorded = m_window->chartsPanel()->walks();
@@ -388,6 +396,30 @@ TEST(BatchInWorkbenchTest, ControllerBatchStoppedAndContinuedEqualsTheCliBatch) 
   EXPECT_THAT(failed.at(0).at(0).toString().toStdString(), ::testing::HasSubstr("missing.json"));
 }
 
+// A batch run from the window: Runs lists it with its runs, the charts show its F box plots and
+// champions; a new window opening the same folder shows the same.
+TEST_F(WorkbenchTest, ABatchFromTheWindowEndsInTheRunsPanelAndTheCharts) {
+  QTemporaryDir tmp;
+  const QString set = writeTinySet(tmp, 1);
+  const QString dir = tmp.filePath("batch");
+  QSignalSpy ended(m_window->controller(), &EvolutionController::batchEnded);
+  ASSERT_TRUE(m_window->startBatch(set, dir));
+  ASSERT_TRUE(ended.wait(120000)) << m_window->lastMessage().toStdString();
+  EXPECT_FALSE(ended.at(0).at(0).value<BatchStatus>().stopped);
+  EXPECT_TRUE(m_window->runsPanel()->runs().contains(dir));
+  EXPECT_EQ(m_window->runsPanel()->batchRuns(dir).size(), 4);
+  ASSERT_TRUE(m_window->chartsPanel()->showingBatch());
+  EXPECT_EQ(m_window->chartsPanel()->batchBoxCount(), 2);
+  EXPECT_EQ(m_window->chartsPanel()->batchChampionCount(), 4);
+  EXPECT_THAT(m_window->lastMessage().toStdString(), ::testing::HasSubstr("Batch finished"));
+
+  m_window = std::make_unique<MainWindow>();
+  m_window->setAskOnClose(false);
+  ASSERT_TRUE(m_window->openRunFolder(dir));
+  EXPECT_TRUE(m_window->chartsPanel()->showingBatch());
+  EXPECT_EQ(m_window->chartsPanel()->batchChampionCount(), 4);
+}
+
 TEST_F(WorkbenchTest, StopLeavesAResumableFolderThatEndsLikeAnUninterruptedRun) {
   setTinyRun(4, 3);
   QSignalSpy generations(m_window->controller(), &EvolutionController::generationFinished);
@@ -535,12 +567,9 @@ TEST_F(WorkbenchTest, ScreenshotDuringARun) {
   QTest::qWait(150);  // let the last walk signals arrive and the charts repaint
   const QImage image = m_window->grab().toImage();
   EXPECT_EQ(image.size(), QSize(1280, 800) * image.devicePixelRatio());
-  // The test never writes into the repository by itself: the README's screenshot is renewed with
-  // LEGGEN_SCREENSHOT_DIR=docs build/release/tests/ui/app/workbench_test --gtest_filter='*Screenshot*'
-  const QString dir = qEnvironmentVariableIsEmpty("LEGGEN_SCREENSHOT_DIR")
-                          ? QString::fromStdString(::testing::TempDir())
-                          : qEnvironmentVariable("LEGGEN_SCREENSHOT_DIR");
-  const QString path = dir + "/screenshot-workbench.png";
+  // Offscreen there is no OpenGL (the viewport shows its message): the README's screenshot, with
+  // the viewport, is made under Xvfb by tests/ui/viewport/viewport_gl_test.cpp.
+  const QString path = QString::fromStdString(::testing::TempDir()) + "/screenshot-workbench-offscreen.png";
   EXPECT_TRUE(image.save(path)) << path.toStdString();
   m_window->controller()->stop();
   EXPECT_TRUE(waitForIdle(30000));

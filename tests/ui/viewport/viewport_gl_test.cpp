@@ -297,6 +297,34 @@ TEST(ViewportGlTest, Screenshot) {
   ASSERT_TRUE(shot.save(QDir(QString::fromLocal8Bit(out)).filePath("screenshot-viewport.png")));
 }
 
+// The README's window screenshot: a tiny TetraL3J run at generation 8, the viewport following
+// its champion, at 1280 x 800.
+TEST(ViewportGlTest, WorkbenchScreenshot) {
+  const QByteArray out = qgetenv("LEGGEN_SCREENSHOT_DIR");
+  if (out.isEmpty()) GTEST_SKIP() << "set LEGGEN_SCREENSHOT_DIR to write docs/screenshot-workbench.png";
+  QTemporaryDir runs;
+  MainWindow window;
+  window.setAskOnClose(false);
+  window.setRunsDirectory(runs.path());
+  window.controller()->setWorkerProgram(QStringLiteral(LEG_CLI_PATH));
+  Params params = defaultParams();
+  params.optimizer.ga.population = 16;
+  params.optimizer.ga.generations = 12;
+  params.walk.time = 8.0;
+  window.evolutionPanel()->setSettings(params, GaitMethod::Angles, GaitPattern::Trot, 7);
+  window.resize(1280, 800);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  QSignalSpy generations(window.controller(), &EvolutionController::generationFinished);
+  ASSERT_TRUE(window.startRun()) << window.lastMessage().toStdString();
+  while (generations.count() < 8) ASSERT_TRUE(generations.wait(60000));
+  window.viewportPanel()->waitForReplay();
+  QTest::qWait(1500);  // the replay walks a little, the charts repaint
+  const QImage shot = window.screen()->grabWindow(window.winId()).toImage();
+  ASSERT_TRUE(shot.save(QDir(QString::fromLocal8Bit(out)).filePath("screenshot-workbench.png")));
+  window.controller()->stopAndWait();
+}
+
 // The viewport's frame rate while a live run evolves (printed, not asserted).
 TEST(ViewportGlTest, FrameRateDuringALiveRun) {
   if (qgetenv("LEGGEN_MEASURE_FPS").isEmpty()) GTEST_SKIP() << "set LEGGEN_MEASURE_FPS=1 to measure";
