@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "leggen/robot_model.h"
+#include "shell_run.h"
 #include "test_support.h"
 
 namespace leggen {
@@ -21,21 +22,10 @@ namespace {
 using ::testing::HasSubstr;
 using testing::repoPath;
 
-struct CliRun {
-  int status;
-  std::string output;  // stdout and stderr
-};
+using CliRun = testing::ShellRun;
 
 CliRun cli(const std::string& arguments) {
-  const std::string command = std::string(LEG_CLI_PATH) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  CliRun run{-1, ""};
-  if (!pipe) return run;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) run.output += buffer;
-  const int raw = pclose(pipe);
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return run;
+  return testing::runInShell(std::string(LEG_CLI_PATH) + " " + arguments);
 }
 
 TEST(CliTest, VersionAndHelp) {

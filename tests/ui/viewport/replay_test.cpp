@@ -13,6 +13,7 @@
 
 #include "leggen/evolution_run.h"
 #include "test_support.h"
+#include "tiny_run.h"
 #include "viewport/readout.h"
 #include "viewport/replay_bar.h"
 #include "viewport/replay_player.h"
@@ -135,24 +136,9 @@ TEST(ReplayRecordingTest, TrailsHoldTheRecentEndpointsOfEachLeg) {
   EXPECT_EQ(trails[2].front(), rec.frames[700].p_WEndpoint[2]);
 }
 
-// A tiny run folder: 4 individuals of TetraL3J, 2 s walks, the initial generation only.
+// A tiny run folder (tests/tiny_run.h).
 std::string tinyRun() {
-  static const std::string dir = [] {
-    const std::string d = ::testing::TempDir() + "/leggen_viewport_run";
-    std::filesystem::remove_all(d);
-    RunConfig c;
-    c.setup.robotSource = testing::repoPath("robots/tetra_l3j.json");
-    c.setup.robot = loadRobot(c.setup.robotSource).spec();
-    c.setup.params = defaultParams();
-    c.setup.params.optimizer.ga.population = 4;
-    c.setup.params.optimizer.ga.generations = 1;
-    c.setup.params.walk.time = 2.0;
-    c.seed = 11;
-    auto run = EvolutionRun::create(d, c);
-    SerialEvaluator evaluator(c.setup);
-    run->step(evaluator);
-    return d;
-  }();
+  static const std::string dir = testing::makeTinyRunFolder(::testing::TempDir() + "/leggen_viewport_run", 11);
   return dir;
 }
 

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <string>
 
+#include "shell_run.h"
 #include "test_support.h"
 
 namespace leggen::ui {
@@ -21,21 +22,11 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct CliRun {
-  int status = -1;
-  std::string output;
-};
+using CliRun = testing::ShellRun;
 
 // Runs `command` through the shell with DISPLAY unset (a headless machine).
 CliRun headless(const std::string& command) {
-  FILE* pipe = popen(("env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM " + command + " 2>&1").c_str(), "r");
-  CliRun run;
-  if (!pipe) return run;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) run.output += buffer;
-  const int raw = pclose(pipe);
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return run;
+  return testing::runInShell("env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM " + command);
 }
 
 const std::string kCli = LEG_CLI_PATH;

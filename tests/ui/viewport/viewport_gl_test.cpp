@@ -30,6 +30,7 @@
 #include "leggen/champion_file.h"
 #include "leggen/genome_file.h"
 #include "test_support.h"
+#include "tiny_run.h"
 #include "viewport/offscreen_renderer.h"
 #include "viewport/replay_source.h"
 #include "viewport/video_export.h"
@@ -162,22 +163,9 @@ TEST(ViewportGlTest, VideoFramesComeInTheRequestedNumberAndSize) {
   EXPECT_THAT(testing::inputErrorOf([&] { exportVideo(rec, "trot", s); }), HasSubstr("is not empty"));
 }
 
-// A tiny run folder: 4 individuals of TetraL3J, 2 s walks, the initial generation only.
+// A tiny run folder (tests/tiny_run.h).
 std::string tinyRun() {
-  const std::string d = ::testing::TempDir() + "/leggen_viewport_gl_run";
-  std::filesystem::remove_all(d);
-  RunConfig c;
-  c.setup.robotSource = testing::repoPath("robots/tetra_l3j.json");
-  c.setup.robot = loadRobot(c.setup.robotSource).spec();
-  c.setup.params = defaultParams();
-  c.setup.params.optimizer.ga.population = 4;
-  c.setup.params.optimizer.ga.generations = 1;
-  c.setup.params.walk.time = 2.0;
-  c.seed = 5;
-  auto run = EvolutionRun::create(d, c);
-  SerialEvaluator evaluator(c.setup);
-  run->step(evaluator);
-  return d;
+  return testing::makeTinyRunFolder(::testing::TempDir() + "/leggen_viewport_gl_run", 5);
 }
 
 TEST(ViewportGlTest, TheWindowPreviewsTheDesignReplaysRunsAndExports) {
