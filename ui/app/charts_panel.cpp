@@ -3,6 +3,7 @@
 #include <QCursor>
 #include <QFileInfo>
 #include <QSplitter>
+#include <QTimer>
 #include <QToolTip>
 #include <QVBoxLayout>
 #include <QtCharts/QAreaSeries>
@@ -16,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "charts/box_plot_chart.h"
 #include "charts/chart_style.h"
@@ -45,6 +47,10 @@ QString walkText(const WalkRecord& w) {
 }  // namespace
 
 ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
+  m_plotTimer = new QTimer(this);
+  m_plotTimer->setSingleShot(true);
+  m_plotTimer->setInterval(kWalkPlotIntervalMs);
+  connect(m_plotTimer, &QTimer::timeout, this, &ChartsPanel::plotProvisionalWalks);
   // Fitness per generation: the same series and colours as createFitnessChart.
   m_fitness = new QChart;
   m_genAxis = new QValueAxis;
@@ -158,7 +164,8 @@ void ChartsPanel::clear(int generations, const QString& title) {
   m_title = title;
   m_log.clear();
   m_walks.clear();
-  m_provisional = 0;
+  m_plotTimer->stop();
+  m_provisional = m_plotted = 0;
   m_champion.reset();
   for (QLineSeries* s : {m_best, m_mean, m_lower, m_upper}) s->clear();
   for (QScatterSeries* s : m_generationSeries) {
@@ -215,27 +222,60 @@ void ChartsPanel::addWalk(const WalkRecord& walk) {
   if (walk.generation < 0) return;
   m_walks.push_back(walk);
   ++m_provisional;
-  seriesForGeneration(walk.generation)->append(walk.distance, walk.instability);
+  if (!m_plotTimer->isActive()) m_plotTimer->start();
+}
+
+void ChartsPanel::plotProvisionalWalks() {
+  if (m_plotted == m_provisional) return;
+  // Provisional walks are one generation's: one append for the bunch.
+  QList<QPointF> points;
+  for (std::size_t i = m_walks.size() - (m_provisional - m_plotted); i < m_walks.size(); ++i)
+    points.append(QPointF(m_walks[i].distance, m_walks[i].instability));
+  seriesForGeneration(m_walks.back().generation)->append(points);
+  m_plotted = m_provisional;
   fitAxes();
 }
 
 void ChartsPanel::discardProvisionalWalks() {
-  // Provisional walks are the newest ones, one generation's, in the order they finished.
-  while (m_provisional > 0) {
+  // Provisional walks are the newest ones, one generation's, in the order they finished; the
+  // first m_plotted of them are the last points of their generation's series.
+  m_plotTimer->stop();
+  m_walks.resize(m_walks.size() - (m_provisional - m_plotted));
+  for (; m_plotted > 0; --m_plotted) {
     QScatterSeries* s = seriesForGeneration(m_walks.back().generation);
     s->removePoints(s->count() - 1, 1);
     m_walks.pop_back();
-    --m_provisional;
   }
+  m_provisional = 0;
 }
 
 void ChartsPanel::addWalks(const QVector<WalkRecord>& walks) {
+  // The usual case of a live run: the recorded rows are the provisional walks in row order, with
+  // the same figures. Then the points stay (drawing them again would cost the run walks/s) and
+  // only the list takes the rows' order.
+  const std::size_t first = m_walks.size() - static_cast<std::size_t>(m_provisional);
+  const bool same = m_provisional == walks.size() &&
+                    std::is_permutation(walks.begin(), walks.end(), m_walks.begin() + static_cast<std::ptrdiff_t>(first),
+                                        [](const WalkRecord& a, const WalkRecord& b) {
+                                          return a.generation == b.generation && a.index == b.index &&
+                                                 a.distance == b.distance && a.instability == b.instability;
+                                        });
+  if (same && m_provisional > 0) {
+    plotProvisionalWalks();
+    m_plotTimer->stop();
+    std::copy(walks.begin(), walks.end(), m_walks.begin() + static_cast<std::ptrdiff_t>(first));
+    m_provisional = m_plotted = 0;
+    return;
+  }
   discardProvisionalWalks();
+  // One append per generation's series: a point at a time would redraw for each.
+  std::map<int, QList<QPointF>> points;
   for (const WalkRecord& w : walks) {
     if (w.generation < 0) continue;
     m_walks.push_back(w);
-    seriesForGeneration(w.generation)->append(w.distance, w.instability);
+    points[w.generation].append(QPointF(w.distance, w.instability));
   }
+  for (const auto& [generation, list] : points) seriesForGeneration(generation)->append(list);
   // The champion star on top.
   m_scatter->removeSeries(m_championSeries);
   m_scatter->addSeries(m_championSeries);

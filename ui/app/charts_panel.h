@@ -19,6 +19,7 @@ class QLineSeries;
 class QScatterSeries;
 class QValueAxis;
 class QSplitter;
+class QTimer;
 
 namespace leggen {
 struct BatchReport;
@@ -36,9 +37,11 @@ class ChartsPanel : public QWidget {
   /// Empties both charts; `generations` (expected, for the colour ramp) and a title.
   void clear(int generations, const QString& title);
   void addGeneration(const GenerationStats& stats);
-  /// One walk as it finishes (live runs): plotted at once, provisionally, until addWalks brings
-  /// the generation's recorded rows, which replace the provisional points.
+  /// One walk as it finishes (live runs): a provisional point, until addWalks brings the
+  /// generation's recorded rows, which replace it. Provisional points are drawn in bunches, at
+  /// most every kWalkPlotIntervalMs: a redraw per walk cost a live run a fifth of its walks/s.
   void addWalk(const WalkRecord& walk);
+  static constexpr int kWalkPlotIntervalMs = 250;
   /// Walks as recorded in individuals.csv (a finished generation, or a run folder).
   void addWalks(const QVector<WalkRecord>& walks);
   /// Removes the provisional walks (a generation stopped before it was recorded).
@@ -100,7 +103,11 @@ class ChartsPanel : public QWidget {
   std::vector<GenerationStats> m_log;
   std::vector<WalkRecord> m_walks;
   std::optional<WalkRecord> m_champion;
+  void plotProvisionalWalks();
+
   int m_provisional = 0;  // the last walks of m_walks, not yet recorded
+  int m_plotted = 0;      // of those, the first ones already in the scatter
+  QTimer* m_plotTimer = nullptr;
   int m_expectedGenerations = 1;
   QString m_title;
 };

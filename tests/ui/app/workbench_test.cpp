@@ -209,10 +209,11 @@ TEST_F(WorkbenchTest, ATinyRunFillsTheChartsAndWritesTheSameFolderAsEvolutionRun
   QSignalSpy generations(m_window->controller(), &EvolutionController::generationFinished);
   QSignalSpy ended(m_window->controller(), &EvolutionController::ended);
   QSignalSpy walkDone(m_window->controller(), &EvolutionController::walkDone);
-  // Scatter points when each walk is reported (the window's own handler has run by then).
-  std::vector<int> pointsAtWalk;
-  QObject::connect(m_window->controller(), &EvolutionController::walkDone, m_window.get(),
-                   [&] { pointsAtWalk.push_back(m_window->chartsPanel()->scatterPointCount()); });
+  // Walks the charts hold when each walk is reported (the window's own handler has run by then).
+  std::vector<int> walksAtWalk;
+  QObject::connect(m_window->controller(), &EvolutionController::walkDone, m_window.get(), [&] {
+    walksAtWalk.push_back(static_cast<int>(m_window->chartsPanel()->walks().size()));
+  });
   QElapsedTimer clock;
   timer.start();
   clock.start();
@@ -231,10 +232,10 @@ TEST_F(WorkbenchTest, ATinyRunFillsTheChartsAndWritesTheSameFolderAsEvolutionRun
   EXPECT_GE(walks, 4);
   EXPECT_EQ(m_window->chartsPanel()->scatterPointCount(), walks);
   EXPECT_EQ(m_window->chartsPanel()->provisionalWalkCount(), 0);
-  // Every walk was plotted as it finished: the first walk's point was up before its generation
-  // was recorded, and each later walk added one.
-  ASSERT_EQ(pointsAtWalk.size(), static_cast<std::size_t>(walks));
-  for (std::size_t i = 0; i < pointsAtWalk.size(); ++i) EXPECT_EQ(pointsAtWalk[i], static_cast<int>(i) + 1);
+  // Every walk reached the charts as it finished: the first one before its generation was
+  // recorded, and each later walk added one.
+  ASSERT_EQ(walksAtWalk.size(), static_cast<std::size_t>(walks));
+  for (std::size_t i = 0; i < walksAtWalk.size(); ++i) EXPECT_EQ(walksAtWalk[i], static_cast<int>(i) + 1);
   // Every walk was reported as it finished, with the figures recorded for it.
   ASSERT_EQ(walkDone.count(), walks);
   const std::vector<WalkRecord>& recorded = m_window->chartsPanel()->walks();
@@ -270,8 +271,10 @@ TEST(ChartsPanelTest, ProvisionalWalksGiveWayToRecordedRows) {
   panel.clear(3, "test");
   const WalkRecord a{0, 0, 0.1, 0.2, 0.3, 2.0}, b{0, 1, 0.4, 0.5, 0.6, 2.0}, c{0, 2, -0.1, -0.2, 0.7, 1.0};
   for (const WalkRecord& w : {c, a, b}) panel.addWalk(w);  // in the order they finished
-  EXPECT_EQ(panel.scatterPointCount(), 3);
   EXPECT_EQ(panel.provisionalWalkCount(), 3);
+  EXPECT_EQ(panel.scatterPointCount(), 0);  // drawn in a bunch, a moment later
+  QTest::qWait(ChartsPanel::kWalkPlotIntervalMs + 150);
+  EXPECT_EQ(panel.scatterPointCount(), 3);
   panel.addWalks({a, b, c});
   EXPECT_EQ(panel.scatterPointCount(), 3);
   EXPECT_EQ(panel.provisionalWalkCount(), 0);
@@ -279,10 +282,14 @@ TEST(ChartsPanelTest, ProvisionalWalksGiveWayToRecordedRows) {
   for (int i = 0; i < 3; ++i) EXPECT_EQ(panel.walks()[i].index, i);
   panel.addWalk({1, 0, 0.9, 0.9, 0.1, 2.0});
   panel.addWalk({1, 1, 0.8, 0.8, 0.1, 2.0});
+  QTest::qWait(ChartsPanel::kWalkPlotIntervalMs + 150);
   EXPECT_EQ(panel.scatterPointCount(), 5);
+  panel.addWalk({1, 2, 0.7, 0.7, 0.1, 2.0});  // not drawn yet when the generation is dropped
   panel.discardProvisionalWalks();
   EXPECT_EQ(panel.scatterPointCount(), 3);
   EXPECT_EQ(panel.walks().size(), 3u);
+  QTest::qWait(ChartsPanel::kWalkPlotIntervalMs + 150);
+  EXPECT_EQ(panel.scatterPointCount(), 3);
   EXPECT_EQ(panel.walks().back().index, 2);
 }
 
