@@ -5,6 +5,10 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include "leggen/error.h"
 #include "leggen/robot_model.h"
 #include "viewport/readout.h"
@@ -13,7 +17,12 @@
 
 namespace leggen::ui {
 
+namespace {
+constexpr int kReplayNice = 10;  // the replay thread's nice value (walk workers run at 0)
+}  // namespace
+
 ViewportPanel::ViewportPanel(QWidget* parent, bool allowOpenGl) : QWidget(parent) {
+  m_replayThread.setMaxThreadCount(1);
   setObjectName("viewportPanel");
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -125,9 +134,13 @@ void ViewportPanel::launchNext() {
   if (!m_next) return;
   m_running = std::move(*m_next);
   m_next.reset();
-  // The re-walk runs on Qt's thread pool (about 0.3 s for a 60 s walk); the GUI keeps drawing.
+  // The re-walk runs on a thread of its own (about 0.3 s for a 60 s walk); the GUI keeps drawing.
+  // That thread is niced: during a run it would take CPU from the walk workers ("follow the
+  // champion" re-walks every new best, about 5 % of a run's walks/s at normal priority); on an
+  // idle machine it runs as fast as before.
   const ReplayRequest request = *m_running;
-  m_watcher.setFuture(QtConcurrent::run([request]() -> std::shared_ptr<ReplayRecording> {
+  m_watcher.setFuture(QtConcurrent::run(&m_replayThread, [request]() -> std::shared_ptr<ReplayRecording> {
+    ::setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), kReplayNice);
     try {
       return std::make_shared<ReplayRecording>(recordReplay(request));
     } catch (const std::exception& e) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <QFutureWatcher>
+#include <QThreadPool>
 #include <QWidget>
 
 #include <memory>
@@ -71,6 +72,7 @@ class ViewportPanel : public QWidget {
   bool m_replaying = false;
   std::vector<RobotPart> m_designParts;
   QString m_designSummary;
+  QThreadPool m_replayThread;  // one thread, at a lower priority: see launchNext
   QFutureWatcher<std::shared_ptr<ReplayRecording>> m_watcher;
   std::optional<ReplayRequest> m_running;  // being walked
   std::optional<ReplayRequest> m_next;     // waiting
