@@ -260,7 +260,8 @@ bool stateSane(const MujocoRobot& robot, MujocoWalkResult& r, double t) {
 }
 
 struct Observer {
-  explicit Observer(const MujocoRobot& robot) : slip(robot.robot().legCount()) {}
+  explicit Observer(const MujocoRobot& robot)
+      : slip(robot.robot().legCount()), startX(robot.bodyPosition()[0]) {}
   void sample(const MujocoRobot& robot, double period) {
     int touching = 0;
     for (int l = 0; l < robot.robot().legCount(); ++l) {
@@ -272,13 +273,20 @@ struct Observer {
     iterations += robot.data()->solver_iter;
     ++samples;
   }
-  void finish(MujocoWalkResult& r) const {
+  // The walk's figures once it has ended after `simulatedTime` s, costing `cpuSeconds`.
+  void finish(const MujocoRobot& robot, MujocoWalkResult& r, double simulatedTime, double cpuSeconds) const {
+    r.cpuSeconds = cpuSeconds;
+    r.servoExcessShare = robot.servoExcessShare();
+    r.maxServoExcess = robot.maxServoExcess();
+    r.simulatedTime = simulatedTime;
+    r.distance = robot.bodyPosition()[0] - startX;
     r.meanSlipSpeed = slip.meanSlipSpeed();
     r.stanceSeconds = slip.stanceSeconds();
     r.meanContacts = samples ? contacts / samples : 0.0;
     r.meanSolverIterations = samples ? iterations / samples : 0.0;
   }
   SlipMeter slip;
+  double startX;  // body x at the start, m
   double contacts = 0.0, iterations = 0.0;
   long samples = 0;
 };
@@ -292,7 +300,6 @@ MujocoWalkResult mujocoReplayWalk(MujocoRobot& robot, const std::vector<double>&
   const double dt = m->opt.timestep;
   const long stepsPerControl = std::max(1L, std::lround(controlPeriod / dt));
   const int joints = robot.jointCount();
-  const double startX = robot.bodyPosition()[0];
   Observer observer(robot);
   MujocoWalkResult r;
   std::size_t next = 0;
@@ -311,12 +318,7 @@ MujocoWalkResult mujocoReplayWalk(MujocoRobot& robot, const std::vector<double>&
       if (measureSlip) observer.sample(robot, controlPeriod);
     }
   }
-  r.cpuSeconds = processCpuSeconds() - start;
-  r.servoExcessShare = robot.servoExcessShare();
-  r.maxServoExcess = robot.maxServoExcess();
-  r.simulatedTime = static_cast<double>(s) * dt;
-  r.distance = robot.bodyPosition()[0] - startX;
-  observer.finish(r);
+  observer.finish(robot, r, static_cast<double>(s) * dt, processCpuSeconds() - start);
   return r;
 }
 
@@ -332,7 +334,6 @@ MujocoWalkResult mujocoControlledWalk(MujocoRobot& robot, GaitController& contro
   const double maxSpeed = model.spec().motors.maxSpeed;
   const std::size_t legs = static_cast<std::size_t>(model.legCount());
   std::vector<double> angles(2 * legs), velocities(2 * legs);
-  const double startX = robot.bodyPosition()[0];
   Observer observer(robot);
   MujocoWalkResult r;
   const double start = processCpuSeconds();
@@ -367,12 +368,7 @@ MujocoWalkResult mujocoControlledWalk(MujocoRobot& robot, GaitController& contro
       observer.sample(robot, controlPeriod);
     }
   }
-  r.cpuSeconds = processCpuSeconds() - start;
-  r.servoExcessShare = robot.servoExcessShare();
-  r.maxServoExcess = robot.maxServoExcess();
-  r.simulatedTime = static_cast<double>(s) * dt;
-  r.distance = robot.bodyPosition()[0] - startX;
-  observer.finish(r);
+  observer.finish(robot, r, static_cast<double>(s) * dt, processCpuSeconds() - start);
   return r;
 }
 
