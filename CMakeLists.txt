@@ -30,6 +30,9 @@ add_subdirectory(core)
 add_subdirectory(ui)
 add_subdirectory(app)
 
+# The workbench window's throughput against headless (docs/benchmark.md).
+add_subdirectory(bench/workbench)
+
 # The MuJoCo yardstick of the benchmark (docs/benchmark.md), only where MuJoCo is installed
 # (Debian: libmujoco-dev, not in scripts/packages.txt; without it everything else builds as before).
 find_package(mujoco CONFIG QUIET)

@@ -219,6 +219,7 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
 
 std::uint64_t EvolutionPanel::seed() const { return static_cast<std::uint64_t>(m_seed->value()); }
 int EvolutionPanel::workers() const { return m_workers->value(); }
+void EvolutionPanel::setWorkers(int workers) { m_workers->setValue(workers); }
 
 QStringList EvolutionPanel::problems() const {
   QStringList out;

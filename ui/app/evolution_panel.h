@@ -31,6 +31,7 @@ class EvolutionPanel : public QWidget {
   GaitPattern pattern() const { return m_pattern; }
   std::uint64_t seed() const;
   int workers() const;
+  void setWorkers(int workers);
   /// Every problem of the settings (parameters, optimizer, method with pattern); empty when valid.
   QStringList problems() const;
 

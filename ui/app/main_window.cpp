@@ -22,6 +22,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
 
@@ -104,6 +105,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_rateLabel->setObjectName("walkRate");
   m_etaLabel = new QLabel;
   m_etaLabel->setObjectName("runEta");
+  // Room for the longest usual texts, so the status bar does not jump as the figures change.
+  m_rateLabel->setMinimumWidth(m_rateLabel->fontMetrics().horizontalAdvance(tr("%1 walks/s").arg(888.8, 0, 'f', 1)));
+  m_etaLabel->setMinimumWidth(m_etaLabel->fontMetrics().horizontalAdvance(tr("ETA ≤ %1").arg("88 h 88 min")));
+  // Walks end many times a second: the status bar follows at most every kStatusIntervalMs
+  // (each change re-lays out and repaints it, CPU the walk workers would miss).
+  m_statusTimer = new QTimer(this);
+  m_statusTimer->setSingleShot(true);
+  m_statusTimer->setInterval(kStatusIntervalMs);
+  connect(m_statusTimer, &QTimer::timeout, this, [this] { updateRunStatus(m_walksUsed, m_budget); });
   statusBar()->addPermanentWidget(m_stateLabel);
   statusBar()->addPermanentWidget(m_progress);
   statusBar()->addPermanentWidget(m_rateLabel);
@@ -332,19 +342,23 @@ void MainWindow::connectController() {
   connect(&m_controller, &EvolutionController::started, this, [this](const RunStatus& s) {
     m_runDir = s.dir;
     m_budget = s.evaluationBudget;
-    m_walksAtStart = s.evaluationsUsed;
+    m_walksAtStart = m_walksUsed = s.evaluationsUsed;
     m_runClock.start();
     updateRunStatus(s.evaluationsUsed, s.evaluationBudget);
     statusBar()->showMessage(tr("Evolving in %1").arg(s.dir));
   });
   connect(&m_controller, &EvolutionController::walkDone, this,
           [this](int, int, int, qint64 used, const WalkRecord& walk) {
-            updateRunStatus(used, m_budget);
+            m_walksUsed = used;
+            if (!m_statusTimer->isActive()) m_statusTimer->start();
             m_chartsPanel->addWalk(walk);  // provisional until the generation's rows arrive
           });
   connect(&m_controller, &EvolutionController::walksRecorded, m_chartsPanel, &ChartsPanel::addWalks);
   connect(&m_controller, &EvolutionController::generationFinished, this,
           [this](const GenerationStats& stats, const WalkRecord& champion) {
+            m_statusTimer->stop();
+            m_walksUsed = static_cast<qint64>(stats.evaluations);
+            updateRunStatus(m_walksUsed, m_budget);
             m_chartsPanel->addGeneration(stats);
             m_chartsPanel->setChampion(champion);
             const auto& opt = m_evolutionPanel->params().optimizer;
@@ -363,6 +377,8 @@ void MainWindow::connectController() {
   connect(&m_controller, &EvolutionController::ended, this, [this](const RunStatus& s) {
     m_chartsPanel->discardProvisionalWalks();  // a stopped generation was not recorded
     m_runsPanel->addRun(s.dir);
+    m_statusTimer->stop();
+    updateRunStatus(s.evaluationsUsed, s.evaluationBudget, true);  // the walks the folder holds
     m_etaLabel->clear();
     m_lastMessage = s.finished ? tr("Run finished: %1").arg(s.dir)
                                : tr("Run stopped before generation %1; resume it from the Runs panel: %2")
@@ -441,12 +457,13 @@ bool MainWindow::startRun() {
   return m_controller.start(config, dir, m_evolutionPanel->workers());
 }
 
-void MainWindow::updateRunStatus(qint64 used, qint64 budget) {
+void MainWindow::updateRunStatus(qint64 used, qint64 budget, bool ended) {
   m_progress->setRange(0, static_cast<int>(std::max<qint64>(1, budget)));
   m_progress->setValue(static_cast<int>(std::min(used, budget)));
   const double seconds = m_runClock.isValid() ? m_runClock.elapsed() / 1000.0 : 0.0;
   const double walked = static_cast<double>(used - m_walksAtStart);
-  if (seconds > 0.2 && walked > 0) {
+  // (Not in the first moments of a run: the rate would be noise. At its end: the run's own.)
+  if ((seconds > 0.2 || (ended && seconds > 0)) && walked > 0) {
     const double rate = walked / seconds;
     m_rateLabel->setText(tr("%1 walks/s").arg(rate, 0, 'f', 1));
     // (The GA does not walk unchanged copies, so the budget is an upper bound: ETA is too.)

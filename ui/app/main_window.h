@@ -14,6 +14,7 @@ class QAction;
 class QLabel;
 class QMenu;
 class QProgressBar;
+class QTimer;
 
 namespace leggen::ui {
 
@@ -88,7 +89,7 @@ class MainWindow : public QMainWindow {
   void connectController();
   void updateTitle();
   void updateActions();
-  void updateRunStatus(qint64 used, qint64 budget);
+  void updateRunStatus(qint64 used, qint64 budget, bool ended = false);
   void showError(const QString& title, const QString& message);
   bool maybeSaveRobot();
   bool saveRobot();
@@ -128,8 +129,11 @@ class MainWindow : public QMainWindow {
   QProgressBar* m_progress = nullptr;
   QLabel* m_rateLabel = nullptr;
   QLabel* m_etaLabel = nullptr;
+  QTimer* m_statusTimer = nullptr;
+  static constexpr int kStatusIntervalMs = 250;
   QElapsedTimer m_runClock;
   qint64 m_walksAtStart = 0;
+  qint64 m_walksUsed = 0;  // the newest figure, shown when m_statusTimer fires
   qint64 m_budget = 0;
 
   QString m_presetName;  // preset the document came from (while it has no file)

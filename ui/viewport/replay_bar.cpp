@@ -130,7 +130,9 @@ ReplayBar::ReplayBar(ReplayPlayer* player, QWidget* parent) : QWidget(parent), m
   connect(m_walk, &QToolButton::clicked, this,
           [this] { emit individualRequested(m_generation->value(), m_index->value()); });
   connect(design, &QToolButton::clicked, this, &ReplayBar::designRequested);
-  connect(m_player, &ReplayPlayer::frameChanged, this, &ReplayBar::syncToPlayer);
+  // The timeline follows every frame; the play button only a change of state (setting its icon
+  // each frame loaded the icon and re-laid out the bar 15 times a second).
+  connect(m_player, &ReplayPlayer::frameChanged, this, &ReplayBar::syncTimeline);
   connect(m_player, &ReplayPlayer::playingChanged, this, &ReplayBar::syncToPlayer);
   setGenerations(-1, 0);
   setReplayEnabled(false);
@@ -159,6 +161,10 @@ void ReplayBar::syncToPlayer() {
   const QStyle* s = style();
   m_play->setIcon(s->standardIcon(m_player->playing() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
   m_play->setText(m_player->playing() ? tr("Pause") : tr("Play"));
+  syncTimeline();
+}
+
+void ReplayBar::syncTimeline() {
   if (const auto& rec = m_player->recording(); rec && rec->duration() > 0) {
     const QSignalBlocker block(m_timeline);
     m_timeline->setValue(static_cast<int>(std::lround(m_player->time() / rec->duration() * kTimelineSteps)));

@@ -49,6 +49,7 @@ class ReplayBar : public QWidget {
 
  private:
   void syncToPlayer();
+  void syncTimeline();
 
   ReplayPlayer* m_player;
   QLabel* m_title = nullptr;

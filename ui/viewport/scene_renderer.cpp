@@ -44,10 +44,11 @@ void main() {
 )";
 
 const char* kOverlayVertexShader = R"(#version 330 core
-layout(location = 0) in vec2 aPos;
+layout(location = 0) in vec2 aPos;  // normalised device coordinates
+layout(location = 1) in vec2 aUv;   // texture coordinates, row 0 of the image at v = 0
 out vec2 vUv;
 void main() {
-  vUv = vec2(0.5 * aPos.x + 0.5, 0.5 - 0.5 * aPos.y);  // image row 0 is the top
+  vUv = aUv;
   gl_Position = vec4(aPos, 0.0, 1.0);
 }
 )";
@@ -165,14 +166,17 @@ bool SceneRenderer::initialize() {
     m_error = QStringLiteral("OpenGL 3.3 shaders do not compile here: %1").arg(m_overlayProgram->log());
     return false;
   }
-  const float quad[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
+  // One quad per label box, written each frame (position and texture coordinates per vertex).
   m_quadVao.create();
   m_quadVao.bind();
   m_quadVbo.create();
+  m_quadVbo.setUsagePattern(QOpenGLBuffer::StreamDraw);
   m_quadVbo.bind();
-  m_quadVbo.allocate(quad, sizeof quad);
   m_gl.glEnableVertexAttribArray(0);
-  m_gl.glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  m_gl.glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float), nullptr);
+  m_gl.glEnableVertexAttribArray(1);
+  m_gl.glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float),
+                             reinterpret_cast<const void*>(2 * sizeof(float)));
   m_quadVao.release();
   m_gl.glGenTextures(1, &m_overlayTexture);
   m_gl.glBindTexture(GL_TEXTURE_2D, m_overlayTexture);
@@ -185,31 +189,61 @@ bool SceneRenderer::initialize() {
   return true;
 }
 
-void SceneRenderer::drawOverlay(const QImage& overlay) {
+void SceneRenderer::drawOverlay(const QImage& overlay, const QVector<QRect>& changed, const QVector<QRect>& shown) {
   if (!m_ready || overlay.isNull()) return;
-  const QImage rgba = overlay.convertToFormat(QImage::Format_RGBA8888_Premultiplied);
-  m_gl.glViewport(0, 0, rgba.width(), rgba.height());
-  m_gl.glDisable(GL_DEPTH_TEST);
-  m_gl.glEnable(GL_BLEND);
-  m_gl.glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied alpha
+  Q_ASSERT(overlay.format() == QImage::Format_RGBA8888_Premultiplied);
   m_gl.glActiveTexture(GL_TEXTURE0);
   m_gl.glBindTexture(GL_TEXTURE_2D, m_overlayTexture);
   m_gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  m_gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, rgba.width(), rgba.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                    rgba.constBits());
-  m_overlayProgram->bind();
-  m_overlayProgram->setUniformValue("uImage", 0);
-  m_quadVao.bind();
-  m_gl.glDrawArrays(GL_TRIANGLES, 0, 6);
-  m_quadVao.release();
-  m_overlayProgram->release();
+  if (overlay.size() != m_overlaySize) {  // a new size: the whole image
+    m_gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, overlay.width(), overlay.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                      overlay.constBits());
+    m_overlaySize = overlay.size();
+  } else {  // only what changed since the last frame
+    m_gl.glPixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<int>(overlay.bytesPerLine() / 4));
+    for (const QRect& r : changed) {
+      const QRect c = r.intersected(overlay.rect());
+      if (c.isEmpty()) continue;
+      m_gl.glTexSubImage2D(GL_TEXTURE_2D, 0, c.x(), c.y(), c.width(), c.height(), GL_RGBA, GL_UNSIGNED_BYTE,
+                           overlay.constScanLine(c.y()) + 4 * c.x());
+    }
+    m_gl.glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  }
+  // Blend only the boxes that hold labels (premultiplied alpha): a screen-filling quad would
+  // cost a software renderer a pass over every pixel each frame.
+  std::vector<float> v;
+  const float w = static_cast<float>(overlay.width()), h = static_cast<float>(overlay.height());
+  for (const QRect& r : shown) {
+    const QRect c = r.intersected(overlay.rect());
+    if (c.isEmpty()) continue;
+    const float u0 = c.left() / w, u1 = (c.right() + 1) / w, t0 = c.top() / h, t1 = (c.bottom() + 1) / h;
+    const float x0 = 2 * u0 - 1, x1 = 2 * u1 - 1, y0 = 1 - 2 * t0, y1 = 1 - 2 * t1;
+    const auto vertex = [&v](float x, float y, float s, float t) { v.insert(v.end(), {x, y, s, t}); };
+    vertex(x0, y1, u0, t1), vertex(x1, y1, u1, t1), vertex(x1, y0, u1, t0);  // two triangles
+    vertex(x0, y1, u0, t1), vertex(x1, y0, u1, t0), vertex(x0, y0, u0, t0);
+  }
+  if (!v.empty()) {
+    m_gl.glViewport(0, 0, overlay.width(), overlay.height());
+    m_gl.glDisable(GL_DEPTH_TEST);
+    m_gl.glEnable(GL_BLEND);
+    m_gl.glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    m_overlayProgram->bind();
+    m_overlayProgram->setUniformValue("uImage", 0);
+    m_quadVao.bind();
+    m_quadVbo.bind();
+    m_quadVbo.allocate(v.data(), static_cast<int>(v.size() * sizeof(float)));
+    m_gl.glDrawArrays(GL_TRIANGLES, 0, static_cast<int>(v.size() / 4));
+    m_quadVao.release();
+    m_overlayProgram->release();
+    m_gl.glDisable(GL_BLEND);
+  }
   m_gl.glBindTexture(GL_TEXTURE_2D, 0);
-  m_gl.glDisable(GL_BLEND);
 }
 
 void SceneRenderer::release() {
   if (m_overlayTexture) m_gl.glDeleteTextures(1, &m_overlayTexture);
   m_overlayTexture = 0;
+  m_overlaySize = QSize();
   m_quadVbo.destroy();
   m_quadVao.destroy();
   m_overlayProgram.reset();
@@ -341,8 +375,9 @@ void SceneRenderer::render(const SceneView& view, const OrbitCamera& camera, con
   m_gl.glDisable(GL_DEPTH_TEST);
 }
 
-void SceneRenderer::paintLabels(QPainter& painter, const SceneView& view, const OrbitCamera& camera,
-                                const QSize& size) {
+QVector<QRect> SceneRenderer::paintLabels(QPainter& painter, const SceneView& view, const OrbitCamera& camera,
+                                          const QSize& size) {
+  QVector<QRect> boxes;
   painter.setRenderHint(QPainter::Antialiasing);
   painter.setRenderHint(QPainter::TextAntialiasing);
   QFont font = painter.font();
@@ -353,10 +388,12 @@ void SceneRenderer::paintLabels(QPainter& painter, const SceneView& view, const 
     bool inFront = false;
     const QPointF at = camera.project(p, size, &inFront);
     if (!inFront || !QRectF(QPointF(0, 0), QSizeF(size)).contains(at)) return;
-    const QRectF box = painter.fontMetrics().boundingRect(text).adjusted(-3, -1, 3, 1).translated(at.toPoint());
-    painter.fillRect(box.translated(-box.width() / 2, 0), QColor(255, 255, 255, 170));
+    QRectF box = painter.fontMetrics().boundingRect(text).adjusted(-3, -1, 3, 1).translated(at.toPoint());
+    box.translate(-box.width() / 2, 0);
+    painter.fillRect(box, QColor(255, 255, 255, 170));
     painter.setPen(color);
-    painter.drawText(box.translated(-box.width() / 2, 0), Qt::AlignCenter, text);
+    painter.drawText(box, Qt::AlignCenter, text);
+    boxes.push_back(box.toAlignedRect().adjusted(-1, -1, 1, 1));  // with the antialiased edge
   };
   // Metre marks along the track, on the near side.
   const int x0 = static_cast<int>(std::floor(camera.target().x())) - 12;
@@ -373,12 +410,14 @@ void SceneRenderer::paintLabels(QPainter& painter, const SceneView& view, const 
     const int lineHeight = painter.fontMetrics().height();
     int width = 0;
     for (const QString& line : view.hud) width = std::max(width, painter.fontMetrics().horizontalAdvance(line));
-    const QRect box(8, 8, std::min(size.width() - 16, width + 16), lineHeight * static_cast<int>(view.hud.size()) + 10);
+    const QRect box(8, 8, width + 16, lineHeight * static_cast<int>(view.hud.size()) + 10);  // holds every line
     painter.fillRect(box, QColor(20, 28, 36, 170));
     painter.setPen(QColor(235, 240, 245));
     for (int i = 0; i < view.hud.size(); ++i)
       painter.drawText(QPoint(box.left() + 8, box.top() + 5 + painter.fontMetrics().ascent() + i * lineHeight), view.hud[i]);
+    boxes.push_back(box.adjusted(-1, -1, 1, 1));
   }
+  return boxes;
 }
 
 }  // namespace leggen::ui

@@ -10,6 +10,8 @@
 
 #include <QColor>
 #include <QImage>
+#include <QRect>
+#include <QVector>
 #include <QOpenGLBuffer>
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLShaderProgram>
@@ -60,13 +62,16 @@ class SceneRenderer {
 
   /// Draws `view` into the currently bound framebuffer of `pixels` size.
   void render(const SceneView& view, const OrbitCamera& camera, const QSize& pixels);
-  /// Blends `overlay` (premultiplied ARGB, the framebuffer's size) over the picture: the labels,
-  /// painted by the raster engine, on an OpenGL view.
-  void drawOverlay(const QImage& overlay);
-  /// Draws the labels (metre marks, start, distance walked) with `painter` over a picture of
-  /// `size` logical pixels rendered with `camera`.
-  static void paintLabels(QPainter& painter, const SceneView& view, const OrbitCamera& camera,
-                          const QSize& size);
+  /// Blends the boxes `shown` of `overlay` (premultiplied RGBA8888, the framebuffer's size, in
+  /// its pixels) over the picture: the labels, painted by the raster engine, on an OpenGL view.
+  /// Of the image, only the boxes `changed` since the last call are uploaded (all of it when its
+  /// size changes).
+  void drawOverlay(const QImage& overlay, const QVector<QRect>& changed, const QVector<QRect>& shown);
+  /// Draws the labels (metre marks, start, distance walked, readout) with `painter` over a
+  /// picture of `size` logical pixels rendered with `camera`; returns the boxes painted (logical
+  /// pixels).
+  static QVector<QRect> paintLabels(QPainter& painter, const SceneView& view, const OrbitCamera& camera,
+                                    const QSize& size);
 
  private:
   void drawBox(const QMatrix4x4& viewProj, const QMatrix4x4& model, const QColor& color, bool lit);
@@ -80,6 +85,7 @@ class SceneRenderer {
   QOpenGLVertexArrayObject m_quadVao;
   QOpenGLBuffer m_quadVbo{QOpenGLBuffer::VertexBuffer};
   unsigned m_overlayTexture = 0;
+  QSize m_overlaySize;  // of the texture's image
   QOpenGLVertexArrayObject m_boxVao, m_lineVao;
   QOpenGLBuffer m_boxVbo{QOpenGLBuffer::VertexBuffer};
   QOpenGLBuffer m_lineVbo{QOpenGLBuffer::VertexBuffer};

@@ -5,9 +5,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
+#include <sched.h>
 
 #include "leggen/error.h"
 #include "leggen/robot_model.h"
@@ -16,10 +14,6 @@
 #include "viewport/viewport_widget.h"
 
 namespace leggen::ui {
-
-namespace {
-constexpr int kReplayNice = 10;  // the replay thread's nice value (walk workers run at 0)
-}  // namespace
 
 ViewportPanel::ViewportPanel(QWidget* parent, bool allowOpenGl) : QWidget(parent) {
   m_replayThread.setMaxThreadCount(1);
@@ -45,6 +39,9 @@ ViewportPanel::ViewportPanel(QWidget* parent, bool allowOpenGl) : QWidget(parent
   layout->addWidget(m_bar);
 
   connect(&m_player, &ReplayPlayer::frameChanged, this, &ViewportPanel::showFrame);
+  connect(&m_player, &ReplayPlayer::playingChanged, this, [this](bool playing) {
+    if (!playing) showFrame();  // the readout of the frame it stopped at
+  });
   connect(&m_watcher, &QFutureWatcher<std::shared_ptr<ReplayRecording>>::finished, this, &ViewportPanel::replayWalked);
   connect(m_bar, &ReplayBar::championRequested, this, &ViewportPanel::championRequested);
   connect(m_bar, &ReplayBar::individualRequested, this, &ViewportPanel::individualRequested);
@@ -135,12 +132,14 @@ void ViewportPanel::launchNext() {
   m_running = std::move(*m_next);
   m_next.reset();
   // The re-walk runs on a thread of its own (about 0.3 s for a 60 s walk); the GUI keeps drawing.
-  // That thread is niced: during a run it would take CPU from the walk workers ("follow the
-  // champion" re-walks every new best, about 5 % of a run's walks/s at normal priority); on an
-  // idle machine it runs as fast as before.
+  // That thread only takes CPU nothing else wants (SCHED_IDLE): during a run it would take it
+  // from the walk workers ("follow the champion" re-walks every new best: niced, it still took
+  // CPU worth 3 % of the walks', leggen-workbench-bench). With every core walking,
+  // the replay comes when a generation's last walks leave a core free; on an idle machine at once.
   const ReplayRequest request = *m_running;
   m_watcher.setFuture(QtConcurrent::run(&m_replayThread, [request]() -> std::shared_ptr<ReplayRecording> {
-    ::setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), kReplayNice);
+    const sched_param idle{};
+    ::sched_setscheduler(0, SCHED_IDLE, &idle);  // 0: this thread
     try {
       return std::make_shared<ReplayRecording>(recordReplay(request));
     } catch (const std::exception& e) {
@@ -192,7 +191,13 @@ void ViewportPanel::showFrame() {
   if (!rec || rec->frames.empty()) return;
   const std::size_t index = m_player.frameIndex();
   const QStringList lines = readoutLines(*rec, index);
-  m_bar->setReadout(lines.join("   "));
+  // While playing, the bar's readout changes at most every kReadoutIntervalMs: faster is not
+  // readable, and each change re-lays out the bar. The viewport's own readout shows every frame.
+  if (!m_player.playing() || !m_readoutClock.isValid() || m_readoutClock.elapsed() >= kReadoutIntervalMs ||
+      index + 1 == rec->frames.size()) {
+    m_bar->setReadout(lines.join("   "));
+    m_readoutClock.start();
+  }
   if (!m_viewport) return;
   m_viewport->setFrame(rec->frames[index]);
   if (m_viewport->showTrails()) m_viewport->setTrails(rec->trailsBefore(index, 3.0));

@@ -5,6 +5,7 @@
 // everything else still works: replays are walked and the readout runs.
 #pragma once
 
+#include <QElapsedTimer>
 #include <QFutureWatcher>
 #include <QThreadPool>
 #include <QWidget>
@@ -66,6 +67,8 @@ class ViewportPanel : public QWidget {
   void setDesignHud();
 
   ReplayPlayer m_player;
+  QElapsedTimer m_readoutClock;  // since the bar's readout last changed
+  static constexpr int kReadoutIntervalMs = 250;
   ViewportWidget* m_viewport = nullptr;
   QLabel* m_message = nullptr;
   ReplayBar* m_bar = nullptr;

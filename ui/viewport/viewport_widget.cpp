@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace leggen::ui {
 
@@ -226,16 +227,33 @@ void ViewportWidget::initializeGl() {
 void ViewportWidget::paintGl(const QSize& pixels, qreal dpr) {
   ++m_framesPainted;
   m_renderer.render(m_view, m_camera, pixels);
-  // The labels: painted by the raster engine into an image, blended over the picture.
-  QImage labels(pixels, QImage::Format_ARGB32_Premultiplied);
-  labels.setDevicePixelRatio(dpr);
-  labels.fill(Qt::transparent);
-  QPainter painter(&labels);
-  if (!m_renderer.initialized())
+  // The labels: painted by the raster engine into an image kept from frame to frame, blended
+  // over the picture. Only their boxes are cleared, uploaded and blended: the whole image each
+  // frame cost a software renderer (llvmpipe) four passes over every pixel.
+  QVector<QRect> changed = m_labelBoxes;  // last frame's boxes: cleared now
+  if (m_labels.size() != pixels) {
+    m_labels = QImage(pixels, QImage::Format_RGBA8888_Premultiplied);
+    m_labels.fill(Qt::transparent);
+    changed.clear();
+  }
+  for (const QRect& box : changed)
+    for (int y = box.top(); y <= box.bottom(); ++y)
+      std::memset(m_labels.scanLine(y) + 4 * box.left(), 0, 4 * static_cast<std::size_t>(box.width()));
+  m_labels.setDevicePixelRatio(dpr);
+  QPainter painter(&m_labels);
+  QVector<QRect> boxes;
+  if (!m_renderer.initialized()) {
     painter.drawText(QRect(QPoint(0, 0), m_window->size()), Qt::AlignCenter | Qt::TextWordWrap, m_renderer.error());
-  else SceneRenderer::paintLabels(painter, m_view, m_camera, m_window->size());
+    boxes.push_back(QRect(QPoint(0, 0), m_window->size()));
+  } else {
+    boxes = SceneRenderer::paintLabels(painter, m_view, m_camera, m_window->size());
+  }
   painter.end();
-  m_renderer.drawOverlay(labels);
+  m_labelBoxes.clear();  // in device pixels
+  for (const QRect& box : boxes)
+    m_labelBoxes.push_back(QRectF(QPointF(box.topLeft()) * dpr, QSizeF(box.size()) * dpr).toAlignedRect().intersected(m_labels.rect()));
+  changed += m_labelBoxes;
+  m_renderer.drawOverlay(m_labels, changed, m_labelBoxes);
 }
 
 void ViewportWidget::mousePressed(QMouseEvent* event) {

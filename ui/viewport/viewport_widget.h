@@ -98,6 +98,8 @@ class ViewportWidget : public QWidget {
   QPoint m_lastMouse;
   bool m_panning = false;
   qint64 m_framesPainted = 0;
+  QImage m_labels;               // the labels over the picture, kept between frames
+  QVector<QRect> m_labelBoxes;   // where m_labels holds them (device pixels)
   ViewportGlWindow* m_window = nullptr;  // owned by the container
 };
 

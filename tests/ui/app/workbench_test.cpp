@@ -13,6 +13,8 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QMessageBox>
+#include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -232,6 +234,14 @@ TEST_F(WorkbenchTest, ATinyRunFillsTheChartsAndWritesTheSameFolderAsEvolutionRun
   EXPECT_GE(walks, 4);
   EXPECT_EQ(m_window->chartsPanel()->scatterPointCount(), walks);
   EXPECT_EQ(m_window->chartsPanel()->provisionalWalkCount(), 0);
+  // The status bar ends on the folder's walks of the budget (4 individuals × 2 generations),
+  // though it follows the walks only every 250 ms.
+  const auto* progress = m_window->findChild<QProgressBar*>("runProgress");
+  ASSERT_NE(progress, nullptr);
+  EXPECT_EQ(progress->value(), walks);
+  EXPECT_EQ(progress->maximum(), 8);
+  EXPECT_THAT(m_window->findChild<QLabel*>("walkRate")->text().toStdString(),
+              ::testing::MatchesRegex("[0-9]+\\.[0-9] walks/s"));
   // Every walk reached the charts as it finished: the first one before its generation was
   // recorded, and each later walk added one.
   ASSERT_EQ(walksAtWalk.size(), static_cast<std::size_t>(walks));

@@ -2,6 +2,10 @@
 // shows the pose a direct walk had at t; the player's clock, speed, loop and steps; replays of
 // individuals from a run folder; the viewport panel without OpenGL; video settings checks.
 #include <QDir>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QTest>
+#include <QToolButton>
 #include <QFile>
 #include <QTemporaryDir>
 
@@ -174,6 +178,43 @@ TEST(ViewportPanelTest, WithoutOpenGlShowsAMessageAndStillReplays) {
   panel.player()->pause();
   panel.player()->seek(60.0);
   EXPECT_EQ(panel.player()->frameIndex(), panel.recording()->frames.size() - 1);
+}
+
+// While a replay plays, the bar's readout changes at most every 250 ms (the viewport's own readout
+// follows every frame); paused, it reads the frame shown, as readoutLines says.
+TEST(ViewportPanelTest, TheBarsReadoutFollowsPlaybackAtMostFourTimesASecondAndExactlyWhenPaused) {
+  ViewportPanel panel;
+  panel.startReplay(championReplay(kTrot));
+  panel.waitForReplay();
+  ASSERT_TRUE(panel.recording());
+  auto* readout = panel.bar()->findChild<QLabel*>("replayReadout");
+  auto* play = panel.bar()->findChild<QToolButton*>("replayPlay");
+  ASSERT_TRUE(readout && play);
+  ReplayPlayer* player = panel.player();
+  player->pause();
+  player->seek(0.0);
+  player->setSpeed(8.0);  // 60 s of walk in 7.5 s: the frame changes at every tick
+  int frames = 0, changes = 0;
+  QString last = readout->text();
+  QObject::connect(player, &ReplayPlayer::frameChanged, [&] {
+    ++frames;
+    if (readout->text() != last) ++changes, last = readout->text();
+  });
+  QElapsedTimer clock;
+  clock.start();
+  player->play();
+  EXPECT_EQ(play->text(), "Pause");
+  QTest::qWait(1000);
+  player->pause();
+  const double seconds = clock.elapsed() / 1000.0;
+  EXPECT_EQ(play->text(), "Play");
+  EXPECT_GT(frames, 20);  // a tick every 15 ms
+  EXPECT_LE(changes, static_cast<int>(seconds / 0.25) + 1) << frames << " frames";
+  EXPECT_GE(changes, 2);
+  EXPECT_EQ(readout->text(), readoutLines(*panel.recording(), player->frameIndex()).join("   "));
+  // A step while paused shows at once.
+  player->stepForward();
+  EXPECT_EQ(readout->text(), readoutLines(*panel.recording(), player->frameIndex()).join("   "));
 }
 
 TEST(VideoSettingsTest, BadSizesRatesAndOutputsGiveClearMessages) {

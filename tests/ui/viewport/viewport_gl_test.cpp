@@ -128,6 +128,44 @@ TEST(ViewportGlTest, BodyPixelsAppearWhereTheCameraProjectsTheBodyAndMoveWithIt)
   EXPECT_EQ(w.view().hoveredPart, -1);
 }
 
+// The labels are kept from frame to frame and only their boxes are redrawn: a frame drawn after
+// the readout and the camera changed equals the same frame drawn by a fresh viewport.
+TEST(ViewportGlTest, AFrameAfterChangesEqualsTheSameFrameDrawnFromScratch) {
+  ASSERT_EQ(ViewportWidget::openGlProblem(), QString()) << "no OpenGL under this X server";
+  TetraAtRest robot;
+  const auto setUp = [&](ViewportWidget& w) {
+    w.resize(480, 360);
+    w.setRobot(robot.parts);
+    w.setFrame(robot.frame);
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  };
+  ViewportWidget changed;
+  setUp(changed);
+  changed.camera().setTarget({0.0f, 0.1f, 0.0f});
+  changed.camera().setView(30.0f, 40.0f, 2.5f);
+  changed.setHud({"a first readout, long enough to reach across", "its second line", "and a third"});
+  const QImage first = changed.grabFramebuffer();
+  changed.camera().setTarget({1.3f, 0.1f, 0.0f});  // the metre marks move
+  changed.camera().setView(-20.0f, 35.0f, 3.0f);
+  changed.setHud({"short"});
+  const QImage after = changed.grabFramebuffer();
+
+  ViewportWidget fresh;
+  setUp(fresh);
+  fresh.camera().setTarget({1.3f, 0.1f, 0.0f});
+  fresh.camera().setView(-20.0f, 35.0f, 3.0f);
+  fresh.setHud({"short"});
+  const QImage scratch = fresh.grabFramebuffer();
+  ASSERT_EQ(after.size(), scratch.size());
+  // Where the first readout's second line was (left, 2nd line), the pixels differ from the first frame.
+  EXPECT_NE(first.copy(0, 0, 240, 60), after.copy(0, 0, 240, 60));
+  int differing = 0;
+  for (int y = 0; y < after.height(); ++y)
+    for (int x = 0; x < after.width(); ++x) differing += after.pixel(x, y) != scratch.pixel(x, y);
+  EXPECT_EQ(differing, 0);
+}
+
 TEST(ViewportGlTest, OffscreenFramesShowTheBodyWhereTheCameraProjectsIt) {
   TetraAtRest robot;
   OffscreenRenderer renderer;
