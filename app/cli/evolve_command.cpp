@@ -1,3 +1,4 @@
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -104,13 +105,20 @@ int resumeCommand(const Args& rawArgs) {
   return runToEnd(*run, workerCountFrom(args));
 }
 
-int workerCommand(const Args& args) {
-  if (ArgParser::wantsHelp(args)) {
-    std::cout << "Usage: leggen-cli worker\n\nRuns walks for an evolving run: reads a setup line and "
-                 "then one genome per line on standard input, answers one result per line on "
-                 "standard output (started by evolve and resume; not for people).\n";
+int workerCommand(const Args& rawArgs) {
+  ArgParser parser("worker", "[--nice N]",
+                   "Runs walks for an evolving run: reads a setup line and then one genome per line\n"
+                   "on standard input, answers one result per line on standard output (started by\n"
+                   "evolve, resume, batch and the workbench; not for people).");
+  parser.option("nice", "N", "Run at this nice value, 0-19 (the workbench's workers yield to its window).");
+  if (ArgParser::wantsHelp(rawArgs)) {
+    std::cout << parser.help();
     return 0;
   }
+  const ParsedArgs args = parser.parse(rawArgs);
+  const long nice = args.integer("nice", 0);
+  if (nice < 0 || nice > 19) throw InputError("--nice: must be 0 to 19, got " + args.value("nice"));
+  if (nice > 0) ::setpriority(PRIO_PROCESS, 0, static_cast<int>(nice));
   return runWorkerLoop(STDIN_FILENO, STDOUT_FILENO);
 }
 

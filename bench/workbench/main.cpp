@@ -187,8 +187,7 @@ Arm runHeadless(const Options& o, const std::string& cli, const QString& dir) {
 struct WindowArm : Arm {
   std::map<std::string, double> threads;  // CPU seconds by thread name during the run
   double exitedThreadsCpu = 0;            // of threads that ended during the run
-  int ticks = 0;                          // 10 ms timer ticks in the GUI thread
-  qint64 longestGapMs = 0;                // longest time between two ticks
+  std::vector<qint64> gapsMs;             // between ticks of a 10 ms timer in the GUI thread
   int replays = 0;                        // champion replays the viewport followed
 };
 
@@ -215,10 +214,7 @@ WindowArm runWindow(const Options& o, const std::string& cli, const QString& run
   QTimer timer;
   timer.setInterval(10);
   QElapsedTimer sinceTick;
-  QObject::connect(&timer, &QTimer::timeout, [&] {
-    ++arm.ticks;
-    arm.longestGapMs = std::max(arm.longestGapMs, sinceTick.restart());
-  });
+  QObject::connect(&timer, &QTimer::timeout, [&] { arm.gapsMs.push_back(sinceTick.restart()); });
   QEventLoop loop;
   QObject::connect(window.controller(), &leggen::ui::EvolutionController::ended, &loop, &QEventLoop::quit);
   QObject::connect(window.controller(), &leggen::ui::EvolutionController::failed, [&](const QString& m) {
@@ -309,8 +305,13 @@ int main(int argc, char** argv) {
     for (const auto& [name, cpu] : window.threads)
       if (cpu >= 0.005) std::printf(" %s %.2f s,", name.c_str(), cpu);
     std::printf(" threads that ended %.2f s\n", window.exitedThreadsCpu);
-    std::printf("       event loop: %d ticks of a 10 ms timer in %.1f s, longest gap %lld ms; %d champion replays\n",
-                window.ticks, window.seconds, static_cast<long long>(window.longestGapMs), window.replays);
+    std::vector<qint64> gaps = window.gapsMs;
+    std::sort(gaps.begin(), gaps.end());
+    const auto over50 = gaps.end() - std::lower_bound(gaps.begin(), gaps.end(), 50);
+    std::printf("       event loop: %zu ticks of a 10 ms timer in %.1f s; gaps: 99th percentile %lld ms, "
+                "%td of 50 ms or more, longest %lld ms; %d champion replays\n",
+                gaps.size(), window.seconds, gaps.empty() ? 0LL : static_cast<long long>(gaps[gaps.size() * 99 / 100]),
+                over50, gaps.empty() ? 0LL : static_cast<long long>(gaps.back()), window.replays);
     sameRuns = sameRuns && headless.walkRows == window.walkRows;
     ratios.push_back(window.walksPerSecond() / headless.walksPerSecond());
     std::printf("       ratio window / headless %.3f\n", ratios.back());

@@ -54,6 +54,9 @@ TEST(CliTest, BadFlagsExitWithTwo) {
   r = cli("simulate --robot " + repoPath("robots/tetra_l3j.json") + " --random-genome --walk-time -1");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.output, HasSubstr("--walk-time: must be > 0 s"));
+  r = cli("worker --nice 20 < /dev/null");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.output, HasSubstr("--nice: must be 0 to 19, got 20"));
   r = cli("simulate --robot " + repoPath("robots/tetra_l3j.json"));
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.output, HasSubstr("give exactly one of --genome FILE or --random-genome"));

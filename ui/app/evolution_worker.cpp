@@ -11,6 +11,13 @@ namespace {
 // Thrown from the walk callback to leave EvolutionRun::step() before it records anything.
 struct StopRequested {};
 
+// The walk workers: `leggen-cli worker`, a little below normal priority, so the window gets a
+// core the moment it needs one (it needs little: bench/workbench measures it) and never waits
+// behind the walks for its next frame. Among themselves the workers share the cores as before.
+std::vector<std::string> workerCommand(const QString& program) {
+  return {program.toStdString(), "worker", "--nice", "5"};
+}
+
 RunStatus statusOf(const EvolutionRun& run) {
   RunStatus s;
   s.dir = QString::fromStdString(run.dir());
@@ -102,7 +109,7 @@ void EvolutionWorker::run(const RunRequest& request) {
     }
     auto evaluator = std::make_unique<ProcessPoolEvaluator>(
         run->config().setup,
-        std::vector<std::string>{request.workerProgram.toStdString(), "worker"},
+        workerCommand(request.workerProgram),
         std::max(1, request.workers));
     RunReporter reporter(this, request.dir, static_cast<std::int64_t>(run->evaluationsUsed()));
     const RunProgress progress = reporter.progress();
@@ -153,7 +160,7 @@ void EvolutionWorker::runBatch(const BatchRequest& request) {
     };
     // onRunStart replaces progress.run before each run starts; runBatch reads it afterwards.
     const int workers = std::max(1, request.workers);
-    const std::vector<std::string> command{request.workerProgram.toStdString(), "worker"};
+    const std::vector<std::string> command = workerCommand(request.workerProgram);
     try {
       status.failed = leggen::runBatch(set, plan, dir, [&](const WalkSetupData& setup) {
         return std::unique_ptr<Evaluator>(new ProcessPoolEvaluator(setup, command, workers));

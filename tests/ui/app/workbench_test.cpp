@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <QApplication>
 #include <QComboBox>
 #include <QStandardItemModel>
@@ -29,6 +31,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "app/charts_panel.h"
@@ -559,6 +562,28 @@ TEST_F(WorkbenchTest, OpeningARunFolderFillsTheCharts) {
 
 // Walks per second with the window shown and its charts live (a figure to compare with
 // `leggen-cli evolve` on the same settings; printed, not asserted: the machine's load varies).
+// The window's walk workers run at nice 5 (below it, so it never waits behind them for a core);
+// read from /proc while a run goes.
+TEST_F(WorkbenchTest, WalkWorkersRunBelowTheWindowsPriority) {
+  setTinyRun(8, 3, 2.0);
+  QSignalSpy walkDone(m_window->controller(), &EvolutionController::walkDone);
+  ASSERT_TRUE(m_window->startRun());
+  ASSERT_TRUE(walkDone.wait(60000));
+  std::vector<int> nices;
+  for (const QString& pid : QDir("/proc").entryList(QDir::Dirs)) {
+    const std::string stat = readBytes("/proc/" + pid + "/stat");
+    const auto close = stat.rfind(')');
+    if (close == std::string::npos || stat.find("(leggen-cli)") == std::string::npos) continue;
+    std::istringstream rest(stat.substr(close + 2));
+    std::vector<std::string> f{std::istream_iterator<std::string>(rest), {}};
+    // f[1]: the parent (stat field 4); f[16]: the nice value (field 19).
+    if (f.size() > 16 && std::stol(f[1]) == static_cast<long>(::getpid())) nices.push_back(std::stoi(f[16]));
+  }
+  m_window->controller()->stop();
+  EXPECT_TRUE(waitForIdle(30000));
+  EXPECT_EQ(nices, std::vector<int>(2, 5));  // two workers (setTinyRun), both at nice 5
+}
+
 TEST_F(WorkbenchTest, ThroughputWithTheWindowOpen) {
   setTinyRun(16, 6, 8.0);
   m_window->resize(1280, 800);
