@@ -68,8 +68,39 @@ struct EvolutionWorker::RunReporter {
   }
 };
 
+// The walk workers of one run, which a stop reaches at once (through interrupt(), from the GUI
+// thread) rather than when the next walk finishes: a 60 s hexapod walk takes about a second.
+class EvolutionWorker::StoppablePool final : public Evaluator {
+ public:
+  StoppablePool(EvolutionWorker* worker, const WalkSetupData& setup, const QString& program, int workers)
+      : m_worker(worker), m_pool(setup, workerCommand(program), std::max(1, workers)) {
+    m_pool.setInterruptHandler([worker] {
+      if (worker->m_stopRequested) throw StopRequested{};
+    });
+    std::lock_guard lock(worker->m_poolMutex);
+    worker->m_pool = &m_pool;
+  }
+  ~StoppablePool() override {
+    std::lock_guard lock(m_worker->m_poolMutex);
+    m_worker->m_pool = nullptr;
+  }
+  std::vector<WalkResult> evaluate(const std::vector<std::vector<double>>& genomes,
+                                   const WalkProgress& progress) override {
+    return m_pool.evaluate(genomes, progress);
+  }
+  int parallelism() const override { return m_pool.parallelism(); }
+
+ private:
+  EvolutionWorker* m_worker;
+  ProcessPoolEvaluator m_pool;
+};
+
 void EvolutionWorker::requestStop() {
   m_stopRequested = true;
+  {
+    std::lock_guard lock(m_poolMutex);
+    if (m_pool) m_pool->interrupt();
+  }
   std::lock_guard lock(m_mutex);
   m_wake.notify_all();
 }
@@ -107,10 +138,7 @@ void EvolutionWorker::run(const RunRequest& request) {
       emit ended(statusOf(*run));
       return;
     }
-    auto evaluator = std::make_unique<ProcessPoolEvaluator>(
-        run->config().setup,
-        workerCommand(request.workerProgram),
-        std::max(1, request.workers));
+    auto evaluator = std::make_unique<StoppablePool>(this, run->config().setup, request.workerProgram, request.workers);
     RunReporter reporter(this, request.dir, static_cast<std::int64_t>(run->evaluationsUsed()));
     const RunProgress progress = reporter.progress();
     try {
@@ -159,11 +187,9 @@ void EvolutionWorker::runBatch(const BatchRequest& request) {
       emit batchRunEnded(static_cast<int>(i), QString::fromStdString(run.dir), QString::fromStdString(error));
     };
     // onRunStart replaces progress.run before each run starts; runBatch reads it afterwards.
-    const int workers = std::max(1, request.workers);
-    const std::vector<std::string> command = workerCommand(request.workerProgram);
     try {
       status.failed = leggen::runBatch(set, plan, dir, [&](const WalkSetupData& setup) {
-        return std::unique_ptr<Evaluator>(new ProcessPoolEvaluator(setup, command, workers));
+        return std::unique_ptr<Evaluator>(new StoppablePool(this, setup, request.workerProgram, request.workers));
       }, progress);
     } catch (const StopRequested&) {
       status.stopped = true;

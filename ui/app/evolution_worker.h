@@ -9,6 +9,7 @@
 #include <mutex>
 
 #include "app/evolution_types.h"
+#include "leggen/evaluator.h"
 
 namespace leggen::ui {
 
@@ -20,8 +21,8 @@ class EvolutionWorker : public QObject {
   Q_DISABLE_COPY_MOVE(EvolutionWorker)
 
   /// Thread-safe controls, called from the GUI thread while run() is busy.
-  /// Stop: the walks in progress are abandoned at the next walk that finishes, and the run folder
-  /// stays at its last checkpoint (generations are recorded whole or not at all), so it resumes.
+  /// Stop: the walks in progress are abandoned at once, and the run folder stays at its last
+  /// checkpoint (generations are recorded whole or not at all), so it resumes.
   void requestStop();
   /// Pause: no new walk is started after the walks in progress finish; resume goes on.
   void setPaused(bool paused);
@@ -58,6 +59,7 @@ class EvolutionWorker : public QObject {
 
  private:
   struct RunReporter;
+  class StoppablePool;
   // Blocks while paused; returns false if a stop was requested.
   bool waitWhilePaused();
 
@@ -65,6 +67,8 @@ class EvolutionWorker : public QObject {
   std::mutex m_mutex;
   std::condition_variable m_wake;
   bool m_paused = false;  // guarded by m_mutex
+  std::mutex m_poolMutex;
+  ProcessPoolEvaluator* m_pool = nullptr;  // the walks of the run going, guarded by m_poolMutex
 };
 
 }  // namespace leggen::ui

@@ -5,7 +5,9 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
-#include <sched.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include "leggen/error.h"
 #include "leggen/robot_model.h"
@@ -14,6 +16,10 @@
 #include "viewport/viewport_widget.h"
 
 namespace leggen::ui {
+
+namespace {
+constexpr int kReplayNice = 10;  // the replay thread's nice value (the window's walk workers: 5)
+}  // namespace
 
 ViewportPanel::ViewportPanel(QWidget* parent, bool allowOpenGl) : QWidget(parent) {
   m_replayThread.setMaxThreadCount(1);
@@ -132,14 +138,13 @@ void ViewportPanel::launchNext() {
   m_running = std::move(*m_next);
   m_next.reset();
   // The re-walk runs on a thread of its own (about 0.3 s for a 60 s walk); the GUI keeps drawing.
-  // That thread only takes CPU nothing else wants (SCHED_IDLE): during a run it would take it
-  // from the walk workers ("follow the champion" re-walks every new best: niced, it still took
-  // CPU worth 3 % of the walks', leggen-workbench-bench). With every core walking,
-  // the replay comes when a generation's last walks leave a core free; on an idle machine at once.
+  // That thread is niced below the walk workers (the window starts them at nice 5): during a
+  // run it takes less CPU from them ("follow the champion" re-walks every new best), and it gets
+  // more at a generation's end, when a core waits for the last walks. (SCHED_IDLE, tried, made
+  // it wait indefinitely on a machine busy with anything else.)
   const ReplayRequest request = *m_running;
   m_watcher.setFuture(QtConcurrent::run(&m_replayThread, [request]() -> std::shared_ptr<ReplayRecording> {
-    const sched_param idle{};
-    ::sched_setscheduler(0, SCHED_IDLE, &idle);  // 0: this thread
+    ::setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), kReplayNice);
     try {
       return std::make_shared<ReplayRecording>(recordReplay(request));
     } catch (const std::exception& e) {

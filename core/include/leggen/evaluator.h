@@ -73,6 +73,13 @@ class ProcessPoolEvaluator final : public Evaluator {
                                    const WalkProgress& progress = {}) override;
   int parallelism() const override { return static_cast<int>(m_workers.size()); }
 
+  /// Thread-safe: makes the evaluate() in progress (or the next one) call the interrupt handler
+  /// in its own thread at once, without waiting for a walk to finish. The handler may throw to
+  /// abandon the walks in progress; the pool is then to be destroyed, which ends them. Without a
+  /// handler, or if it returns, the walks go on and the results are as without interrupt().
+  void interrupt();
+  void setInterruptHandler(std::function<void()> handler) { m_onInterrupt = std::move(handler); }
+
   /// Process ids of the workers (for tests that kill one); restarted workers get new ids.
   std::vector<pid_t> workerPids() const;
   /// Workers restarted after dying, since the pool started.
@@ -93,6 +100,8 @@ class ProcessPoolEvaluator final : public Evaluator {
   std::vector<Worker> m_workers;
   int m_restarts = 0;
   double m_failureFitness;
+  int m_interruptFd = -1;  // an eventfd: interrupt() writes, evaluate() polls it with the workers
+  std::function<void()> m_onInterrupt;
 };
 
 /// The worker side: reads the setup line, then one genome per line, and answers each with one

@@ -1,10 +1,12 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/eventfd.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 
@@ -73,12 +75,27 @@ ProcessPoolEvaluator::ProcessPoolEvaluator(const WalkSetupData& setup,
   if (workers < 1) throw InputError("--workers: must be >= 1, got " + std::to_string(workers));
   // A worker that dies must not kill us when we write to its pipe.
   ::signal(SIGPIPE, SIG_IGN);
+  m_interruptFd = ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
+  if (m_interruptFd < 0)
+    throw std::runtime_error(std::string("cannot create the walk pool's eventfd: ") + std::strerror(errno));
   m_workers.resize(static_cast<std::size_t>(workers));
-  for (Worker& w : m_workers) start(w);
+  try {
+    for (Worker& w : m_workers) start(w);
+  } catch (...) {
+    for (Worker& w : m_workers) stop(w);
+    ::close(m_interruptFd);
+    throw;
+  }
 }
 
 ProcessPoolEvaluator::~ProcessPoolEvaluator() {
   for (Worker& w : m_workers) stop(w);
+  ::close(m_interruptFd);
+}
+
+void ProcessPoolEvaluator::interrupt() {
+  const std::uint64_t one = 1;
+  [[maybe_unused]] const ssize_t n = ::write(m_interruptFd, &one, sizeof one);  // cannot block: a counter
 }
 
 void ProcessPoolEvaluator::start(Worker& w) {
@@ -163,8 +180,8 @@ std::vector<WalkResult> ProcessPoolEvaluator::evaluate(
 
   for (std::size_t w = 0; w < m_workers.size(); ++w) dispatch(w);
   while (done < total) {
-    std::vector<pollfd> fds;
-    std::vector<std::size_t> owner;
+    std::vector<pollfd> fds{{m_interruptFd, POLLIN, 0}};
+    std::vector<std::size_t> owner{m_workers.size()};  // fds[0]: the interrupt, no worker
     for (std::size_t w = 0; w < m_workers.size(); ++w) {
       if (job[w] < 0) continue;
       fds.push_back({m_workers[w].fromWorker, POLLIN, 0});
@@ -174,7 +191,12 @@ std::vector<WalkResult> ProcessPoolEvaluator::evaluate(
       if (errno == EINTR) continue;
       throw std::runtime_error(std::string("waiting for walk workers failed: ") + std::strerror(errno));
     }
-    for (std::size_t k = 0; k < fds.size(); ++k) {
+    if (fds[0].revents != 0) {
+      std::uint64_t count = 0;
+      [[maybe_unused]] const ssize_t n = ::read(m_interruptFd, &count, sizeof count);  // resets it
+      if (m_onInterrupt) m_onInterrupt();
+    }
+    for (std::size_t k = 1; k < fds.size(); ++k) {
       if (fds[k].revents == 0) continue;
       const std::size_t w = owner[k];
       Worker& worker = m_workers[w];

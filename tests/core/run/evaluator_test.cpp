@@ -4,6 +4,8 @@
 
 #include <signal.h>
 
+#include <thread>
+
 #include "leggen/genome_file.h"
 #include "test_support.h"
 
@@ -95,6 +97,39 @@ TEST(EvaluatorTest, DeadWorkerCostsOneWalkAndIsRestarted) {
   EXPECT_NE(pool.workerPids()[0], victim);
   // The restarted worker walks normally.
   expectSameResults(pool.evaluate(batch), expected);
+}
+
+// interrupt() reaches a waiting evaluate() at once: its handler runs in the evaluating thread
+// before any walk has finished, and may throw to abandon them; a handler that returns changes
+// nothing. Called from another thread, while the walks run.
+TEST(EvaluatorTest, InterruptCallsTheHandlerWithoutWaitingForAWalk) {
+  struct Abandon {};
+  const WalkSetupData setup = tinySetup("hexa_l3j");
+  const auto batch = genomes(setup, 4);
+  {
+    ProcessPoolEvaluator pool(setup, kWorker, 2);
+    std::size_t walksAtInterrupt = 99;
+    std::size_t walks = 0;
+    pool.setInterruptHandler([&] {
+      walksAtInterrupt = walks;
+      throw Abandon{};
+    });
+    pool.interrupt();  // before evaluate(): the first wait sees it
+    EXPECT_THROW(pool.evaluate(batch, [&](std::size_t, const WalkResult&, std::size_t, std::size_t) { ++walks; }),
+                 Abandon);
+    EXPECT_EQ(walksAtInterrupt, 0u);
+    EXPECT_EQ(walks, 0u);
+  }  // destroying the pool ends the abandoned walks
+  SerialEvaluator serial(setup);
+  const auto expected = serial.evaluate(batch);
+  ProcessPoolEvaluator pool(setup, kWorker, 2);
+  int handled = 0;
+  pool.setInterruptHandler([&] { ++handled; });
+  const auto results = pool.evaluate(batch, [&](std::size_t, const WalkResult&, std::size_t done, std::size_t) {
+    if (done == 1) std::thread([&] { pool.interrupt(); }).join();  // 3 walks still to come
+  });
+  expectSameResults(results, expected);
+  EXPECT_EQ(handled, 1);
 }
 
 TEST(EvaluatorTest, WorkerThatCannotStartIsReported) {

@@ -562,6 +562,30 @@ TEST_F(WorkbenchTest, OpeningARunFolderFillsTheCharts) {
 
 // Walks per second with the window shown and its charts live (a figure to compare with
 // `leggen-cli evolve` on the same settings; printed, not asserted: the machine's load varies).
+// Stop does not wait for the walks in progress: with walks of an hour (about 40 s of CPU each
+// unless the robot falls), the run ends within a moment of stop(), its generation unrecorded.
+TEST_F(WorkbenchTest, StopAbandonsTheWalksInProgressAtOnce) {
+  setTinyRun(6, 1, 3600.0);
+  QSignalSpy walkDone(m_window->controller(), &EvolutionController::walkDone);
+  QSignalSpy ended(m_window->controller(), &EvolutionController::ended);
+  ASSERT_TRUE(m_window->startRun());
+  QTest::qWait(1500);
+  const int walked = walkDone.count();
+  ASSERT_LT(walked, 6) << "every walk fell within 1.5 s: none left to abandon";
+  QElapsedTimer clock;
+  clock.start();
+  m_window->controller()->stop();
+  ASSERT_TRUE(ended.wait(30000));
+  const qint64 ms = clock.elapsed();
+  std::printf("[ stop latency   ] %lld ms from stop() to the run's end (walks of an hour; %d of 6 had ended)\n",
+              static_cast<long long>(ms), static_cast<int>(walkDone.count()));
+  EXPECT_LT(ms, 3000) << "waited for a walk of an hour to end?";
+  const RunStatus stopped = ended.at(0).at(0).value<RunStatus>();
+  EXPECT_FALSE(stopped.finished);
+  EXPECT_EQ(stopped.nextGeneration, 0);
+  EXPECT_EQ(stopped.evaluationsUsed, 0);
+}
+
 // The window's walk workers run at nice 5 (below it, so it never waits behind them for a core);
 // read from /proc while a run goes.
 TEST_F(WorkbenchTest, WalkWorkersRunBelowTheWindowsPriority) {
