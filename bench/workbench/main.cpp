@@ -4,7 +4,7 @@
 // how often its event loop turned. The target: the window within 10 % of headless.
 //
 //   leggen-workbench-bench [--robot FILE] [--set KEY=VALUE]... [--method M] [--pattern P]
-//                          [--seed N] [--workers N] [--repeats N] [--no-follow] [--keep DIR]
+//                          [--seed N] [--workers N] [--repeats N] [--probe-ms N] [--no-follow] [--keep DIR]
 //
 // Under Xvfb (xvfb-run) the window has its OpenGL viewport and follows the champion; without a
 // display it runs offscreen with the viewport's placeholder.
@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -52,6 +53,7 @@ struct Options {
   unsigned long long seed = 7;
   int workers = 2;
   int repeats = 3;
+  int probeMs = 100;
   bool follow = true;
   std::string keep;
 };
@@ -60,7 +62,7 @@ struct Options {
   std::fprintf(stderr,
                "leggen-workbench-bench: %s\n"
                "usage: leggen-workbench-bench [--robot FILE] [--set KEY=VALUE]... [--method M] [--pattern P]\n"
-               "                              [--seed N] [--workers N] [--repeats N] [--no-follow] [--keep DIR]\n",
+               "                              [--seed N] [--workers N] [--repeats N] [--probe-ms N] [--no-follow] [--keep DIR]\n",
                problem.c_str());
   std::exit(2);
 }
@@ -93,6 +95,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--seed") o.seed = static_cast<unsigned long long>(positive(a, v));
     else if (a == "--workers") o.workers = static_cast<int>(positive(a, v));
     else if (a == "--repeats") o.repeats = static_cast<int>(positive(a, v));
+    else if (a == "--probe-ms") o.probeMs = static_cast<int>(positive(a, v));
     else if (a == "--keep") o.keep = v;
     else usage("unknown option " + a);
   }
@@ -123,22 +126,39 @@ double cpuOf(int who) {
   return cpuSeconds(r);
 }
 
-// CPU seconds of each live thread of this process, by thread name (/proc/self/task/*/stat).
+// The name and CPU seconds (user + system: stat fields 14 and 15) of a /proc/.../stat text.
+bool parseStat(const std::string& stat, std::string& name, double& cpu) {
+  const auto open = stat.find('('), close = stat.rfind(')');
+  if (open == std::string::npos || close == std::string::npos) return false;
+  std::istringstream rest(stat.substr(close + 2));
+  const std::vector<std::string> fields{std::istream_iterator<std::string>(rest), {}};
+  if (fields.size() < 13) return false;
+  name = stat.substr(open + 1, close - open - 1);
+  cpu = (std::stod(fields[11]) + std::stod(fields[12])) / static_cast<double>(::sysconf(_SC_CLK_TCK));
+  return true;
+}
+
+// CPU seconds of each live thread of this process, by thread name.
 std::map<std::string, double> threadCpu() {
   std::map<std::string, double> out;
-  const double tick = static_cast<double>(::sysconf(_SC_CLK_TCK));
-  for (const QString& tid : QDir("/proc/self/task").entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
-    const std::string stat = readBytes("/proc/self/task/" + tid + "/stat");
-    const auto open = stat.find('('), close = stat.rfind(')');
-    if (open == std::string::npos || close == std::string::npos) continue;
-    std::istringstream rest(stat.substr(close + 2));
-    std::string field;
-    std::vector<std::string> fields;
-    while (rest >> field) fields.push_back(field);
-    if (fields.size() < 13) continue;  // fields[11], [12]: utime, stime (stat fields 14, 15)
-    out[stat.substr(open + 1, close - open - 1)] += (std::stod(fields[11]) + std::stod(fields[12])) / tick;
-  }
+  std::string name;
+  double cpu = 0;
+  for (const QString& tid : QDir("/proc/self/task").entryList(QDir::Dirs | QDir::NoDotAndDotDot))
+    if (parseStat(readBytes("/proc/self/task/" + tid + "/stat"), name, cpu)) out[name] += cpu;
   return out;
+}
+
+// CPU seconds of the display server (Xvfb, Xorg, Xwayland), which puts the window's pictures on
+// the screen; -1 if there is none this user can see.
+double displayServerCpu() {
+  double total = -1;
+  std::string name;
+  double cpu = 0;
+  for (const QString& pid : QDir("/proc").entryList(QDir::Dirs | QDir::NoDotAndDotDot))
+    if (parseStat(readBytes("/proc/" + pid + "/stat"), name, cpu) &&
+        (name == "Xvfb" || name == "Xorg" || name == "Xwayland"))
+      total = std::max(total, 0.0) + cpu;
+  return total;
 }
 
 struct Arm {
@@ -187,8 +207,9 @@ Arm runHeadless(const Options& o, const std::string& cli, const QString& dir) {
 struct WindowArm : Arm {
   std::map<std::string, double> threads;  // CPU seconds by thread name during the run
   double exitedThreadsCpu = 0;            // of threads that ended during the run
-  std::vector<qint64> gapsMs;             // between ticks of a 10 ms timer in the GUI thread
+  std::vector<double> lateMs;             // how late each tick of the probe timer came
   int replays = 0;                        // champion replays the viewport followed
+  double displayCpu = -1;                 // the display server's, during the run (-1: none)
 };
 
 WindowArm runWindow(const Options& o, const std::string& cli, const QString& runsDir) {
@@ -211,10 +232,16 @@ WindowArm runWindow(const Options& o, const std::string& cli, const QString& run
 
   WindowArm arm;
   QObject::connect(window.viewportPanel(), &leggen::ui::ViewportPanel::replayStarted, [&] { ++arm.replays; });
+  // The event loop's responsiveness: how late a timer in the GUI thread fires. Its wake-ups cost
+  // the walks too (each one is a switch on a busy core): a slow probe measures, a fast one adds.
   QTimer timer;
-  timer.setInterval(10);
+  timer.setTimerType(Qt::PreciseTimer);
+  timer.setInterval(o.probeMs);
   QElapsedTimer sinceTick;
-  QObject::connect(&timer, &QTimer::timeout, [&] { arm.gapsMs.push_back(sinceTick.restart()); });
+  QObject::connect(&timer, &QTimer::timeout, [&] {
+    arm.lateMs.push_back(std::max(0.0, sinceTick.nsecsElapsed() * 1e-6 - o.probeMs));
+    sinceTick.restart();
+  });
   QEventLoop loop;
   QObject::connect(window.controller(), &leggen::ui::EvolutionController::ended, &loop, &QEventLoop::quit);
   QObject::connect(window.controller(), &leggen::ui::EvolutionController::failed, [&](const QString& m) {
@@ -223,6 +250,7 @@ WindowArm runWindow(const Options& o, const std::string& cli, const QString& run
   });
   const double selfBefore = cpuOf(RUSAGE_SELF), childrenBefore = cpuOf(RUSAGE_CHILDREN);
   const std::map<std::string, double> threadsBefore = threadCpu();
+  const double displayBefore = displayServerCpu();
   QElapsedTimer clock;
   clock.start();
   sinceTick.start();
@@ -233,6 +261,7 @@ WindowArm runWindow(const Options& o, const std::string& cli, const QString& run
   arm.seconds = clock.elapsed() / 1000.0;
   arm.ownCpu = cpuOf(RUSAGE_SELF) - selfBefore;
   arm.workersCpu = cpuOf(RUSAGE_CHILDREN) - childrenBefore;
+  if (displayBefore >= 0) arm.displayCpu = displayServerCpu() - displayBefore;
   double listed = 0;
   for (const auto& [name, cpu] : threadCpu()) {
     const auto before = threadsBefore.find(name);
@@ -305,13 +334,17 @@ int main(int argc, char** argv) {
     for (const auto& [name, cpu] : window.threads)
       if (cpu >= 0.005) std::printf(" %s %.2f s,", name.c_str(), cpu);
     std::printf(" threads that ended %.2f s\n", window.exitedThreadsCpu);
-    std::vector<qint64> gaps = window.gapsMs;
-    std::sort(gaps.begin(), gaps.end());
-    const auto over50 = gaps.end() - std::lower_bound(gaps.begin(), gaps.end(), 50);
-    std::printf("       event loop: %zu ticks of a 10 ms timer in %.1f s; gaps: 99th percentile %lld ms, "
-                "%td of 50 ms or more, longest %lld ms; %d champion replays\n",
-                gaps.size(), window.seconds, gaps.empty() ? 0LL : static_cast<long long>(gaps[gaps.size() * 99 / 100]),
-                over50, gaps.empty() ? 0LL : static_cast<long long>(gaps.back()), window.replays);
+    if (window.displayCpu >= 0) std::printf("       display server CPU during the run: %.2f s\n", window.displayCpu);
+    std::vector<double> late = window.lateMs;
+    std::sort(late.begin(), late.end());
+    const auto over50 = late.end() - std::lower_bound(late.begin(), late.end(), 50.0);
+    std::printf("       event loop: a %d ms timer, %zu ticks, late by %.1f ms at the median, %.1f ms at the 99th "
+                "percentile, %.0f ms at most (%td ticks 50 ms late or more); %d champion replays\n",
+                o.probeMs, late.size(), late.empty() ? 0.0 : late[late.size() / 2],
+                late.empty() ? 0.0 : late[late.size() * 99 / 100], late.empty() ? 0.0 : late.back(), over50,
+                window.replays);
+    std::printf("       workers' CPU per walk, window / headless: %.3f\n",
+                (window.workersCpu / window.walks) / (headless.workersCpu / headless.walks));
     sameRuns = sameRuns && headless.walkRows == window.walkRows;
     ratios.push_back(window.walksPerSecond() / headless.walksPerSecond());
     std::printf("       ratio window / headless %.3f\n", ratios.back());

@@ -236,6 +236,11 @@ void ChartsPanel::plotProvisionalWalks() {
   fitAxes();
 }
 
+bool ChartsPanel::isProvisional(int generation, int index) const {
+  return std::any_of(m_walks.end() - m_provisional, m_walks.end(),
+                     [&](const WalkRecord& w) { return w.generation == generation && w.index == index; });
+}
+
 void ChartsPanel::discardProvisionalWalks() {
   // Provisional walks are the newest ones, one generation's, in the order they finished; the
   // first m_plotted of them are the last points of their generation's series.

@@ -47,6 +47,8 @@ class ChartsPanel : public QWidget {
   /// Removes the provisional walks (a generation stopped before it was recorded).
   void discardProvisionalWalks();
   int provisionalWalkCount() const { return m_provisional; }
+  /// Whether that walk is shown but its generation not yet recorded (it cannot be replayed yet).
+  bool isProvisional(int generation, int index) const;
   void setChampion(const WalkRecord& champion);
 
   const std::vector<GenerationStats>& log() const { return m_log; }

@@ -187,6 +187,17 @@ void MainWindow::createDocks() {
     m_controller.resumeRun(dir, m_evolutionPanel->workers());
   });
   connect(m_chartsPanel, &ChartsPanel::walkSelected, this, [this](int generation, int index) {
+    // A walk of the generation being walked has no row in the run folder yet: it replays as
+    // soon as its generation is recorded.
+    if (m_chartsPanel->isProvisional(generation, index)) {
+      m_pendingReplay = {generation, index};
+      m_lastMessage = tr("Generation %1 is still being walked: its individual %2 replays when the generation is recorded")
+                          .arg(generation)
+                          .arg(index);
+      statusBar()->showMessage(m_lastMessage);
+      return;
+    }
+    m_pendingReplay.reset();
     if (replayIndividual(generation, index))
       statusBar()->showMessage(tr("Replaying generation %1, individual %2").arg(generation).arg(index), 8000);
   });
@@ -335,8 +346,12 @@ void MainWindow::connectController() {
       const QSignalBlocker block(m_pause);
       m_pause->setChecked(false);
     }
-    // While walks run, the replay draws at most 15 frames/s so the walk workers keep the cores.
-    m_viewportPanel->player()->setFrameInterval(st == EvolutionController::State::Idle ? 15 : 66);
+    // While walks run, the replay draws at most 15 frames/s so the walk workers keep the cores;
+    // without a viewport only the readout follows it, 4 times a second.
+    const bool idle = st == EvolutionController::State::Idle;
+    m_viewportPanel->player()->setFrameInterval(!m_viewportPanel->viewport() ? ViewportPanel::kReadoutIntervalMs
+                                                : idle                      ? 15
+                                                                            : 66);
     updateActions();
   });
   connect(&m_controller, &EvolutionController::started, this, [this](const RunStatus& s) {
@@ -369,6 +384,13 @@ void MainWindow::connectController() {
             if (m_viewportPanel->followChampion() &&
                 (champion.generation != m_followedGeneration || champion.index != m_followedIndex))
               replayChampion();
+            // A walk clicked while its generation was walked: now it can replay (after the
+            // champion's, so the choice made by hand is the one shown).
+            if (m_pendingReplay && m_pendingReplay->first <= stats.generation) {
+              const auto [generation, index] = *m_pendingReplay;
+              m_pendingReplay.reset();
+              replayIndividual(generation, index);
+            }
             statusBar()->showMessage(tr("Generation %1: best F %2, mean F %3")
                                          .arg(stats.generation)
                                          .arg(stats.best, 0, 'f', 4)
@@ -376,6 +398,7 @@ void MainWindow::connectController() {
           });
   connect(&m_controller, &EvolutionController::ended, this, [this](const RunStatus& s) {
     m_chartsPanel->discardProvisionalWalks();  // a stopped generation was not recorded
+    m_pendingReplay.reset();
     m_runsPanel->addRun(s.dir);
     m_statusTimer->stop();
     updateRunStatus(s.evaluationsUsed, s.evaluationBudget, true);  // the walks the folder holds
@@ -395,6 +418,7 @@ void MainWindow::connectController() {
             if (finished) return;
             m_runDir = m_chartsDir = dir;
             m_followedGeneration = m_followedIndex = -1;
+            m_pendingReplay.reset();
             m_chartsPanel->clear(1, QStringLiteral("%1 seed %2").arg(label).arg(seed));
           });
   connect(&m_controller, &EvolutionController::batchEnded, this, [this](const BatchStatus& s) {
@@ -453,6 +477,7 @@ bool MainWindow::startRun() {
   m_runDir = dir;
   m_chartsDir = dir;
   m_followedGeneration = m_followedIndex = -1;
+  m_pendingReplay.reset();
   m_viewportPanel->bar()->setGenerations(-1, 0);
   return m_controller.start(config, dir, m_evolutionPanel->workers());
 }
@@ -643,6 +668,7 @@ void MainWindow::showRunCharts(const QString& dir) {
   const std::vector<WalkRecord> walks = readWalkRecords(dir, &offset);
   const RunFolderInfo info = readRunFolderInfo(dir);
   m_chartsDir = dir;
+  m_pendingReplay.reset();  // it was the live run's
   int lastGeneration = -1, population = 0;
   for (const WalkRecord& w : walks) {
     lastGeneration = std::max(lastGeneration, w.generation);

@@ -7,6 +7,9 @@
 #include <QElapsedTimer>
 #include <QMainWindow>
 
+#include <optional>
+#include <utility>
+
 #include "app/evolution_controller.h"
 #include "app/robot_document.h"
 
@@ -142,6 +145,7 @@ class MainWindow : public QMainWindow {
   QString m_chartsDir;
   int m_followedGeneration = -1;  // the champion the replay follows (generation, index)
   int m_followedIndex = -1;
+  std::optional<std::pair<int, int>> m_pendingReplay;  // (generation, index) clicked before it was recorded
   QString m_lastMessage;
   QStringList m_recentRobots;
   bool m_askOnClose = true;

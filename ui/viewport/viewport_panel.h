@@ -36,6 +36,8 @@ class ViewportPanel : public QWidget {
   ViewportWidget* viewport() { return m_viewport; }
   QString message() const;
   ReplayPlayer* player() { return &m_player; }
+  /// While a replay plays, the bar's readout changes at most this often (ms).
+  static constexpr int kReadoutIntervalMs = 250;
   ReplayBar* bar() { return m_bar; }
 
   /// Shows `spec` at rest (design mode). An invalid spec keeps the last valid shape on screen.
@@ -68,7 +70,6 @@ class ViewportPanel : public QWidget {
 
   ReplayPlayer m_player;
   QElapsedTimer m_readoutClock;  // since the bar's readout last changed
-  static constexpr int kReadoutIntervalMs = 250;
   ViewportWidget* m_viewport = nullptr;
   QLabel* m_message = nullptr;
   ReplayBar* m_bar = nullptr;

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QStandardItemModel>
 #include <QDir>
@@ -31,6 +32,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <iterator>
 #include <sstream>
 
@@ -44,6 +46,8 @@
 #include "leggen/batch_report.h"
 #include "leggen/evolution_run.h"
 #include "leggen/robot_model.h"
+#include "viewport/viewport_panel.h"
+#include "viewport/replay_bar.h"
 #include "test_support.h"
 
 namespace leggen::ui {
@@ -562,6 +566,33 @@ TEST_F(WorkbenchTest, OpeningARunFolderFillsTheCharts) {
 
 // Walks per second with the window shown and its charts live (a figure to compare with
 // `leggen-cli evolve` on the same settings; printed, not asserted: the machine's load varies).
+// A walk clicked in the scatter while its generation is still walked has no row yet: the window
+// says so and replays it as soon as the generation is recorded.
+TEST_F(WorkbenchTest, AWalkClickedBeforeItsGenerationIsRecordedReplaysOnceItIs) {
+  setTinyRun(4, 2);
+  m_window->viewportPanel()->bar()->followChampionBox()->setChecked(false);
+  QSignalSpy replays(m_window->viewportPanel(), &ViewportPanel::replayStarted);
+  QSignalSpy generations(m_window->controller(), &EvolutionController::generationFinished);
+  std::optional<std::pair<int, int>> clicked;
+  QString messageAtClick;
+  QObject::connect(m_window->controller(), &EvolutionController::walkDone, m_window.get(),
+                   [&](int generation, int, int, qint64, const WalkRecord& walk) {
+                     if (clicked || generation != 1) return;
+                     clicked = {walk.generation, walk.index};
+                     emit m_window->chartsPanel()->walkSelected(walk.generation, walk.index);
+                     messageAtClick = m_window->lastMessage();
+                   });
+  ASSERT_TRUE(m_window->startRun());
+  ASSERT_TRUE(waitForIdle(120000));
+  ASSERT_TRUE(clicked);
+  EXPECT_THAT(messageAtClick.toStdString(), ::testing::HasSubstr("Generation 1 is still being walked"));
+  m_window->viewportPanel()->waitForReplay();
+  ASSERT_EQ(replays.count(), 1);  // not before generation 1 was recorded, then once
+  EXPECT_EQ(replays.at(0).at(0).toString().toStdString(),
+            "generation 1, individual " + std::to_string(clicked->second));
+  EXPECT_EQ(generations.count(), 3);
+}
+
 // Stop does not wait for the walks in progress: with walks of an hour (about 40 s of CPU each
 // unless the robot falls), the run ends within a moment of stop(), its generation unrecorded.
 TEST_F(WorkbenchTest, StopAbandonsTheWalksInProgressAtOnce) {
