@@ -68,7 +68,7 @@ void drawFigures(const BatchReport& report, FigureWriter& out) {
   if (byRobot.empty()) return;
   out.write(ui::createFitnessBoxPlotChart(report.experiments, "F per experiment"), "fitness_by_experiment");
   for (const auto& [robot, boxes] : byRobot)
-    out.write(ui::createBoxPlotChart(boxes, "fitness F of the champions", QString::fromStdString("F of " + robot)),
+    out.write(ui::createBoxPlotChart(boxes, "fitness F of the champions", QString::fromStdString("F of " + robot), "experiment"),
               "fitness_" + robot);
   // Per experiment: best and mean F per generation over the seeds, and the first run alone with
   // the instability-distance scatter of all its walks.

@@ -6,11 +6,14 @@
 #include <QFile>
 #include <QImage>
 #include <QXmlStreamReader>
+#include <QtCharts/QBarCategoryAxis>
 #include <QtCharts/QChart>
+#include <QtCharts/QValueAxis>
 
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <tuple>
 
 #include "charts/box_plot_chart.h"
@@ -106,8 +109,30 @@ TEST_F(ChartsTest, BoxPlots) {
   expectFigure(createBoxPlotChart({{"01", -0.2, 0.3, 0.5, 0.9, 1.4, {2.5}},
                                    {"02", 0.0, 0.2, 0.4, 0.6, 0.8, {}},
                                    {"03", 0.5, 1.0, 1.2, 1.6, 2.0, {-0.6, 3.1}}},
-                                  "fitness F", "F per experiment"),
+                                  "fitness F", "F per experiment", "experiment"),
                "boxplot");
+}
+
+// The value axis starts at zero when every value is above it (not at a nice number below it),
+// and below the lowest value otherwise; the category axis has its title.
+TEST_F(ChartsTest, BoxPlotAxesFitTheValues) {
+  const auto range = [](QChart* chart) {
+    std::unique_ptr<QChart> owned(chart);
+    const auto* y = qobject_cast<QValueAxis*>(chart->axes(Qt::Vertical).at(0));
+    const auto* x = qobject_cast<QBarCategoryAxis*>(chart->axes(Qt::Horizontal).at(0));
+    EXPECT_EQ(x->titleText(), "experiment");
+    return std::pair{y->min(), y->max()};
+  };
+  // Whiskers 0.8 to 12.9 (the champions' F of the paper-small batch, roughly).
+  const auto [lo, hi] = range(createBoxPlotChart({{"01", 0.8, 1.6, 1.9, 2.0, 2.8, {}},
+                                                  {"09", 8.5, 8.6, 9.6, 10.9, 12.9, {}}},
+                                                 "F", "t", "experiment"));
+  EXPECT_EQ(lo, 0.0);
+  EXPECT_GE(hi, 12.9);
+  EXPECT_LE(hi, 15.0);
+  const auto [nlo, nhi] = range(createBoxPlotChart({{"01", -0.2, 0.3, 0.5, 0.9, 1.4, {-0.6}}}, "F", "t", "experiment"));
+  EXPECT_LT(nlo, -0.6);
+  EXPECT_GE(nhi, 1.4);
 }
 
 TEST_F(ChartsTest, UnwritablePathIsReported) {

@@ -346,12 +346,14 @@ void MainWindow::connectController() {
       const QSignalBlocker block(m_pause);
       m_pause->setChecked(false);
     }
-    // While walks run, the replay draws at most 15 frames/s so the walk workers keep the cores;
+    // While walks run, the replay draws at most 15 frames/s so the walk workers keep the cores
+    // (10 on a software renderer, where each frame costs the processor: leggen-workbench-bench);
     // without a viewport only the readout follows it, 4 times a second.
     const bool idle = st == EvolutionController::State::Idle;
-    m_viewportPanel->player()->setFrameInterval(!m_viewportPanel->viewport() ? ViewportPanel::kReadoutIntervalMs
-                                                : idle                      ? 15
-                                                                            : 66);
+    m_viewportPanel->player()->setFrameInterval(!m_viewportPanel->viewport()     ? ViewportPanel::kReadoutIntervalMs
+                                                : idle                          ? 15
+                                                : ViewportWidget::softwareRenderer() ? 100
+                                                                                : 66);
     updateActions();
   });
   connect(&m_controller, &EvolutionController::started, this, [this](const RunStatus& s) {

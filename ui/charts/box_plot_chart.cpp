@@ -16,7 +16,7 @@
 namespace leggen::ui {
 
 QChart* createBoxPlotChart(const std::vector<BoxSummary>& boxes, const QString& valueTitle,
-                           const QString& title) {
+                           const QString& title, const QString& categoryTitle) {
   auto* chart = new QChart;
   auto* series = new QBoxPlotSeries;
   series->setName(valueTitle);
@@ -48,10 +48,13 @@ QChart* createBoxPlotChart(const std::vector<BoxSummary>& boxes, const QString& 
   chart->addSeries(outliers);
   auto* x = new QBarCategoryAxis;
   x->append(names);
+  x->setTitleText(categoryTitle);
   auto* y = new QValueAxis;
   y->setTitleText(valueTitle);
+  // From zero (or the lowest value below it) to the highest: the margin goes only where there
+  // is data beyond zero, or nice numbers would round it out to a whole empty tick below.
   const double margin = hi > lo ? 0.06 * (hi - lo) : 0.5;
-  y->setRange(lo - margin, hi + margin);
+  y->setRange(lo < 0.0 ? lo - margin : 0.0, hi + margin);
   // The outliers sit on a hidden value axis whose units are box positions (0, 1, ...).
   auto* positions = new QValueAxis;
   positions->setRange(-0.5, static_cast<double>(boxes.size()) - 0.5);
@@ -77,7 +80,7 @@ QChart* createFitnessBoxPlotChart(const std::vector<ExperimentRecord>& experimen
   std::vector<BoxSummary> boxes;
   for (const ExperimentRecord& e : experiments)
     if (!e.runs.empty()) boxes.push_back(fitnessBox(e));
-  return createBoxPlotChart(boxes, "fitness F of the champions", title);
+  return createBoxPlotChart(boxes, "fitness F of the champions", title, "experiment");
 }
 
 }  // namespace leggen::ui

@@ -20,9 +20,10 @@ struct BoxSummary {
   std::vector<double> outliers;  ///< drawn as points beyond the whiskers
 };
 
-/// Boxes side by side, labelled by name, with `valueTitle` (with its unit) on the y axis.
+/// Boxes side by side, labelled by name (under `categoryTitle`), with `valueTitle` (with its
+/// unit) on the y axis, which starts at zero unless a value is below it.
 QChart* createBoxPlotChart(const std::vector<BoxSummary>& boxes, const QString& valueTitle,
-                           const QString& title);
+                           const QString& title, const QString& categoryTitle);
 
 /// The box of the champions' F of one experiment of a batch (type-7 quartiles, 1.5 IQR
 /// whiskers), named by its label. Precondition: at least one run.

@@ -189,7 +189,7 @@ bool SceneRenderer::initialize() {
   return true;
 }
 
-void SceneRenderer::drawOverlay(const QImage& overlay, const QVector<QRect>& changed, const QVector<QRect>& shown) {
+void SceneRenderer::drawOverlay(const QImage& overlay, const QRegion& changed, const QRegion& shown) {
   if (!m_ready || overlay.isNull()) return;
   Q_ASSERT(overlay.format() == QImage::Format_RGBA8888_Premultiplied);
   m_gl.glActiveTexture(GL_TEXTURE0);
@@ -209,8 +209,9 @@ void SceneRenderer::drawOverlay(const QImage& overlay, const QVector<QRect>& cha
     }
     m_gl.glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   }
-  // Blend only the boxes that hold labels (premultiplied alpha): a screen-filling quad would
-  // cost a software renderer a pass over every pixel each frame.
+  // Blend only the rectangles that hold labels (premultiplied alpha; a region's rectangles do
+  // not overlap, so no pixel is blended twice): a screen-filling quad would cost a software
+  // renderer a pass over every pixel each frame.
   std::vector<float> v;
   const float w = static_cast<float>(overlay.width()), h = static_cast<float>(overlay.height());
   for (const QRect& r : shown) {

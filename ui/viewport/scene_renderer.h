@@ -11,6 +11,7 @@
 #include <QColor>
 #include <QImage>
 #include <QRect>
+#include <QRegion>
 #include <QVector>
 #include <QOpenGLBuffer>
 #include <QOpenGLExtraFunctions>
@@ -62,11 +63,11 @@ class SceneRenderer {
 
   /// Draws `view` into the currently bound framebuffer of `pixels` size.
   void render(const SceneView& view, const OrbitCamera& camera, const QSize& pixels);
-  /// Blends the boxes `shown` of `overlay` (premultiplied RGBA8888, the framebuffer's size, in
+  /// Blends the region `shown` of `overlay` (premultiplied RGBA8888, the framebuffer's size, in
   /// its pixels) over the picture: the labels, painted by the raster engine, on an OpenGL view.
-  /// Of the image, only the boxes `changed` since the last call are uploaded (all of it when its
+  /// Of the image, only the region `changed` since the last call is uploaded (all of it when its
   /// size changes).
-  void drawOverlay(const QImage& overlay, const QVector<QRect>& changed, const QVector<QRect>& shown);
+  void drawOverlay(const QImage& overlay, const QRegion& changed, const QRegion& shown);
   /// Draws the labels (metre marks, start, distance walked, readout) with `painter` over a
   /// picture of `size` logical pixels rendered with `camera`; returns the boxes painted (logical
   /// pixels).

@@ -230,11 +230,11 @@ void ViewportWidget::paintGl(const QSize& pixels, qreal dpr) {
   // The labels: painted by the raster engine into an image kept from frame to frame, blended
   // over the picture. Only their boxes are cleared, uploaded and blended: the whole image each
   // frame cost a software renderer (llvmpipe) four passes over every pixel.
-  QVector<QRect> changed = m_labelBoxes;  // last frame's boxes: cleared now
+  QRegion changed = m_labelRegion;  // last frame's labels: cleared now
   if (m_labels.size() != pixels) {
     m_labels = QImage(pixels, QImage::Format_RGBA8888_Premultiplied);
     m_labels.fill(Qt::transparent);
-    changed.clear();
+    changed = QRegion();
   }
   for (const QRect& box : changed)
     for (int y = box.top(); y <= box.bottom(); ++y)
@@ -249,11 +249,11 @@ void ViewportWidget::paintGl(const QSize& pixels, qreal dpr) {
     boxes = SceneRenderer::paintLabels(painter, m_view, m_camera, m_window->size());
   }
   painter.end();
-  m_labelBoxes.clear();  // in device pixels
+  // In device pixels, as rectangles that do not overlap (each pixel is blended once).
+  m_labelRegion = QRegion();
   for (const QRect& box : boxes)
-    m_labelBoxes.push_back(QRectF(QPointF(box.topLeft()) * dpr, QSizeF(box.size()) * dpr).toAlignedRect().intersected(m_labels.rect()));
-  changed += m_labelBoxes;
-  m_renderer.drawOverlay(m_labels, changed, m_labelBoxes);
+    m_labelRegion += QRectF(QPointF(box.topLeft()) * dpr, QSizeF(box.size()) * dpr).toAlignedRect().intersected(m_labels.rect());
+  m_renderer.drawOverlay(m_labels, changed + m_labelRegion, m_labelRegion);
 }
 
 void ViewportWidget::mousePressed(QMouseEvent* event) {

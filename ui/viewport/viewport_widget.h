@@ -12,6 +12,7 @@
 #pragma once
 
 #include <QImage>
+#include <QRegion>
 #include <QWidget>
 #include <QStringList>
 
@@ -99,7 +100,7 @@ class ViewportWidget : public QWidget {
   bool m_panning = false;
   qint64 m_framesPainted = 0;
   QImage m_labels;               // the labels over the picture, kept between frames
-  QVector<QRect> m_labelBoxes;   // where m_labels holds them (device pixels)
+  QRegion m_labelRegion;         // where m_labels holds them (device pixels)
   ViewportGlWindow* m_window = nullptr;  // owned by the container
 };
 

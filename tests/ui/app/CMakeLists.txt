@@ -2,3 +2,9 @@
 # thread driving real runs in leggen-cli worker processes, and a screenshot for docs/.
 leg_add_test(workbench_test SOURCES workbench_test.cpp LIBS leggen::ui Qt6::Test OWN_MAIN)
 add_dependencies(workbench_test leggen-cli)
+# The window at 1280×800 on a high-DPI screen: the same test with every size doubled.
+add_test(NAME WorkbenchTest.FitsAt1280By800OnAnyScale/scale2
+         COMMAND workbench_test --gtest_filter=WorkbenchTest.FitsAt1280By800OnAnyScale
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(WorkbenchTest.FitsAt1280By800OnAnyScale/scale2 PROPERTIES
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2")

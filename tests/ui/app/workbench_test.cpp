@@ -12,6 +12,7 @@
 #include <QComboBox>
 #include <QStandardItemModel>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
@@ -19,6 +20,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -69,6 +71,7 @@ class WorkbenchTest : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(m_tmp.isValid());
+    QSettings().clear();  // each test starts as a first session (SizeAndRecentRuns... makes two)
     m_window = std::make_unique<MainWindow>();
     m_window->setAskOnClose(false);
     m_window->setRunsDirectory(m_tmp.filePath("runs"));
@@ -652,6 +655,35 @@ TEST_F(WorkbenchTest, ThroughputWithTheWindowOpen) {
   const int walks = lineCount(m_window->currentRunDir() + "/individuals.csv") - 1;
   std::printf("[ throughput     ] %d walks of 8 s in %.2f s with the window open: %.1f walks/s\n", walks, s,
               walks / s);
+}
+
+// At 1280×800 logical pixels, on any scale (CTest runs this also with QT_SCALE_FACTOR=2, as on a
+// high-DPI screen): the window's minimum fits, every docked panel keeps a usable size, the
+// forms' fields are not squeezed below their own minimum, and the picture has the screen's pixels.
+TEST_F(WorkbenchTest, FitsAt1280By800OnAnyScale) {
+  m_window->resize(1280, 800);
+  m_window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+  const qreal dpr = m_window->devicePixelRatioF();
+  std::printf("[ scale          ] device pixel ratio %.1f\n", dpr);
+  EXPECT_EQ(m_window->size(), QSize(1280, 800));
+  EXPECT_LE(m_window->minimumSizeHint().width(), 1280);
+  EXPECT_LE(m_window->minimumSizeHint().height(), 800);
+  int docks = 0;
+  for (const QDockWidget* dock : m_window->findChildren<QDockWidget*>()) {
+    if (!dock->isVisible()) continue;  // behind another dock's tab
+    ++docks;
+    EXPECT_GE(dock->widget()->width(), 200) << dock->windowTitle().toStdString();
+    EXPECT_GE(dock->widget()->height(), 120) << dock->windowTitle().toStdString();
+  }
+  EXPECT_GE(docks, 3);  // Evolution (tabbed with Robot), Charts, Runs
+  for (const char* name : {"ga.population", "walk.time", "seed"}) {
+    const QWidget* field = m_window->evolutionPanel()->findChild<QWidget*>(name);
+    ASSERT_NE(field, nullptr) << name;
+    EXPECT_GE(field->width(), field->minimumSizeHint().width()) << name;
+  }
+  const QImage image = m_window->grab().toImage();
+  EXPECT_EQ(image.size(), (QSizeF(1280, 800) * dpr).toSize());
 }
 
 TEST_F(WorkbenchTest, ScreenshotDuringARun) {

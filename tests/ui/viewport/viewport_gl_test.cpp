@@ -13,6 +13,10 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLFunctions>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -33,6 +37,7 @@
 #include "tiny_run.h"
 #include "viewport/offscreen_renderer.h"
 #include "viewport/replay_source.h"
+#include "viewport/scene_renderer.h"
 #include "viewport/video_export.h"
 #include "viewport/viewport_panel.h"
 #include "viewport/viewport_widget.h"
@@ -164,6 +169,41 @@ TEST(ViewportGlTest, AFrameAfterChangesEqualsTheSameFrameDrawnFromScratch) {
   for (int y = 0; y < after.height(); ++y)
     for (int x = 0; x < after.width(); ++x) differing += after.pixel(x, y) != scratch.pixel(x, y);
   EXPECT_EQ(differing, 0);
+}
+
+// The overlay blends each pixel of its region once, where rectangles overlap too, with the
+// premultiplied-alpha rule: out = label + (1 − α) × picture; outside the region it leaves the
+// picture alone. On a plain framebuffer, read back.
+TEST(ViewportGlTest, TheOverlayBlendsEachPixelOfItsRegionOnce) {
+  ASSERT_EQ(ViewportWidget::openGlProblem(), QString()) << "no OpenGL under this X server";
+  QOpenGLContext context;
+  context.setFormat(ViewportWidget::surfaceFormat());
+  QOffscreenSurface surface;
+  surface.setFormat(context.format());
+  surface.create();
+  ASSERT_TRUE(context.create() && context.makeCurrent(&surface));
+  {
+    QOpenGLFramebufferObject fbo(QSize(64, 48));  // no multisampling: exact pixels
+    ASSERT_TRUE(fbo.bind());
+    SceneRenderer renderer;
+    ASSERT_TRUE(renderer.initialize()) << renderer.error().toStdString();
+    QOpenGLFunctions* gl = context.functions();
+    gl->glClearColor(0.0f, 0.0f, 1.0f, 1.0f);  // blue picture
+    gl->glClear(GL_COLOR_BUFFER_BIT);
+    QImage labels(64, 48, QImage::Format_RGBA8888_Premultiplied);
+    labels.fill(QColor(255, 0, 0, 128));  // half-transparent red everywhere
+    const QRegion region = QRegion(4, 4, 20, 20) + QRegion(14, 14, 20, 20);  // overlapping at 14–23
+    renderer.drawOverlay(labels, region, region);
+    const QImage out = fbo.toImage();
+    const QRgb once = out.pixel(6, 6), overlap = out.pixel(18, 18), outside = out.pixel(50, 40);
+    EXPECT_EQ(once, overlap);
+    EXPECT_NEAR(qRed(once), 128, 1);   // 128 + (1 − 128/255) × 0
+    EXPECT_NEAR(qBlue(once), 127, 1);  // 0 + (1 − 128/255) × 255
+    EXPECT_EQ(outside, qRgb(0, 0, 255));
+    renderer.release();
+    fbo.release();
+  }
+  context.doneCurrent();
 }
 
 TEST(ViewportGlTest, OffscreenFramesShowTheBodyWhereTheCameraProjectsIt) {
