@@ -40,6 +40,7 @@ add_library(leggen_ui STATIC
   app/evolution_controller.cpp
   app/evolution_panel.cpp
   app/evolution_worker.cpp
+  app/form_panel.cpp
   app/main_window.cpp
   app/robot_document.cpp
   app/robot_panel.cpp

@@ -18,19 +18,11 @@
 
 #include <memory>
 
+#include "app/form_panel.h"
 #include "leggen/error.h"
 
 namespace leggen::ui {
 namespace {
-
-QGroupBox* group(const QString& title, QFormLayout** form) {
-  auto* box = new QGroupBox(title);
-  *form = new QFormLayout(box);
-  (*form)->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
-  (*form)->setContentsMargins(8, 6, 8, 6);
-  (*form)->setVerticalSpacing(4);
-  return box;
-}
 
 const GaitMethod kMethods[] = {GaitMethod::Angles, GaitMethod::Locus, GaitMethod::Ellipse};
 const GaitPattern kPatterns[] = {GaitPattern::Trot, GaitPattern::Walk};
@@ -83,7 +75,7 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
 
   QFormLayout* form = nullptr;
   // Optimizer.
-  layout->addWidget(group(tr("Optimizer"), &form));
+  layout->addWidget(formGroup(tr("Optimizer"), &form));
   auto* kind = new QComboBox;
   kind->setObjectName("optimizer.kind");
   kind->addItem(tr("Genetic algorithm (the paper's simple GA)"));
@@ -141,7 +133,7 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   m_cmaEditors = {lambda, sigma};
 
   // Gait.
-  layout->addWidget(group(tr("Gait"), &form));
+  layout->addWidget(formGroup(tr("Gait"), &form));
   m_methodBox = new QComboBox;
   m_methodBox->setObjectName("gait.method");
   m_methodBox->addItem(tr("Angles (joint-angle state machine)"));
@@ -172,7 +164,7 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
                                       [&gait]() -> double& { return gait.velocityMax; }));
 
   // Simulation.
-  layout->addWidget(group(tr("Simulation"), &form));
+  layout->addWidget(formGroup(tr("Simulation"), &form));
   auto& walk = m_params.walk;
   auto& physics = m_params.physics;
   form->addRow(tr("Walk time"), dbl("walk.time", 0.1, 3600.0, 1, 5.0,
@@ -183,7 +175,7 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
                                          [&physics]() -> double& { return physics.controlPeriod; }, "s"));
 
   // Run.
-  layout->addWidget(group(tr("Run"), &form));
+  layout->addWidget(formGroup(tr("Run"), &form));
   m_seed = new QSpinBox;
   m_seed->setObjectName("seed");
   m_seed->setRange(0, 2147483647);
@@ -199,20 +191,7 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   m_editors.push_back(m_workers);
   form->addRow(tr("Workers"), m_workers);
   layout->addStretch(1);
-  // Combo boxes may shrink to the dock's width (their full text is in the list).
-  for (QComboBox* box : content->findChildren<QComboBox*>()) {
-    box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    box->setMinimumContentsLength(12);
-  }
-
-  auto* scroll = new QScrollArea;
-  scroll->setWidget(content);
-  scroll->setWidgetResizable(true);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  scroll->setFrameShape(QFrame::NoFrame);
-  auto* outer = new QVBoxLayout(this);
-  outer->setContentsMargins(0, 0, 0, 0);
-  outer->addWidget(scroll);
+  placeInScrollArea(this, content, 12);
   refresh();
   changed();
 }

@@ -15,21 +15,13 @@
 
 #include <memory>
 
+#include "app/form_panel.h"
 #include "app/robot_presets.h"
 
 namespace leggen::ui {
 namespace {
 
 constexpr int kMaxPairs = 4;  // legs.count is at most 8
-
-QGroupBox* group(const QString& title, QFormLayout** form) {
-  auto* box = new QGroupBox(title);
-  *form = new QFormLayout(box);
-  (*form)->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
-  (*form)->setContentsMargins(8, 6, 8, 6);
-  (*form)->setVerticalSpacing(4);
-  return box;
-}
 
 // Hips of `pairs` leg pairs spread evenly along a body `length` long, front to back.
 std::vector<double> spreadPairs(int pairs, double length) {
@@ -76,7 +68,7 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
 
   QFormLayout* form = nullptr;
   // Body.
-  layout->addWidget(group(tr("Body"), &form));
+  layout->addWidget(formGroup(tr("Body"), &form));
   m_name = new QLineEdit;
   m_name->setObjectName("name");
   connect(m_name, &QLineEdit::textEdited, this, [this](const QString& text) {
@@ -88,7 +80,7 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
   addMassRow(form, "body.mass", [](RobotSpec& s) -> double& { return s.body.mass; });
 
   // Legs.
-  layout->addWidget(group(tr("Legs"), &form));
+  layout->addWidget(formGroup(tr("Legs"), &form));
   m_legCount = new QSpinBox;
   m_legCount->setObjectName("legs.count");
   m_legCount->setRange(2, 2 * kMaxPairs);
@@ -123,7 +115,7 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
          "m", tr("Hip height relative to the body centre, within the body's height"));
 
   // Segments.
-  layout->addWidget(group(tr("Segments"), &form));
+  layout->addWidget(formGroup(tr("Segments"), &form));
   addSizeRow(form, tr("Thigh size"), "legs.thigh.size",
              [](RobotSpec& s) -> Vec3& { return s.legs.thigh.size; });
   addMassRow(form, "legs.thigh.mass", [](RobotSpec& s) -> double& { return s.legs.thigh.mass; });
@@ -148,7 +140,7 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
   addMassRow(form, "legs.paw.mass", [](RobotSpec& s) -> double& { return s.legs.paw.mass; });
 
   // Joints.
-  layout->addWidget(group(tr("Joints (0° = leg straight down)"), &form));
+  layout->addWidget(formGroup(tr("Joints (0° = leg straight down)"), &form));
   addLimitsRow(form, tr("Hip"), "legs.hip.limits_deg",
                [](RobotSpec& s) -> std::array<double, 2>& { return s.legs.hip.limitsDeg; });
   addLimitsRow(form, tr("Knee"), "legs.knee.limits_deg",
@@ -160,7 +152,7 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
   for (QWidget* w : m_rows.back().editors) m_pawEditors.push_back(w);
 
   // Motors and materials.
-  layout->addWidget(group(tr("Motors"), &form));
+  layout->addWidget(formGroup(tr("Motors"), &form));
   addRow(form, tr("Max torque"), "motors.max_torque",
          {doubleEditor("motors.max_torque", tr("Max torque"),
                        [](RobotSpec& s) -> double& { return s.motors.maxTorque; }, 0.01, 1000.0, 2, 0.5)},
@@ -169,25 +161,13 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
          {doubleEditor("motors.max_speed", tr("Max speed"),
                        [](RobotSpec& s) -> double& { return s.motors.maxSpeed; }, 0.01, 100.0, 2, 0.5)},
          "rad/s", tr("The fastest a joint may be driven, > 0"));
-  layout->addWidget(group(tr("Materials"), &form));
+  layout->addWidget(formGroup(tr("Materials"), &form));
   addRow(form, tr("Friction μ"), "materials.friction",
          {doubleEditor("materials.friction", tr("Friction"),
                        [](RobotSpec& s) -> double& { return s.materials.friction; }, 0.0, 10.0, 2, 0.05)},
          {}, tr("Coulomb friction between robot and ground, >= 0"));
   layout->addStretch(1);
-  for (QComboBox* box : content->findChildren<QComboBox*>()) {
-    box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    box->setMinimumContentsLength(10);
-  }
-
-  auto* scroll = new QScrollArea;
-  scroll->setWidget(content);
-  scroll->setWidgetResizable(true);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  scroll->setFrameShape(QFrame::NoFrame);
-  auto* outer = new QVBoxLayout(this);
-  outer->setContentsMargins(0, 0, 0, 0);
-  outer->addWidget(scroll);
+  placeInScrollArea(this, content, 10);
 
   connect(m_document, &RobotDocument::changed, this, &RobotPanel::refresh);
   refresh();
