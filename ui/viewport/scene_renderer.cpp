@@ -1,6 +1,7 @@
 #include "viewport/scene_renderer.h"
 
 #include <QFont>
+#include <QFontMetrics>
 #include <QPainter>
 #include <QPainterPath>
 #include <QQuaternion>
@@ -408,14 +409,21 @@ QVector<QRect> SceneRenderer::paintLabels(QPainter& painter, const SceneView& vi
   }
   // The readout.
   if (!view.hud.isEmpty()) {
-    const int lineHeight = painter.fontMetrics().height();
+    const QFontMetrics metrics = painter.fontMetrics();
+    const int lineHeight = metrics.height();
+    // Lines wider than the view end in "…" (the bar under the view has the whole readout).
+    const int room = std::max(40, size.width() - 32);
+    QStringList lines;
     int width = 0;
-    for (const QString& line : view.hud) width = std::max(width, painter.fontMetrics().horizontalAdvance(line));
-    const QRect box(8, 8, width + 16, lineHeight * static_cast<int>(view.hud.size()) + 10);  // holds every line
+    for (const QString& line : view.hud) {
+      lines << metrics.elidedText(line, Qt::ElideRight, room);
+      width = std::max(width, metrics.horizontalAdvance(lines.back()));
+    }
+    const QRect box(8, 8, width + 16, lineHeight * static_cast<int>(lines.size()) + 10);  // holds every line
     painter.fillRect(box, QColor(20, 28, 36, 170));
     painter.setPen(QColor(235, 240, 245));
-    for (int i = 0; i < view.hud.size(); ++i)
-      painter.drawText(QPoint(box.left() + 8, box.top() + 5 + painter.fontMetrics().ascent() + i * lineHeight), view.hud[i]);
+    for (int i = 0; i < lines.size(); ++i)
+      painter.drawText(QPoint(box.left() + 8, box.top() + 5 + metrics.ascent() + i * lineHeight), lines[i]);
     boxes.push_back(box.adjusted(-1, -1, 1, 1));
   }
   return boxes;

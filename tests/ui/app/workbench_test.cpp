@@ -72,6 +72,7 @@ class WorkbenchTest : public ::testing::Test {
   void SetUp() override {
     ASSERT_TRUE(m_tmp.isValid());
     QSettings().clear();  // each test starts as a first session (SizeAndRecentRuns... makes two)
+    ASSERT_TRUE(QSettings().fileName().startsWith(QDir::tempPath())) << QSettings().fileName().toStdString();
     m_window = std::make_unique<MainWindow>();
     m_window->setAskOnClose(false);
     m_window->setRunsDirectory(m_tmp.filePath("runs"));
@@ -710,10 +711,15 @@ TEST_F(WorkbenchTest, ScreenshotDuringARun) {
 int main(int argc, char** argv) {
   // No display needed: also when CTest lists the tests, before TEST_ENVIRONMENT applies.
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  QStandardPaths::setTestModeEnabled(true);  // QSettings away from the user's
+  QStandardPaths::setTestModeEnabled(true);  // runs folders and data away from the user's
   QApplication app(argc, argv);
   QApplication::setOrganizationName("LegGenTest");
   QApplication::setApplicationName("workbench_test");
+  // The window's settings in a folder of this process: CTest runs tests in parallel processes,
+  // and one clearing or writing them must not change what another reads back.
+  QTemporaryDir settings;
+  QSettings::setDefaultFormat(QSettings::IniFormat);
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings.path());
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }

@@ -171,6 +171,26 @@ TEST(ViewportGlTest, AFrameAfterChangesEqualsTheSameFrameDrawnFromScratch) {
   EXPECT_EQ(differing, 0);
 }
 
+// A readout line wider than the view ends in "…" inside it: the readout's box leaves the view's
+// right edge as it is without a readout.
+TEST(ViewportGlTest, AReadoutWiderThanTheViewStaysInsideIt) {
+  ASSERT_EQ(ViewportWidget::openGlProblem(), QString()) << "no OpenGL under this X server";
+  TetraAtRest robot;
+  ViewportWidget w;
+  w.resize(300, 240);
+  w.setRobot(robot.parts);
+  w.setFrame(robot.frame);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  const QImage bare = w.grabFramebuffer();
+  w.setHud({"a readout line far too long for a view of three hundred pixels, and longer still"});
+  const QImage withHud = w.grabFramebuffer();
+  const qreal dpr = w.glWindow()->devicePixelRatio();
+  const int right = static_cast<int>(bare.width() - 4 * dpr), y = static_cast<int>(16 * dpr);
+  EXPECT_EQ(withHud.pixel(right, y), bare.pixel(right, y));
+  EXPECT_NE(withHud.pixel(static_cast<int>(12 * dpr), y), bare.pixel(static_cast<int>(12 * dpr), y));  // the box is there
+}
+
 // The overlay blends each pixel of its region once, where rectangles overlap too, with the
 // premultiplied-alpha rule: out = label + (1 − α) × picture; outside the region it leaves the
 // picture alone. On a plain framebuffer, read back.
