@@ -78,19 +78,24 @@ struct TetraAtRest {
   RobotModel model = loadRobot(testing::repoPath("robots/tetra_l3j.json"));
   std::vector<RobotPart> parts = robotParts(model);
   SceneFrame frame = restFrame(model);
+
+  // Shows the robot in `w`, `size` pixels; false if the window never appears.
+  bool showIn(ViewportWidget& w, QSize size) const {
+    w.resize(size);
+    w.setRobot(parts);
+    w.setFrame(frame);
+    w.show();
+    return QTest::qWaitForWindowExposed(&w);
+  }
 };
 
 TEST(ViewportGlTest, BodyPixelsAppearWhereTheCameraProjectsTheBodyAndMoveWithIt) {
   ASSERT_EQ(ViewportWidget::openGlProblem(), QString()) << "no OpenGL under this X server";
   TetraAtRest robot;
   ViewportWidget w;
-  w.resize(480, 360);
-  w.setRobot(robot.parts);
-  w.setFrame(robot.frame);
   w.camera().setTarget({0.0f, 0.1f, 0.0f});
   w.camera().setView(30.0f, 55.0f, 1.4f);
-  w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(robot.showIn(w, {480, 360}));
   EXPECT_EQ(w.renderError(), QString());
 
   // Where the camera model puts the body centre (its top face is in front of it, and the body is
@@ -138,15 +143,8 @@ TEST(ViewportGlTest, BodyPixelsAppearWhereTheCameraProjectsTheBodyAndMoveWithIt)
 TEST(ViewportGlTest, AFrameAfterChangesEqualsTheSameFrameDrawnFromScratch) {
   ASSERT_EQ(ViewportWidget::openGlProblem(), QString()) << "no OpenGL under this X server";
   TetraAtRest robot;
-  const auto setUp = [&](ViewportWidget& w) {
-    w.resize(480, 360);
-    w.setRobot(robot.parts);
-    w.setFrame(robot.frame);
-    w.show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
-  };
   ViewportWidget changed;
-  setUp(changed);
+  ASSERT_TRUE(robot.showIn(changed, {480, 360}));
   changed.camera().setTarget({0.0f, 0.1f, 0.0f});
   changed.camera().setView(30.0f, 40.0f, 2.5f);
   changed.setHud({"a first readout, long enough to reach across", "its second line", "and a third"});
@@ -157,7 +155,7 @@ TEST(ViewportGlTest, AFrameAfterChangesEqualsTheSameFrameDrawnFromScratch) {
   const QImage after = changed.grabFramebuffer();
 
   ViewportWidget fresh;
-  setUp(fresh);
+  ASSERT_TRUE(robot.showIn(fresh, {480, 360}));
   fresh.camera().setTarget({1.3f, 0.1f, 0.0f});
   fresh.camera().setView(-20.0f, 35.0f, 3.0f);
   fresh.setHud({"short"});
@@ -177,11 +175,7 @@ TEST(ViewportGlTest, AReadoutWiderThanTheViewStaysInsideIt) {
   ASSERT_EQ(ViewportWidget::openGlProblem(), QString()) << "no OpenGL under this X server";
   TetraAtRest robot;
   ViewportWidget w;
-  w.resize(300, 240);
-  w.setRobot(robot.parts);
-  w.setFrame(robot.frame);
-  w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(robot.showIn(w, {300, 240}));
   const QImage bare = w.grabFramebuffer();
   w.setHud({"a readout line far too long for a view of three hundred pixels, and longer still"});
   const QImage withHud = w.grabFramebuffer();
