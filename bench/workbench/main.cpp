@@ -199,7 +199,7 @@ Arm runHeadless(const Options& o, const std::string& cli, const QString& dir) {
     std::exit(1);
   }
   arm.walks = walksOf(dir);
-  arm.workersCpu = cpuSeconds(usage_);  // split below is not available: all of it
+  arm.workersCpu = cpuSeconds(usage_);  // with leggen-cli evolve's own (small, not separable)
   arm.walkRows = readBytes(dir + "/individuals.csv");
   return arm;
 }
