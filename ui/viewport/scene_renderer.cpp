@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace leggen::ui {
 namespace {
@@ -138,28 +139,14 @@ bool SceneRenderer::initialize() {
     m_program.reset();
     return false;
   }
+  // The unit cube (position, normal), and the lines (position, rewritten each draw).
   const std::vector<float> cube = cubeVertices();
-  m_boxVao.create();
-  m_boxVao.bind();
-  m_boxVbo.create();
+  createVertexArray(m_boxVao, m_boxVbo, QOpenGLBuffer::StaticDraw, {3, 3});
   m_boxVbo.bind();
   m_boxVbo.allocate(cube.data(), static_cast<int>(cube.size() * sizeof(float)));
-  m_gl.glEnableVertexAttribArray(0);
-  m_gl.glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  m_gl.glEnableVertexAttribArray(1);
-  m_gl.glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                             reinterpret_cast<void*>(3 * sizeof(float)));
-  m_boxVao.release();
-  m_lineVao.create();
-  m_lineVao.bind();
-  m_lineVbo.create();
-  m_lineVbo.setUsagePattern(QOpenGLBuffer::StreamDraw);
-  m_lineVbo.bind();
-  m_gl.glEnableVertexAttribArray(0);
-  m_gl.glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
-  m_lineVao.release();
+  createVertexArray(m_lineVao, m_lineVbo, QOpenGLBuffer::StreamDraw, {3});
 
-  // The overlay: a screen-filling quad textured with the labels.
+  // The overlay: quads textured with the labels' image.
   m_overlayProgram = std::make_unique<QOpenGLShaderProgram>();
   if (!m_overlayProgram->addShaderFromSourceCode(QOpenGLShader::Vertex, kOverlayVertexShader) ||
       !m_overlayProgram->addShaderFromSourceCode(QOpenGLShader::Fragment, kOverlayFragmentShader) ||
@@ -167,18 +154,8 @@ bool SceneRenderer::initialize() {
     m_error = QStringLiteral("OpenGL 3.3 shaders do not compile here: %1").arg(m_overlayProgram->log());
     return false;
   }
-  // One quad per label box, written each frame (position and texture coordinates per vertex).
-  m_quadVao.create();
-  m_quadVao.bind();
-  m_quadVbo.create();
-  m_quadVbo.setUsagePattern(QOpenGLBuffer::StreamDraw);
-  m_quadVbo.bind();
-  m_gl.glEnableVertexAttribArray(0);
-  m_gl.glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float), nullptr);
-  m_gl.glEnableVertexAttribArray(1);
-  m_gl.glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float),
-                             reinterpret_cast<const void*>(2 * sizeof(float)));
-  m_quadVao.release();
+  // One quad per label rectangle, written each frame (position and texture coordinates).
+  createVertexArray(m_quadVao, m_quadVbo, QOpenGLBuffer::StreamDraw, {2, 2});
   m_gl.glGenTextures(1, &m_overlayTexture);
   m_gl.glBindTexture(GL_TEXTURE_2D, m_overlayTexture);
   m_gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -188,6 +165,26 @@ bool SceneRenderer::initialize() {
   m_gl.glBindTexture(GL_TEXTURE_2D, 0);
   m_ready = true;
   return true;
+}
+
+void SceneRenderer::createVertexArray(QOpenGLVertexArrayObject& vao, QOpenGLBuffer& vbo,
+                                      QOpenGLBuffer::UsagePattern usage, std::initializer_list<int> sizes) {
+  vao.create();
+  vao.bind();
+  vbo.create();
+  vbo.setUsagePattern(usage);
+  vbo.bind();
+  int stride = 0;
+  for (int n : sizes) stride += n;
+  int location = 0, offset = 0;
+  for (int n : sizes) {
+    m_gl.glEnableVertexAttribArray(static_cast<unsigned>(location));
+    m_gl.glVertexAttribPointer(static_cast<unsigned>(location++), n, GL_FLOAT, GL_FALSE,
+                               stride * static_cast<int>(sizeof(float)),
+                               reinterpret_cast<const void*>(static_cast<std::uintptr_t>(offset) * sizeof(float)));
+    offset += n;
+  }
+  vao.release();
 }
 
 void SceneRenderer::drawOverlay(const QImage& overlay, const QRegion& changed, const QRegion& shown) {

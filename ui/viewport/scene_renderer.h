@@ -22,6 +22,7 @@
 #include <QStringList>
 
 #include <array>
+#include <initializer_list>
 #include <memory>
 #include <vector>
 
@@ -75,6 +76,10 @@ class SceneRenderer {
                                     const QSize& size);
 
  private:
+  // Creates `vao` over `vbo`: interleaved float attributes of `sizes` components, at locations
+  // 0, 1, ... (the buffer's data comes later).
+  void createVertexArray(QOpenGLVertexArrayObject& vao, QOpenGLBuffer& vbo, QOpenGLBuffer::UsagePattern usage,
+                         std::initializer_list<int> sizes);
   void drawBox(const QMatrix4x4& viewProj, const QMatrix4x4& model, const QColor& color, bool lit);
   void drawLines(const QMatrix4x4& viewProj, const std::vector<float>& xyz, const QColor& color,
                  unsigned mode);

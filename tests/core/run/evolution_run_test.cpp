@@ -16,6 +16,7 @@
 #include "leggen/batch_report.h"
 #include "leggen/champion_file.h"
 #include "test_support.h"
+#include "tiny_run.h"
 
 namespace leggen {
 namespace {
@@ -23,17 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // A tiny run: 6 individuals, 4 generations after the first, 2 s walks.
-RunConfig tinyConfig(std::uint64_t seed = 3) {
-  RunConfig c;
-  c.setup.robotSource = testing::repoPath("robots/tetra_l2j.json");
-  c.setup.robot = loadRobot(c.setup.robotSource).spec();
-  c.setup.params = defaultParams();
-  c.setup.params.optimizer.ga.population = 6;
-  c.setup.params.optimizer.ga.generations = 4;
-  c.setup.params.walk.time = 2.0;
-  c.seed = seed;
-  return c;
-}
+RunConfig tinyConfig(std::uint64_t seed = 3) { return testing::tinyRunConfig("robots/tetra_l2j.json", 6, 4, seed); }
 
 std::string freshDir(const std::string& name) {
   const std::string dir = ::testing::TempDir() + "/leggen_run_" + name;
