@@ -12,6 +12,7 @@ add_executable(leggen-cli
   cli/setup.cpp
   cli/simulate_command.cpp
   cli/validate_command.cpp
+  cli/verify_command.cpp
   cli/worker_pool.cpp)
 # The report draws its figures with the workbench's chart code (Qt Charts, offscreen); replay
 # --video renders frames with the viewport's code (OpenGL, offscreen surface).

@@ -11,18 +11,28 @@
 
 namespace leggen::testing {
 
+/// Whether a check of random genomes lets a walk's physics blow up, provided the walk stops there
+/// cleanly (a reason, the failure fitness, finite figures).
+enum class BlowUps { None, StoppedCleanly };
+
 /// Walks random genomes (seeds 1..seeds) of `method` and `pattern` for the parameters' walk
-/// time and checks that none blew up: each walked its full time (all samples) or was stopped by
-/// the fall rule (earlier, with a reason), with finite figures either way.
-inline void expectRandomGenomesWalkSafely(const RobotModel& m, const Params& params,
-                                          GaitMethod method, GaitPattern pattern,
-                                          std::uint64_t seeds) {
+/// time and checks that none blew up (or, with BlowUps::StoppedCleanly, that those that did were
+/// stopped cleanly): each walked its full time (all samples) or was stopped by the fall rule
+/// (earlier, with a reason), with finite figures either way. Returns how many blew up.
+inline int expectRandomGenomesWalkSafely(const RobotModel& m, const Params& params,
+                                         GaitMethod method, GaitPattern pattern,
+                                         std::uint64_t seeds, BlowUps allowed = BlowUps::None) {
+  int blownUp = 0;
   const GenomeLayout layout = genomeLayout(method, pattern, m, params);
   const long samples = std::lround(params.walk.time / params.physics.controlPeriod);
   for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
     Rng rng(seed);
     const WalkResult r = runWalk(m, params, method, pattern, randomGenome(layout, rng));
-    EXPECT_NE(r.outcome, WalkOutcome::BlewUp) << "seed " << seed << ": " << r.reason;
+    if (r.outcome == WalkOutcome::BlewUp) {
+      ++blownUp;
+      EXPECT_EQ(allowed, BlowUps::StoppedCleanly) << "seed " << seed << ": " << r.reason;
+      EXPECT_EQ(r.fitness, params.walk.failureFitness) << "seed " << seed;
+    }
     EXPECT_TRUE(std::isfinite(r.distance) && std::isfinite(r.instability) &&
                 std::isfinite(r.contacts) && std::isfinite(r.fitness))
         << "seed " << seed;
@@ -34,6 +44,7 @@ inline void expectRandomGenomesWalkSafely(const RobotModel& m, const Params& par
       EXPECT_FALSE(r.reason.empty()) << "seed " << seed;
     }
   }
+  return blownUp;
 }
 
 /// The same genome walked twice gives bit-identical figures.

@@ -66,6 +66,9 @@ int batchCommand(const Args& rawArgs) {
     runWalks = static_cast<long>(s.evaluations);
     display.setDone(walksBeforeRun + runWalks);
   };
+  progress.run.onReferenceCheckStart = [&](const std::vector<double>& steps) {
+    display.note(referenceCheckNote(steps));
+  };
   progress.onRunEnd = [&](std::size_t i, const BatchRun& run, const std::string& error) {
     if (run.error.empty()) walksBeforeRun += static_cast<long>(evaluationBudget(run.config.setup.params.optimizer));
     runWalks = 0;

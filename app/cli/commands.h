@@ -19,5 +19,6 @@ int workerCommand(const Args& args);
 int batchCommand(const Args& args);
 int reportCommand(const Args& args);
 int benchCommand(const Args& args);
+int verifyCommand(const Args& args);
 
 }  // namespace leggen::cli

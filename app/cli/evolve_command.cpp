@@ -3,6 +3,8 @@
 
 #include <cstdio>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "cli/progress.h"
@@ -10,6 +12,7 @@
 #include "cli/worker_pool.h"
 #include "leggen/error.h"
 #include "leggen/evolution_run.h"
+#include "leggen/reference_check.h"
 
 namespace leggen::cli {
 namespace {
@@ -32,12 +35,22 @@ int runToEnd(EvolutionRun& run, int workers) {
     display.generation(s.generation, static_cast<long>(s.evaluations), s.best, s.mean,
                        c.walk.distance, c.walk.instability, c.walk.contacts);
   };
+  progress.onReferenceCheckStart = [&](const std::vector<double>& steps) {
+    display.note(referenceCheckNote(steps));
+  };
   run.run(evaluator, progress);
   display.finish();
   const Champion& c = *run.champion();
   std::printf("Champion (generation %d, individual %zu): F %+.6f  D %+.4f m  G %.4f rad/s  B %.3f\n",
               c.generation, c.index, c.walk.fitness, c.walk.distance, c.walk.instability,
               c.walk.contacts);
+  if (const auto& ref = run.reference())
+    std::printf("  at the reference step %g s: F %+.6f  D %+.4f m  G %.4f rad/s  B %.3f "
+                "(gap in D %.1f%%)\n",
+                ref->reference().timeStep, ref->reference().result.fitness,
+                ref->reference().result.distance, ref->reference().result.instability,
+                ref->reference().result.contacts,
+                100.0 * referenceGap(c.walk.distance, ref->reference().result.distance));
   std::printf("Run folder: %s\n  replay the champion: leggen-cli replay %s/champion.json\n",
               run.dir().c_str(), run.dir().c_str());
   if (evaluator.restarts() > 0)

@@ -1,5 +1,7 @@
 #include "cli/progress.h"
 
+#include <vector>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -74,6 +76,17 @@ void ProgressDisplay::note(const std::string& text) {
 void ProgressDisplay::finish() {
   if (m_live) std::fprintf(m_out, "\r\033[K");
   std::fflush(m_out);
+}
+
+// "Checking the champion at the reference steps 0.002, 0.001, 0.0005 s".
+std::string referenceCheckNote(const std::vector<double>& steps) {
+  std::string text = "Checking the champion at the reference steps";
+  char number[32];
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    std::snprintf(number, sizeof number, "%s %g", i == 0 ? "" : ",", steps[i]);
+    text += number;
+  }
+  return text + " s";
 }
 
 }  // namespace leggen::cli

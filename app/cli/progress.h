@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace leggen::cli {
 
@@ -42,5 +43,8 @@ class ProgressDisplay {
   std::string m_label;
   std::chrono::steady_clock::time_point m_start, m_lastDraw;
 };
+
+/// "Checking the champion at the reference steps 0.002, 0.001, 0.0005 s".
+std::string referenceCheckNote(const std::vector<double>& timeSteps);
 
 }  // namespace leggen::cli

@@ -135,6 +135,7 @@ void EvolutionWorker::run(const RunRequest& request) {
                          : EvolutionRun::create(request.dir.toStdString(), request.config);
     emit started(statusOf(*run));
     if (run->finished()) {
+      run->checkChampion();  // a run stopped during its check gets it now
       emit ended(statusOf(*run));
       return;
     }
@@ -144,6 +145,7 @@ void EvolutionWorker::run(const RunRequest& request) {
     try {
       while (!run->finished() && waitWhilePaused()) run->step(*evaluator, progress);
       evaluator.reset();
+      if (run->finished()) run->checkChampion(progress);
     } catch (const StopRequested&) {
       // The interrupted generation was not recorded: end the walks still running, and reopen
       // the folder (at its last checkpoint) for the true status.

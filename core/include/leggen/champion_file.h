@@ -3,10 +3,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "leggen/evaluator.h"
+#include "leggen/reference_check.h"
 
 namespace leggen {
 
@@ -17,10 +19,15 @@ struct ChampionFile {
   int generation = 0;
   std::size_t index = 0;
   std::uint64_t seed = 0;
+  /// The champion walked again at the reference steps, once the run has finished (or by
+  /// `leggen-cli verify`); absent before.
+  std::optional<ReferenceCheck> reference;
 };
 
 std::string championToJsonText(const ChampionFile& champion, const GenomeLayout& layout);
 /// @throws InputError naming the file and the field.
 ChampionFile readChampionFile(const std::string& path);
+/// Writes `champion` to `path` atomically (a temporary file, then a rename).
+void writeChampionFile(const ChampionFile& champion, const std::string& path);
 
 }  // namespace leggen

@@ -6,7 +6,8 @@
 //   generations.csv   one row per generation: best (so far), mean, min, max, std of F; D, G, B of
 //                     the best; evaluations so far; elapsed seconds
 //   individuals.csv   one row per walk: generation, index, F, D, G, B, fell, outcome, every gene
-//   champion.json     the best genome with its figures and everything needed to replay it
+//   champion.json     the best genome with its figures and everything needed to replay it; once
+//                     the run has finished, also its walks at the reference steps
 //   checkpoint.json   the optimizer's full state (RNG included), the champion, and the sizes of
 //                     the CSV files; written atomically after every generation
 //
@@ -25,6 +26,7 @@
 
 #include "leggen/evaluator.h"
 #include "leggen/ga/optimizer.h"
+#include "leggen/reference_check.h"
 
 namespace leggen {
 
@@ -54,6 +56,9 @@ struct WalkDone {
 struct RunProgress {
   std::function<void(const WalkDone& walk)> onWalk;
   std::function<void(const GenerationStats& stats, const Champion& champion)> onGeneration;
+  /// Before and after the finished run's champion is walked at the reference steps (s).
+  std::function<void(const std::vector<double>& timeSteps)> onReferenceCheckStart;
+  std::function<void(const ReferenceCheck& check)> onReferenceCheck;
 };
 
 class EvolutionRun {
@@ -76,6 +81,9 @@ class EvolutionRun {
   /// Generation that the next call to step() walks.
   int generation() const;
   const std::optional<Champion>& champion() const { return m_champion; }
+  /// The final champion's reference check, once checkChampion() has made it (in this session or
+  /// an earlier one).
+  const std::optional<ReferenceCheck>& reference() const { return m_reference; }
   std::int64_t evaluationBudget() const;
   std::size_t evaluationsUsed() const;
 
@@ -83,9 +91,15 @@ class EvolutionRun {
   /// Returns the generation's statistics. Precondition: !finished().
   GenerationStats step(Evaluator& evaluator, const RunProgress& progress = {});
 
-  /// Steps until finished, or until `stop` becomes true (checked between generations).
+  /// Steps until finished, or until `stop` becomes true (checked between generations); once
+  /// finished, checks the champion (checkChampion).
   void run(Evaluator& evaluator, const RunProgress& progress = {},
            const std::atomic<bool>* stop = nullptr);
+
+  /// Walks the finished run's champion at the reference steps of its parameters (verify) and
+  /// records the check in champion.json. Does nothing when the parameters ask for no check or
+  /// the champion file already holds one. Returns whether it walked. Precondition: finished().
+  bool checkChampion(const RunProgress& progress = {});
 
  private:
   EvolutionRun() = default;
@@ -100,6 +114,7 @@ class EvolutionRun {
   GenomeLayout m_layout;
   std::unique_ptr<Optimizer> m_optimizer;
   std::optional<Champion> m_champion;
+  std::optional<ReferenceCheck> m_reference;  // of the final champion, once finished
   bool m_finished = false;
   double m_elapsedBefore = 0.0;  // s spent in earlier sessions of this run
   double m_sessionStart = 0.0;   // steady clock at open/create, s

@@ -9,11 +9,34 @@
 
 namespace leggen {
 
+/// How a state's speed constant k sets the joints' speeds in the Angles and Locus gaits
+/// (docs/method.md).
+enum class SpeedRule {
+  /// The paper's eq. 1 read literally: V_ij = k (α_ij − α_i,j−1), k a rate in 1/s, so a state
+  /// that covers its way at full speed takes about 1/k seconds.
+  Paper,
+  /// k is the fraction of the motors' maximum speed used by the joint with the longest way to
+  /// go; the others are scaled so all arrive together (this project's first reading).
+  ServoFraction,
+};
+
+/// The bounds of the Ellipse genome (docs/method.md).
+enum class EllipseLayout {
+  /// The paper's: each ellipse centre anywhere in the leg's reach, width and height up to the
+  /// reach's size, broad cycle time and ground time.
+  Paper,
+  /// A region pre-shaped so that nearly every path is reachable and stance always pushes the
+  /// body forward (this project's first layout): a random genome already walks.
+  Assisted,
+};
+
 /// Settings shared by the gait controllers.
 struct GaitParams {
   int states = 4;              ///< states per cycle, even; half are learned, half mirrored
   double velocityMin = 0.0;    ///< lower bound of a state's speed constant k
-  double velocityMax = 1.0;    ///< upper bound of k (1 = the motor's maximum speed)
+  double velocityMax = 1.0;    ///< upper bound of k (1/s under SpeedRule::Paper)
+  SpeedRule speedRule = SpeedRule::Paper;
+  EllipseLayout ellipseLayout = EllipseLayout::Paper;
   double stateTimeLimit = 2.0; ///< s; a state advances anyway after this long
   double arrivalToleranceDeg = 2.0;  ///< a joint within this of its target has arrived, degrees
 };
@@ -28,6 +51,16 @@ struct WalkParams {
 
 enum class Stepper { Step, QuickStep };
 
+/// The two friction directions of a contact. ODE's friction pyramid (dContactApprox1) bounds
+/// each direction on its own, so with fixed directions a diagonal slip meets up to √2 μN.
+enum class FrictionDirections {
+  /// The first direction along the contact's slip velocity (dContactFDir1): μN in every
+  /// direction.
+  Slip,
+  /// ODE's default directions, fixed to the contact normal (the first releases' setting).
+  Fixed,
+};
+
 struct PhysicsParams {
   Stepper stepper = Stepper::Step;  ///< dWorldStep (exact, no random draws) or dWorldQuickStep
   int quickStepIterations = 20;     ///< only for QuickStep
@@ -39,6 +72,15 @@ struct PhysicsParams {
   double jointStiffness = 2.0e6;    ///< world ERP/CFM as a spring–damper, likewise
   double jointDamping = 8.0e4;
   int maxContacts = 4;              ///< contact points per part–ground pair, 1..8
+  FrictionDirections frictionDirections = FrictionDirections::Slip;
+};
+
+/// How a finished run checks its champion (docs/physics.md): it walks the champion again at
+/// `steps` time steps, `timeStep`, timeStep / 2, timeStep / 4, ..., and records the walk of the
+/// median distance. Walking is chaotic, so one fine step alone is no reference.
+struct VerifyParams {
+  double timeStep = 0.002;  ///< s, the coarsest reference step; 0 turns the check off
+  int steps = 3;            ///< how many reference steps, each half the one before
 };
 
 enum class GyroFrame { Body, World };
@@ -56,6 +98,7 @@ struct Params {
   WalkParams walk;
   PhysicsParams physics;
   SensorParams sensors;
+  VerifyParams verify;
 };
 
 }  // namespace leggen
@@ -64,6 +107,11 @@ namespace leggen {
 
 /// The built-in defaults (the same as resources/params/paper.json).
 inline Params defaultParams() { return Params{}; }
+
+/// The defaults of the first parameter schema (leggen.params/1), for files written before the
+/// paper's speed rule, the paper's Ellipse bounds, slip-aligned friction and the reference check
+/// became the defaults: such a file, and every run folder that holds one, walks as it did.
+Params firstSchemaDefaults();
 
 /// Reads a parameter file. Every field is optional: a missing one keeps its default from
 /// defaultParams(), so a file may hold only what it changes. Unknown keys, wrong types and

@@ -8,6 +8,13 @@
 
 namespace leggen {
 
+std::string speedConstantMeaning(const GaitParams& gait) {
+  return gait.speedRule == SpeedRule::Paper
+             ? "each joint's speed per radian it has to cover (eq. 1, V = k x way)"
+             : "fraction of the motors' maximum speed used by the joint with the longest way "
+               "to go";
+}
+
 GenomeLayout anglesGenomeLayout(const RobotModel& model, const GaitParams& gait) {
   GenomeLayout layout;
   const int learned = gait.states / 2;
@@ -25,11 +32,10 @@ GenomeLayout anglesGenomeLayout(const RobotModel& model, const GaitParams& gait)
                         "knee angle of leg " + leg.name + " at the end of state " +
                             std::to_string(s)});
     }
-    layout.push_back({state + ".k", gait.velocityMin, gait.velocityMax, "",
+    layout.push_back({state + ".k", gait.velocityMin, gait.velocityMax,
+                      gait.speedRule == SpeedRule::Paper ? "1/s" : "",
                       "speed of states " + std::to_string(s) + " and " +
-                          std::to_string(s + learned) +
-                          ": fraction of the motors' maximum speed used by the joint with the "
-                          "longest way to go"});
+                          std::to_string(s + learned) + ": " + speedConstantMeaning(gait)});
   }
   return layout;
 }
@@ -61,7 +67,7 @@ JointStateMachine::JointStateMachine(AnglesTable table, double maxSpeed, double 
                                      const GaitParams& gait)
     : m_table(std::move(table)), m_maxSpeed(maxSpeed), m_period(controlPeriod),
       m_tolerance(gait.arrivalToleranceDeg * std::numbers::pi / 180.0),
-      m_timeLimit(gait.stateTimeLimit) {
+      m_timeLimit(gait.stateTimeLimit), m_rule(gait.speedRule) {
   const std::size_t joints = m_table.targets.empty() ? 0 : m_table.targets[0].size();
   m_speed.assign(joints, 0.0);
   m_arrived.assign(joints, 0);
@@ -71,11 +77,21 @@ void JointStateMachine::enterState(int state, double t, std::span<const double> 
   m_state = state;
   m_stateStart = t;
   const std::vector<double>& target = m_table.targets[state];
+  const double k = m_table.k[state];
+  if (m_rule == SpeedRule::Paper) {
+    // Eq. 1 as written: V_ij = k (α_ij − α_i,j−1), k in 1/s; the walk caps it at the motors'
+    // maximum speed.
+    for (std::size_t i = 0; i < target.size(); ++i) {
+      m_speed[i] = k * std::abs(target[i] - angles[i]);
+      m_arrived[i] = 0;
+    }
+    return;
+  }
   double longest = 0.0;
   for (std::size_t i = 0; i < target.size(); ++i)
     longest = std::max(longest, std::abs(target[i] - angles[i]));
-  // Eq. 1, V_ij = k (α_ij − α_i,j−1), with k scaled so the longest way runs at k × max speed.
-  const double scale = longest > 0.0 ? m_table.k[state] * m_maxSpeed / longest : 0.0;
+  // Servo fraction: eq. 1 with k scaled so the longest way runs at k × the maximum speed.
+  const double scale = longest > 0.0 ? k * m_maxSpeed / longest : 0.0;
   for (std::size_t i = 0; i < target.size(); ++i) {
     m_speed[i] = scale * std::abs(target[i] - angles[i]);
     m_arrived[i] = 0;

@@ -7,10 +7,12 @@
 // (same pair, other side) in state s, and the same k.
 //
 // Control: on entering a state, the controller reads the encoders (α_i,j−1) and gives each joint i
-// the speed of the paper's eq. 1, V_ij = k (α_ij − α_i,j−1), with k scaled so that the joint with
-// the longest way to go runs at k × the motor's maximum speed: all joints arrive together. A
-// joint within the arrival tolerance has arrived; the same servo holds it at its target. When every joint has
-// arrived, or after the state time limit, the machine passes to the next state.
+// the speed of the paper's eq. 1, V_ij = k (α_ij − α_i,j−1), so all joints arrive together. Under
+// the paper's speed rule k is a rate in 1/s (a state lasts about 1/k s); under the servo-fraction
+// rule k is scaled so that the joint with the longest way to go runs at k × the motor's maximum
+// speed (docs/method.md). Either way the walk caps every speed at the motor's maximum. A joint
+// within the arrival tolerance has arrived; the same servo holds it at its target. When every
+// joint has arrived, or after the state time limit, the machine passes to the next state.
 #pragma once
 
 #include <span>
@@ -28,6 +30,8 @@ struct AnglesTable {
 };
 
 GenomeLayout anglesGenomeLayout(const RobotModel& model, const GaitParams& gait);
+/// What a state's k means under the gait's speed rule, for the genome layouts' help lines.
+std::string speedConstantMeaning(const GaitParams& gait);
 /// Expands a genome (checked by the caller) into the table, mirroring the learned half.
 AnglesTable expandAnglesGenome(const RobotModel& model, const GaitParams& gait,
                                std::span<const double> genome);
@@ -47,6 +51,7 @@ class JointStateMachine final : public GaitController {
 
   AnglesTable m_table;
   double m_maxSpeed, m_period, m_tolerance, m_timeLimit;
+  SpeedRule m_rule;
   int m_state = -1;
   double m_stateStart = 0.0;
   std::vector<double> m_speed;    // |V_ij| of the current state, rad/s

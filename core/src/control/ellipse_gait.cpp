@@ -8,6 +8,7 @@
 #include "control/leg_geometry.h"
 #include "control/servo.h"
 #include "leggen/kinematics/leg_ik.h"
+#include "leggen/kinematics/leg_reach.h"
 
 namespace leggen {
 
@@ -33,7 +34,30 @@ Eigen::Vector2d ellipsePathPoint(const EllipsePath& path, double stance, double 
   return {path.cx - halfWidth * std::cos(angle), path.cy + path.height * std::sin(angle)};
 }
 
-EllipseGeneBounds ellipseGeneBounds(const RobotModel& model) {
+namespace {
+
+// The paper's layout: every ellipse the leg's whole reach allows. The centre anywhere in the
+// bounding box of the endpoint's workspace, the width up to the box's width and the height up to
+// its height; parts of such paths lie outside the reach, where the IK gives the closest pose.
+// Cycle time and ground time are broad too: a cycle of 0.5 s to 5 s, a foot on the ground for
+// 5 % to 95 % of it (less than half leaves a trot without support for a while: evolution decides).
+EllipseGeneBounds paperEllipseBounds(const RobotModel& model) {
+  const LegReach reach = computeLegReach(makeLegGeometry(model));
+  auto range = [](double lo, double hi) {
+    return EllipseGeneBounds::Range{roundToNanometre(lo), roundToNanometre(hi)};
+  };
+  EllipseGeneBounds b;
+  b.cx = range(reach.p_HMin.x(), reach.p_HMax.x());
+  b.cy = range(reach.p_HMin.y(), reach.p_HMax.y());
+  b.width = range(0.0, reach.p_HMax.x() - reach.p_HMin.x());
+  b.height = range(0.0, reach.p_HMax.y() - reach.p_HMin.y());
+  b.period = {0.5, 5.0};
+  b.stance = {0.05, 0.95};
+  return b;
+}
+
+// The assisted layout: a region pre-shaped so that nearly every path is reachable.
+EllipseGeneBounds assistedEllipseBounds(const RobotModel& model) {
   // ℓ: hip to the lower end of the shin with the leg straight; the paw (3-joint legs, kept level)
   // only shifts the endpoint down by its height. For the paper's legs (ℓ = 0.30 m, hip ±45°, knee
   // [−90°, 15°]) the shin's end reaches, at a depth d·ℓ below the hip, every x with
@@ -70,8 +94,14 @@ EllipseGeneBounds ellipseGeneBounds(const RobotModel& model) {
   return b;
 }
 
-GenomeLayout ellipseGenomeLayout(const RobotModel& model) {
-  const EllipseGeneBounds b = ellipseGeneBounds(model);
+}  // namespace
+
+EllipseGeneBounds ellipseGeneBounds(const RobotModel& model, EllipseLayout layout) {
+  return layout == EllipseLayout::Paper ? paperEllipseBounds(model) : assistedEllipseBounds(model);
+}
+
+GenomeLayout ellipseGenomeLayout(const RobotModel& model, EllipseLayout bounds) {
+  const EllipseGeneBounds b = ellipseGeneBounds(model, bounds);
   GenomeLayout layout;
   for (const LegModel& leg : model.legs()) {
     if (leg.side != Side::Left) continue;  // one set of genes per pair

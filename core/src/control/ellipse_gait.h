@@ -16,10 +16,13 @@
 // Genome, per pair of legs (the left and right leg of a pair share the values; named by the pair's
 // letter: F, M, B for six legs, F, B for four): <P>.cx, <P>.cy, <P>.width, <P>.height (m), in
 // that order, pair after pair, front first; then the robot's `period` (s) and `stance` (fraction
-// of the cycle on the ground). Bounds, with ℓ = thigh + shin and h_paw the paw height (0 without
-// paw), chosen so that the path stays mostly reachable (ellipseGeneBounds, docs/genome-file.md):
-//   cx ∈ [−0.1 ℓ, 0.1 ℓ], cy ∈ [−h_paw − 0.95 ℓ, −h_paw − 0.85 ℓ], width ∈ [0, 0.5 ℓ],
-//   height ∈ [0.02 ℓ, 0.12 ℓ], period ∈ [0.5, 3] s, stance ∈ [0.5, 0.9].
+// of the cycle on the ground). Bounds (ellipseGeneBounds, docs/method.md), by layout:
+//  - paper (the default): with the bounding box [x0, x1] × [y0, y1] of the endpoint's reach,
+//    cx ∈ [x0, x1], cy ∈ [y0, y1], width ∈ [0, x1 − x0], height ∈ [0, y1 − y0],
+//    period ∈ [0.5, 5] s, stance ∈ [0.05, 0.95];
+//  - assisted: with ℓ = thigh + shin and h_paw the paw height (0 without paw), a region where the
+//    path stays mostly reachable: cx ∈ [−0.1 ℓ, 0.1 ℓ], cy ∈ [−h_paw − 0.95 ℓ, −h_paw − 0.85 ℓ],
+//    width ∈ [0, 0.5 ℓ], height ∈ [0.02 ℓ, 0.12 ℓ], period ∈ [0.5, 3] s, stance ∈ [0.5, 0.9].
 //
 // Control, every control period Δ at time t, for every leg: the IK angles q*(t + Δ) of the path
 // point at t + Δ (warm-started from the previous solution q*(t); the very first solve from the
@@ -61,9 +64,9 @@ struct EllipseGeneBounds {
   Range period;                 ///< s
   Range stance;                 ///< fraction of the cycle
 };
-EllipseGeneBounds ellipseGeneBounds(const RobotModel& model);
+EllipseGeneBounds ellipseGeneBounds(const RobotModel& model, EllipseLayout layout);
 
-GenomeLayout ellipseGenomeLayout(const RobotModel& model);
+GenomeLayout ellipseGenomeLayout(const RobotModel& model, EllipseLayout layout);
 
 /// An Ellipse genome (checked by the caller) expanded to every leg.
 struct EllipseTable {

@@ -77,7 +77,7 @@ GenomeLayout genomeLayout(GaitMethod method, GaitPattern pattern, const RobotMod
   switch (method) {
     case GaitMethod::Angles: return anglesGenomeLayout(model, params.gait);
     case GaitMethod::Locus: return locusGenomeLayout(model, params.gait);
-    case GaitMethod::Ellipse: return ellipseGenomeLayout(model);
+    case GaitMethod::Ellipse: return ellipseGenomeLayout(model, params.gait.ellipseLayout);
   }
   return {};
 }

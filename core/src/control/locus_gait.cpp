@@ -24,10 +24,10 @@ GenomeLayout locusGenomeLayout(const RobotModel& model, const GaitParams& gait) 
       layout.push_back({state + "." + leg.name + ".y", reach.p_HMin.y(), reach.p_HMax.y(), "m",
                         "target y (up)" + where});
     }
-    layout.push_back({state + ".k", gait.velocityMin, gait.velocityMax, "",
-                      "speed of states " + std::to_string(s) + " and " + mirrored +
-                          ": fraction of the motors' maximum speed used by the joint with the "
-                          "longest way to go"});
+    layout.push_back({state + ".k", gait.velocityMin, gait.velocityMax,
+                      gait.speedRule == SpeedRule::Paper ? "1/s" : "",
+                      "speed of states " + std::to_string(s) + " and " + mirrored + ": " +
+                          speedConstantMeaning(gait)});
   }
   return layout;
 }

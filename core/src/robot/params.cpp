@@ -8,7 +8,8 @@
 namespace leggen {
 namespace {
 
-constexpr const char* kParamsSchema = "leggen.params/1";
+constexpr const char* kParamsSchema = "leggen.params/2";
+constexpr const char* kFirstParamsSchema = "leggen.params/1";
 constexpr io::Need kOpt = io::Need::Optional;
 
 }  // namespace
@@ -48,6 +49,10 @@ void visit(A& a, GaitParams& s) {
   a.field("states", s.states, kOpt, io::within(2, 64, ""));
   a.field("velocity_min", s.velocityMin, kOpt, io::within(0.0, 1.0, ""));
   a.field("velocity_max", s.velocityMax, kOpt, io::within(0.0, 1.0, ""));
+  a.choice("speed_rule", s.speedRule, kOpt,
+           {{"paper", SpeedRule::Paper}, {"servo_fraction", SpeedRule::ServoFraction}});
+  a.choice("ellipse_layout", s.ellipseLayout, kOpt,
+           {{"paper", EllipseLayout::Paper}, {"assisted", EllipseLayout::Assisted}});
   a.field("state_time_limit", s.stateTimeLimit, kOpt, io::positive("s"));
   a.field("arrival_tolerance_deg", s.arrivalToleranceDeg, kOpt, io::Rule{0.0, 90.0, true, false, "deg"});
 }
@@ -73,6 +78,14 @@ void visit(A& a, PhysicsParams& s) {
   a.field("joint_stiffness", s.jointStiffness, kOpt, io::positive("N/m"));
   a.field("joint_damping", s.jointDamping, kOpt, io::atLeast(0.0, "N·s/m"));
   a.field("max_contacts", s.maxContacts, kOpt, io::within(1, 8, ""));
+  a.choice("friction_directions", s.frictionDirections, kOpt,
+           {{"slip", FrictionDirections::Slip}, {"fixed", FrictionDirections::Fixed}});
+}
+
+template <class A>
+void visit(A& a, VerifyParams& s) {
+  a.field("time_step", s.timeStep, kOpt, io::within(0.0, 0.1, "s"));
+  a.field("steps", s.steps, kOpt, io::within(1, 8, ""));
 }
 
 template <class A>
@@ -90,6 +103,16 @@ void visit(A& a, Params& s) {
   a.object("walk", s.walk, kOpt);
   a.object("physics", s.physics, kOpt);
   a.object("sensors", s.sensors, kOpt);
+  a.object("verify", s.verify, kOpt);
+}
+
+Params firstSchemaDefaults() {
+  Params p;
+  p.gait.speedRule = SpeedRule::ServoFraction;
+  p.gait.ellipseLayout = EllipseLayout::Assisted;
+  p.physics.frictionDirections = FrictionDirections::Fixed;
+  p.verify.timeStep = 0.0;
+  return p;
 }
 
 void checkParams(const Params& p, const std::string& source) {
@@ -111,6 +134,17 @@ void checkParams(const Params& p, const std::string& source) {
     report("physics.control_period: must be a whole multiple of physics.time_step (" +
            io::formatNumber(p.physics.timeStep) + " s), got " +
            io::formatNumber(p.physics.controlPeriod) + " s");
+  for (int i = 0; p.verify.timeStep > 0.0 && i < p.verify.steps; ++i) {
+    const double step = p.verify.timeStep / (1 << i);
+    const double r = p.physics.controlPeriod / step;
+    if (std::abs(r - std::round(r)) > 1e-9 * r || std::round(r) < 1) {
+      report("verify.time_step: every reference step (" + io::formatNumber(step) +
+             " s here) must divide physics.control_period (" +
+             io::formatNumber(p.physics.controlPeriod) + " s), got " +
+             io::formatNumber(p.verify.timeStep) + " s");
+      break;
+    }
+  }
   if (p.walk.time < p.physics.timeStep)
     report("walk.time: must be at least one time step (" + io::formatNumber(p.physics.timeStep) +
            " s), got " + io::formatNumber(p.walk.time) + " s");
@@ -124,8 +158,17 @@ void readInto(Params& params, const io::Json& json, const std::string& source) {
   io::JsonReader reader(json, source, "", problems);
   std::string schema = kParamsSchema;
   reader.field("schema", schema, kOpt);
-  if (schema != kParamsSchema)
-    reader.problem("schema", std::string("must be \"") + kParamsSchema + "\", got \"" + schema + "\"");
+  if (schema == kFirstParamsSchema) {
+    // A file of the first schema means that schema's defaults for what it leaves out.
+    const Params first = firstSchemaDefaults();
+    params.gait.speedRule = first.gait.speedRule;
+    params.gait.ellipseLayout = first.gait.ellipseLayout;
+    params.physics.frictionDirections = first.physics.frictionDirections;
+    params.verify = first.verify;
+  } else if (schema != kParamsSchema) {
+    reader.problem("schema", std::string("must be \"") + kParamsSchema + "\" (or the older \"" +
+                                 kFirstParamsSchema + "\"), got \"" + schema + "\"");
+  }
   visit(reader, params);
   reader.finish();
   if (!problems.empty()) throw InputError(std::move(problems));

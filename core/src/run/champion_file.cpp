@@ -1,6 +1,9 @@
 #include "leggen/champion_file.h"
 
+#include <algorithm>
+
 #include "io/json_archive.h"
+#include "leggen/atomic_file.h"
 #include "leggen/error.h"
 #include "leggen/genome_file.h"
 #include "run/worker_protocol.h"
@@ -26,7 +29,24 @@ std::string championToJsonText(const ChampionFile& c, const GenomeLayout& layout
   j["genes"] = std::move(genes);
   j["robot"] = io::Json::parse(robotToJsonText(c.setup.robot));
   j["params"] = io::Json::parse(paramsToJsonText(c.setup.params));
+  if (c.reference) {
+    io::Json walks = io::Json::array();
+    for (const ReferenceWalk& w : c.reference->walks)
+      walks.push_back({{"time_step", w.timeStep},
+                       {"figures", io::Json::parse(run::encodeResult(w.result))}});
+    const ReferenceWalk& median = c.reference->reference();
+    j["reference"] = {{"time_step", median.timeStep},
+                      {"figures", io::Json::parse(run::encodeResult(median.result))},
+                      {"walks", std::move(walks)}};
+  }
   return io::dumpJson(j);
+}
+
+void writeChampionFile(const ChampionFile& champion, const std::string& path) {
+  const RobotModel model = buildRobotModel(champion.setup.robot, champion.setup.robotSource);
+  const GenomeLayout layout =
+      genomeLayout(champion.setup.method, champion.setup.pattern, model, champion.setup.params);
+  writeFileAtomically(path, championToJsonText(champion, layout));
 }
 
 ChampionFile readChampionFile(const std::string& path) {
@@ -44,6 +64,20 @@ ChampionFile readChampionFile(const std::string& path) {
     c.generation = j.at("generation").get<int>();
     c.index = j.at("index").get<std::size_t>();
     c.figures = run::decodeResult(j.at("figures").dump());
+    if (j.contains("reference")) {
+      const io::Json& r = j.at("reference");
+      ReferenceCheck check;
+      for (const io::Json& w : r.at("walks"))
+        check.walks.push_back(
+            {w.at("time_step").get<double>(), run::decodeResult(w.at("figures").dump())});
+      const double medianStep = r.at("time_step").get<double>();
+      const auto median = std::find_if(check.walks.begin(), check.walks.end(),
+                                       [&](const ReferenceWalk& w) { return w.timeStep == medianStep; });
+      if (median == check.walks.end())
+        throw InputError(path + ": reference.time_step: must be the step of one of its walks");
+      check.median = static_cast<std::size_t>(median - check.walks.begin());
+      c.reference = std::move(check);
+    }
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {

@@ -1,9 +1,11 @@
 #include "leggen/evolution_run.h"
 
 #include <charconv>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <thread>
 
 #include "io/json_archive.h"
 #include "leggen/atomic_file.h"
@@ -145,6 +147,9 @@ std::unique_ptr<EvolutionRun> EvolutionRun::open(const std::string& dir) {
     run->m_optimizer->loadState(nlohmann::json::parse(checkpoint.at("optimizer").dump()));
     if (!checkpoint.at("champion").is_null()) run->m_champion = championFromJson(checkpoint.at("champion"));
     run->m_finished = checkpoint.at("finished").get<bool>();
+    const std::string championFile = path(dir, run_files::kChampion);
+    if (run->m_finished && fs::exists(championFile))
+      run->m_reference = readChampionFile(championFile).reference;
     run->m_elapsedBefore = checkpoint.at("elapsed_s").get<double>();
     // Cut the CSV files back to what the checkpoint saw: rows appended after it (by a run that
     // was killed before its next checkpoint) will be written again, identically.
@@ -247,6 +252,21 @@ GenerationStats EvolutionRun::step(Evaluator& evaluator, const RunProgress& prog
 void EvolutionRun::run(Evaluator& evaluator, const RunProgress& progress,
                        const std::atomic<bool>* stop) {
   while (!m_finished && !(stop && stop->load())) step(evaluator, progress);
+  if (m_finished) checkChampion(progress);
+}
+
+bool EvolutionRun::checkChampion(const RunProgress& progress) {
+  LEG_DEMAND(m_finished, "checkChampion() on a run that has not finished");
+  const VerifyParams& verify = m_config.setup.params.verify;
+  const std::vector<double> steps = referenceTimeSteps(verify);
+  if (verify.timeStep <= 0.0 || !m_champion) return false;
+  if (m_reference && sameTimeSteps(*m_reference, steps)) return false;  // done before
+  if (progress.onReferenceCheckStart) progress.onReferenceCheckStart(steps);
+  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  m_reference = checkAtReference(m_config.setup, m_champion->genes, steps, threads);
+  writeChampion();
+  if (progress.onReferenceCheck) progress.onReferenceCheck(*m_reference);
+  return true;
 }
 
 void EvolutionRun::writeChampion() const {
@@ -257,6 +277,7 @@ void EvolutionRun::writeChampion() const {
   file.generation = m_champion->generation;
   file.index = m_champion->index;
   file.seed = m_config.seed;
+  file.reference = m_reference;
   writeFileAtomically(path(m_dir, run_files::kChampion), championToJsonText(file, m_layout));
 }
 

@@ -45,7 +45,9 @@ double timeBareOdeWalk(const RobotModel& model, const Params& params,
       if (s % stepsPerControl == 0)
         for (dJointID j : joints)
           if (next < commands.size()) dJointSetHingeParam(j, dParamVel, commands[next++]);
-      for (dGeomID g : robot.geoms) world.collideWithGround(g, surface, ph.maxContacts);
+      for (dGeomID g : robot.geoms)
+        world.collideWithGround(g, surface, ph.maxContacts,
+                                ph.frictionDirections == FrictionDirections::Slip);
       world.step(ph.timeStep, iterations);
     }
   }

@@ -30,20 +30,43 @@ class OdeWorld {
   /// collides each of them with the ground directly, the only pairs that can touch.
   dGeomID addBox(dBodyID body, const std::array<double, 3>& size);
 
-  /// Collides `geom` with the ground and adds up to `maxContacts` contact joints with the given
-  /// surface. Returns the number of contacts made. At most 8 contacts.
-  int collideWithGround(dGeomID geom, const dSurfaceParameters& surface, int maxContacts);
+  /// Collides `geom` (one added by addBox) with the ground and adds up to `maxContacts` contact
+  /// joints with the given surface. Returns the number of contacts made. At most 8 contacts.
+  /// With `frictionAlongSlip`, each contact's first friction direction follows its slip velocity
+  /// (or, while it sticks, the part's friction force of the step before), so the friction pyramid
+  /// meets a load with the same bound μN in every direction; without, ODE's fixed directions,
+  /// which resist a diagonal load with up to √2 μN.
+  int collideWithGround(dGeomID geom, const dSurfaceParameters& surface, int maxContacts,
+                        bool frictionAlongSlip);
 
   /// Steps the world by h seconds with dWorldStep or, if iterations > 0, dWorldQuickStep, then
   /// removes this step's contact joints.
   void step(double h, int quickStepIterations);
 
+  static constexpr int kMaxContacts = 8;
+
  private:
+  // One part's contacts with the ground in the current step, and the direction of the friction
+  // force they made in the step before (a unit vector in the contact plane).
+  struct GroundContacts {
+    std::array<dJointFeedback, kMaxContacts> feedback{};
+    int count = 0;  // contacts whose feedback is recorded this step
+    std::array<double, 3> normal{0.0, 1.0, 0.0};
+    std::array<double, 3> friction{1.0, 0.0, 0.0};
+    bool hasFriction = false;
+  };
+
+  void alignFriction(dContact& contact, dBodyID body, const GroundContacts& record) const;
+  GroundContacts& contactsOf(dGeomID geom);
+  void recordFriction();  // after a step: each part's friction direction, from the feedback
+
   dWorldID m_world = nullptr;
   dThreadingImplementationID m_threading = nullptr;
   dJointGroupID m_contacts = nullptr;
   dGeomID m_ground = nullptr;
   std::vector<dGeomID> m_geoms;
+  std::vector<GroundContacts> m_groundContacts;
+  long m_debugStep = 0;  // per geom, in m_geoms' order
 };
 
 }  // namespace leggen::sim

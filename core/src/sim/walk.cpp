@@ -151,9 +151,10 @@ void Walk::control(GaitController& controller, double t) {
 
 int Walk::collide() {
   const int maxContacts = m_params.physics.maxContacts;
+  const bool alongSlip = m_params.physics.frictionDirections == FrictionDirections::Slip;
   std::fill(m_touching.begin(), m_touching.end(), 0);
   for (std::size_t g = 0; g < m_robot.geoms.size(); ++g) {
-    const int n = m_world.collideWithGround(m_robot.geoms[g], m_surface, maxContacts);
+    const int n = m_world.collideWithGround(m_robot.geoms[g], m_surface, maxContacts, alongSlip);
     const int leg = m_robot.geomLeg[g];
     if (leg >= 0 && n > 0) m_touching[leg] = 1;
   }

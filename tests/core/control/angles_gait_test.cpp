@@ -62,13 +62,45 @@ TEST(AnglesGaitTest, MirroredStatesSwapLeftAndRight) {
   EXPECT_EQ(t.k, (std::vector<double>{genome[8], genome[17], genome[8], genome[17]}));
 }
 
-// A perfect joint (angle += v × period) shows the synchronisation of eq. 1: joints with ways of
-// 0.5 and 0.25 rad, k = 0.5 and max speed 4 rad/s move at 2 and 1 rad/s and keep covering equal
-// fractions of their ways. By hand, joint 0 gains 0.02 rad per 0.01 s period: at t = 0.23 s it is
+// The paper's speed rule, eq. 1 as written: joints with ways of 0.5 and −0.25 rad and k = 0.5/s
+// move at 0.25 and 0.125 rad/s (the 4 rad/s motors are far from their limit) and keep covering
+// equal fractions of their ways. By hand, joint 0 gains 0.0025 rad per 0.01 s period and is within
+// the 2° = 0.034907 rad tolerance once 0.5 − 0.0025 n <= 0.034907, at n = 187 (joint 1, gaining
+// 0.00125 rad, at n = 173): the state passes at t = 1.87 s, about 1 / k as the rule says.
+TEST(AnglesGaitTest, PaperRuleGivesEachJointKTimesItsWay) {
+  GaitParams gait;
+  ASSERT_EQ(gait.speedRule, SpeedRule::Paper);
+  AnglesTable table{{{0.5, -0.25}, {0.0, 0.0}}, {0.5, 0.5}};
+  const double period = 0.01;
+  JointStateMachine machine(table, 4.0, period, gait);
+  std::vector<double> q{0.0, 0.0}, v{0.0, 0.0};
+  double t = 0.0;
+  double switchTime = -1.0;
+  for (int i = 0; i < 300 && switchTime < 0; ++i) {
+    machine.control(t, q, v);
+    if (i == 0) {
+      EXPECT_DOUBLE_EQ(v[0], 0.25);
+      EXPECT_DOUBLE_EQ(v[1], -0.125);
+    }
+    if (machine.state() == 1) {
+      switchTime = t;
+      break;
+    }
+    for (int j = 0; j < 2; ++j) q[j] += v[j] * period;
+    EXPECT_NEAR(q[0] / 0.5, q[1] / -0.25, 1e-12);
+    t += period;
+  }
+  EXPECT_NEAR(switchTime, 1.87, 1e-9);
+}
+
+// The servo-fraction rule: a perfect joint (angle += v × period) shows the synchronisation of
+// eq. 1: joints with ways of 0.5 and 0.25 rad, k = 0.5 and max speed 4 rad/s move at 2 and
+// 1 rad/s and keep covering equal fractions of their ways. By hand, joint 0 gains 0.02 rad per 0.01 s period: at t = 0.23 s it is
 // at 0.46 (error 0.04 rad, more than the 2° = 0.0349 rad tolerance), at t = 0.24 s at 0.48 (error
 // 0.02), and joint 1 at −0.24 (error 0.01): both have arrived, so the state passes at t = 0.24 s.
 TEST(AnglesGaitTest, JointsAreSynchronisedAndArriveTogether) {
   GaitParams gait;
+  gait.speedRule = SpeedRule::ServoFraction;
   AnglesTable table{{{0.5, -0.25}, {0.0, 0.0}}, {0.5, 0.5}};
   const double period = 0.01;
   JointStateMachine machine(table, 4.0, period, gait);

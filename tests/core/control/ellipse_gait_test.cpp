@@ -28,11 +28,8 @@ RobotModel robot(const std::string& name) {
 }
 
 // 4 genes per pair of legs + period + stance: hexapods 3 × 4 + 2 = 14, quadrupeds 2 × 4 + 2 = 10,
-// the same for both patterns. Bounds for the paper legs (ℓ = thigh + shin = 0.30 m, paw 0.05 m):
-// cx ±0.1 ℓ = ±0.03 m, cy from −0.95 ℓ = −0.285 m to −0.85 ℓ = −0.255 m below the shin's end
-// (0.05 m lower with a paw), width 0 to 0.5 ℓ = 0.15 m, height 0.02 ℓ = 0.006 m to
-// 0.12 ℓ = 0.036 m, period 0.5 to 3 s, stance 0.5 to 0.9.
-TEST(EllipseGaitTest, LayoutSizeNamesAndBounds) {
+// the same for both patterns.
+TEST(EllipseGaitTest, LayoutSizeAndNames) {
   const Params params = defaultParams();
   const RobotModel hexa = robot("hexa_l3j");
   const GenomeLayout layout = genomeLayout(GaitMethod::Ellipse, GaitPattern::Trot, hexa, params);
@@ -47,21 +44,67 @@ TEST(EllipseGaitTest, LayoutSizeNamesAndBounds) {
   EXPECT_EQ(tetra[4].name, "B.cx");
   EXPECT_EQ(tetra[8].name, "period");
   EXPECT_EQ(tetra[9].name, "stance");
-  // Exact to the nanometre (bounds are rounded to it).
-  auto expectBounds = [](const GeneInfo& g, double lo, double hi, const char* unit) {
-    EXPECT_EQ(g.lo, lo) << g.name;
-    EXPECT_EQ(g.hi, hi) << g.name;
-    EXPECT_EQ(g.unit, unit) << g.name;
-  };
+}
+
+void expectBounds(const GeneInfo& g, double lo, double hi, const char* unit) {
+  EXPECT_NEAR(g.lo, lo, 1e-9) << g.name;
+  EXPECT_NEAR(g.hi, hi, 1e-9) << g.name;
+  EXPECT_EQ(g.unit, unit) << g.name;
+}
+
+// The paper's layout: the whole reach of the paper legs (thigh and shin 0.15 m, hip ±45°, knee
+// −90° to 15°, paw 0.05 m on the 3-joint legs). By hand: furthest back, the thigh 45° back and the
+// shin level behind it, x = −(0.15 sin 45° + 0.15) = −0.25607 m; furthest forward, the thigh 45°
+// forward and the shin 15° further, x = 0.15 sin 45° + 0.15 sin 60° = 0.23597 m; lowest, the leg
+// straight down, y = −(0.30 + paw); highest, the shin folded back up to the hip's height,
+// y = −paw. Width up to 0.49204 m, height up to 0.30 m; period 0.5 to 5 s, stance 0.05 to 0.95.
+TEST(EllipseGaitTest, PaperLayoutSpansTheLegsWholeReach) {
+  const Params params = defaultParams();
+  ASSERT_EQ(params.gait.ellipseLayout, EllipseLayout::Paper);
+  const double back = -(0.15 * std::sin(kPi / 4) + 0.15);
+  const double front = 0.15 * std::sin(kPi / 4) + 0.15 * std::sin(kPi / 3);
+  const GenomeLayout hexa =
+      genomeLayout(GaitMethod::Ellipse, GaitPattern::Trot, robot("hexa_l3j"), params);
   for (int pair = 0; pair < 3; ++pair) {
-    expectBounds(layout[4 * pair + 0], -0.03, 0.03, "m");
-    expectBounds(layout[4 * pair + 1], -0.335, -0.305, "m");
-    expectBounds(layout[4 * pair + 2], 0.0, 0.15, "m");
-    expectBounds(layout[4 * pair + 3], 0.006, 0.036, "m");
+    expectBounds(hexa[4 * pair + 0], back, front, "m");
+    expectBounds(hexa[4 * pair + 1], -0.35, -0.05, "m");
+    expectBounds(hexa[4 * pair + 2], 0.0, front - back, "m");
+    expectBounds(hexa[4 * pair + 3], 0.0, 0.30, "m");
+  }
+  expectBounds(hexa[12], 0.5, 5.0, "s");
+  expectBounds(hexa[13], 0.05, 0.95, "");
+  const GenomeLayout tetra =
+      genomeLayout(GaitMethod::Ellipse, GaitPattern::Walk, robot("tetra_l2j"), params);
+  expectBounds(tetra[0], back, front, "m");
+  expectBounds(tetra[1], -0.30, 0.0, "m");  // no paw
+}
+
+// The assisted layout, for the paper legs (ℓ = thigh + shin = 0.30 m, paw 0.05 m):
+// cx ±0.1 ℓ = ±0.03 m, cy from −0.95 ℓ = −0.285 m to −0.85 ℓ = −0.255 m below the shin's end
+// (0.05 m lower with a paw), width 0 to 0.5 ℓ = 0.15 m, height 0.02 ℓ = 0.006 m to
+// 0.12 ℓ = 0.036 m, period 0.5 to 3 s, stance 0.5 to 0.9.
+TEST(EllipseGaitTest, AssistedLayoutKeepsThePathsReachable) {
+  Params params = defaultParams();
+  params.gait.ellipseLayout = EllipseLayout::Assisted;
+  const GenomeLayout layout =
+      genomeLayout(GaitMethod::Ellipse, GaitPattern::Trot, robot("hexa_l3j"), params);
+  // Exact to the nanometre (bounds are rounded to it).
+  for (int pair = 0; pair < 3; ++pair) {
+    EXPECT_EQ(layout[4 * pair + 0].lo, -0.03);
+    EXPECT_EQ(layout[4 * pair + 0].hi, 0.03);
+    EXPECT_EQ(layout[4 * pair + 1].lo, -0.335);
+    EXPECT_EQ(layout[4 * pair + 1].hi, -0.305);
+    EXPECT_EQ(layout[4 * pair + 2].lo, 0.0);
+    EXPECT_EQ(layout[4 * pair + 2].hi, 0.15);
+    EXPECT_EQ(layout[4 * pair + 3].lo, 0.006);
+    EXPECT_EQ(layout[4 * pair + 3].hi, 0.036);
   }
   expectBounds(layout[12], 0.5, 3.0, "s");
   expectBounds(layout[13], 0.5, 0.9, "");
-  expectBounds(tetra[1], -0.285, -0.255, "m");  // no paw
+  const GenomeLayout tetra =
+      genomeLayout(GaitMethod::Ellipse, GaitPattern::Walk, robot("tetra_l2j"), params);
+  EXPECT_EQ(tetra[1].lo, -0.285);  // no paw
+  EXPECT_EQ(tetra[1].hi, -0.255);
 }
 
 // Mirrored legs share their pair's path; offsets come from the pattern.
@@ -249,16 +292,19 @@ TEST(EllipseGaitTest, BadGenomesAreRejected) {
   std::vector<double> genome = {0.0, -0.27, 0.1, 0.02, 0.0, -0.27, 0.1, 0.02, 1.0, 0.7};
   EXPECT_NO_THROW(
       makeGaitController(GaitMethod::Ellipse, GaitPattern::Walk, tetra, params, genome));
-  genome[9] = 0.3;
+  genome[9] = 0.97;
   EXPECT_THAT(testing::inputErrorOf([&] {
                 makeGaitController(GaitMethod::Ellipse, GaitPattern::Walk, tetra, params, genome);
               }),
-              HasSubstr("genome: stance: must be within [0.5, 0.9], got 0.3"));
+              HasSubstr("genome: stance: must be within [0.05, 0.95], got 0.97"));
 }
 
-// A random Ellipse genome walks its full 60 s (or until the fall rule stops it) without the
-// physics blowing up, for 10 seeds, in the paper's combinations (SPEC 2.6 experiments 09–12:
-// trot for the hexapods, walk for the quadrupeds).
+// A random Ellipse genome of the assisted layout walks its full 60 s (or until the fall rule
+// stops it) without the physics blowing up, for 10 seeds, in the paper's combinations
+// (experiments 09–12: trot for the hexapods, walk for the quadrupeds). The paper's layout reaches
+// poses where ODE can blow up (every joint of a leg at its limit as a part strikes the ground:
+// about 1 in 100 random genomes, docs/physics.md); such a walk must be stopped cleanly and score
+// the failure fitness, as evolution then scores it.
 struct Combination {
   const char* robot;
   GaitPattern pattern;
@@ -267,8 +313,17 @@ struct Combination {
 class EllipseRandomGenomeTest : public ::testing::TestWithParam<Combination> {};
 
 TEST_P(EllipseRandomGenomeTest, TenSeedsWalkWithoutBlowingUp) {
-  testing::expectRandomGenomesWalkSafely(robot(GetParam().robot), defaultParams(),
-                                         GaitMethod::Ellipse, GetParam().pattern, 10);
+  Params assisted = defaultParams();
+  assisted.gait.ellipseLayout = EllipseLayout::Assisted;
+  testing::expectRandomGenomesWalkSafely(robot(GetParam().robot), assisted, GaitMethod::Ellipse,
+                                         GetParam().pattern, 10);
+}
+
+TEST_P(EllipseRandomGenomeTest, TenSeedsOfThePaperLayoutStopCleanly) {
+  const int blownUp = testing::expectRandomGenomesWalkSafely(
+      robot(GetParam().robot), defaultParams(), GaitMethod::Ellipse, GetParam().pattern, 10,
+      testing::BlowUps::StoppedCleanly);
+  EXPECT_LE(blownUp, 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperCombinations, EllipseRandomGenomeTest,

@@ -181,7 +181,9 @@ TEST(LocusGaitTest, TargetsAreReachedWithTheBodyHeldInTheAir) {
     const RobotModel m = robot(name);
     Params params = defaultParams();
     params.gait.arrivalToleranceDeg = 0.25;
-    params.walk.time = 4.0;
+    // Under the paper's speed rule a state with k = 0.6 lasts about 1 / k = 1.7 s: six state
+    // ends take some 10 s.
+    params.walk.time = 12.0;
     const double paw = m.pawHeight();
     const int legs = m.legCount();
     const int perLeg = m.jointsPerLeg();

@@ -47,7 +47,41 @@ TEST(ParamsFileTest, BadValuesAreLocated) {
   EXPECT_THAT(inputErrorOf([] { parseParams(R"({"physics": {"stepper": "fast"}})", "p.json"); }),
               HasSubstr("physics.stepper: must be one of step, quickstep; got \"fast\""));
   EXPECT_THAT(inputErrorOf([] { parseParams(R"({"schema": "leggen.robot/1"})", "p.json"); }),
-              HasSubstr("p.json: schema: must be \"leggen.params/1\""));
+              HasSubstr("p.json: schema: must be \"leggen.params/2\" (or the older \"leggen.params/1\")"));
+  EXPECT_THAT(inputErrorOf([] { parseParams(R"({"gait": {"speed_rule": "fast"}})", "p.json"); }),
+              HasSubstr("gait.speed_rule: must be one of paper, servo_fraction; got \"fast\""));
+  EXPECT_THAT(inputErrorOf([] { parseParams(R"({"physics": {"friction_directions": "x"}})", "p.json"); }),
+              HasSubstr("physics.friction_directions: must be one of slip, fixed; got \"x\""));
+  // 0.003 s: its halves (0.0015, 0.00075 s) do not divide the 0.01 s control period.
+  EXPECT_THAT(inputErrorOf([] { parseParams(R"({"verify": {"time_step": 0.003}})", "p.json"); }),
+              HasSubstr("verify.time_step: every reference step (0.003 s here) must divide "
+                        "physics.control_period (0.01 s)"));
+}
+
+// The paper's method, slip-aligned friction and the reference check are the defaults of the
+// current schema; a file of the first schema keeps the first schema's defaults for what it does
+// not say (so every run folder made before walks as it did), and says what it does say.
+TEST(ParamsFileTest, FirstSchemaFilesKeepTheirDefaults) {
+  const Params now = parseParams(R"({"schema": "leggen.params/2"})", "p.json");
+  EXPECT_EQ(now.gait.speedRule, SpeedRule::Paper);
+  EXPECT_EQ(now.gait.ellipseLayout, EllipseLayout::Paper);
+  EXPECT_EQ(now.physics.frictionDirections, FrictionDirections::Slip);
+  EXPECT_EQ(now.verify.timeStep, 0.002);
+  EXPECT_EQ(now.verify.steps, 3);
+  const Params first = parseParams(R"({"schema": "leggen.params/1", "walk": {"time": 5}})", "p.json");
+  EXPECT_EQ(first.gait.speedRule, SpeedRule::ServoFraction);
+  EXPECT_EQ(first.gait.ellipseLayout, EllipseLayout::Assisted);
+  EXPECT_EQ(first.physics.frictionDirections, FrictionDirections::Fixed);
+  EXPECT_EQ(first.verify.timeStep, 0.0);
+  EXPECT_EQ(first.walk.time, 5.0);
+  const Params said = parseParams(
+      R"({"schema": "leggen.params/1", "gait": {"speed_rule": "paper"}})", "p.json");
+  EXPECT_EQ(said.gait.speedRule, SpeedRule::Paper);
+  EXPECT_EQ(said.gait.ellipseLayout, EllipseLayout::Assisted);
+  // What a file of the first schema was written with reads back as it was.
+  const Params roundTrip = parseParams(paramsToJsonText(first), "p.json");
+  EXPECT_EQ(roundTrip.gait.speedRule, SpeedRule::ServoFraction);
+  EXPECT_EQ(roundTrip.physics.frictionDirections, FrictionDirections::Fixed);
 }
 
 TEST(ParamsFileTest, OverridesApplyOrReportTheFlag) {
