@@ -21,9 +21,9 @@ cp build/release/app/leggen-cli "$bin/leggen-cli.new" && mv "$bin/leggen-cli.new
 cli="$bin/leggen-cli"
 
 SETTINGS=(
-  "dt0.01-fixed=physics.time_step=0.01,physics.friction_directions=fixed"
   "dt0.01-slip=physics.time_step=0.01,physics.friction_directions=slip"
   "dt0.005-slip=physics.time_step=0.005,physics.friction_directions=slip"
+  "dt0.01-fixed=physics.time_step=0.01,physics.friction_directions=fixed"
   "dt0.0025-slip=physics.time_step=0.0025,physics.friction_directions=slip"
 )
 [ $# -gt 0 ] && SETTINGS=("$@")

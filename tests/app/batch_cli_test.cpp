@@ -76,24 +76,37 @@ TEST(BatchCliTest, TinyBatchWritesEveryFileAndItsSummaryMatchesTheRuns) {
   std::ifstream summary(fs::path(dir) / "summary.csv");
   std::string header, line;
   std::getline(summary, header);
-  EXPECT_EQ(header, "label,robot,method,pattern,runs,F_mean,F_sd,D_mean,D_sd,G_mean,G_sd,B_mean,B_sd");
+  EXPECT_EQ(header,
+            "label,robot,method,pattern,runs,F_mean,F_sd,D_mean,D_sd,G_mean,G_sd,B_mean,B_sd,"
+            "checked,Fref_mean,Fref_sd,Dref_mean,Dref_sd,gap_median,gap_max");
   int rows = 0;
   while (std::getline(summary, line)) {
     std::stringstream cells(line);
     std::vector<std::string> c;
     for (std::string cell; std::getline(cells, cell, ',');) c.push_back(cell);
-    ASSERT_EQ(c.size(), 13u) << line;
-    const auto f1 = nlohmann::json::parse(readFile(fs::path(dir) / c[0] / "seed-1" / "champion.json"))["figures"]["fitness"].get<double>();
-    const auto f2 = nlohmann::json::parse(readFile(fs::path(dir) / c[0] / "seed-2" / "champion.json"))["figures"]["fitness"].get<double>();
+    ASSERT_EQ(c.size(), 20u) << line;
+    const auto j1 = nlohmann::json::parse(readFile(fs::path(dir) / c[0] / "seed-1" / "champion.json"));
+    const auto j2 = nlohmann::json::parse(readFile(fs::path(dir) / c[0] / "seed-2" / "champion.json"));
+    const double f1 = j1["figures"]["fitness"].get<double>(), f2 = j2["figures"]["fitness"].get<double>();
     EXPECT_EQ(c[4], "2");
     EXPECT_NEAR(std::stod(c[5]), (f1 + f2) / 2, 1e-12 * (1 + std::abs(f1 + f2)));
     EXPECT_NEAR(std::stod(c[6]), std::abs(f1 - f2) / std::sqrt(2.0), 1e-12 * (1 + std::abs(f1 - f2)));  // sd of two
+    // Every finished run checked its champion: the reference distances' mean, and the gaps.
+    EXPECT_EQ(c[13], "2");
+    const double r1 = j1["reference"]["figures"]["distance"].get<double>();
+    const double r2 = j2["reference"]["figures"]["distance"].get<double>();
+    EXPECT_NEAR(std::stod(c[16]), (r1 + r2) / 2, 1e-12 * (1 + std::abs(r1 + r2)));
+    const double d1 = j1["figures"]["distance"].get<double>(), d2 = j2["figures"]["distance"].get<double>();
+    const double g1 = std::abs(r1 / d1 - 1), g2 = std::abs(r2 / d2 - 1);
+    EXPECT_NEAR(std::stod(c[18]), (g1 + g2) / 2, 1e-12);  // the median of two
+    EXPECT_NEAR(std::stod(c[19]), std::max(g1, g2), 1e-12);
     ++rows;
   }
   EXPECT_EQ(rows, 2);
   const std::string md = readFile(fs::path(dir) / "summary.md");
   EXPECT_THAT(md, HasSubstr("| angles | TetraL2J | angles | trot | 2 |"));
   EXPECT_THAT(md, HasSubstr("### methods within TetraL2J"));
+  EXPECT_THAT(md, HasSubstr("## At the reference steps"));
   // Figures: PNG at the report's size (900 × 560) and SVG documents.
   for (const char* figure : {"fitness_by_experiment", "fitness_TetraL2J", "generations_angles",
                              "generations_ellipse_seed1", "scatter_angles_seed1", "champions"}) {

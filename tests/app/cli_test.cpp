@@ -12,7 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "leggen/champion_file.h"
 #include "leggen/robot_model.h"
+#include "leggen/walk.h"
 #include "shell_run.h"
 #include "test_support.h"
 
@@ -172,6 +174,64 @@ TEST(CliTest, GenomeCommandPrintsTheLayout) {
   EXPECT_EQ(r.status, 0);
   EXPECT_THAT(r.output, HasSubstr("HexaL3J, angles trot: 26 genes"));
   EXPECT_THAT(r.output, HasSubstr("s1.BR.knee"));
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// `verify` walks a champion that has no check (a run whose parameters asked for none) at the
+// steps asked for, records what runWalk gives at each with slip-aligned friction, does nothing the
+// second time, and the same again with --force.
+TEST(CliTest, VerifyRecordsTheChampionsReferenceWalks) {
+  const std::string dir = ::testing::TempDir() + "/leggen_cli_verify";
+  std::filesystem::remove_all(dir);
+  const CliRun evolve = cli("evolve --robot " + repoPath("robots/tetra_l2j.json") + " --out " + dir +
+                            " --workers 1 --set ga.population=4 --set ga.generations=1 "
+                            "--set walk.time=2 --set verify.time_step=0");
+  ASSERT_EQ(evolve.status, 0) << evolve.output;
+  const std::string file = dir + "/champion.json";
+  ASSERT_FALSE(readChampionFile(file).reference.has_value());
+  const CliRun verify = cli("verify " + dir + " --time-step 0.005 --steps 2 --threads 2");
+  ASSERT_EQ(verify.status, 0) << verify.output;
+  const ChampionFile c = readChampionFile(file);
+  ASSERT_TRUE(c.reference.has_value());
+  ASSERT_EQ(c.reference->walks.size(), 2u);
+  const RobotModel m = buildRobotModel(c.setup.robot, file);
+  double distances[2];
+  for (int i = 0; i < 2; ++i) {
+    Params p = c.setup.params;
+    p.physics.timeStep = i == 0 ? 0.005 : 0.0025;
+    p.physics.frictionDirections = FrictionDirections::Slip;
+    const WalkResult alone = runWalk(m, p, c.setup.method, c.setup.pattern, c.genes);
+    EXPECT_EQ(c.reference->walks[i].timeStep, p.physics.timeStep);
+    EXPECT_EQ(c.reference->walks[i].result.distance, alone.distance);
+    distances[i] = alone.distance;
+  }
+  EXPECT_EQ(c.reference->reference().result.distance, std::min(distances[0], distances[1]));
+  const double gap = std::abs(std::min(distances[0], distances[1]) / c.figures.distance - 1);
+  char expected[32];
+  std::snprintf(expected, sizeof expected, "%.1f%%", 100 * gap);
+  EXPECT_THAT(verify.output, HasSubstr(expected));
+  const std::string checked = fileText(file);
+  EXPECT_EQ(cli("verify " + dir + " --time-step 0.005 --steps 2").status, 0);
+  EXPECT_EQ(fileText(file), checked);
+  EXPECT_EQ(cli("verify " + dir + " --time-step 0.005 --steps 2 --force").status, 0);
+  EXPECT_EQ(fileText(file), checked);
+  // Bad input: exit status 2 and what is wrong.
+  CliRun bad = cli("verify " + dir + " --steps 9");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_THAT(bad.output, HasSubstr("--steps: must be within [1, 8], got 9"));
+  const std::string empty = ::testing::TempDir() + "/leggen_cli_verify_empty";
+  std::filesystem::create_directories(empty);
+  bad = cli("verify " + empty);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_THAT(bad.output, HasSubstr("holds no champion.json"));
+  bad = cli("verify " + dir + " --time-step 0.003");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_THAT(bad.output, HasSubstr("does not divide the control period"));
+  EXPECT_EQ(fileText(file), checked);
 }
 
 }  // namespace

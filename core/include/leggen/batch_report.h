@@ -19,6 +19,12 @@ struct RunRecord {
   bool finished = false;
   double fitness = 0.0, distance = 0.0, instability = 0.0, contacts = 0.0;  ///< the champion's
   std::vector<GenerationStats> generations;
+  /// The champion's reference check (champion.json), when it has one: the figures of the walk
+  /// of median distance and its time step (s).
+  bool checked = false;
+  double referenceFitness = 0.0, referenceDistance = 0.0, referenceTimeStep = 0.0;
+  /// |D_ref / D − 1| (0 when unchecked).
+  double referenceGap = 0.0;
 };
 
 struct ExperimentRecord {
@@ -26,6 +32,8 @@ struct ExperimentRecord {
   std::vector<RunRecord> runs;  ///< runs with a champion (started ones), in seed order
   int plannedRuns = 0;
   std::vector<double> values(double RunRecord::*figure) const;
+  /// The same, of the runs whose champion has a reference check.
+  std::vector<double> checkedValues(double RunRecord::*figure) const;
 };
 
 struct BatchReport {
@@ -50,7 +58,8 @@ std::vector<ComparisonFamily> compareExperiments(
     const BatchReport& report, const std::vector<std::pair<std::string, std::string>>& named);
 
 /// summary.csv: one row per experiment (label, robot, method, pattern, runs, mean and sd of F,
-/// D, G, B).
+/// D, G, B; then the runs whose champion has a reference check, the mean and sd of their F and D
+/// at the reference, and the median and largest gap |D_ref / D − 1|; empty cells without one).
 std::string summaryCsv(const BatchReport& report);
 /// summary.md: the results table and the comparisons.
 std::string summaryMarkdown(const BatchReport& report, const std::vector<ComparisonFamily>& families);

@@ -1,5 +1,6 @@
 #include "leggen/batch_report.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,7 @@
 
 #include "io/json_archive.h"
 #include "leggen/error.h"
+#include "leggen/reference_check.h"
 #include "leggen/stats/descriptive.h"
 
 namespace leggen {
@@ -34,6 +36,13 @@ std::string formatP(double p) { return p < 0.0001 ? "< 0.0001" : format("%.4f", 
 std::vector<double> ExperimentRecord::values(double RunRecord::*figure) const {
   std::vector<double> out;
   for (const RunRecord& r : runs) out.push_back(r.*figure);
+  return out;
+}
+
+std::vector<double> ExperimentRecord::checkedValues(double RunRecord::*figure) const {
+  std::vector<double> out;
+  for (const RunRecord& r : runs)
+    if (r.checked) out.push_back(r.*figure);
   return out;
 }
 
@@ -93,6 +102,14 @@ BatchReport readBatchReport(const std::string& dir) {
                     f.at("fitness").get<double>(), f.at("distance").get<double>(),
                     f.at("instability").get<double>(), f.at("contacts").get<double>(),
                     readGenerationsCsv((runDir / "generations.csv").string())};
+        if (champion.contains("reference")) {
+          const Json& ref = champion.at("reference");
+          r.checked = true;
+          r.referenceFitness = ref.at("figures").at("fitness").get<double>();
+          r.referenceDistance = ref.at("figures").at("distance").get<double>();
+          r.referenceTimeStep = ref.at("time_step").get<double>();
+          r.referenceGap = leggen::referenceGap(r.distance, r.referenceDistance);
+        }
         x.runs.push_back(std::move(r));
       }
       report.experiments.push_back(std::move(x));
@@ -151,7 +168,9 @@ std::vector<ComparisonFamily> compareExperiments(
 }
 
 std::string summaryCsv(const BatchReport& report) {
-  std::string csv = "label,robot,method,pattern,runs,F_mean,F_sd,D_mean,D_sd,G_mean,G_sd,B_mean,B_sd\n";
+  std::string csv =
+      "label,robot,method,pattern,runs,F_mean,F_sd,D_mean,D_sd,G_mean,G_sd,B_mean,B_sd,"
+      "checked,Fref_mean,Fref_sd,Dref_mean,Dref_sd,gap_median,gap_max\n";
   for (const ExperimentRecord& e : report.experiments) {
     csv += e.label + "," + e.robot + "," + e.method + "," + e.pattern + "," + std::to_string(e.runs.size());
     for (double RunRecord::*f : {&RunRecord::fitness, &RunRecord::distance, &RunRecord::instability,
@@ -160,6 +179,15 @@ std::string summaryCsv(const BatchReport& report) {
       csv += "," + (v.empty() ? std::string() : format("%.17g", mean(v)));
       csv += "," + (v.empty() ? std::string() : format("%.17g", sampleStdDev(v)));
     }
+    const std::vector<double> gaps = e.checkedValues(&RunRecord::referenceGap);
+    csv += "," + std::to_string(gaps.size());
+    for (double RunRecord::*f : {&RunRecord::referenceFitness, &RunRecord::referenceDistance}) {
+      const std::vector<double> v = e.checkedValues(f);
+      csv += "," + (v.empty() ? std::string() : format("%.17g", mean(v)));
+      csv += "," + (v.empty() ? std::string() : format("%.17g", sampleStdDev(v)));
+    }
+    csv += "," + (gaps.empty() ? std::string() : format("%.17g", median(gaps)));
+    csv += "," + (gaps.empty() ? std::string() : format("%.17g", *std::max_element(gaps.begin(), gaps.end())));
     csv += "\n";
   }
   return csv;
@@ -177,6 +205,25 @@ std::string summaryMarkdown(const BatchReport& report, const std::vector<Compari
           meanSd(e.values(&RunRecord::fitness)) + " | " + meanSd(e.values(&RunRecord::distance)) +
           " | " + meanSd(e.values(&RunRecord::instability)) + " | " +
           meanSd(e.values(&RunRecord::contacts), "%.2f") + " |\n";
+  }
+  bool anyChecked = false;
+  for (const ExperimentRecord& e : report.experiments) anyChecked = anyChecked || !e.checkedValues(&RunRecord::referenceGap).empty();
+  if (anyChecked) {
+    md += "\n## At the reference steps\n\nEach champion walked again at finer time steps (the walk "
+          "of median distance; docs/physics.md), beside its evolved figures; gap = |D_ref / D − 1|.\n\n";
+    md += "| Exp | Checked | F | F_ref | D (m) | D_ref (m) | gap median | gap max |\n";
+    md += "|---|---|---|---|---|---|---|---|\n";
+    for (const ExperimentRecord& e : report.experiments) {
+      const std::vector<double> gaps = e.checkedValues(&RunRecord::referenceGap);
+      if (gaps.empty()) continue;
+      md += "| " + e.label + " | " + std::to_string(gaps.size()) + " | " +
+            meanSd(e.checkedValues(&RunRecord::fitness)) + " | " +
+            meanSd(e.checkedValues(&RunRecord::referenceFitness)) + " | " +
+            meanSd(e.checkedValues(&RunRecord::distance)) + " | " +
+            meanSd(e.checkedValues(&RunRecord::referenceDistance)) + " | " +
+            format("%.1f %%", 100.0 * median(gaps)) + " | " +
+            format("%.1f %%", 100.0 * *std::max_element(gaps.begin(), gaps.end())) + " |\n";
+    }
   }
   md += "\n## Comparisons of F\n\nTwo-sided Mann–Whitney U test (exact p without ties and up to 50 "
         "runs per side, otherwise the normal approximation with tie and continuity corrections); "
