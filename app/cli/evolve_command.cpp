@@ -17,6 +17,23 @@
 namespace leggen::cli {
 namespace {
 
+// The champion's figures, its reference check (if made) and where the run folder is.
+void printChampion(const EvolutionRun& run) {
+  const Champion& c = *run.champion();
+  std::printf("Champion (generation %d, individual %zu): F %+.6f  D %+.4f m  G %.4f rad/s  B %.3f\n",
+              c.generation, c.index, c.walk.fitness, c.walk.distance, c.walk.instability,
+              c.walk.contacts);
+  if (const auto& ref = run.reference())
+    std::printf("  at the reference step %g s: F %+.6f  D %+.4f m  G %.4f rad/s  B %.3f "
+                "(gap in D %.1f%%)\n",
+                ref->reference().timeStep, ref->reference().result.fitness,
+                ref->reference().result.distance, ref->reference().result.instability,
+                ref->reference().result.contacts,
+                100.0 * referenceGap(c.walk.distance, ref->reference().result.distance));
+  std::printf("Run folder: %s\n  replay the champion: leggen-cli replay %s/champion.json\n",
+              run.dir().c_str(), run.dir().c_str());
+}
+
 // Runs `run` to its end with a progress display, then says where the results are.
 int runToEnd(EvolutionRun& run, int workers) {
   ProcessPoolEvaluator evaluator(run.config().setup, workerArgv(), workers);
@@ -40,19 +57,7 @@ int runToEnd(EvolutionRun& run, int workers) {
   };
   run.run(evaluator, progress);
   display.finish();
-  const Champion& c = *run.champion();
-  std::printf("Champion (generation %d, individual %zu): F %+.6f  D %+.4f m  G %.4f rad/s  B %.3f\n",
-              c.generation, c.index, c.walk.fitness, c.walk.distance, c.walk.instability,
-              c.walk.contacts);
-  if (const auto& ref = run.reference())
-    std::printf("  at the reference step %g s: F %+.6f  D %+.4f m  G %.4f rad/s  B %.3f "
-                "(gap in D %.1f%%)\n",
-                ref->reference().timeStep, ref->reference().result.fitness,
-                ref->reference().result.distance, ref->reference().result.instability,
-                ref->reference().result.contacts,
-                100.0 * referenceGap(c.walk.distance, ref->reference().result.distance));
-  std::printf("Run folder: %s\n  replay the champion: leggen-cli replay %s/champion.json\n",
-              run.dir().c_str(), run.dir().c_str());
+  printChampion(run);
   if (evaluator.restarts() > 0)
     std::printf("  %d walk worker%s died and were restarted; their walks are scored as failed "
                 "(see individuals.csv, outcome 'crashed')\n",
@@ -108,10 +113,13 @@ int resumeCommand(const Args& rawArgs) {
   std::unique_ptr<EvolutionRun> run = EvolutionRun::open(args.positional().at(0));
   if (run->finished()) {
     std::printf("%s: the run is already finished.\n", run->dir().c_str());
-    const Champion& c = *run->champion();
-    std::printf("Champion (generation %d, individual %zu): F %+.6f  D %+.4f m  G %.4f rad/s  B %.3f\n",
-                c.generation, c.index, c.walk.fitness, c.walk.distance, c.walk.instability,
-                c.walk.contacts);
+    // A run stopped while its champion was being checked gets the check now.
+    RunProgress progress;
+    progress.onReferenceCheckStart = [](const std::vector<double>& steps) {
+      std::fprintf(stderr, "%s\n", referenceCheckNote(steps).c_str());
+    };
+    run->checkChampion(progress);
+    printChampion(*run);
     return 0;
   }
   std::fprintf(stderr, "Resuming at generation %d.\n", run->generation());
