@@ -91,6 +91,14 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   m_championSeries->setColor(QColor(220, 20, 60));
   m_championSeries->setBorderColor(QColor(220, 20, 60).darker(130));
   attach(m_scatter, m_championSeries, m_dAxis, m_gAxis);
+  // Hollow, in the champion's colour: where the champion lands at the reference step.
+  m_referenceSeries = new QScatterSeries;
+  m_referenceSeries->setName("champion at the reference step");
+  m_referenceSeries->setMarkerShape(QScatterSeries::MarkerShapeStar);
+  m_referenceSeries->setMarkerSize(18.0);
+  m_referenceSeries->setColor(Qt::transparent);
+  m_referenceSeries->setPen(QPen(QColor(220, 20, 60), 2.0));
+  attach(m_scatter, m_referenceSeries, m_dAxis, m_gAxis);
   m_selectedSeries = new QScatterSeries;
   m_selectedSeries->setName("selected");
   m_selectedSeries->setMarkerShape(QScatterSeries::MarkerShapeCircle);
@@ -174,6 +182,7 @@ void ChartsPanel::clear(int generations, const QString& title) {
   }
   m_generationSeries.clear();
   m_championSeries->clear();
+  m_referenceSeries->clear();
   m_selectedSeries->clear();
   m_fitness->setTitle(title.isEmpty() ? tr("Fitness per generation") : tr("Fitness per generation — %1").arg(title));
   m_scatter->setTitle(title.isEmpty() ? tr("Instability against distance")
@@ -281,11 +290,13 @@ void ChartsPanel::addWalks(const QVector<WalkRecord>& walks) {
     points[w.generation].append(QPointF(w.distance, w.instability));
   }
   for (const auto& [generation, list] : points) seriesForGeneration(generation)->append(list);
-  // The champion star on top.
-  m_scatter->removeSeries(m_championSeries);
-  m_scatter->addSeries(m_championSeries);
-  m_championSeries->attachAxis(m_dAxis);
-  m_championSeries->attachAxis(m_gAxis);
+  // The champion's stars on top.
+  for (QScatterSeries* s : {m_championSeries, m_referenceSeries}) {
+    m_scatter->removeSeries(s);
+    m_scatter->addSeries(s);
+    s->attachAxis(m_dAxis);
+    s->attachAxis(m_gAxis);
+  }
   fitAxes();
 }
 
@@ -295,6 +306,19 @@ void ChartsPanel::setChampion(const WalkRecord& champion) {
   m_championSeries->append(champion.distance, champion.instability);
   m_championSeries->setName(QStringLiteral("champion (F %1)").arg(champion.fitness, 0, 'f', 3));
 }
+
+void ChartsPanel::setReferenceCheck(double timeStep, const WalkRecord& reference) {
+  m_referenceSeries->clear();
+  m_referenceSeries->append(reference.distance, reference.instability);
+  m_referenceSeries->setName(tr("champion at dt %1 s (F %2)").arg(timeStep).arg(reference.fitness, 0, 'f', 3));
+  // Both stars inside the axes, even when the reference walk went further than any walk of the run.
+  m_dAxis->setRange(std::min(m_dAxis->min(), reference.distance), std::max(m_dAxis->max(), reference.distance));
+  m_gAxis->setRange(m_gAxis->min(), std::max(m_gAxis->max(), reference.instability));
+}
+
+int ChartsPanel::referencePointCount() const { return m_referenceSeries->count(); }
+
+QString ChartsPanel::referenceName() const { return m_referenceSeries->name(); }
 
 int ChartsPanel::fitnessPointCount() const { return m_best->count(); }
 

@@ -50,8 +50,15 @@ class ChartsPanel : public QWidget {
   /// Whether that walk is shown but its generation not yet recorded (it cannot be replayed yet).
   bool isProvisional(int generation, int index) const;
   void setChampion(const WalkRecord& champion);
+  /// The champion walked again at the reference step `timeStep` (s), marked in the scatter beside
+  /// the evolved point (D and G of the reference walk), until the next clear().
+  void setReferenceCheck(double timeStep, const WalkRecord& reference);
+  /// Points of the reference marker (0 or 1), and its legend name.
+  int referencePointCount() const;
+  QString referenceName() const;
 
   const std::vector<GenerationStats>& log() const { return m_log; }
+  const std::optional<WalkRecord>& champion() const { return m_champion; }
   const std::vector<WalkRecord>& walks() const { return m_walks; }
   /// Points plotted: per generation in the fitness chart (best series), per walk in the scatter.
   int fitnessPointCount() const;
@@ -101,6 +108,7 @@ class ChartsPanel : public QWidget {
   QValueAxis* m_gAxis = nullptr;
   std::vector<QScatterSeries*> m_generationSeries;
   QScatterSeries* m_championSeries = nullptr;
+  QScatterSeries* m_referenceSeries = nullptr;
   QScatterSeries* m_selectedSeries = nullptr;
   std::vector<GenerationStats> m_log;
   std::vector<WalkRecord> m_walks;

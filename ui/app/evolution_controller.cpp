@@ -40,6 +40,10 @@ EvolutionController::EvolutionController(QObject* parent)
   connect(m_worker, &EvolutionWorker::walksRecorded, this, &EvolutionController::walksRecorded);
   connect(m_worker, &EvolutionWorker::generationFinished, this,
           &EvolutionController::generationFinished);
+  connect(m_worker, &EvolutionWorker::referenceCheckStarted, this,
+          &EvolutionController::referenceCheckStarted);
+  connect(m_worker, &EvolutionWorker::championChecked, this,
+          &EvolutionController::championChecked);
   connect(m_worker, &EvolutionWorker::paused, this, [this] {
     if (m_state == State::Running) setState(State::Paused);
   });

@@ -57,6 +57,8 @@ class EvolutionController : public QObject {
   void walksRecorded(const QVector<leggen::ui::WalkRecord>& walks);
   void generationFinished(const leggen::GenerationStats& stats,
                           const leggen::ui::WalkRecord& champion);
+  void referenceCheckStarted();
+  void championChecked(double timeStep, const leggen::ui::WalkRecord& reference);
   void ended(const leggen::ui::RunStatus& status);
   void failed(const QString& message);
   void runRequested(const leggen::ui::RunRequest& request);  // to the worker (queued)

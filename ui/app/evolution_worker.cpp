@@ -64,6 +64,14 @@ struct EvolutionWorker::RunReporter {
                                                         c.walk.fitness, c.walk.distance,
                                                         c.walk.instability, c.walk.contacts});
     };
+    p.onReferenceCheckStart = [this](const std::vector<double>&) {
+      emit worker->referenceCheckStarted();
+    };
+    p.onReferenceCheck = [this](const ReferenceCheck& check) {
+      const ReferenceWalk& r = check.reference();
+      emit worker->championChecked(r.timeStep, WalkRecord{-1, -1, r.result.fitness, r.result.distance,
+                                                          r.result.instability, r.result.contacts});
+    };
     return p;
   }
 };

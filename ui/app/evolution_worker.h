@@ -47,6 +47,10 @@ class EvolutionWorker : public QObject {
   void walksRecorded(const QVector<leggen::ui::WalkRecord>& walks);
   void generationFinished(const leggen::GenerationStats& stats,
                           const leggen::ui::WalkRecord& champion);
+  /// The finished run's champion is being walked at the reference steps; then its walk of median
+  /// distance at `timeStep` (s).
+  void referenceCheckStarted();
+  void championChecked(double timeStep, const leggen::ui::WalkRecord& reference);
   void paused();
   void resumed();
   /// The run ended (finished or stopped); the folder is complete up to its last generation.

@@ -35,6 +35,7 @@
 #include "app/run_folder_reader.h"
 #include "app/runs_panel.h"
 #include "leggen/batch_report.h"
+#include "leggen/champion_file.h"
 #include "charts/chart_export.h"
 #include "leggen/atomic_file.h"
 #include "leggen/error.h"
@@ -358,6 +359,7 @@ void MainWindow::connectController() {
   });
   connect(&m_controller, &EvolutionController::started, this, [this](const RunStatus& s) {
     m_runDir = s.dir;
+    m_referenceNote.clear();
     m_budget = s.evaluationBudget;
     m_walksAtStart = m_walksUsed = s.evaluationsUsed;
     m_runClock.start();
@@ -371,6 +373,11 @@ void MainWindow::connectController() {
             m_chartsPanel->addWalk(walk);  // provisional until the generation's rows arrive
           });
   connect(&m_controller, &EvolutionController::walksRecorded, m_chartsPanel, &ChartsPanel::addWalks);
+  connect(&m_controller, &EvolutionController::referenceCheckStarted, this, [this] {
+    statusBar()->showMessage(tr("Walking the champion again at the reference time steps…"));
+  });
+  connect(&m_controller, &EvolutionController::championChecked, this,
+          [this](double timeStep, const WalkRecord& reference) { showReferenceCheck(timeStep, reference); });
   connect(&m_controller, &EvolutionController::generationFinished, this,
           [this](const GenerationStats& stats, const WalkRecord& champion) {
             m_statusTimer->stop();
@@ -405,7 +412,8 @@ void MainWindow::connectController() {
     m_statusTimer->stop();
     updateRunStatus(s.evaluationsUsed, s.evaluationBudget, true);  // the walks the folder holds
     m_etaLabel->clear();
-    m_lastMessage = s.finished ? tr("Run finished: %1").arg(s.dir)
+    m_lastMessage = s.finished ? (m_referenceNote.isEmpty() ? tr("Run finished: %1").arg(s.dir)
+                                                            : tr("Run finished: %1; %2").arg(s.dir, m_referenceNote))
                                : tr("Run stopped before generation %1; resume it from the Runs panel: %2")
                                      .arg(s.nextGeneration)
                                      .arg(s.dir);
@@ -681,6 +689,32 @@ void MainWindow::showRunCharts(const QString& dir) {
   for (const GenerationStats& s : log) m_chartsPanel->addGeneration(s);
   m_chartsPanel->addWalks(QVector<WalkRecord>(walks.begin(), walks.end()));
   if (const auto champion = championOf(walks)) m_chartsPanel->setChampion(*champion);
+  // A finished run's champion walked at the reference steps, if it has been.
+  const QString championFile = QDir(dir).filePath(run_files::kChampion);
+  if (QFileInfo::exists(championFile)) {
+    try {
+      const ChampionFile c = readChampionFile(championFile.toStdString());
+      if (c.reference) {
+        const WalkResult& r = c.reference->reference().result;
+        m_chartsPanel->setReferenceCheck(c.reference->reference().timeStep,
+                                         WalkRecord{-1, -1, r.fitness, r.distance, r.instability, r.contacts});
+      }
+    } catch (const InputError&) {
+      // A champion file being written or damaged: the charts show the CSV files only.
+    }
+  }
+}
+
+void MainWindow::showReferenceCheck(double timeStep, const WalkRecord& reference) {
+  m_chartsPanel->setReferenceCheck(timeStep, reference);
+  const WalkRecord evolved = m_chartsPanel->champion().value_or(WalkRecord{});
+  m_referenceNote = tr("the champion at the reference time step %1 s: D %2 m, F %3 (evolved: D %4 m, F %5)")
+                        .arg(timeStep)
+                        .arg(reference.distance, 0, 'f', 3)
+                        .arg(reference.fitness, 0, 'f', 3)
+                        .arg(evolved.distance, 0, 'f', 3)
+                        .arg(evolved.fitness, 0, 'f', 3);
+  statusBar()->showMessage(m_referenceNote);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -86,6 +86,7 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
 
  private:
+  void showReferenceCheck(double timeStep, const WalkRecord& reference);
   void createActions();
   void createMenus();
   void createDocks();
@@ -147,6 +148,7 @@ class MainWindow : public QMainWindow {
   int m_followedIndex = -1;
   std::optional<std::pair<int, int>> m_pendingReplay;  // (generation, index) clicked before it was recorded
   QString m_lastMessage;
+  QString m_referenceNote;  // the finished run's reference check, for the status bar
   QStringList m_recentRobots;
   bool m_askOnClose = true;
 };

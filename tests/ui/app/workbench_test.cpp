@@ -35,6 +35,8 @@
 #include <cstdio>
 #include <fstream>
 #include <optional>
+
+#include "leggen/champion_file.h"
 #include <iterator>
 #include <sstream>
 
@@ -222,6 +224,7 @@ TEST_F(WorkbenchTest, ATinyRunFillsTheChartsAndWritesTheSameFolderAsEvolutionRun
   QSignalSpy generations(m_window->controller(), &EvolutionController::generationFinished);
   QSignalSpy ended(m_window->controller(), &EvolutionController::ended);
   QSignalSpy walkDone(m_window->controller(), &EvolutionController::walkDone);
+  QSignalSpy checked(m_window->controller(), &EvolutionController::championChecked);
   // Walks the charts hold when each walk is reported (the window's own handler has run by then).
   std::vector<int> walksAtWalk;
   QObject::connect(m_window->controller(), &EvolutionController::walkDone, m_window.get(), [&] {
@@ -279,10 +282,25 @@ TEST_F(WorkbenchTest, ATinyRunFillsTheChartsAndWritesTheSameFolderAsEvolutionRun
               100.0 * ticks / (ms / 10.0));
   EXPECT_GE(ticks, static_cast<int>(0.25 * ms / 10.0)) << ms << " ms";
 
-  // Byte for byte the folder EvolutionRun writes with the same settings.
+  // Byte for byte the folder EvolutionRun writes with the same settings (the champion's
+  // reference check included).
   const QString ref = referenceRun(expectedConfig(4, 1, 1.0));
   for (const char* file : {"individuals.csv", "champion.json", "config.json"})
     EXPECT_EQ(readBytes(dir + "/" + file), readBytes(ref + "/" + file)) << file;
+
+  // The finished run's champion was walked at the reference steps once; the scatter marks where
+  // it landed (the figures champion.json records), and the status bar says both.
+  ASSERT_EQ(checked.count(), 1);
+  const ChampionFile champion = readChampionFile((dir + "/champion.json").toStdString());
+  ASSERT_TRUE(champion.reference.has_value());
+  const WalkResult& r = champion.reference->reference().result;
+  EXPECT_EQ(checked.at(0).at(0).toDouble(), champion.reference->reference().timeStep);
+  EXPECT_EQ(checked.at(0).at(1).value<WalkRecord>().distance, r.distance);
+  EXPECT_EQ(m_window->chartsPanel()->referencePointCount(), 1);
+  EXPECT_THAT(m_window->chartsPanel()->referenceName().toStdString(),
+              ::testing::HasSubstr(QString("F %1").arg(r.fitness, 0, 'f', 3).toStdString()));
+  EXPECT_THAT(m_window->lastMessage().toStdString(),
+              ::testing::HasSubstr(QString("D %1 m").arg(r.distance, 0, 'f', 3).toStdString()));
 }
 
 // Walks plotted as they finish are provisional: the generation's recorded rows replace them (in
