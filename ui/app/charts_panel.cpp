@@ -310,7 +310,7 @@ void ChartsPanel::setChampion(const WalkRecord& champion) {
 void ChartsPanel::setReferenceCheck(double timeStep, const WalkRecord& reference) {
   m_referenceSeries->clear();
   m_referenceSeries->append(reference.distance, reference.instability);
-  m_referenceSeries->setName(tr("champion at dt %1 s (F %2)").arg(timeStep).arg(reference.fitness, 0, 'f', 3));
+  m_referenceSeries->setName(tr("at dt %1 s (F %2)").arg(timeStep).arg(reference.fitness, 0, 'f', 3));
   // Both stars inside the axes, even when the reference walk went further than any walk of the run.
   m_dAxis->setRange(std::min(m_dAxis->min(), reference.distance), std::max(m_dAxis->max(), reference.distance));
   m_gAxis->setRange(m_gAxis->min(), std::max(m_gAxis->max(), reference.instability));

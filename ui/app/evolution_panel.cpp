@@ -73,6 +73,21 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
     return spin;
   };
 
+  // A choice of one of two values of a field: `items` name them, first the one `isFirst` says.
+  auto twoWay = [this](const QString& name, const QStringList& items, std::function<bool()> isFirst,
+                       std::function<void(bool first)> set) {
+    auto* box = new QComboBox;
+    box->setObjectName(name);
+    box->addItems(items);
+    connect(box, &QComboBox::currentIndexChanged, this, [this, set](int i) {
+      set(i == 0);
+      changed();
+    });
+    m_refreshers.push_back([box, isFirst] { box->setCurrentIndex(isFirst() ? 0 : 1); });
+    m_editors.push_back(box);
+    return box;
+  };
+
   QFormLayout* form = nullptr;
   // Optimizer.
   layout->addWidget(formGroup(tr("Optimizer"), &form));
@@ -109,18 +124,11 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   m_refreshers.push_back([this, elitism] { elitism->setChecked(m_params.optimizer.ga.elitism); });
   m_editors.push_back(elitism);
   form->addRow(tr("Elitism"), elitism);
-  auto* scaling = new QComboBox;
-  scaling->setObjectName("ga.scaling");
-  scaling->addItem(tr("shift (remedy: worst score becomes 0)"));
-  scaling->addItem(tr("faithful (GAlib: uniform selection if any F < 0)"));
-  connect(scaling, &QComboBox::currentIndexChanged, this, [this](int i) {
-    m_params.optimizer.ga.scaling = i == 0 ? ScalingMode::Shift : ScalingMode::Faithful;
-    changed();
-  });
-  m_refreshers.push_back([this, scaling] {
-    scaling->setCurrentIndex(m_params.optimizer.ga.scaling == ScalingMode::Shift ? 0 : 1);
-  });
-  m_editors.push_back(scaling);
+  auto* scaling = twoWay("ga.scaling",
+                         {tr("shift (remedy: worst score becomes 0)"),
+                          tr("faithful (GAlib: uniform selection if any F < 0)")},
+                         [&ga] { return ga.scaling == ScalingMode::Shift; },
+                         [&ga](bool first) { ga.scaling = first ? ScalingMode::Shift : ScalingMode::Faithful; });
   form->addRow(tr("Scaling"), scaling);
   m_gaEditors = {crossover, mutation, elitism, scaling};
   auto& cma = m_params.optimizer.cmaes;
@@ -162,6 +170,19 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
                                       [&gait]() -> double& { return gait.velocityMin; }));
   form->addRow(tr("Speed k max"), dbl("gait.velocity_max", 0.0, 1.0, 2, 0.05,
                                       [&gait]() -> double& { return gait.velocityMax; }));
+  auto* rule = twoWay("gait.speed_rule",
+                      {tr("paper (eq. 1: V = k × way, k in 1/s)"),
+                       tr("servo fraction (k × max speed for the longest way)")},
+                      [&gait] { return gait.speedRule == SpeedRule::Paper; },
+                      [&gait](bool first) { gait.speedRule = first ? SpeedRule::Paper : SpeedRule::ServoFraction; });
+  rule->setToolTip(tr("How a state's k sets the joints' speeds (Angles and Locus)"));
+  form->addRow(tr("Speed rule"), rule);
+  auto* bounds = twoWay("gait.ellipse_layout",
+                        {tr("paper (the leg's whole reach)"), tr("assisted (reachable paths only)")},
+                        [&gait] { return gait.ellipseLayout == EllipseLayout::Paper; },
+                        [&gait](bool first) { gait.ellipseLayout = first ? EllipseLayout::Paper : EllipseLayout::Assisted; });
+  bounds->setToolTip(tr("Bounds of the Ellipse genome"));
+  form->addRow(tr("Ellipse bounds"), bounds);
 
   // Simulation.
   layout->addWidget(formGroup(tr("Simulation"), &form));
@@ -173,6 +194,20 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
                                     [&physics]() -> double& { return physics.timeStep; }, "s"));
   form->addRow(tr("Control period"), dbl("physics.control_period", 0.0001, 1.0, 4, 0.005,
                                          [&physics]() -> double& { return physics.controlPeriod; }, "s"));
+  form->addRow(tr("Friction"),
+               twoWay("physics.friction_directions",
+                      {tr("along the slip (the same in every direction)"), tr("ODE's fixed directions")},
+                      [&physics] { return physics.frictionDirections == FrictionDirections::Slip; },
+                      [&physics](bool first) {
+                        physics.frictionDirections = first ? FrictionDirections::Slip : FrictionDirections::Fixed;
+                      }));
+  auto& verify = m_params.verify;
+  auto* check = dbl("verify.time_step", 0.0, 0.1, 4, 0.0005,
+                    [&verify]() -> double& { return verify.timeStep; }, "s");
+  check->setSpecialValueText(tr("off"));
+  check->setToolTip(tr("When a run ends, its champion is walked again at this step, its half and "
+                       "its quarter; the walk of median distance is recorded beside the evolved one"));
+  form->addRow(tr("Reference check"), check);
 
   // Run.
   layout->addWidget(formGroup(tr("Run"), &form));

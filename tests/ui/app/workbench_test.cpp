@@ -173,6 +173,35 @@ TEST_F(WorkbenchTest, AnInvalidValueIsShownAtItsFieldAndBlocksStart) {
   EXPECT_TRUE(m_window->startProblems().isEmpty());
 }
 
+// The paper's method and physics are what the panel starts with; each variant is one choice away,
+// and a reference step whose halves do not divide the control period blocks Start.
+TEST_F(WorkbenchTest, MethodVariantsFrictionAndTheReferenceCheckAreChoices) {
+  EvolutionPanel* panel = m_window->evolutionPanel();
+  EXPECT_EQ(panel->params().gait.speedRule, SpeedRule::Paper);
+  EXPECT_EQ(panel->params().gait.ellipseLayout, EllipseLayout::Paper);
+  EXPECT_EQ(panel->params().physics.frictionDirections, FrictionDirections::Slip);
+  EXPECT_EQ(panel->params().verify.timeStep, 0.002);
+  field<QComboBox>(panel, "gait.speed_rule")->setCurrentIndex(1);
+  field<QComboBox>(panel, "gait.ellipse_layout")->setCurrentIndex(1);
+  field<QComboBox>(panel, "physics.friction_directions")->setCurrentIndex(1);
+  EXPECT_EQ(panel->params().gait.speedRule, SpeedRule::ServoFraction);
+  EXPECT_EQ(panel->params().gait.ellipseLayout, EllipseLayout::Assisted);
+  EXPECT_EQ(panel->params().physics.frictionDirections, FrictionDirections::Fixed);
+  auto* check = field<QDoubleSpinBox>(panel, "verify.time_step");
+  check->setValue(0.0);
+  EXPECT_EQ(check->text(), "off");
+  EXPECT_TRUE(panel->problems().isEmpty());
+  check->setValue(0.003);
+  EXPECT_THAT(panel->problems().join("\n").toStdString(), ::testing::HasSubstr("verify.time_step"));
+  EXPECT_FALSE(m_window->startRun());
+  // Settings set from a file show in the boxes.
+  Params first = firstSchemaDefaults();
+  panel->setSettings(first, GaitMethod::Angles, GaitPattern::Trot, 1);
+  EXPECT_EQ(field<QComboBox>(panel, "gait.speed_rule")->currentIndex(), 1);
+  EXPECT_EQ(field<QComboBox>(panel, "physics.friction_directions")->currentIndex(), 1);
+  EXPECT_EQ(check->text(), "off");
+}
+
 TEST_F(WorkbenchTest, InvalidEvolutionSettingsBlockStart) {
   field<QDoubleSpinBox>(m_window->evolutionPanel(), "physics.control_period")->setValue(0.015);
   EXPECT_FALSE(m_window->evolutionPanel()->problems().isEmpty());
@@ -578,6 +607,7 @@ TEST_F(WorkbenchTest, OpeningARunFolderFillsTheCharts) {
   ASSERT_TRUE(m_window->openRunFolder(ref));
   EXPECT_EQ(m_window->chartsPanel()->fitnessPointCount(), 3);
   EXPECT_EQ(m_window->chartsPanel()->scatterPointCount(), lineCount(ref + "/individuals.csv") - 1);
+  EXPECT_EQ(m_window->chartsPanel()->referencePointCount(), 1);  // its champion was checked
   QSignalSpy selected(m_window->chartsPanel(), &ChartsPanel::walkSelected);
   const WalkRecord first = m_window->chartsPanel()->walks().front();
   m_window->chartsPanel()->selectNearest(first.distance, first.instability);
