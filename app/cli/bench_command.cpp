@@ -132,7 +132,7 @@ int benchCommand(const Args& rawArgs) {
   for (const std::string& robotPath : robots) {
     const RobotModel robot = loadRobot(robotPath);
     for (GaitMethod method : methods) {
-      // The paper's pattern: walk for the quadrupeds' ellipse, trot otherwise (SPEC 2.6).
+      // The paper's pattern: walk for the quadrupeds' ellipse, trot otherwise (docs/method.md).
       const GaitPattern pattern = method == GaitMethod::Ellipse && robot.legCount() == 4
                                       ? GaitPattern::Walk : GaitPattern::Trot;
       WalkSetupData setup{robot.spec(), robotPath, defaultParams(), method, pattern};

@@ -147,7 +147,7 @@ TEST(CliTest, SavedGenomeReplaysExactlyAndTrajectoryIsWritten) {
   std::filesystem::remove_all(dir);
 }
 
-// Every method and the patterns the paper used run from the command line (SPEC 2.6).
+// Every method and the patterns the paper used run from the command line (docs/method.md).
 TEST(CliTest, SimulateRunsEveryMethodAndPattern) {
   const std::string robot = repoPath("robots/tetra_l3j.json");
   for (const char* gait : {"--method angles --pattern trot", "--method locus --pattern trot",

@@ -1,4 +1,4 @@
-// The GUI-thread side of an evolution (STYLE: controller + worker, as in the Qt docs). Owns a
+// The GUI-thread side of an evolution (a controller and a worker, as in the Qt docs). Owns a
 // QThread and an EvolutionWorker moved onto it; commands go in as queued calls, results come out
 // as queued signals carrying copies. Destroying the controller stops a run cleanly and waits.
 #pragma once

@@ -1,5 +1,5 @@
-// The object that runs an evolution, living on the controller's worker thread (STYLE: controller
-// + worker). It owns the EvolutionRun and the walk processes; the GUI sees only the copies it sends.
+// The object that runs an evolution, living on the controller's worker thread (a controller
+// and a worker). It owns the EvolutionRun and the walk processes; the GUI sees only the copies it sends.
 #pragma once
 
 #include <QObject>

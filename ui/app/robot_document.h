@@ -1,4 +1,4 @@
-// The robot being edited (STYLE: one mutator). RobotDocument owns the RobotSpec and its
+// The robot being edited (one mutator). RobotDocument owns the RobotSpec and its
 // QUndoStack: every change is an undo command through edit(); forms and views only read spec()
 // and listen to changed().
 #pragma once

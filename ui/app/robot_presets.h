@@ -1,4 +1,4 @@
-// The four paper robots (SPEC 2.1), compiled into the program (resources/leggen.qrc) so the
+// The four paper robots (docs/method.md), compiled into the program (resources/leggen.qrc) so the
 // presets work wherever it runs; and where the robots/ folder of the repository is.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Box plots of F per experiment or per robot (SPEC 2.6).
+// Box plots of F per experiment or per robot (docs/method.md).
 #pragma once
 
 #include <QString>

@@ -1,4 +1,4 @@
-// Fitness per generation (SPEC 2.6: "the best and mean fitness per generation of a run").
+// Fitness per generation (the paper's "the best and mean fitness per generation of a run").
 #pragma once
 
 #include <QString>

@@ -1,4 +1,4 @@
-// Instability against distance (SPEC 2.6: "a scatter of instability against distance").
+// Instability against distance (the paper's "a scatter of instability against distance").
 #pragma once
 
 #include <QString>

@@ -2,7 +2,7 @@
 // above the ground) at a distance, through a perspective lens. Pure math (Qt's vector and matrix
 // types only), so projection and picking are tested without OpenGL.
 //
-// World axes (SPEC 2.1): x forward (the walking direction), y up, z lateral (+z right); ground
+// World axes (docs/method.md): x forward (the walking direction), y up, z lateral (+z right); ground
 // y = 0. The eye sits at
 //   eye = target + distance · (cos(pitch)·sin(yaw), sin(pitch), cos(pitch)·cos(yaw))
 // so yaw 0, pitch 0 looks from the robot's right side (+z) with +x to the right of the screen.

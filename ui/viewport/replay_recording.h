@@ -1,6 +1,6 @@
 // A walk re-simulated for the viewport: one SceneFrame per control period (and the rest pose at
 // t = 0), each with D, G, B and F of the walk so far. Walks are deterministic, so re-walking a
-// genome gives exactly the figures its run recorded (SPEC 3.5). No Qt.
+// genome gives exactly the figures its run recorded. No Qt.
 #pragma once
 
 #include <functional>

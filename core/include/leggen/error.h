@@ -1,6 +1,6 @@
 // Errors raised by the engine.
 //
-// Three kinds of failure get three treatments (docs/DESIGN.md):
+// Three kinds of failure get three treatments (core/DESIGN.md):
 //  - programmer errors: LEG_DEMAND / LEG_ASSERT (leggen/assert.h);
 //  - bad user input (robot, parameter, genome files, command-line values): InputError, thrown
 //    before any state changes, with a message that names the file, the field and the problem;

@@ -1,4 +1,4 @@
-// Evaluators walk batches of genomes for the optimizers (SPEC 3.6).
+// Evaluators walk batches of genomes for the optimizers.
 //
 // The result of a batch never depends on how it was evaluated: every walk builds its own world
 // from the same model, parameters and genome, and results are returned in the order of the

@@ -1,4 +1,4 @@
-// An evolution run on disk (SPEC 3.3): a folder that holds everything needed to continue or
+// An evolution run on disk (docs/run-folder.md): a folder that holds everything needed to continue or
 // reproduce it.
 //
 //   config.json       robot, parameters (with the optimizer settings), method, pattern, seed,

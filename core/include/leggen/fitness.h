@@ -1,4 +1,4 @@
-// The paper's sensors and fitness (SPEC 2.4). Symbols as in the paper:
+// The paper's sensors and fitness (docs/method.md). Symbols as in the paper:
 //   D  distance, m: final body x minus start body x (negative when walking backwards);
 //   G  instability, rad/s: G = sqrt((Σ(x_i − x̄)² + Σ(y_i − ȳ)² + Σ(z_i − z̄)²) / N) over the
 //      gyroscope's N readings (x_i, y_i, z_i);

@@ -1,4 +1,4 @@
-// Gait methods, patterns, genome layouts and the controller interface (SPEC 2.3).
+// Gait methods, patterns, genome layouts and the controller interface (docs/method.md).
 #pragma once
 
 #include <memory>

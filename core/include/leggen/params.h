@@ -1,4 +1,4 @@
-// Run parameters (docs/params-file.md): the paper's GA settings (SPEC 2.5) and every physics,
+// Run parameters (docs/params-file.md): the paper's GA settings and every physics,
 // controller and sensor setting the walk needs. Defaults live here, once; the built-in default
 // file resources/params/paper.json holds the same values.
 #pragma once
@@ -92,7 +92,7 @@ struct SensorParams {
 };
 
 struct Params {
-  /// The optimizer and its settings: the paper's GA (SPEC 2.5) by default, or CMA-ES.
+  /// The optimizer and its settings: the paper's GA by default, or CMA-ES.
   OptimizerSettings optimizer;
   GaitParams gait;
   WalkParams walk;

@@ -1,6 +1,6 @@
 // The robot as written in a robot file (docs/robot-file.md): plain data, default member values.
 //
-// Axes (SPEC 2.1): x forward (walking direction), y up, z lateral (+z is the robot's right).
+// Axes (docs/method.md): x forward (walking direction), y up, z lateral (+z is the robot's right).
 // Sizes are full extents in metres, given as x, y, z. Angles in files are degrees (fields named
 // *_deg); everything in code is SI and radians. A RobotSpec may be invalid: buildRobotModel()
 // (robot_model.h) validates it.

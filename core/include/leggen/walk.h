@@ -1,4 +1,4 @@
-// One walk ("evaluation", SPEC 2.2): the robot placed at its start pose in a fresh ODE world,
+// One walk ("evaluation", docs/method.md): the robot placed at its start pose in a fresh ODE world,
 // driven by a gait controller for the walk time, scored by the paper's fitness.
 //
 // A walk is deterministic: the same model, parameters and controller give bit-identical results

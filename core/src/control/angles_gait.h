@@ -1,4 +1,4 @@
-// Method (a), Angles: a finite-state machine of joint angles (SPEC 2.3 a).
+// Method (a), Angles: a finite-state machine of joint angles (docs/method.md).
 //
 // Genome, for each learned state s (the first S/2 of the S states) and each leg l: the hip and
 // knee angles at the end of state s (rad, within the joint limits), then the state's speed

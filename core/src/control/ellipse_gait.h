@@ -1,5 +1,5 @@
 // Method (c), Ellipse: every endpoint follows a half-ellipse path, phased by the gait pattern
-// (SPEC 2.3 c).
+// (docs/method.md).
 //
 // Path of one leg, in its hip frame (x forward, y up, m), as a function of the leg's phase
 // φ ∈ [0, 1) (gait_pattern.h: φ = frac(t / period − offset)) with stance fraction β:

@@ -1,4 +1,4 @@
-// Gait patterns as phase offsets (SPEC 2.3, "Gait patterns"), for the phased Ellipse method.
+// Gait patterns as phase offsets (docs/genome-file.md), for the phased Ellipse method.
 //
 // Every leg runs the same cycle of period T; leg l runs it delayed by its phase offset o_l, a
 // fraction of the cycle in [0, 1): its phase at time t is φ_l(t) = frac(t / T − o_l), so leg l

@@ -7,7 +7,7 @@
 
 namespace leggen {
 
-/// The geometry every leg of `model` shares (all legs of a robot are alike, SPEC 2.1): thigh and
+/// The geometry every leg of `model` shares (all legs of a robot are alike): thigh and
 /// shin lengths (m), hip and knee limits (rad) and, for 3-joint legs, the paw's height (m) and the
 /// ankle's limits. The result is a valid geometry (isValidGeometry) for any built model.
 PlanarLegGeometry makeLegGeometry(const RobotModel& model);

@@ -1,5 +1,5 @@
 // Method (b), Locus: a finite-state machine of endpoint positions, turned into joint angles by
-// inverse kinematics (SPEC 2.3 b).
+// inverse kinematics (docs/method.md).
 //
 // Genome, for each learned state s (the first S/2 of the S states) and each leg: the endpoint's
 // target at the end of state s, s<s>.<leg>.x and s<s>.<leg>.y (m, in the leg's plane, relative to

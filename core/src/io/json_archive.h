@@ -1,7 +1,7 @@
 // Reading and writing config structs through one field list per struct.
 //
 // Each struct has a `template <class Archive> void visit(Archive&, T&)` that names its fields once;
-// JsonReader uses it to load and check a file, JsonWriter to save one (STYLE: one field list per
+// JsonReader uses it to load and check a file, JsonWriter to save one (one field list per
 // struct). The reader is strict: unknown keys, missing required keys, wrong types, non-finite
 // numbers and out-of-range values are all reported, every one of them, each with the file and the
 // field path ("legs.thigh.size[1]").

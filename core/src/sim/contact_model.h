@@ -1,7 +1,7 @@
 // Soft contacts and joints stated as a spring–damper, converted to ODE's ERP/CFM for a time step.
 //
 // ODE's ERP and CFM depend on the time step h; stating softness as stiffness kp (N/m) and
-// damping kd (N·s/m) keeps the physics the same when h changes (../shared/FACTS.md: fixed ERP/CFM
+// damping kd (N·s/m) keeps the physics the same when h changes (measured: fixed ERP/CFM
 // changed a hexapod's distance by half between two time steps). From the ODE manual:
 //   ERP = h·kp / (h·kp + kd),   CFM = 1 / (h·kp + kd).
 #pragma once

@@ -13,7 +13,7 @@ OdeWorld::OdeWorld(double gravity, double kp, double kd, double h,
   prepareThreadForOde();
   m_world = dWorldCreate();
   // A threading object of this world's own: ODE's default one is shared by all worlds, and two
-  // worlds stepped in two threads at once then abort inside ODE (../shared/FACTS.md).
+  // worlds stepped in two threads at once then abort inside ODE (measured on ODE 0.16).
   m_threading = dThreadingAllocateSelfThreadedImplementation();
   dWorldSetStepThreadingImplementation(m_world, dThreadingImplementationGetFunctions(m_threading),
                                        m_threading);

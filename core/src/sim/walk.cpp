@@ -199,7 +199,7 @@ WalkResult Walk::run(GaitController& controller) {
     m_world.step(dt, iterations);
     ++step;
     const double t = step * dt;
-    // Monitor: a blown-up state ends the walk at once (SPEC 2.2).
+    // Monitor: a blown-up state ends the walk at once.
     std::string reason;
     if (!physicsSane(m_robot, walk, reason)) {
       result.outcome = WalkOutcome::BlewUp;

@@ -27,7 +27,7 @@ RobotModel robot(const std::string& name) {
   return loadRobot(testing::repoPath("robots/" + name + ".json"));
 }
 
-// Endpoint of a paper leg (thigh and shin 0.15 m, paw 0.05 m kept level) written out from SPEC
+// Endpoint of a paper leg (thigh and shin 0.15 m, paw 0.05 m kept level) written out from the leg's geometry
 // 2.1: u(θ) = (sin θ, −cos θ), p = 0.15 u(hip) + 0.15 u(hip + knee) − (0, paw). m, hip frame.
 std::array<double, 2> paperFoot(double hip, double knee, double paw) {
   return {0.15 * std::sin(hip) + 0.15 * std::sin(hip + knee),
@@ -254,7 +254,7 @@ TEST(LocusGaitTest, BadGenomesAreRejected) {
 }
 
 // A random Locus genome walks its full 60 s (or until the fall rule stops it) without the physics
-// blowing up, for 10 seeds, on each paper robot (SPEC 2.6 experiments 05–08).
+// blowing up, for 10 seeds, on each paper robot (the paper's experiments 05–08).
 class LocusRandomGenomeTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(LocusRandomGenomeTest, TenSeedsWalkWithoutBlowingUp) {

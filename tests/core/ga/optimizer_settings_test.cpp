@@ -24,7 +24,7 @@ Problems problemsOf(const OptimizerSettings& settings) {
   return {};
 }
 
-// The defaults are the paper's parameters (SPEC 2.5).
+// The defaults are the paper's parameters.
 TEST(OptimizerSettingsTest, DefaultsAreThePapers) {
   const OptimizerSettings s;
   EXPECT_EQ(s.kind, OptimizerKind::Ga);

@@ -1,5 +1,5 @@
 // Test helpers for the kinematics tests: an independent forward kinematics written straight from
-// the conventions (SPEC 2.1 and the leg formulas), a brute-force grid search, the closed-form
+// the conventions (docs/method.md and the leg formulas), a brute-force grid search, the closed-form
 // two-link solution, the tolerances, and a few leg geometries.
 #pragma once
 

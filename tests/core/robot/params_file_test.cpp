@@ -10,7 +10,7 @@ namespace {
 using ::testing::HasSubstr;
 using testing::inputErrorOf;
 
-// The shipped paper file is the built-in default, value for value (SPEC 2.5 table included).
+// The shipped paper file is the built-in default, value for value (the paper's table included).
 TEST(ParamsFileTest, PaperFileEqualsBuiltInDefaults) {
   const Params paper = loadParams(testing::repoPath("resources/params/paper.json"));
   EXPECT_EQ(paramsToJsonText(paper), paramsToJsonText(defaultParams()));

@@ -29,7 +29,7 @@ std::string errorFor(const Json& robot) {
   return inputErrorOf([&] { parseRobot(robot.dump(), "robots/x.json"); });
 }
 
-// SPEC 2.1: the four paper robots with their dimensions.
+// The four paper robots (docs/method.md) with their dimensions.
 TEST(RobotFileTest, PaperRobotsHaveTheSpecDimensions) {
   struct Expected {
     const char* file;

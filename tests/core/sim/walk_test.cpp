@@ -35,7 +35,7 @@ class HoldController : public GaitController {
 class StandingTest : public ::testing::TestWithParam<const char*> {};
 
 // With every joint held at 0 the robot stands on straight legs: its body centre settles at the
-// standing height worked out from the dimensions (thigh + shin [+ paw] below the hip, SPEC 2.1),
+// standing height worked out from the dimensions (thigh + shin [+ paw] below the hip),
 // every endpoint touches the ground (B = L), it does not drift and it does not fall.
 // The body sinks by the contacts' compliance only: weight / (contact points × kp) is of the
 // order of 1e-5 m here, so 1 mm is a generous bound (and the 1 mm start clearance is gone).

@@ -4,7 +4,7 @@ leg_add_test(viewport_test SOURCES camera_test.cpp replay_test.cpp video_cli_tes
              LIBS leggen::ui_viewport Qt6::Test OWN_MAIN)
 add_dependencies(viewport_test leggen-cli)
 
-# What needs real OpenGL runs under a virtual X server with Mesa's software renderer (FACTS.md):
+# What needs real OpenGL runs under a virtual X server with Mesa's software renderer:
 # rendering, camera changes, the window's viewport, offscreen frames and video files. One CTest
 # entry (test discovery would have to run the binary without a display).
 find_program(LEG_XVFB_RUN xvfb-run)

@@ -25,7 +25,7 @@ std::string_view optimizerKindName(OptimizerKind kind);
 /// Inverse of optimizerKindName; nullopt for an unknown name.
 std::optional<OptimizerKind> parseOptimizerKind(std::string_view name);
 
-/// The simple GA; defaults are the paper's parameters (SPEC 2.5).
+/// The simple GA; defaults are the paper's parameters.
 struct GaSettings {
   int population = 50;     ///< individuals per generation, >= 1
   int generations = 100;   ///< generations bred after the initial one (GAlib nGenerations), >= 0

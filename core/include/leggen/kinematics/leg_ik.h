@@ -1,4 +1,4 @@
-// Inverse kinematics of one planar leg: joint angles that put the endpoint on a target (SPEC 2.3).
+// Inverse kinematics of one planar leg: joint angles that put the endpoint on a target (docs/method.md).
 //
 // The unknowns are hip and knee (q1, q2); a 3-joint leg's ankle follows by direct kinematics
 // (computeLevelPawAnkle), so the target is the bottom of the level paw and the paw height is

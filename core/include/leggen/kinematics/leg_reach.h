@@ -1,6 +1,6 @@
 // Workspace of one planar leg: where its endpoint can go within the joint limits.
 //
-// For deriving genome bounds of endpoint targets (locus and ellipse gaits, SPEC 2.3). The
+// For deriving genome bounds of endpoint targets (locus and ellipse gaits, docs/method.md). The
 // endpoint is that of a controlled leg (computeFootPosition: 3-joint legs keep the paw level by
 // direct kinematics), positions in the hip frame H, m. Computed exactly (up to rounding) by the
 // same arc search as the inverse kinematics' closest pose: some 5–15 µs, no allocation. A pure

@@ -1,4 +1,4 @@
-// Geometry and forward kinematics of one planar leg (SPEC 2.1).
+// Geometry and forward kinematics of one planar leg.
 //
 // A leg moves in its own x–y plane: x forward, y up. Positions are in the leg's hip frame H
 // (origin at the hip joint, axes parallel to the body's at rest), in metres. Joint angles are in
