@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <tuple>
+#include <utility>
 
 #include "leggen/gait.h"
 #include "test_support.h"
@@ -62,70 +64,62 @@ TEST(AnglesGaitTest, MirroredStatesSwapLeftAndRight) {
   EXPECT_EQ(t.k, (std::vector<double>{genome[8], genome[17], genome[8], genome[17]}));
 }
 
-// The paper's speed rule, eq. 1 as written: joints with ways of 0.5 and −0.25 rad and k = 0.5/s
-// move at 0.25 and 0.125 rad/s (the 4 rad/s motors are far from their limit) and keep covering
-// equal fractions of their ways. By hand, joint 0 gains 0.0025 rad per 0.01 s period and is within
-// the 2° = 0.034907 rad tolerance once 0.5 − 0.0025 n <= 0.034907, at n = 187 (joint 1, gaining
-// 0.00125 rad, at n = 173): the state passes at t = 1.87 s, about 1 / k as the rule says.
-TEST(AnglesGaitTest, PaperRuleGivesEachJointKTimesItsWay) {
+// A state machine with one state of two joints (ways 0.5 and −0.25 rad, k = 0.5, motors of
+// 4 rad/s) driving perfect joints (angle += v × period, 0.01 s) until it passes to the next state.
+// Checks at every period that both joints have covered the same fraction of their way (eq. 1).
+struct OneState {
+  double firstV0 = 0.0, firstV1 = 0.0;  // the first commands, rad/s
+  double switchTime = -1.0;             // s; −1 if it did not pass within `periods`
+  std::vector<double> q;                // the angles at the switch
+};
+OneState driveOneState(SpeedRule rule, int periods) {
   GaitParams gait;
-  ASSERT_EQ(gait.speedRule, SpeedRule::Paper);
+  gait.speedRule = rule;
   AnglesTable table{{{0.5, -0.25}, {0.0, 0.0}}, {0.5, 0.5}};
   const double period = 0.01;
   JointStateMachine machine(table, 4.0, period, gait);
-  std::vector<double> q{0.0, 0.0}, v{0.0, 0.0};
+  OneState out;
+  out.q = {0.0, 0.0};
+  std::vector<double> v{0.0, 0.0};
   double t = 0.0;
-  double switchTime = -1.0;
-  for (int i = 0; i < 300 && switchTime < 0; ++i) {
-    machine.control(t, q, v);
-    if (i == 0) {
-      EXPECT_DOUBLE_EQ(v[0], 0.25);
-      EXPECT_DOUBLE_EQ(v[1], -0.125);
-    }
+  for (int i = 0; i < periods; ++i) {
+    machine.control(t, out.q, v);
+    if (i == 0) std::tie(out.firstV0, out.firstV1) = std::pair{v[0], v[1]};
     if (machine.state() == 1) {
-      switchTime = t;
+      out.switchTime = t;
       break;
     }
-    for (int j = 0; j < 2; ++j) q[j] += v[j] * period;
-    EXPECT_NEAR(q[0] / 0.5, q[1] / -0.25, 1e-12);
+    for (int j = 0; j < 2; ++j) out.q[j] += v[j] * period;
+    EXPECT_NEAR(out.q[0] / 0.5, out.q[1] / -0.25, 1e-12) << "at t = " << t;
     t += period;
   }
-  EXPECT_NEAR(switchTime, 1.87, 1e-9);
+  return out;
 }
 
-// The servo-fraction rule: a perfect joint (angle += v × period) shows the synchronisation of
-// eq. 1: joints with ways of 0.5 and 0.25 rad, k = 0.5 and max speed 4 rad/s move at 2 and
-// 1 rad/s and keep covering equal fractions of their ways. By hand, joint 0 gains 0.02 rad per 0.01 s period: at t = 0.23 s it is
-// at 0.46 (error 0.04 rad, more than the 2° = 0.0349 rad tolerance), at t = 0.24 s at 0.48 (error
-// 0.02), and joint 1 at −0.24 (error 0.01): both have arrived, so the state passes at t = 0.24 s.
+// The paper's speed rule, eq. 1 as written: with k = 0.5/s the joints move at 0.25 and
+// 0.125 rad/s (the motors are far from their limit). By hand, joint 0 gains 0.0025 rad per period
+// and is within the 2° = 0.034907 rad tolerance once 0.5 − 0.0025 n <= 0.034907, at n = 187
+// (joint 1, gaining 0.00125 rad, at n = 173): the state passes at t = 1.87 s, about 1 / k.
+TEST(AnglesGaitTest, PaperRuleGivesEachJointKTimesItsWay) {
+  ASSERT_EQ(GaitParams{}.speedRule, SpeedRule::Paper);
+  const OneState s = driveOneState(SpeedRule::Paper, 300);
+  EXPECT_DOUBLE_EQ(s.firstV0, 0.25);
+  EXPECT_DOUBLE_EQ(s.firstV1, -0.125);
+  EXPECT_NEAR(s.switchTime, 1.87, 1e-9);
+}
+
+// The servo-fraction rule: the joint with the longest way runs at k × 4 rad/s = 2 rad/s, the
+// other at 1 rad/s. By hand, joint 0 gains 0.02 rad per period: at t = 0.23 s it is at 0.46
+// (error 0.04 rad, more than the 0.0349 rad tolerance), at t = 0.24 s at 0.48 (error 0.02), and
+// joint 1 at −0.24 (error 0.01): both have arrived, so the state passes at t = 0.24 s.
 TEST(AnglesGaitTest, JointsAreSynchronisedAndArriveTogether) {
-  GaitParams gait;
-  gait.speedRule = SpeedRule::ServoFraction;
-  AnglesTable table{{{0.5, -0.25}, {0.0, 0.0}}, {0.5, 0.5}};
-  const double period = 0.01;
-  JointStateMachine machine(table, 4.0, period, gait);
-  std::vector<double> q{0.0, 0.0}, v{0.0, 0.0};
-  double t = 0.0;
-  double switchTime = -1.0;
-  for (int i = 0; i < 100 && switchTime < 0; ++i) {
-    machine.control(t, q, v);
-    if (i == 0) {
-      EXPECT_DOUBLE_EQ(v[0], 2.0);
-      EXPECT_DOUBLE_EQ(v[1], -1.0);
-    }
-    if (machine.state() == 1) {
-      switchTime = t;
-      break;
-    }
-    for (int j = 0; j < 2; ++j) q[j] += v[j] * period;
-    // Equal fractions of the way: q0 / 0.5 == q1 / −0.25.
-    EXPECT_NEAR(q[0] / 0.5, q[1] / -0.25, 1e-12);
-    t += period;
-  }
-  EXPECT_NEAR(switchTime, 0.24, 1e-9);
+  const OneState s = driveOneState(SpeedRule::ServoFraction, 100);
+  EXPECT_DOUBLE_EQ(s.firstV0, 2.0);
+  EXPECT_DOUBLE_EQ(s.firstV1, -1.0);
+  EXPECT_NEAR(s.switchTime, 0.24, 1e-9);
   // Both within the 2° arrival tolerance at the switch.
-  EXPECT_LE(std::abs(q[0] - 0.5), 2.0 * std::numbers::pi / 180.0);
-  EXPECT_LE(std::abs(q[1] + 0.25), 2.0 * std::numbers::pi / 180.0);
+  EXPECT_LE(std::abs(s.q[0] - 0.5), 2.0 * std::numbers::pi / 180.0);
+  EXPECT_LE(std::abs(s.q[1] + 0.25), 2.0 * std::numbers::pi / 180.0);
 }
 
 // k = 0: nothing moves, and the state advances when the state time limit (2 s) runs out.
