@@ -16,6 +16,7 @@ Params referenceParams(const Params& params, double timeStep) {
   Params p = params;
   p.physics.timeStep = timeStep;
   p.physics.frictionDirections = FrictionDirections::Slip;
+  p.physics.stepper = Stepper::Step;
   return p;
 }
 

@@ -26,6 +26,7 @@ WalkSetupData tetraSetup(double walkTime) {
   s.params = defaultParams();
   s.params.walk.time = walkTime;
   s.params.physics.frictionDirections = FrictionDirections::Fixed;  // the check must not keep it
+  s.params.physics.stepper = Stepper::QuickStep;                    // nor this
   return s;
 }
 
@@ -55,6 +56,7 @@ TEST(ReferenceCheckTest, WalksAtEveryStepAndKeepsTheMedianDistance) {
     Params p = setup.params;
     p.physics.timeStep = steps[i];
     p.physics.frictionDirections = FrictionDirections::Slip;
+    p.physics.stepper = Stepper::Step;
     const WalkResult alone = runWalk(m, p, setup.method, setup.pattern, genes);
     EXPECT_EQ(check.walks[i].timeStep, steps[i]);
     EXPECT_EQ(check.walks[i].result.distance, alone.distance) << steps[i];
