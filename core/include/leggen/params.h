@@ -91,6 +91,15 @@ struct SensorParams {
   GyroFrame gyroscope = GyroFrame::Body;
 };
 
+/// The noise envelope (leggen/noise_envelope.h): per walk, drawn from its genome, variations of
+/// the physics around the nominal settings. All 0: off (the default).
+struct NoiseParams {
+  double friction = 0.0;         ///< the friction coefficient × U[1 − f, 1 + f]
+  double contactSoftness = 0.0;  ///< contact stiffness and damping each × U[1 − s, 1 + s]
+  int timeStepSubdivisions = 0;  ///< the step is control_period / (n0 + U{0 … k})
+  int seed = 0;                  ///< mixed into every walk's draw
+};
+
 struct Params {
   /// The optimizer and its settings: the paper's GA by default, or CMA-ES.
   OptimizerSettings optimizer;
@@ -99,6 +108,7 @@ struct Params {
   PhysicsParams physics;
   SensorParams sensors;
   VerifyParams verify;
+  NoiseParams noise;
 };
 
 }  // namespace leggen

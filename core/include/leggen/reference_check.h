@@ -25,8 +25,8 @@ struct ReferenceCheck {
 
 /// The parameters of the reference walk at `timeStep`: `params` with that time step, the exact
 /// solver (dWorldStep; QuickStep's iterations are an approximation, and its random reordering
-/// would make walks in threads differ) and friction along the slip (the fixed directions are a
-/// known error, never a reference).
+/// would make walks in threads differ), friction along the slip (the fixed directions are a
+/// known error, never a reference) and no noise envelope.
 Params referenceParams(const Params& params, double timeStep);
 
 /// The time steps of a check: `verify.timeStep` / 2^i, i = 0 .. verify.steps − 1 (s).

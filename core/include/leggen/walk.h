@@ -66,6 +66,8 @@ struct WalkOptions {
   /// ankle] of every leg, rad/s) is appended here, so a bare ODE loop can replay the walk
   /// (timeBareOdeWalk in leggen/bench.h).
   std::vector<double>* recordCommands = nullptr;
+  /// Multiplies the robot's friction coefficient (the noise envelope's draw; 1 otherwise).
+  double frictionScale = 1.0;
 };
 
 /// Walks `controller` on `model`. Never throws for physics trouble: a blow-up ends the walk with
@@ -73,7 +75,9 @@ struct WalkOptions {
 WalkResult runWalk(const RobotModel& model, const Params& params, GaitController& controller,
                    const WalkOptions& options = {});
 
-/// makeGaitController + runWalk. @throws InputError on a bad genome or method.
+/// makeGaitController + runWalk, under the noise envelope's variations for this genome when
+/// params.noise asks for them (leggen/noise_envelope.h). @throws InputError on a bad genome or
+/// method.
 WalkResult runWalk(const RobotModel& model, const Params& params, GaitMethod method,
                    GaitPattern pattern, std::span<const double> genome,
                    const WalkOptions& options = {});

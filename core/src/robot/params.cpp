@@ -83,6 +83,14 @@ void visit(A& a, PhysicsParams& s) {
 }
 
 template <class A>
+void visit(A& a, NoiseParams& s) {
+  a.field("friction", s.friction, kOpt, io::within(0.0, 0.9, ""));
+  a.field("contact_softness", s.contactSoftness, kOpt, io::within(0.0, 0.9, ""));
+  a.field("time_step_subdivisions", s.timeStepSubdivisions, kOpt, io::within(0, 16, ""));
+  a.field("seed", s.seed, kOpt, io::within(0, 2147483647, ""));
+}
+
+template <class A>
 void visit(A& a, VerifyParams& s) {
   a.field("time_step", s.timeStep, kOpt, io::within(0.0, 0.1, "s"));
   a.field("steps", s.steps, kOpt, io::within(1, 8, ""));
@@ -104,6 +112,7 @@ void visit(A& a, Params& s) {
   a.object("physics", s.physics, kOpt);
   a.object("sensors", s.sensors, kOpt);
   a.object("verify", s.verify, kOpt);
+  a.object("noise", s.noise, kOpt);
 }
 
 Params firstSchemaDefaults() {

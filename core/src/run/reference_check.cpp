@@ -17,6 +17,7 @@ Params referenceParams(const Params& params, double timeStep) {
   p.physics.timeStep = timeStep;
   p.physics.frictionDirections = FrictionDirections::Slip;
   p.physics.stepper = Stepper::Step;
+  p.noise = NoiseParams{};
   return p;
 }
 

@@ -8,6 +8,7 @@
 #include "control/servo.h"
 #include "leggen/assert.h"
 #include "leggen/fitness.h"
+#include "leggen/noise_envelope.h"
 #include "sim/ode_world.h"
 #include "sim/robot_body.h"
 
@@ -68,7 +69,7 @@ class Walk {
       : m_model(model), m_params(params), m_options(options),
         m_world(params.physics.gravity, params.physics.jointStiffness, params.physics.jointDamping,
                 params.physics.timeStep),
-        m_surface(sim::groundSurface(model.spec().materials.friction,
+        m_surface(sim::groundSurface(model.spec().materials.friction * options.frictionScale,
                                      params.physics.contactStiffness,
                                      params.physics.contactDamping, params.physics.timeStep)) {
     const double height = options.upsideDown ? model.spec().body.size[1] / 2.0 + sim::kStartClearance
@@ -248,7 +249,11 @@ WalkResult runWalk(const RobotModel& model, const Params& params, GaitMethod met
                    const WalkOptions& options) {
   std::unique_ptr<GaitController> controller =
       makeGaitController(method, pattern, model, params, genome);
-  return runWalk(model, params, *controller, options);
+  if (!noiseEnabled(params.noise)) return runWalk(model, params, *controller, options);
+  const WalkPerturbation perturbation = drawPerturbation(params, genome);
+  WalkOptions varied = options;
+  varied.frictionScale *= perturbation.frictionScale;
+  return runWalk(model, perturbedParams(params, perturbation), *controller, varied);
 }
 
 }  // namespace leggen
