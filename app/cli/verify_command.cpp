@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -70,13 +69,10 @@ int verifyCommand(const Args& rawArgs) {
     if (verify.timeStep <= 0.0) verify = VerifyParams{};
     if (args.has("time-step")) verify.timeStep = step;
     if (args.has("steps")) verify.steps = static_cast<int>(steps);
+    Params asked = champion.setup.params;  // only to check the steps asked for against it
+    asked.verify = verify;
+    checkParams(asked, file.string() + " with the steps asked for");
     const std::vector<double> timeSteps = referenceTimeSteps(verify);
-    for (double h : timeSteps) {
-      const double r = champion.setup.params.physics.controlPeriod / h;
-      if (std::abs(r - std::round(r)) > 1e-9 * r)
-        throw InputError(file.string() + ": reference step " + std::to_string(h) +
-                         " s does not divide the control period");
-    }
     if (args.has("force") || !champion.reference || !sameTimeSteps(*champion.reference, timeSteps)) {
       champion.reference = checkAtReference(champion.setup, champion.genes, timeSteps,
                                             static_cast<int>(threads));

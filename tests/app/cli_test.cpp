@@ -230,7 +230,7 @@ TEST(CliTest, VerifyRecordsTheChampionsReferenceWalks) {
   EXPECT_THAT(bad.output, HasSubstr("holds no champion.json"));
   bad = cli("verify " + dir + " --time-step 0.003");
   EXPECT_EQ(bad.status, 2);
-  EXPECT_THAT(bad.output, HasSubstr("does not divide the control period"));
+  EXPECT_THAT(bad.output, HasSubstr("must divide physics.control_period"));
   EXPECT_EQ(fileText(file), checked);
 }
 
