@@ -99,6 +99,8 @@ int benchCommand(const Args& rawArgs) {
   parser.flag("full-run", "Also time a whole evolution run of each configuration at the paper's\n"
                           "budget with all workers, against its bare-physics limit (slow: about\n"
                           "10 minutes for TetraL3J / Angles on 2 cores).");
+  parser.option("set", "KEY=VALUE", "Override a parameter, e.g. physics.time_step=0.005, to\n"
+                                    "measure what a setting costs. (repeatable)", true);
   parser.flag("json", "Print one JSON object with a list `configurations`.");
   if (ArgParser::wantsHelp(rawArgs)) {
     std::cout << parser.help();
@@ -114,6 +116,10 @@ int benchCommand(const Args& rawArgs) {
   if (methods.empty()) methods = {GaitMethod::Angles, GaitMethod::Locus, GaitMethod::Ellipse};
   const double walkTime = args.number("walk-time", 60.0);
   if (!(walkTime > 0)) throw InputError("--walk-time: must be > 0 s");
+  Params params = defaultParams();
+  for (const std::string& assignment : args.all("set")) applyOverride(params, assignment);
+  params.walk.time = walkTime;
+  checkParams(params, "bench");
   const long walks = args.integer("walks", 3);
   if (walks < 1) throw InputError("--walks: must be >= 1");
   const long repeats = args.integer("repeats", 3);
@@ -124,6 +130,7 @@ int benchCommand(const Args& rawArgs) {
 
   nlohmann::ordered_json out;
   out["walk_time"] = walkTime;
+  out["overrides"] = args.all("set");
   out["configurations"] = nlohmann::ordered_json::array();
   if (!args.has("json"))
     std::printf("%-9s %-8s %-5s %8s %7s %9s %9s %8s %7s %10s %7s %10s %9s\n", "robot", "method", "gait",
@@ -135,8 +142,7 @@ int benchCommand(const Args& rawArgs) {
       // The paper's pattern: walk for the quadrupeds' ellipse, trot otherwise (docs/method.md).
       const GaitPattern pattern = method == GaitMethod::Ellipse && robot.legCount() == 4
                                       ? GaitPattern::Walk : GaitPattern::Trot;
-      WalkSetupData setup{robot.spec(), robotPath, defaultParams(), method, pattern};
-      setup.params.walk.time = walkTime;
+      WalkSetupData setup{robot.spec(), robotPath, params, method, pattern};
       const GenomeLayout layout = genomeLayout(method, pattern, robot, setup.params);
       std::vector<std::vector<double>> genomes;
       Rng rng(1);
