@@ -7,6 +7,9 @@ reads every champion.json that holds a reference check (written when a run ends,
   - the gap |D_ref / D - 1| of its champions: median, worst, and how many exceed 25 %;
   - whether the ranking of the experiments by mean D survives at the reference (Spearman's rho
     between the experiments' mean D and mean D_ref, 1 = the same order);
+  - how far the reference walks disagree among themselves (the spread (max - min) / |median| of
+    a champion's D over the reference steps, median over the champions): a chaotic gait's
+    reference is itself uncertain;
   - the CPU cost is not here: see `leggen-cli bench`.
 With --experiments, also one row per experiment (mean D, mean D_ref, median gap).
 
@@ -32,7 +35,11 @@ def champions(batch_dir):
             continue
         label = os.path.basename(os.path.dirname(root))
         ref = c["reference"]
+        ds = [w["figures"]["distance"] for w in ref["walks"]]
+        median = ref["figures"]["distance"]
+        spread = (max(ds) - min(ds)) / abs(median) if median else float("inf")
         rows.append({
+            "spread": spread,
             "label": label,
             "seed": c["seed"],
             "D": c["figures"]["distance"],
@@ -92,6 +99,7 @@ def summarise(name, rows):
         "mean_D": statistics.fmean(r["D"] for r in rows) if rows else float("nan"),
         "mean_D_ref": statistics.fmean(r["D_ref"] for r in rows) if rows else float("nan"),
         "rank_rho": spearman(mean_d, mean_ref),
+        "ref_spread": statistics.median(r["spread"] for r in rows) if rows else float("nan"),
         "per_experiment": [
             {"label": l, "runs": len(by_label[l]), "mean_D": d, "mean_D_ref": dr,
              "median_gap": statistics.median(gap(r["D"], r["D_ref"]) for r in by_label[l])}
@@ -127,12 +135,12 @@ def main():
             all_rows.append(dict(batch=name, gap=gap(r["D"], r["D_ref"]), **r))
         if rows:
             summaries.append(summarise(name, rows))
-    print("| batch | champions | median gap | worst gap | > 25 % | mean D (m) | mean D_ref (m) | rank rho |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| batch | champions | median gap | worst gap | > 25 % | mean D (m) | mean D_ref (m) | rank rho | reference spread |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for s in summaries:
         print(f"| {s['batch']} | {s['champions']} | {100 * s['median_gap']:.1f} % | "
               f"{100 * s['worst_gap']:.1f} % | {s['over_25']} | {s['mean_D']:.3f} | "
-              f"{s['mean_D_ref']:.3f} | {s['rank_rho']:.2f} |")
+              f"{s['mean_D_ref']:.3f} | {s['rank_rho']:.2f} | {100 * s['ref_spread']:.0f} % |")
     if args.experiments:
         for s in summaries:
             print(f"\n{s['batch']}:\n\n| exp | runs | mean D (m) | mean D_ref (m) | median gap |")
@@ -144,7 +152,7 @@ def main():
         tmp = args.csv + ".tmp"
         with open(tmp, "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=["batch", "label", "seed", "D", "D_ref", "gap", "F",
-                                              "F_ref", "dt_ref"])
+                                              "F_ref", "dt_ref", "spread"])
             w.writeheader()
             w.writerows(all_rows)
         os.replace(tmp, args.csv)
