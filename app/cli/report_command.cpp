@@ -11,6 +11,7 @@
 #include "charts/box_plot_chart.h"
 #include "charts/chart_export.h"
 #include "charts/fitness_chart.h"
+#include "charts/reference_chart.h"
 #include "charts/scatter_chart.h"
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -87,8 +88,13 @@ void drawFigures(const BatchReport& report, FigureWriter& out) {
                                      ui::WalkPoint{first.distance, first.instability, 0}),
               "scatter_" + e.label + "_" + seed);
   }
-  // The champions of the whole batch, one colour per experiment.
+  // The champions of the whole batch, one colour per experiment; and at the reference step.
   out.write(ui::createChampionsChart(report, "Champions: instability against distance"), "champions");
+  const bool anyChecked = std::any_of(report.experiments.begin(), report.experiments.end(), [](const ExperimentRecord& e) {
+    return !e.checkedValues(&RunRecord::referenceGap).empty();
+  });
+  if (anyChecked)
+    out.write(ui::createReferenceChart(report, "Champions at the reference step against evolved"), "reference");
 }
 
 }  // namespace

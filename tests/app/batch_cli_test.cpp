@@ -109,7 +109,8 @@ TEST(BatchCliTest, TinyBatchWritesEveryFileAndItsSummaryMatchesTheRuns) {
   EXPECT_THAT(md, HasSubstr("## At the reference steps"));
   // Figures: PNG at the report's size (900 × 560) and SVG documents.
   for (const char* figure : {"fitness_by_experiment", "fitness_TetraL2J", "generations_angles",
-                             "generations_ellipse_seed1", "scatter_angles_seed1", "champions"}) {
+                             "generations_ellipse_seed1", "scatter_angles_seed1", "champions",
+                             "reference"}) {
     const fs::path png = fs::path(dir) / "figures" / (std::string(figure) + ".png");
     EXPECT_EQ(pngSize(png), (std::pair<std::uint32_t, std::uint32_t>{900, 560})) << png;
     const std::string svg = readFile(fs::path(dir) / "figures" / (std::string(figure) + ".svg"));
