@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Copies what a batch folder's results need into a folder under docs/results/: batch.json, the
-# report (summary.csv, summary.md, figures/ if any) and every run's config.json and
+# report (summary.csv, summary.md, and of figures/ the batch-wide PNGs: fitness_by_experiment,
+# fitness_<robot>, champions, reference) and every run's config.json and
 # champion.json (small files: anyone can replay and re-check each champion from them; the CSV
 # logs stay behind).
 #
@@ -13,7 +14,12 @@ mkdir -p "$dest"
 for f in batch.json summary.csv summary.md; do
   [ -f "$src/$f" ] && cp "$src/$f" "$dest/$f"
 done
-[ -d "$src/figures" ] && { mkdir -p "$dest/figures"; cp "$src"/figures/*.png "$dest/figures/" 2>/dev/null || true; }
+if [ -d "$src/figures" ]; then
+  mkdir -p "$dest/figures"
+  for f in "$src"/figures/fitness_*.png "$src"/figures/champions.png "$src"/figures/reference.png; do
+    [ -f "$f" ] && cp "$f" "$dest/figures/"
+  done
+fi
 count=0
 while IFS= read -r champion; do
   run=$(dirname "$champion")
