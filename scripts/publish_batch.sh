@@ -21,11 +21,17 @@ if [ -d "$src/figures" ]; then
   done
 fi
 count=0
+skipped=0
 while IFS= read -r champion; do
   run=$(dirname "$champion")
+  # Only finished runs: an unfinished one's champion is the best so far, not its result.
+  if ! grep -q '"finished":true' "$run/checkpoint.json"; then
+    skipped=$((skipped + 1))
+    continue
+  fi
   rel=${run#"$src"/}
   mkdir -p "$dest/$rel"
   cp "$run/champion.json" "$run/config.json" "$dest/$rel/"
   count=$((count + 1))
 done < <(find "$src" -name champion.json | sort)
-echo "$dest: $count runs (config.json, champion.json) and the report"
+echo "$dest: $count finished runs (config.json, champion.json) and the report; $skipped unfinished left out"
