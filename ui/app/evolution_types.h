@@ -55,6 +55,7 @@ struct RunStatus {
   int nextGeneration = 0;          ///< generation the next step walks
   std::int64_t evaluationsUsed = 0;
   std::int64_t evaluationBudget = 0;
+  int generationSize = 0;          ///< individuals per generation
   bool finished = false;           ///< the optimizer reached its limit
 };
 

@@ -24,6 +24,7 @@ RunStatus statusOf(const EvolutionRun& run) {
   s.nextGeneration = run.generation();
   s.evaluationsUsed = static_cast<std::int64_t>(run.evaluationsUsed());
   s.evaluationBudget = run.evaluationBudget();
+  s.generationSize = run.generationSize();
   s.finished = run.finished();
   return s;
 }
@@ -188,6 +189,7 @@ void EvolutionWorker::runBatch(const BatchRequest& request) {
       s.dir = runDir;
       s.evaluationsUsed = before;
       s.evaluationBudget = evaluationBudget(run.config.setup.params.optimizer);
+      s.generationSize = generationSize(run.config.setup);
       emit started(s);
       reporter = std::make_unique<RunReporter>(this, runDir, before);
       progress.run = reporter->progress();

@@ -359,6 +359,7 @@ void MainWindow::connectController() {
   });
   connect(&m_controller, &EvolutionController::started, this, [this](const RunStatus& s) {
     m_runDir = s.dir;
+    m_runGenerationSize = s.generationSize;
     m_referenceNote.clear();
     m_budget = s.evaluationBudget;
     m_walksAtStart = m_walksUsed = s.evaluationsUsed;
@@ -385,10 +386,7 @@ void MainWindow::connectController() {
             updateRunStatus(m_walksUsed, m_budget);
             m_chartsPanel->addGeneration(stats);
             m_chartsPanel->setChampion(champion);
-            const auto& opt = m_evolutionPanel->params().optimizer;
-            m_viewportPanel->bar()->setGenerations(stats.generation, opt.kind == OptimizerKind::Ga
-                                                                         ? opt.ga.population
-                                                                         : std::max(2, opt.cmaes.population > 0 ? opt.cmaes.population : 10));
+            m_viewportPanel->bar()->setGenerations(stats.generation, m_runGenerationSize);
             // Follow the champion: each new best replaces the replay.
             if (m_viewportPanel->followChampion() &&
                 (champion.generation != m_followedGeneration || champion.index != m_followedIndex))
@@ -479,8 +477,7 @@ bool MainWindow::startRun() {
   QString dir = QDir(m_runsDir).absoluteFilePath(name);
   for (int n = 2; QFileInfo::exists(dir); ++n) dir = QDir(m_runsDir).absoluteFilePath(name + "-" + QString::number(n));
   const auto& opt = config.setup.params.optimizer;
-  const int population = opt.kind == OptimizerKind::Ga ? opt.ga.population
-                                                        : std::max(2, opt.cmaes.population > 0 ? opt.cmaes.population : 10);
+  const int population = generationSize(config.setup);
   const int generations = static_cast<int>(std::max<std::int64_t>(1, evaluationBudget(opt) / population));
   m_chartsPanel->clear(opt.kind == OptimizerKind::Ga ? opt.ga.generations + 1 : generations,
                        QString::fromStdString(m_document.spec().name));

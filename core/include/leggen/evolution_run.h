@@ -85,6 +85,7 @@ class EvolutionRun {
   /// an earlier one).
   const std::optional<ReferenceCheck>& reference() const { return m_reference; }
   std::int64_t evaluationBudget() const;
+  int generationSize() const { return populationSize(m_config.setup.params.optimizer, m_layout.size()); }
   std::size_t evaluationsUsed() const;
 
   /// Walks the current generation, records it, writes the checkpoint and breeds the next one.
@@ -119,6 +120,10 @@ class EvolutionRun {
   double m_elapsedBefore = 0.0;  // s spent in earlier sessions of this run
   double m_sessionStart = 0.0;   // steady clock at open/create, s
 };
+
+/// Individuals per generation of a run of `setup`: the GA's population, or CMA-ES's lambda for
+/// the setup's genome (populationSize). @throws InputError on a bad robot or gait combination.
+int generationSize(const WalkSetupData& setup);
 
 /// The file names inside a run folder.
 namespace run_files {

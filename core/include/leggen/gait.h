@@ -25,7 +25,7 @@ struct GeneInfo {
   std::string name;     ///< e.g. "s0.FL.hip"
   double lo;            ///< lower bound, in the gene's unit
   double hi;            ///< upper bound
-  std::string unit;     ///< "rad", "", "m", "s"
+  std::string unit;     ///< "rad", "m", "s", "1/s" or "" (a fraction)
   std::string meaning;  ///< one line for `leggen-cli genome`
 };
 

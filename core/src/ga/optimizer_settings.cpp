@@ -69,6 +69,11 @@ std::int64_t evaluationBudget(const OptimizerSettings& settings) {
          (static_cast<std::int64_t>(settings.ga.generations) + 1);
 }
 
+int populationSize(const OptimizerSettings& settings, std::size_t genes) {
+  if (settings.kind == OptimizerKind::Ga) return settings.ga.population;
+  return cmaEsDefaultParameters(static_cast<int>(genes), settings.cmaes.population).lambda;
+}
+
 std::unique_ptr<Optimizer> makeOptimizer(const OptimizerSettings& settings,
                                          std::vector<GeneBounds> bounds, std::uint64_t seed) {
   validateSettings(settings);

@@ -171,6 +171,12 @@ std::unique_ptr<EvolutionRun> EvolutionRun::open(const std::string& dir) {
   return run;
 }
 
+int generationSize(const WalkSetupData& setup) {
+  const RobotModel model = buildRobotModel(setup.robot, setup.robotSource);
+  return populationSize(setup.params.optimizer,
+                        genomeLayout(setup.method, setup.pattern, model, setup.params).size());
+}
+
 int EvolutionRun::generation() const { return m_optimizer->generation(); }
 
 std::int64_t EvolutionRun::evaluationBudget() const {

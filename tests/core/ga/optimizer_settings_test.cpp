@@ -88,6 +88,20 @@ TEST(OptimizerSettingsTest, FactoryValidatesFirst) {
   EXPECT_THROW(makeOptimizer(OptimizerSettings{}, {{1.0, 0.0}}, 1), InputError);
 }
 
+// Individuals per generation: the GA's population; CMA-ES's lambda as set, or its default
+// 4 + floor(3 ln n): by hand 4 + floor(3 × 2.890) = 12 for 18 genes (a quadruped's Angles genome),
+// 4 + floor(3 × 3.258) = 13 for 26 (a hexapod's), 4 + floor(3 × 2.303) = 10 for 10.
+TEST(OptimizerSettingsTest, PopulationSizeOfEachOptimizer) {
+  OptimizerSettings s;
+  EXPECT_EQ(populationSize(s, 18), 50);
+  s.kind = OptimizerKind::CmaEs;
+  EXPECT_EQ(populationSize(s, 18), 12);
+  EXPECT_EQ(populationSize(s, 26), 13);
+  EXPECT_EQ(populationSize(s, 10), 10);
+  s.cmaes.population = 16;
+  EXPECT_EQ(populationSize(s, 18), 16);
+}
+
 TEST(OptimizerSettingsTest, KindNamesRoundTrip) {
   for (OptimizerKind kind : {OptimizerKind::Ga, OptimizerKind::CmaEs}) {
     EXPECT_EQ(parseOptimizerKind(optimizerKindName(kind)), kind);

@@ -65,6 +65,10 @@ void validateSettings(const OptimizerSettings& settings);
 /// The evaluation budget the settings give (maxEvaluations, or the GA's nominal budget).
 std::int64_t evaluationBudget(const OptimizerSettings& settings);
 
+/// Individuals per generation for a genome of `genes` genes: the GA's population, or CMA-ES's
+/// lambda (its default 4 + floor(3 ln n) when the settings leave it 0).
+int populationSize(const OptimizerSettings& settings, std::size_t genes);
+
 /// Builds the optimizer the settings describe, with its initial population ready to be scored.
 /// @throws InputError from validateSettings() or validateBounds().
 std::unique_ptr<Optimizer> makeOptimizer(const OptimizerSettings& settings,
