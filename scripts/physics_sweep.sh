@@ -22,8 +22,8 @@ cli="$bin/leggen-cli"
 
 SETTINGS=(
   "dt0.01-slip=physics.time_step=0.01,physics.friction_directions=slip"
-  "dt0.005-slip=physics.time_step=0.005,physics.friction_directions=slip"
   "dt0.01-noise=physics.time_step=0.01,physics.friction_directions=slip,noise.friction=0.1,noise.contact_softness=0.5,noise.time_step_subdivisions=1"
+  "dt0.005-slip=physics.time_step=0.005,physics.friction_directions=slip"
   "dt0.01-fixed=physics.time_step=0.01,physics.friction_directions=fixed"
   "dt0.0025-slip=physics.time_step=0.0025,physics.friction_directions=slip"
 )
