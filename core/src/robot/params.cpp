@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "leggen/atomic_file.h"
@@ -11,6 +12,10 @@ namespace {
 constexpr const char* kParamsSchema = "leggen.params/2";
 constexpr const char* kFirstParamsSchema = "leggen.params/1";
 constexpr io::Need kOpt = io::Need::Optional;
+// What a walk may ask for: a day of simulated time, and 1e8 physics steps (some hours of CPU for
+// a hexapod). Beyond these a walk would not end in any useful time, or its step count overflow.
+constexpr double kMaxWalkTime = 86400.0;
+constexpr double kMaxWalkSteps = 1e8;
 
 }  // namespace
 
@@ -59,7 +64,7 @@ void visit(A& a, GaitParams& s) {
 
 template <class A>
 void visit(A& a, WalkParams& s) {
-  a.field("time", s.time, kOpt, io::positive("s"));
+  a.field("time", s.time, kOpt, io::Rule{0.0, kMaxWalkTime, true, false, "s"});
   a.field("fall_time", s.fallTime, kOpt, io::positive("s"));
   a.field("failure_fitness", s.failureFitness, kOpt, io::Rule{});
   a.field("max_linear_speed", s.maxLinearSpeed, kOpt, io::positive("m/s"));
@@ -154,6 +159,14 @@ void checkParams(const Params& p, const std::string& source) {
       break;
     }
   }
+  const double finest =
+      p.verify.timeStep > 0.0 ? std::min(p.physics.timeStep, p.verify.timeStep / (1 << (p.verify.steps - 1)))
+                              : p.physics.timeStep;
+  if (p.walk.time / finest > kMaxWalkSteps)
+    report("walk.time: a walk may take at most " + io::formatNumber(kMaxWalkSteps) +
+           " physics steps; " + io::formatNumber(p.walk.time) + " s at " + io::formatNumber(finest) +
+           " s per step" + (finest < p.physics.timeStep ? " (the reference check's finest step)" : "") +
+           " would take " + io::formatNumber(std::ceil(p.walk.time / finest)));
   if (p.walk.time < p.physics.timeStep)
     report("walk.time: must be at least one time step (" + io::formatNumber(p.physics.timeStep) +
            " s), got " + io::formatNumber(p.walk.time) + " s");

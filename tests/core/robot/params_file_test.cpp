@@ -52,6 +52,16 @@ TEST(ParamsFileTest, BadValuesAreLocated) {
               HasSubstr("gait.speed_rule: must be one of paper, servo_fraction; got \"fast\""));
   EXPECT_THAT(inputErrorOf([] { parseParams(R"({"physics": {"friction_directions": "x"}})", "p.json"); }),
               HasSubstr("physics.friction_directions: must be one of slip, fixed; got \"x\""));
+  // Walks that could not end: more than a day, or more than 1e8 steps (1e8 steps of 1e-9 s are
+  // 0.1 s; at the default 0.01 s, 1e8 steps are 1e6 s, beyond the day).
+  EXPECT_THAT(inputErrorOf([] { parseParams(R"({"walk": {"time": 1e17}})", "p.json"); }),
+              HasSubstr("walk.time: must be within (0, 86400] s, got 1e+17"));
+  EXPECT_THAT(inputErrorOf([] { parseParams(R"({"physics": {"time_step": 1e-9, "control_period": 0.01}})", "p.json"); }),
+              HasSubstr("walk.time: a walk may take at most 1e+08 physics steps; 60 s at 1e-09 s per step"));
+  // The reference check's finest step counts too: 40 000 s at 0.0005 s are 8e7 steps, 50 000 s 1e8.
+  EXPECT_NO_THROW(parseParams(R"({"walk": {"time": 40000}})", "p.json"));
+  EXPECT_THAT(inputErrorOf([] { parseParams(R"({"walk": {"time": 50001}})", "p.json"); }),
+              HasSubstr("(the reference check's finest step)"));
   // 0.003 s: its halves (0.0015, 0.00075 s) do not divide the 0.01 s control period.
   EXPECT_THAT(inputErrorOf([] { parseParams(R"({"verify": {"time_step": 0.003}})", "p.json"); }),
               HasSubstr("verify.time_step: every reference step (0.003 s here) must divide "
