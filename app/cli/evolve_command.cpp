@@ -1,6 +1,8 @@
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -140,6 +142,11 @@ int workerCommand(const Args& rawArgs) {
   const long nice = args.integer("nice", 0);
   if (nice < 0 || nice > 19) throw InputError("--nice: must be 0 to 19, got " + args.value("nice"));
   if (nice > 0) ::setpriority(PRIO_PROCESS, 0, static_cast<int>(nice));
+  // A worker ends with the program that started it, even in the middle of an hour-long walk
+  // (the program may have been killed: nobody reads the result).
+  const pid_t parent = ::getppid();
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (::getppid() != parent) return 1;  // it went before the line above
   return runWorkerLoop(STDIN_FILENO, STDOUT_FILENO);
 }
 

@@ -5,6 +5,13 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <vector>
+#include <algorithm>
+#include <sstream>
+#include <thread>
+#include <chrono>
+#include <csignal>
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -232,6 +239,53 @@ TEST(CliTest, VerifyRecordsTheChampionsReferenceWalks) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_THAT(bad.output, HasSubstr("must divide physics.control_period"));
   EXPECT_EQ(fileText(file), checked);
+}
+
+// The walk workers of a killed program end with it, even in the middle of a long walk.
+TEST(CliTest, WorkersEndWithTheProgramThatStartedThem) {
+  const std::string dir = ::testing::TempDir() + "/leggen_cli_orphans";
+  std::filesystem::remove_all(dir);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string command = std::string("exec ") + LEG_CLI_PATH + " evolve --robot " +
+                                repoPath("robots/hexa_l3j.json") + " --out " + dir +
+                                " --workers 2 --set walk.time=3600 > /dev/null 2>&1";
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), nullptr);
+    ::_exit(127);
+  }
+  // The workers: processes whose parent is the program.
+  auto children = [](pid_t parent) {
+    std::vector<pid_t> found;
+    for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+      const std::string name = entry.path().filename().string();
+      if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+      std::ifstream stat(entry.path() / "stat");
+      std::string line;
+      std::getline(stat, line);
+      const auto close = line.rfind(')');
+      if (close == std::string::npos) continue;
+      std::istringstream rest(line.substr(close + 2));
+      char state;
+      pid_t ppid = 0;
+      rest >> state >> ppid;
+      if (ppid == parent) found.push_back(static_cast<pid_t>(std::stol(name)));
+    }
+    return found;
+  };
+  std::vector<pid_t> workers;
+  for (int i = 0; i < 200 && workers.size() < 2; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    workers = children(pid);
+  }
+  ASSERT_EQ(workers.size(), 2u);
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  auto alive = [](pid_t p) { return std::filesystem::exists("/proc/" + std::to_string(p)); };
+  for (int i = 0; i < 100 && std::any_of(workers.begin(), workers.end(), alive); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  for (pid_t w : workers) EXPECT_FALSE(alive(w)) << "worker " << w << " outlived the program";
 }
 
 }  // namespace
