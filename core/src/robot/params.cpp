@@ -221,16 +221,24 @@ void applyOverride(Params& params, const std::string& assignment) {
   const std::string section = assignment.substr(0, dot);
   const std::string key = assignment.substr(dot + 1, eq - dot - 1);
   const std::string text = assignment.substr(eq + 1);
-  // A value that is not JSON (a bare word) is taken as a string: walk.time=5, physics.stepper=step.
-  io::Json value;
   try {
-    value = io::Json::parse(text);
-  } catch (const io::Json::parse_error&) {
-    value = text;
+    // A value that is not JSON (a bare word) is taken as a string: walk.time=5, physics.stepper=step.
+    io::Json value;
+    try {
+      value = io::Json::parse(text);
+    } catch (const io::Json::parse_error&) {
+      value = text;
+    }
+    io::Json patch;
+    patch[section][key] = value;
+    readInto(params, patch, source);
+  } catch (const io::Json::exception& e) {
+    // A number beyond a double's range, text that is not UTF-8: no value a parameter can take.
+    throw InputError("--set " + section + "." + key + ": not a value any parameter takes (" +
+                     (dynamic_cast<const io::Json::out_of_range*>(&e) ? "a number out of range"
+                                                                       : "not UTF-8 text") +
+                     ")");
   }
-  io::Json patch;
-  patch[section][key] = value;
-  readInto(params, patch, source);
 }
 
 std::string paramsToJsonText(const Params& params) { return io::toJsonText(kParamsSchema, params); }

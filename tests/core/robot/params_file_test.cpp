@@ -95,6 +95,13 @@ TEST(ParamsFileTest, FirstSchemaFilesKeepTheirDefaults) {
 }
 
 TEST(ParamsFileTest, OverridesApplyOrReportTheFlag) {
+  {
+    Params q = defaultParams();
+    EXPECT_THAT(inputErrorOf([&] { applyOverride(q, "walk.time=1e999"); }),
+                HasSubstr("--set walk.time: not a value any parameter takes (a number out of range)"));
+    EXPECT_THAT(inputErrorOf([&] { applyOverride(q, "physics.stepper=\xff\xfe"); }),
+                HasSubstr("--set physics.stepper: not a value any parameter takes (not UTF-8 text)"));
+  }
   Params p = defaultParams();
   applyOverride(p, "ga.population=10");
   applyOverride(p, "physics.stepper=quickstep");
