@@ -90,10 +90,7 @@ void drawFigures(const BatchReport& report, FigureWriter& out) {
   }
   // The champions of the whole batch, one colour per experiment; and at the reference step.
   out.write(ui::createChampionsChart(report, "Champions: instability against distance"), "champions");
-  const bool anyChecked = std::any_of(report.experiments.begin(), report.experiments.end(), [](const ExperimentRecord& e) {
-    return !e.checkedValues(&RunRecord::referenceGap).empty();
-  });
-  if (anyChecked)
+  if (hasReferenceChecks(report))
     out.write(ui::createReferenceChart(report, "Champions at the reference step against evolved"), "reference");
 }
 

@@ -9,6 +9,7 @@
 #include "leggen/champion_file.h"
 #include "leggen/error.h"
 #include "leggen/reference_check.h"
+#include "leggen/stats/descriptive.h"
 
 namespace leggen::cli {
 namespace {
@@ -89,14 +90,9 @@ int verifyCommand(const Args& rawArgs) {
                 champion.figures.fitness, ref.result.fitness);
     std::fflush(stdout);
   }
-  if (gaps.size() > 1) {
-    std::vector<double> sorted = gaps;
-    std::sort(sorted.begin(), sorted.end());
-    const std::size_t n = sorted.size();
-    const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
-    std::printf("%zu champions: median gap %.1f%%, worst %.1f%%\n", n, 100.0 * median,
-                100.0 * sorted.back());
-  }
+  if (gaps.size() > 1)
+    std::printf("%zu champions: median gap %.1f%%, worst %.1f%%\n", gaps.size(),
+                100.0 * median(gaps), 100.0 * maximum(gaps));
   return 0;
 }
 

@@ -41,6 +41,9 @@ struct BatchReport {
   std::vector<ExperimentRecord> experiments;
 };
 
+/// Whether any champion of the report has a reference check.
+bool hasReferenceChecks(const BatchReport& report);
+
 /// Reads DIR/batch.json and every run folder under it that has a champion.
 /// @throws InputError if DIR is not a batch folder.
 BatchReport readBatchReport(const std::string& dir);

@@ -46,6 +46,13 @@ std::vector<double> ExperimentRecord::checkedValues(double RunRecord::*figure) c
   return out;
 }
 
+bool hasReferenceChecks(const BatchReport& report) {
+  for (const ExperimentRecord& e : report.experiments)
+    for (const RunRecord& r : e.runs)
+      if (r.checked) return true;
+  return false;
+}
+
 std::vector<std::vector<std::string>> readCsvFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the file for reading");
@@ -187,7 +194,7 @@ std::string summaryCsv(const BatchReport& report) {
       csv += "," + (v.empty() ? std::string() : format("%.17g", sampleStdDev(v)));
     }
     csv += "," + (gaps.empty() ? std::string() : format("%.17g", median(gaps)));
-    csv += "," + (gaps.empty() ? std::string() : format("%.17g", *std::max_element(gaps.begin(), gaps.end())));
+    csv += "," + (gaps.empty() ? std::string() : format("%.17g", maximum(gaps)));
     csv += "\n";
   }
   return csv;
@@ -206,9 +213,7 @@ std::string summaryMarkdown(const BatchReport& report, const std::vector<Compari
           " | " + meanSd(e.values(&RunRecord::instability)) + " | " +
           meanSd(e.values(&RunRecord::contacts), "%.2f") + " |\n";
   }
-  bool anyChecked = false;
-  for (const ExperimentRecord& e : report.experiments) anyChecked = anyChecked || !e.checkedValues(&RunRecord::referenceGap).empty();
-  if (anyChecked) {
+  if (hasReferenceChecks(report)) {
     md += "\n## At the reference steps\n\nEach champion walked again at finer time steps (the walk "
           "of median distance; docs/physics.md), beside its evolved figures; gap = |D_ref / D − 1|.\n\n";
     md += "| Exp | Checked | F | F_ref | D (m) | D_ref (m) | gap median | gap max |\n";
@@ -222,7 +227,7 @@ std::string summaryMarkdown(const BatchReport& report, const std::vector<Compari
             meanSd(e.checkedValues(&RunRecord::distance)) + " | " +
             meanSd(e.checkedValues(&RunRecord::referenceDistance)) + " | " +
             format("%.1f %%", 100.0 * median(gaps)) + " | " +
-            format("%.1f %%", 100.0 * *std::max_element(gaps.begin(), gaps.end())) + " |\n";
+            format("%.1f %%", 100.0 * maximum(gaps)) + " |\n";
     }
   }
   md += "\n## Comparisons of F\n\nTwo-sided Mann–Whitney U test (exact p without ties and up to 50 "

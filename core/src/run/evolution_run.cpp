@@ -264,8 +264,8 @@ void EvolutionRun::run(Evaluator& evaluator, const RunProgress& progress,
 bool EvolutionRun::checkChampion(const RunProgress& progress) {
   LEG_DEMAND(m_finished, "checkChampion() on a run that has not finished");
   const VerifyParams& verify = m_config.setup.params.verify;
-  const std::vector<double> steps = referenceTimeSteps(verify);
   if (verify.timeStep <= 0.0 || !m_champion) return false;
+  const std::vector<double> steps = referenceTimeSteps(verify);
   if (m_reference && sameTimeSteps(*m_reference, steps)) return false;  // done before
   if (progress.onReferenceCheckStart) progress.onReferenceCheckStart(steps);
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
