@@ -26,10 +26,13 @@ def last_generation_genomes(run_dir, count):
     header, body = rows[0], rows[1:]
     if not body:
         return []
-    last = max(int(r[0]) for r in body)
-    genes = header[8:]
-    picked = [r for r in body if int(r[0]) == last][:count]
-    return [dict(zip(genes, map(float, r[8:]))) for r in picked]
+    # The genes are the columns after "outcome" (docs/run-folder.md).
+    first_gene = header.index("outcome") + 1
+    generation = header.index("generation")
+    last = max(int(r[generation]) for r in body)
+    genes = header[first_gene:]
+    picked = [r for r in body if int(r[generation]) == last][:count]
+    return [dict(zip(genes, map(float, r[first_gene:]))) for r in picked]
 
 
 def walk_cpu_seconds(cli, robot, genome_file, walk_time):

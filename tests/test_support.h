@@ -3,8 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "leggen/error.h"
 
@@ -28,6 +31,22 @@ inline std::string inputErrorOf(const std::function<void()>& f) {
   }
   ADD_FAILURE() << "expected an InputError";
   return "";
+}
+
+/// The cells of every line of a CSV file without quoted fields, read here independently of the
+/// program's own readers (empty when the file does not exist).
+inline std::vector<std::vector<std::string>> readCsvCells(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) cells.push_back(cell);
+    rows.push_back(std::move(cells));
+  }
+  return rows;
 }
 
 }  // namespace leggen::testing

@@ -46,7 +46,6 @@ add_library(leggen_ui STATIC
   app/robot_document.cpp
   app/robot_panel.cpp
   app/robot_presets.cpp
-  app/run_folder_reader.cpp
   app/runs_panel.cpp
   ${LEG_UI_RESOURCES})
 add_library(leggen::ui ALIAS leggen_ui)

@@ -62,8 +62,8 @@ int batchCommand(const Args& rawArgs) {
                                " " + run.label + " seed " + std::to_string(run.seed) + ": finished before, skipped");
   };
   progress.run.onWalk = [&](const WalkDone& w) { display.walk(w.generation, w.done, w.total); };
-  progress.run.onGeneration = [&](const GenerationStats& s, const Champion&) {
-    runWalks = static_cast<long>(s.evaluations);
+  progress.run.onGeneration = [&](const GenerationDone& g) {
+    runWalks = static_cast<long>(g.stats.evaluations);
     display.setDone(walksBeforeRun + runWalks);
   };
   progress.run.onReferenceCheckStart = [&](const std::vector<double>& steps) {

@@ -50,9 +50,11 @@ int runToEnd(EvolutionRun& run, int workers) {
                           static_cast<long>(run.evaluationsUsed()));
   RunProgress progress;
   progress.onWalk = [&](const WalkDone& w) { display.walk(w.generation, w.done, w.total); };
-  progress.onGeneration = [&](const GenerationStats& s, const Champion& c) {
-    display.generation(s.generation, static_cast<long>(s.evaluations), s.best, s.mean,
-                       c.walk.distance, c.walk.instability, c.walk.contacts);
+  progress.onGeneration = [&](const GenerationDone& g) {
+    const GenerationStats& s = g.stats;
+    const WalkResult& c = g.champion.walk;
+    display.generation(s.generation, static_cast<long>(s.evaluations), s.best, s.mean, c.distance,
+                       c.instability, c.contacts);
   };
   progress.onReferenceCheckStart = [&](const std::vector<double>& steps) {
     display.note(referenceCheckNote(steps));

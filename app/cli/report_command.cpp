@@ -18,6 +18,7 @@
 #include "leggen/atomic_file.h"
 #include "leggen/batch_report.h"
 #include "leggen/error.h"
+#include "leggen/run_folder.h"
 
 namespace leggen::cli {
 namespace {
@@ -35,10 +36,8 @@ void quietOffscreenNotices(QtMsgType type, const QMessageLogContext& context, co
 // Every walk of a run folder as (D, G, generation), and the champion's point.
 std::vector<ui::WalkPoint> walksOf(const RunRecord& run) {
   std::vector<ui::WalkPoint> points;
-  const auto rows = readCsvFile((fs::path(run.dir) / "individuals.csv").string());
-  for (std::size_t i = 1; i < rows.size(); ++i)
-    if (rows[i].size() > 4)
-      points.push_back({std::stod(rows[i][3]), std::stod(rows[i][4]), std::stoi(rows[i][0])});
+  for (const WalkRow& row : readWalkLog(run.dir))
+    points.push_back({row.walk.distance, row.walk.instability, row.generation});
   return points;
 }
 

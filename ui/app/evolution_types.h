@@ -23,6 +23,14 @@ struct WalkRecord {
   double contacts = 0.0;    ///< B, endpoints on the ground on average
 };
 
+/// The record of walk `index` of `generation` that gave `walk` (−1, −1: not from a generation).
+inline WalkRecord walkRecordOf(int generation, int index, const WalkResult& walk) {
+  return {generation, index, walk.fitness, walk.distance, walk.instability, walk.contacts};
+}
+inline WalkRecord walkRecordOf(const WalkRow& row) {
+  return walkRecordOf(row.generation, static_cast<int>(row.index), row.walk);
+}
+
 /// What the GUI asks the worker to do: a new run in `dir`, or (resume) the run already in `dir`.
 struct RunRequest {
   bool resume = false;

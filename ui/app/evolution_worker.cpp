@@ -1,12 +1,15 @@
 #include "app/evolution_worker.h"
 
-#include "app/run_folder_reader.h"
+#include <filesystem>
+
 #include "leggen/batch.h"
 #include "leggen/error.h"
 #include "leggen/experiment_set.h"
 
 namespace leggen::ui {
 namespace {
+
+namespace fs = std::filesystem;
 
 // Thrown from the walk callback to leave EvolutionRun::step() before it records anything.
 struct StopRequested {};
@@ -39,39 +42,35 @@ struct EvolutionWorker::RunReporter {
   QString dir;
   std::int64_t usedBefore = 0;  // evaluations the run had made before this session
   std::int64_t walked = 0;      // walks of earlier generations of this session
-  std::int64_t csvOffset = 0;   // individuals.csv bytes already sent
 
   RunReporter(EvolutionWorker* w, const QString& runDir, std::int64_t evaluationsBefore)
-      : worker(w), dir(runDir), usedBefore(evaluationsBefore) {
-    readWalkRecords(dir, &csvOffset);  // skip the rows of earlier sessions
-  }
+      : worker(w), dir(runDir), usedBefore(evaluationsBefore) {}
 
   RunProgress progress() {
     RunProgress p;
     p.onWalk = [this](const WalkDone& w) {
       emit worker->walkDone(w.generation, static_cast<int>(w.done), static_cast<int>(w.total),
                             usedBefore + walked + static_cast<std::int64_t>(w.done),
-                            WalkRecord{w.generation, static_cast<int>(w.index), w.walk.fitness,
-                                       w.walk.distance, w.walk.instability, w.walk.contacts});
+                            walkRecordOf(w.generation, static_cast<int>(w.index), w.walk));
       // Pause after the walks in progress (the pool starts no new one while we wait here);
       // stop at once: the generation is not recorded, the folder stays at its checkpoint.
       if (!worker->waitWhilePaused()) throw StopRequested{};
     };
-    p.onGeneration = [this](const GenerationStats& stats, const Champion& c) {
-      walked = static_cast<std::int64_t>(stats.evaluations) - usedBefore;
-      const std::vector<WalkRecord> rows = readWalkRecords(dir, &csvOffset);
-      emit worker->walksRecorded(QVector<WalkRecord>(rows.begin(), rows.end()));
-      emit worker->generationFinished(stats, WalkRecord{c.generation, static_cast<int>(c.index),
-                                                        c.walk.fitness, c.walk.distance,
-                                                        c.walk.instability, c.walk.contacts});
+    p.onGeneration = [this](const GenerationDone& g) {
+      walked = static_cast<std::int64_t>(g.stats.evaluations) - usedBefore;
+      QVector<WalkRecord> rows;
+      for (const WalkRow& row : g.walks) rows.push_back(walkRecordOf(row));
+      emit worker->walksRecorded(rows);
+      emit worker->generationFinished(g.stats, walkRecordOf(g.champion.generation,
+                                                            static_cast<int>(g.champion.index),
+                                                            g.champion.walk));
     };
     p.onReferenceCheckStart = [this](const std::vector<double>&) {
       emit worker->referenceCheckStarted();
     };
     p.onReferenceCheck = [this](const ReferenceCheck& check) {
       const ReferenceWalk& r = check.reference();
-      emit worker->championChecked(r.timeStep, WalkRecord{-1, -1, r.result.fitness, r.result.distance,
-                                                          r.result.instability, r.result.contacts});
+      emit worker->championChecked(r.timeStep, walkRecordOf(-1, -1, r.result));
     };
     return p;
   }
@@ -183,8 +182,8 @@ void EvolutionWorker::runBatch(const BatchRequest& request) {
                            static_cast<qint64>(run.seed), runDir, finished);
       if (!run.error.empty() || finished) return;
       // individuals.csv has one row per walk: its rows are the run's evaluations so far.
-      std::int64_t none = 0;
-      const auto before = static_cast<std::int64_t>(readWalkRecords(runDir, &none).size());
+      const auto before = static_cast<std::int64_t>(
+          fs::exists(fs::path(run.dir) / run_files::kIndividuals) ? readWalkLog(run.dir).size() : 0);
       RunStatus s;
       s.dir = runDir;
       s.evaluationsUsed = before;

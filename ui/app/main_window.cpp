@@ -32,7 +32,6 @@
 #include "app/evolution_panel.h"
 #include "app/robot_panel.h"
 #include "app/robot_presets.h"
-#include "app/run_folder_reader.h"
 #include "app/runs_panel.h"
 #include "leggen/batch_report.h"
 #include "leggen/champion_file.h"
@@ -670,10 +669,21 @@ void MainWindow::addRecentRun(const QString& dir) {
 }
 
 void MainWindow::showRunCharts(const QString& dir) {
-  const std::vector<GenerationStats> log = readGenerationLog(dir);
-  std::int64_t offset = 0;
-  const std::vector<WalkRecord> walks = readWalkRecords(dir, &offset);
-  const RunFolderInfo info = readRunFolderInfo(dir);
+  std::vector<GenerationRow> log;
+  std::vector<WalkRow> rows;
+  RunFolderInfo info;
+  try {
+    // A published run may leave out its logs (the walk log is large): the charts show what it has.
+    const std::string folder = dir.toStdString();
+    info = readRunFolderInfo(folder);
+    if (QFileInfo::exists(QDir(dir).filePath(run_files::kGenerations))) log = readGenerationLog(folder);
+    if (QFileInfo::exists(QDir(dir).filePath(run_files::kIndividuals))) rows = readWalkLog(folder);
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(tr("Cannot show the run: %1").arg(QString::fromUtf8(e.what())));
+    return;
+  }
+  std::vector<WalkRecord> walks;
+  for (const WalkRow& row : rows) walks.push_back(walkRecordOf(row));
   m_chartsDir = dir;
   m_pendingReplay.reset();  // it was the live run's
   int lastGeneration = -1, population = 0;
@@ -682,19 +692,23 @@ void MainWindow::showRunCharts(const QString& dir) {
     population = std::max(population, w.index + 1);
   }
   m_viewportPanel->bar()->setGenerations(lastGeneration, population);
-  m_chartsPanel->clear(static_cast<int>(log.size()), QStringLiteral("%1 (%2)").arg(info.robotName, QFileInfo(dir).fileName()));
-  for (const GenerationStats& s : log) m_chartsPanel->addGeneration(s);
+  m_chartsPanel->clear(static_cast<int>(log.size()),
+                       QStringLiteral("%1 (%2)").arg(QString::fromStdString(info.config.setup.robot.name),
+                                                     QFileInfo(dir).fileName()));
+  for (const GenerationRow& row : log) m_chartsPanel->addGeneration(row.stats);
   m_chartsPanel->addWalks(QVector<WalkRecord>(walks.begin(), walks.end()));
-  if (const auto champion = championOf(walks)) m_chartsPanel->setChampion(*champion);
-  // A finished run's champion walked at the reference steps, if it has been.
+  if (const std::optional<WalkRow> champion = championOf(rows)) m_chartsPanel->setChampion(walkRecordOf(*champion));
+  // The champion file: the champion when the walk log is left out, and its walks at the reference
+  // steps once it has been checked.
   const QString championFile = QDir(dir).filePath(run_files::kChampion);
   if (QFileInfo::exists(championFile)) {
     try {
       const ChampionFile c = readChampionFile(championFile.toStdString());
+      if (rows.empty())
+        m_chartsPanel->setChampion(walkRecordOf(c.generation, static_cast<int>(c.index), c.figures));
       if (c.reference) {
         const WalkResult& r = c.reference->reference().result;
-        m_chartsPanel->setReferenceCheck(c.reference->reference().timeStep,
-                                         WalkRecord{-1, -1, r.fitness, r.distance, r.instability, r.contacts});
+        m_chartsPanel->setReferenceCheck(c.reference->reference().timeStep, walkRecordOf(-1, -1, r));
       }
     } catch (const InputError&) {
       // A champion file being written or damaged: the charts show the CSV files only.

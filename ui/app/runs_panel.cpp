@@ -11,8 +11,9 @@
 #include <QTreeWidgetItemIterator>
 #include <QVBoxLayout>
 
-#include "app/run_folder_reader.h"
 #include "leggen/batch_report.h"
+#include "leggen/ga/optimizer_settings.h"
+#include "leggen/run_folder.h"
 
 namespace leggen::ui {
 namespace {
@@ -26,10 +27,24 @@ QString stateText(const RunFolderInfo& info) {
                        : QObject::tr("stopped before generation %1").arg(info.nextGeneration);
 }
 
+// The run folder in `dir`, or nullopt (with the reason in `error`) when it is none or damaged.
+std::optional<RunFolderInfo> runFolderInfo(const QString& dir, QString* error = nullptr) {
+  try {
+    return readRunFolderInfo(dir.toStdString());
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return std::nullopt;
+  }
+}
+
 void describeRun(QTreeWidgetItem* item, const RunFolderInfo& info, const QString& dir, const QString& name) {
+  const WalkSetupData& setup = info.config.setup;
   item->setText(0, QStringLiteral("%1\n  %2 · %3 %4 · %5 · seed %6 · %7")
-                       .arg(name, info.robotName, info.method, info.pattern, info.optimizer)
-                       .arg(info.seed)
+                       .arg(name, QString::fromStdString(setup.robot.name),
+                            QString::fromStdString(toString(setup.method)),
+                            QString::fromStdString(toString(setup.pattern)),
+                            QString::fromUtf8(optimizerKindName(setup.params.optimizer.kind)))
+                       .arg(info.config.seed)
                        .arg(stateText(info)));
   item->setToolTip(0, dir);
   item->setData(0, kDirRole, dir);
@@ -115,10 +130,10 @@ bool RunsPanel::describeBatch(QTreeWidgetItem* item, const QString& dir, QString
   for (const ExperimentRecord& e : report.experiments)
     for (const RunRecord& r : e.runs) {
       const QString runDir = QString::fromStdString(r.dir);
-      const RunFolderInfo info = readRunFolderInfo(runDir);
-      if (!info.valid) continue;
+      const std::optional<RunFolderInfo> info = runFolderInfo(runDir);
+      if (!info) continue;
       auto* child = new QTreeWidgetItem(item);
-      describeRun(child, info, runDir,
+      describeRun(child, *info, runDir,
                   tr("%1 seed %2").arg(QString::fromStdString(e.label)).arg(r.seed));
     }
   return true;
@@ -127,13 +142,10 @@ bool RunsPanel::describeBatch(QTreeWidgetItem* item, const QString& dir, QString
 bool RunsPanel::addRun(const QString& dirIn, QString* error) {
   const QString dir = QDir(dirIn).absolutePath();
   const bool batch = isBatchFolder(dir);
-  RunFolderInfo info;
+  std::optional<RunFolderInfo> info;
   if (!batch) {
-    info = readRunFolderInfo(dir);
-    if (!info.valid) {
-      if (error) *error = info.error;
-      return false;
-    }
+    info = runFolderInfo(dir, error);
+    if (!info) return false;
   }
   QTreeWidgetItem* item = topLevelItem(dir);
   const bool isNew = item == nullptr;
@@ -144,7 +156,7 @@ bool RunsPanel::addRun(const QString& dirIn, QString* error) {
       return false;
     }
   } else {
-    describeRun(item, info, dir, QFileInfo(dir).fileName());
+    describeRun(item, *info, dir, QFileInfo(dir).fileName());
   }
   if (isNew) m_list->insertTopLevelItem(0, item);
   m_list->setCurrentItem(item);
@@ -187,8 +199,8 @@ void RunsPanel::refresh() {
       describeBatch(item, dir, nullptr);
       continue;
     }
-    const RunFolderInfo info = readRunFolderInfo(dir);
-    if (info.valid) describeRun(item, info, dir, QFileInfo(dir).fileName());
+    if (const std::optional<RunFolderInfo> info = runFolderInfo(dir))
+      describeRun(item, *info, dir, QFileInfo(dir).fileName());
   }
   for (QTreeWidgetItemIterator it(m_list); *it; ++it)
     if ((*it)->data(0, kDirRole).toString() == selected) m_list->setCurrentItem(*it);

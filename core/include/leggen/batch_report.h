@@ -67,9 +67,5 @@ std::string summaryCsv(const BatchReport& report);
 /// summary.md: the results table and the comparisons.
 std::string summaryMarkdown(const BatchReport& report, const std::vector<ComparisonFamily>& families);
 
-/// A plain CSV file (header row; no quoted fields): rows of cells.
-std::vector<std::vector<std::string>> readCsvFile(const std::string& path);
-/// generations.csv of a run folder as records.
-std::vector<GenerationStats> readGenerationsCsv(const std::string& path);
 
 }  // namespace leggen

@@ -27,21 +27,9 @@
 #include "leggen/evaluator.h"
 #include "leggen/ga/optimizer.h"
 #include "leggen/reference_check.h"
+#include "leggen/run_folder.h"
 
 namespace leggen {
-
-struct RunConfig {
-  WalkSetupData setup;
-  std::uint64_t seed = 1;
-};
-
-/// The best walk of a run so far.
-struct Champion {
-  int generation = -1;
-  std::size_t index = 0;
-  std::vector<double> genes;
-  WalkResult walk;
-};
 
 /// One finished walk of a generation, as it will be recorded in individuals.csv (fitness already
 /// the failure fitness if the walk's was not finite).
@@ -52,10 +40,18 @@ struct WalkDone {
   std::size_t done, total;   ///< walks of this generation finished so far, and to walk
 };
 
+/// A generation that has been recorded: its statistics, the champion so far, and its rows of
+/// individuals.csv (in index order).
+struct GenerationDone {
+  const GenerationStats& stats;
+  const Champion& champion;
+  const std::vector<WalkRow>& walks;
+};
+
 /// Reports progress: after each walk (in the order walks finish) and after each generation.
 struct RunProgress {
   std::function<void(const WalkDone& walk)> onWalk;
-  std::function<void(const GenerationStats& stats, const Champion& champion)> onGeneration;
+  std::function<void(const GenerationDone& generation)> onGeneration;
   /// Before and after the finished run's champion is walked at the reference steps (s).
   std::function<void(const std::vector<double>& timeSteps)> onReferenceCheckStart;
   std::function<void(const ReferenceCheck& check)> onReferenceCheck;
@@ -124,14 +120,5 @@ class EvolutionRun {
 /// Individuals per generation of a run of `setup`: the GA's population, or CMA-ES's lambda for
 /// the setup's genome (populationSize). @throws InputError on a bad robot or gait combination.
 int generationSize(const WalkSetupData& setup);
-
-/// The file names inside a run folder.
-namespace run_files {
-inline constexpr const char* kConfig = "config.json";
-inline constexpr const char* kGenerations = "generations.csv";
-inline constexpr const char* kIndividuals = "individuals.csv";
-inline constexpr const char* kChampion = "champion.json";
-inline constexpr const char* kCheckpoint = "checkpoint.json";
-}  // namespace run_files
 
 }  // namespace leggen

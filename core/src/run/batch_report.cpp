@@ -8,8 +8,10 @@
 #include <sstream>
 
 #include "io/json_archive.h"
+#include "leggen/champion_file.h"
 #include "leggen/error.h"
 #include "leggen/reference_check.h"
+#include "leggen/run_folder.h"
 #include "leggen/stats/descriptive.h"
 
 namespace leggen {
@@ -53,37 +55,6 @@ bool hasReferenceChecks(const BatchReport& report) {
   return false;
 }
 
-std::vector<std::vector<std::string>> readCsvFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the file for reading");
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    std::string cell;
-    while (std::getline(s, cell, ',')) cells.push_back(cell);
-    rows.push_back(std::move(cells));
-  }
-  return rows;
-}
-
-std::vector<GenerationStats> readGenerationsCsv(const std::string& path) {
-  const auto rows = readCsvFile(path);
-  std::vector<GenerationStats> log;
-  for (std::size_t i = 1; i < rows.size(); ++i) {
-    const auto& r = rows[i];
-    if (r.size() < 7) throw InputError(path + ": line " + std::to_string(i + 1) + ": too few columns");
-    try {
-      log.push_back({std::stoi(r[0]), static_cast<std::size_t>(std::stoull(r[1])), std::stod(r[2]),
-                     std::stod(r[3]), std::stod(r[4]), std::stod(r[5]), std::stod(r[6])});
-    } catch (const std::exception&) {
-      throw InputError(path + ": line " + std::to_string(i + 1) + ": not a number");
-    }
-  }
-  return log;
-}
-
 BatchReport readBatchReport(const std::string& dir) {
   const std::string batchFile = (fs::path(dir) / "batch.json").string();
   if (!fs::exists(batchFile)) throw InputError(dir + ": not a batch folder (no batch.json)");
@@ -100,21 +71,20 @@ BatchReport readBatchReport(const std::string& dir) {
       x.plannedRuns = static_cast<int>(seeds.size());
       for (std::uint64_t seed : seeds) {
         const fs::path runDir = fs::path(dir) / x.label / ("seed-" + std::to_string(seed));
-        if (!fs::exists(runDir / "champion.json")) continue;
-        const Json champion = io::readJsonFile((runDir / "champion.json").string());
-        const Json checkpoint = io::readJsonFile((runDir / "checkpoint.json").string());
-        x.robot = champion.at("robot").at("name").get<std::string>();
-        const Json& f = champion.at("figures");
-        RunRecord r{seed, runDir.string(), checkpoint.at("finished").get<bool>(),
-                    f.at("fitness").get<double>(), f.at("distance").get<double>(),
-                    f.at("instability").get<double>(), f.at("contacts").get<double>(),
-                    readGenerationsCsv((runDir / "generations.csv").string())};
-        if (champion.contains("reference")) {
-          const Json& ref = champion.at("reference");
+        if (!fs::exists(runDir / run_files::kChampion)) continue;
+        const ChampionFile champion = readChampionFile((runDir / run_files::kChampion).string());
+        x.robot = champion.setup.robot.name;
+        const WalkResult& f = champion.figures;
+        std::vector<GenerationStats> log;
+        for (const GenerationRow& row : readGenerationLog(runDir.string())) log.push_back(row.stats);
+        RunRecord r{seed, runDir.string(), readRunFolderInfo(runDir.string()).finished,
+                    f.fitness, f.distance, f.instability, f.contacts, std::move(log)};
+        if (champion.reference) {
+          const ReferenceWalk& ref = champion.reference->reference();
           r.checked = true;
-          r.referenceFitness = ref.at("figures").at("fitness").get<double>();
-          r.referenceDistance = ref.at("figures").at("distance").get<double>();
-          r.referenceTimeStep = ref.at("time_step").get<double>();
+          r.referenceFitness = ref.result.fitness;
+          r.referenceDistance = ref.result.distance;
+          r.referenceTimeStep = ref.timeStep;
           r.referenceGap = leggen::referenceGap(r.distance, r.referenceDistance);
         }
         x.runs.push_back(std::move(r));

@@ -1,38 +1,23 @@
 #include "leggen/evolution_run.h"
 
-#include <charconv>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <thread>
 
-#include "io/json_archive.h"
 #include "leggen/atomic_file.h"
 #include "leggen/champion_file.h"
 #include "leggen/assert.h"
 #include "leggen/error.h"
-#include "leggen/ga/optimizer_settings.h"
-#include "leggen/version.h"
-#include "run/worker_protocol.h"
 
 namespace leggen {
 namespace {
 
 namespace fs = std::filesystem;
-using io::Json;
-
-constexpr const char* kRunSchema = "leggen.run/1";
-constexpr const char* kCheckpointSchema = "leggen.checkpoint/1";
 
 double nowSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-void appendNumber(std::string& out, double value) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, r.ptr);
 }
 
 std::vector<GeneBounds> boundsOf(const GenomeLayout& layout) {
@@ -42,58 +27,6 @@ std::vector<GeneBounds> boundsOf(const GenomeLayout& layout) {
 }
 
 std::string path(const std::string& dir, const char* file) { return (fs::path(dir) / file).string(); }
-
-Json configToJson(const RunConfig& c) {
-  Json j;
-  j["schema"] = kRunSchema;
-  j["version"] = versionString();
-  j["seed"] = c.seed;
-  j["method"] = toString(c.setup.method);
-  j["pattern"] = toString(c.setup.pattern);
-  j["optimizer"] = std::string(optimizerKindName(c.setup.params.optimizer.kind));
-  j["scaling"] = std::string(scalingModeName(c.setup.params.optimizer.ga.scaling));
-  j["robot_source"] = c.setup.robotSource;
-  j["robot"] = Json::parse(robotToJsonText(c.setup.robot));
-  j["params"] = Json::parse(paramsToJsonText(c.setup.params));
-  return j;
-}
-
-RunConfig configFromJson(const Json& j, const std::string& file) {
-  if (!j.is_object() || j.value("schema", std::string()) != kRunSchema)
-    throw InputError(file + ": schema: must be \"" + std::string(kRunSchema) + "\" (a run's config.json)");
-  RunConfig c;
-  try {
-    c.seed = j.at("seed").get<std::uint64_t>();
-    c.setup.robotSource = j.at("robot_source").get<std::string>();
-    c.setup.robot = parseRobot(j.at("robot").dump(), file + ": robot").spec();
-    c.setup.params = parseParams(j.at("params").dump(), file + ": params");
-    c.setup.method = parseGaitMethod(j.at("method").get<std::string>(), file + ": method");
-    c.setup.pattern = parseGaitPattern(j.at("pattern").get<std::string>(), file + ": pattern");
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw InputError(file + ": not a complete run configuration: " + e.what());
-  }
-  return c;
-}
-
-Json championToJson(const Champion& c) {
-  Json j;
-  j["generation"] = c.generation;
-  j["index"] = c.index;
-  j["genes"] = c.genes;
-  j["walk"] = Json::parse(run::encodeResult(c.walk));
-  return j;
-}
-
-Champion championFromJson(const Json& j) {
-  Champion c;
-  c.generation = j.at("generation").get<int>();
-  c.index = j.at("index").get<std::size_t>();
-  c.genes = j.at("genes").get<std::vector<double>>();
-  c.walk = run::decodeResult(j.at("walk").dump());
-  return c;
-}
 
 }  // namespace
 
@@ -119,54 +52,43 @@ std::unique_ptr<EvolutionRun> EvolutionRun::create(const std::string& dir, const
   fs::create_directories(dir, error);
   if (error) throw InputError(dir + ": cannot create the run folder: " + error.message());
   // The CSV headers first, then the configuration: a folder with a config.json is a run.
-  std::string genes;
-  for (const GeneInfo& g : run->m_layout) genes += "," + g.name;
-  writeFileAtomically(path(dir, run_files::kIndividuals),
-                      "generation,index,fitness,distance,instability,contacts,fell,outcome" + genes + "\n");
-  writeFileAtomically(path(dir, run_files::kGenerations),
-                      "generation,evaluations,best_fitness,mean_fitness,min_fitness,max_fitness,"
-                      "std_fitness,best_distance,best_instability,best_contacts,elapsed_s\n");
+  writeFileAtomically(path(dir, run_files::kIndividuals), walkLogHeader(run->m_layout));
+  writeFileAtomically(path(dir, run_files::kGenerations), generationLogHeader());
   run->writeCheckpoint();
-  writeFileAtomically(path(dir, run_files::kConfig), io::dumpJson(configToJson(config)));
+  writeFileAtomically(path(dir, run_files::kConfig), runConfigJsonText(config));
   return run;
 }
 
 std::unique_ptr<EvolutionRun> EvolutionRun::open(const std::string& dir) {
-  const std::string configFile = path(dir, run_files::kConfig);
-  if (!fs::exists(configFile)) throw InputError(dir + ": holds no run (no " + run_files::kConfig + ")");
   std::unique_ptr<EvolutionRun> run(new EvolutionRun());
   run->m_dir = dir;
-  run->m_config = configFromJson(io::readJsonFile(configFile), configFile);
+  run->m_config = readRunConfig(dir);
   run->initialise();
 
-  const std::string checkpointFile = path(dir, run_files::kCheckpoint);
-  const Json checkpoint = io::readJsonFile(checkpointFile);
+  const Checkpoint checkpoint = readCheckpoint(dir);
   try {
-    if (checkpoint.value("schema", std::string()) != kCheckpointSchema)
-      throw InputError(checkpointFile + ": schema: must be \"" + std::string(kCheckpointSchema) + "\"");
-    run->m_optimizer->loadState(nlohmann::json::parse(checkpoint.at("optimizer").dump()));
-    if (!checkpoint.at("champion").is_null()) run->m_champion = championFromJson(checkpoint.at("champion"));
-    run->m_finished = checkpoint.at("finished").get<bool>();
-    const std::string championFile = path(dir, run_files::kChampion);
-    if (run->m_finished && fs::exists(championFile))
-      run->m_reference = readChampionFile(championFile).reference;
-    run->m_elapsedBefore = checkpoint.at("elapsed_s").get<double>();
-    // Cut the CSV files back to what the checkpoint saw: rows appended after it (by a run that
-    // was killed before its next checkpoint) will be written again, identically.
-    for (const char* file : {run_files::kGenerations, run_files::kIndividuals}) {
-      const std::string csv = path(dir, file);
-      const auto size = checkpoint.at("files").at(file).get<std::uintmax_t>();
-      std::error_code error;
-      const std::uintmax_t actual = fs::file_size(csv, error);
-      if (error || actual < size)
-        throw InputError(csv + ": shorter than its checkpoint recorded (" + std::to_string(size) +
-                         " bytes): the run folder is damaged");
-      if (actual > size) fs::resize_file(csv, size);
-    }
+    run->m_optimizer->loadState(checkpoint.optimizer);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    throw InputError(checkpointFile + ": damaged checkpoint: " + e.what());
+    throw InputError(path(dir, run_files::kCheckpoint) + ": damaged checkpoint: " + e.what());
+  }
+  run->m_champion = checkpoint.champion;
+  run->m_finished = checkpoint.finished;
+  const std::string championFile = path(dir, run_files::kChampion);
+  if (run->m_finished && fs::exists(championFile)) run->m_reference = readChampionFile(championFile).reference;
+  run->m_elapsedBefore = checkpoint.elapsedSeconds;
+  // Cut the CSV files back to what the checkpoint saw: rows appended after it (by a run that
+  // was killed before its next checkpoint) will be written again, identically.
+  for (const auto& [file, size] : {std::pair{run_files::kGenerations, checkpoint.generationLogBytes},
+                                   std::pair{run_files::kIndividuals, checkpoint.walkLogBytes}}) {
+    const std::string csv = path(dir, file);
+    std::error_code error;
+    const std::uintmax_t actual = fs::file_size(csv, error);
+    if (error || actual < size)
+      throw InputError(csv + ": shorter than its checkpoint recorded (" + std::to_string(size) +
+                       " bytes): the run folder is damaged");
+    if (actual > size) fs::resize_file(csv, size);
   }
   return run;
 }
@@ -208,50 +130,34 @@ GenerationStats EvolutionRun::step(Evaluator& evaluator, const RunProgress& prog
   const std::vector<WalkResult> results = evaluator.evaluate(genomes, onWalk);
 
   // Score them in index order, record every walk, and keep the champion (first best found).
+  std::vector<WalkRow> rows;
   std::string individuals;
   bool newChampion = false;
   for (std::size_t k = 0; k < pending.size(); ++k) {
-    const WalkResult& r = results[k];
-    const double fitness = std::isfinite(r.fitness) ? r.fitness : failure;
-    m_optimizer->setFitness(pending[k], fitness);
-    individuals += std::to_string(generation) + "," + std::to_string(pending[k]) + ",";
-    for (double v : {fitness, r.distance, r.instability, r.contacts}) {
-      appendNumber(individuals, v);
-      individuals += ',';
-    }
-    individuals += (r.outcome == WalkOutcome::Fell ? "1," : "0,") + toString(r.outcome);
-    for (double g : genomes[k]) {
-      individuals += ',';
-      appendNumber(individuals, g);
-    }
-    individuals += '\n';
-    if (!m_champion || fitness > m_champion->walk.fitness) {
-      m_champion = Champion{generation, pending[k], genomes[k], r};
-      m_champion->walk.fitness = fitness;
+    WalkRow row{generation, pending[k], results[k], genomes[k]};
+    if (!std::isfinite(row.walk.fitness)) row.walk.fitness = failure;
+    m_optimizer->setFitness(pending[k], row.walk.fitness);
+    individuals += formatWalkRow(row);
+    if (!m_champion || row.walk.fitness > m_champion->walk.fitness) {
+      m_champion = Champion{generation, pending[k], genomes[k], row.walk};
       newChampion = true;
     }
+    rows.push_back(std::move(row));
   }
   const GenerationStats stats = m_optimizer->stats();
-  const double elapsed = m_elapsedBefore + nowSeconds() - m_sessionStart;
-  std::string row = std::to_string(stats.generation) + "," + std::to_string(stats.evaluations);
-  for (double v : {stats.best, stats.mean, stats.min, stats.max, stats.stddev,
-                   m_champion->walk.distance, m_champion->walk.instability,
-                   m_champion->walk.contacts, elapsed}) {
-    row += ',';
-    appendNumber(row, v);
-  }
-  row += '\n';
+  const std::string generationRow =
+      formatGenerationRow({stats, m_champion->walk, m_elapsedBefore + nowSeconds() - m_sessionStart});
 
   // Rows first, then the champion, then the checkpoint that makes them count.
   appendRows(run_files::kIndividuals, individuals);
-  appendRows(run_files::kGenerations, row);
+  appendRows(run_files::kGenerations, generationRow);
   if (newChampion) writeChampion();
   if (m_optimizer->done())
     m_finished = true;
   else
     m_optimizer->advance();
   writeCheckpoint();
-  if (progress.onGeneration) progress.onGeneration(stats, *m_champion);
+  if (progress.onGeneration) progress.onGeneration({stats, *m_champion, rows});
   return stats;
 }
 
@@ -288,18 +194,15 @@ void EvolutionRun::writeChampion() const {
 }
 
 void EvolutionRun::writeCheckpoint() {
-  Json j;
-  j["schema"] = kCheckpointSchema;
-  j["generation"] = m_optimizer->generation();
-  j["finished"] = m_finished;
-  j["elapsed_s"] = m_elapsedBefore + nowSeconds() - m_sessionStart;
-  Json files;
-  for (const char* file : {run_files::kGenerations, run_files::kIndividuals})
-    files[file] = fs::file_size(path(m_dir, file));
-  j["files"] = files;
-  j["champion"] = m_champion ? championToJson(*m_champion) : Json();
-  j["optimizer"] = Json::parse(m_optimizer->saveState().dump());
-  writeFileAtomically(path(m_dir, run_files::kCheckpoint), j.dump() + "\n");
+  Checkpoint c;
+  c.generation = m_optimizer->generation();
+  c.finished = m_finished;
+  c.elapsedSeconds = m_elapsedBefore + nowSeconds() - m_sessionStart;
+  c.generationLogBytes = fs::file_size(path(m_dir, run_files::kGenerations));
+  c.walkLogBytes = fs::file_size(path(m_dir, run_files::kIndividuals));
+  c.champion = m_champion;
+  c.optimizer = m_optimizer->saveState();
+  writeFileAtomically(path(m_dir, run_files::kCheckpoint), checkpointJsonText(c));
 }
 
 }  // namespace leggen

@@ -39,9 +39,7 @@ std::string readFile(const std::string& path) {
   return s.str();
 }
 
-std::vector<std::vector<std::string>> readCsv(const std::string& path) {
-  return fs::exists(path) ? readCsvFile(path) : std::vector<std::vector<std::string>>{};
-}
+std::vector<std::vector<std::string>> readCsv(const std::string& path) { return testing::readCsvCells(path); }
 
 // generations.csv without its last column (elapsed seconds: wall time, not a result).
 std::string generationsWithoutTime(const std::string& dir) {
@@ -77,9 +75,11 @@ TEST(EvolutionRunTest, TinyRunWritesEveryFileAndBestNeverDecreases) {
     reported.push_back({double(w.generation), double(w.index), w.walk.fitness, w.walk.distance,
                         w.walk.instability, w.walk.contacts});
   };
-  progress.onGeneration = [&](const GenerationStats& s, const Champion& c) {
-    log.push_back(s);
-    EXPECT_EQ(c.walk.fitness, s.best);  // the champion is the best so far
+  std::vector<WalkRow> rows;
+  progress.onGeneration = [&](const GenerationDone& g) {
+    log.push_back(g.stats);
+    EXPECT_EQ(g.champion.walk.fitness, g.stats.best);  // the champion is the best so far
+    rows.insert(rows.end(), g.walks.begin(), g.walks.end());
   };
   run->run(evaluator, progress);
   ASSERT_TRUE(run->finished());
@@ -111,6 +111,18 @@ TEST(EvolutionRunTest, TinyRunWritesEveryFileAndBestNeverDecreases) {
     for (std::size_t c = 0; c < 6; ++c)
       EXPECT_EQ(reported[i][c], std::stod(individuals[i + 1][c])) << "row " << i + 1 << " column " << c;
   EXPECT_EQ(best, log.back().best);
+  // Each generation handed over its rows of individuals.csv: the same walks, figures and genes.
+  ASSERT_EQ(rows.size(), individuals.size() - 1);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::vector<std::string>& cells = individuals[i + 1];
+    EXPECT_EQ(rows[i].generation, std::stoi(cells[0]));
+    EXPECT_EQ(rows[i].index, std::stoul(cells[1]));
+    EXPECT_EQ(rows[i].walk.fitness, std::stod(cells[2]));
+    EXPECT_EQ(rows[i].walk.distance, std::stod(cells[3]));
+    EXPECT_EQ(toString(rows[i].walk.outcome), cells[7]);
+    ASSERT_EQ(rows[i].genes.size(), 18u);
+    EXPECT_EQ(rows[i].genes[17], std::stod(cells[8 + 17]));
+  }
   // config.json records the inputs; champion.json replays to its own figures.
   const auto config_ = nlohmann::json::parse(readFile(dir + "/config.json"));
   EXPECT_EQ(config_["seed"], 3);

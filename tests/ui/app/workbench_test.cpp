@@ -16,6 +16,7 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QMessageBox>
 #include <QLabel>
 #include <QProgressBar>
@@ -614,6 +615,23 @@ TEST_F(WorkbenchTest, OpeningARunFolderFillsTheCharts) {
   ASSERT_EQ(selected.count(), 1);
   EXPECT_EQ(selected.at(0).at(0).toInt(), first.generation);
   EXPECT_FALSE(m_window->openRunFolder(m_tmp.filePath("no-such-run")));
+}
+
+// A published run keeps config.json, generations.csv and champion.json only (the committed
+// showcase run): it opens as a finished run, with its 101 generations and its champion.
+TEST_F(WorkbenchTest, APublishedRunWithoutCheckpointOrWalkLogOpens) {
+  const QString dir = QString::fromStdString(testing::repoPath("docs/results/tetra_l3j_angles_seed1/ga"));
+  ASSERT_FALSE(QFileInfo::exists(dir + "/checkpoint.json"));
+  ASSERT_TRUE(m_window->openRunFolder(dir));
+  EXPECT_EQ(m_window->chartsPanel()->fitnessPointCount(), lineCount(dir + "/generations.csv") - 1);
+  EXPECT_EQ(m_window->chartsPanel()->scatterPointCount(), 0);
+  const ChampionFile champion = readChampionFile((dir + "/champion.json").toStdString());
+  ASSERT_TRUE(m_window->chartsPanel()->champion());
+  EXPECT_EQ(m_window->chartsPanel()->champion()->distance, champion.figures.distance);
+  EXPECT_EQ(m_window->chartsPanel()->referencePointCount(), champion.reference ? 1 : 0);
+  auto* resume = m_window->findChild<QPushButton*>("resumeRun");
+  ASSERT_NE(resume, nullptr);
+  EXPECT_FALSE(resume->isEnabled());  // finished: nothing to continue
 }
 
 // Walks per second with the window shown and its charts live (a figure to compare with
