@@ -20,7 +20,7 @@ target_link_libraries(leggen-cli PRIVATE leggen::core leggen::ui_charts leggen::
 target_include_directories(leggen-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 leg_set_warnings(leggen-cli)
 
-# leggen: the desktop workbench (ui/app). Its walks run in leggen-cli worker processes, found
+# leggen: the desktop workbench (ui/workbench). Its walks run in leggen-cli worker processes, found
 # next to this executable.
 add_executable(leggen gui/main.cpp)
 target_link_libraries(leggen PRIVATE leggen::ui)

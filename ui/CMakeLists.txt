@@ -37,16 +37,16 @@ leg_set_warnings(leggen_ui_viewport)
 # thread). The compiled-in resources (presets, icon) come from resources/leggen.qrc.
 qt_add_resources(LEG_UI_RESOURCES ${PROJECT_SOURCE_DIR}/resources/leggen.qrc)
 add_library(leggen_ui STATIC
-  app/charts_panel.cpp
-  app/evolution_controller.cpp
-  app/evolution_panel.cpp
-  app/evolution_worker.cpp
-  app/form_panel.cpp
-  app/main_window.cpp
-  app/robot_document.cpp
-  app/robot_panel.cpp
-  app/robot_presets.cpp
-  app/runs_panel.cpp
+  workbench/charts_panel.cpp
+  workbench/evolution_controller.cpp
+  workbench/evolution_panel.cpp
+  workbench/evolution_worker.cpp
+  workbench/form_panel.cpp
+  workbench/main_window.cpp
+  workbench/robot_document.cpp
+  workbench/robot_panel.cpp
+  workbench/robot_presets.cpp
+  workbench/runs_panel.cpp
   ${LEG_UI_RESOURCES})
 add_library(leggen::ui ALIAS leggen_ui)
 target_include_directories(leggen_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,8 +1,8 @@
-// leggen: the desktop workbench. Everything lives in ui/app; this only sets up the application.
+// leggen: the desktop workbench. Everything lives in ui/workbench; this only sets up the application.
 #include <QApplication>
 #include <QIcon>
 
-#include "app/main_window.h"
+#include "workbench/main_window.h"
 #include "leggen/version.h"
 
 int main(int argc, char** argv) {

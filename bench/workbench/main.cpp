@@ -33,8 +33,8 @@
 #include <string>
 #include <vector>
 
-#include "app/evolution_panel.h"
-#include "app/main_window.h"
+#include "workbench/evolution_panel.h"
+#include "workbench/main_window.h"
 #include "leggen/error.h"
 #include "leggen/gait.h"
 #include "leggen/params.h"

@@ -1,3 +1,3 @@
 leg_add_test(charts_test SOURCES charts_test.cpp LIBS leggen::ui_charts OWN_MAIN)
-add_subdirectory(app)
+add_subdirectory(workbench)
 add_subdirectory(viewport)

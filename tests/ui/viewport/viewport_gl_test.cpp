@@ -26,9 +26,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/charts_panel.h"
-#include "app/evolution_panel.h"
-#include "app/main_window.h"
+#include "workbench/charts_panel.h"
+#include "workbench/evolution_panel.h"
+#include "workbench/main_window.h"
 #include "viewport/replay_bar.h"
 #include "leggen/evolution_run.h"
 #include "leggen/champion_file.h"

@@ -1,4 +1,4 @@
-// The workbench (ui/app) under QT_QPA_PLATFORM=offscreen: the robot form edits the document
+// The workbench (ui/workbench) under QT_QPA_PLATFORM=offscreen: the robot form edits the document
 // through undo commands, invalid values are shown at their field and block Start, a bad robot
 // file changes nothing, and runs started through EvolutionController fill the charts, keep the
 // event loop turning, stop into resumable folders and write the same files as EvolutionRun.
@@ -41,13 +41,13 @@
 #include <iterator>
 #include <sstream>
 
-#include "app/charts_panel.h"
-#include "app/evolution_controller.h"
-#include "app/evolution_panel.h"
-#include "app/main_window.h"
-#include "app/robot_panel.h"
-#include "app/robot_presets.h"
-#include "app/runs_panel.h"
+#include "workbench/charts_panel.h"
+#include "workbench/evolution_controller.h"
+#include "workbench/evolution_panel.h"
+#include "workbench/main_window.h"
+#include "workbench/robot_panel.h"
+#include "workbench/robot_presets.h"
+#include "workbench/runs_panel.h"
 #include "leggen/batch_report.h"
 #include "leggen/evolution_run.h"
 #include "leggen/robot_model.h"

@@ -1,9 +1,9 @@
-#include "app/evolution_controller.h"
+#include "workbench/evolution_controller.h"
 
 #include <QCoreApplication>
 #include <QEventLoop>
 
-#include "app/evolution_worker.h"
+#include "workbench/evolution_worker.h"
 
 namespace leggen::ui {
 

@@ -1,4 +1,4 @@
-#include "app/robot_document.h"
+#include "workbench/robot_document.h"
 
 #include <QFileInfo>
 #include <QUndoCommand>

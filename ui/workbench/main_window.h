@@ -10,8 +10,8 @@
 #include <optional>
 #include <utility>
 
-#include "app/evolution_controller.h"
-#include "app/robot_document.h"
+#include "workbench/evolution_controller.h"
+#include "workbench/robot_document.h"
 
 class QAction;
 class QLabel;

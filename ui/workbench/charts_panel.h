@@ -11,7 +11,7 @@
 #include <optional>
 #include <vector>
 
-#include "app/evolution_types.h"
+#include "workbench/evolution_types.h"
 
 class QChart;
 class QChartView;

@@ -7,7 +7,7 @@
 #include <QObject>
 #include <QThread>
 
-#include "app/evolution_types.h"
+#include "workbench/evolution_types.h"
 
 namespace leggen::ui {
 

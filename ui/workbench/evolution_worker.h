@@ -8,7 +8,7 @@
 #include <condition_variable>
 #include <mutex>
 
-#include "app/evolution_types.h"
+#include "workbench/evolution_types.h"
 #include "leggen/evaluator.h"
 
 namespace leggen::ui {

@@ -1,4 +1,4 @@
-#include "app/evolution_panel.h"
+#include "workbench/evolution_panel.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -18,7 +18,7 @@
 
 #include <memory>
 
-#include "app/form_panel.h"
+#include "workbench/form_panel.h"
 #include "leggen/error.h"
 
 namespace leggen::ui {

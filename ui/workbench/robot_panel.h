@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-#include "app/robot_document.h"
+#include "workbench/robot_document.h"
 
 class QComboBox;
 class QDoubleSpinBox;

@@ -1,4 +1,4 @@
-#include "app/robot_presets.h"
+#include "workbench/robot_presets.h"
 
 #include <QCoreApplication>
 #include <QDir>

@@ -1,4 +1,4 @@
-#include "app/charts_panel.h"
+#include "workbench/charts_panel.h"
 
 #include <QCursor>
 #include <QFileInfo>

@@ -1,4 +1,4 @@
-#include "app/runs_panel.h"
+#include "workbench/runs_panel.h"
 
 #include <QDir>
 #include <QFileInfo>

@@ -1,4 +1,4 @@
-#include "app/evolution_worker.h"
+#include "workbench/evolution_worker.h"
 
 #include <filesystem>
 

@@ -1,4 +1,4 @@
-#include "app/main_window.h"
+#include "workbench/main_window.h"
 
 #include <QAction>
 #include <QApplication>
@@ -28,11 +28,11 @@
 
 #include <cmath>
 
-#include "app/charts_panel.h"
-#include "app/evolution_panel.h"
-#include "app/robot_panel.h"
-#include "app/robot_presets.h"
-#include "app/runs_panel.h"
+#include "workbench/charts_panel.h"
+#include "workbench/evolution_panel.h"
+#include "workbench/robot_panel.h"
+#include "workbench/robot_presets.h"
+#include "workbench/runs_panel.h"
 #include "leggen/batch_report.h"
 #include "leggen/champion_file.h"
 #include "charts/chart_export.h"

@@ -1,4 +1,4 @@
-#include "app/form_panel.h"
+#include "workbench/form_panel.h"
 
 #include <QComboBox>
 #include <QFormLayout>

@@ -1,4 +1,4 @@
-#include "app/robot_panel.h"
+#include "workbench/robot_panel.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -15,8 +15,8 @@
 
 #include <memory>
 
-#include "app/form_panel.h"
-#include "app/robot_presets.h"
+#include "workbench/form_panel.h"
+#include "workbench/robot_presets.h"
 
 namespace leggen::ui {
 namespace {
