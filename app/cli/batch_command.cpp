@@ -78,7 +78,7 @@ int batchCommand(const Args& rawArgs) {
     if (!skipped || !error.empty())
       display.note(error.empty() ? name + ": done (" + run.dir + ")" : name + ": FAILED: " + error);
   };
-  const int failed = runBatch(set, plan, dir, [&](const WalkSetupData& setup) {
+  const int failed = runBatch(set, plan, dir, [&](const WalkSetup& setup) {
     return std::unique_ptr<Evaluator>(new ProcessPoolEvaluator(setup, workerArgv(), workers));
   }, progress);
   display.finish();

@@ -31,7 +31,7 @@ double wallSeconds() {
 }
 
 // Walks per second (wall) of `genomes` walked by `workers` worker processes.
-double poolThroughput(const WalkSetupData& setup, const std::vector<std::vector<double>>& genomes,
+double poolThroughput(const WalkSetup& setup, const std::vector<std::vector<double>>& genomes,
                       int workers) {
   ProcessPoolEvaluator pool(setup, workerArgv(), workers);
   const double start = wallSeconds();
@@ -43,7 +43,7 @@ double poolThroughput(const WalkSetupData& setup, const std::vector<std::vector<
 // `workers` worker processes, in a scratch folder that is removed afterwards, against its
 // bare-physics limit: the nominal budget × the bare ODE time of one complete walk ÷ workers. The
 // complete walk is the champion's, replayed by the bare loop for the whole walk time.
-nlohmann::ordered_json fullRunFigure(const WalkSetupData& setup, const RobotModel& robot, int workers) {
+nlohmann::ordered_json fullRunFigure(const WalkSetup& setup, const RobotModel& robot, int workers) {
   char scratch[] = "/tmp/leggen-bench-XXXXXX";
   if (!::mkdtemp(scratch)) throw std::runtime_error("cannot make a scratch folder in /tmp");
   const std::filesystem::path dir = std::filesystem::path(scratch) / "run";
@@ -142,7 +142,7 @@ int benchCommand(const Args& rawArgs) {
       // The paper's pattern: walk for the quadrupeds' ellipse, trot otherwise (docs/method.md).
       const GaitPattern pattern = method == GaitMethod::Ellipse && robot.legCount() == 4
                                       ? GaitPattern::Walk : GaitPattern::Trot;
-      WalkSetupData setup{robot.spec(), robotPath, params, method, pattern};
+      WalkSetup setup{robot.spec(), robotPath, params, method, pattern};
       const GenomeLayout layout = genomeLayout(method, pattern, robot, setup.params);
       std::vector<std::vector<double>> genomes;
       Rng rng(1);

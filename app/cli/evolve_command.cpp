@@ -88,7 +88,7 @@ int evolveCommand(const Args& rawArgs) {
   }
   const ParsedArgs args = parser.parse(rawArgs);
   if (!args.has("out")) throw InputError("--out: required (the run folder to create)");
-  WalkSetup setup = loadWalkSetup(args);
+  WalkFromFlags setup = loadWalkFromFlags(args);
   if (args.has("optimizer")) {
     const auto kind = parseOptimizerKind(args.value("optimizer"));
     if (!kind) throw InputError("--optimizer: must be ga or cmaes, got '" + args.value("optimizer") + "'");

@@ -19,7 +19,7 @@ int genomeCommand(const Args& rawArgs) {
     return 0;
   }
   const ParsedArgs args = parser.parse(rawArgs);
-  const WalkSetup setup = loadWalkSetup(args);
+  const WalkFromFlags setup = loadWalkFromFlags(args);
   const GenomeLayout layout = genomeLayout(setup.method, setup.pattern, setup.robot, setup.params);
   if (args.has("json")) {
     nlohmann::ordered_json out = nlohmann::ordered_json::array();

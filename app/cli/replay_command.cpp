@@ -105,7 +105,7 @@ int replayCommand(const Args& rawArgs) {
     champion.genes = genesInLayout(
         genome, genomeLayout(genome.method, genome.pattern, robot, champion.setup.params), file);
   }
-  const WalkSetupData& setup = champion.setup;
+  const WalkSetup& setup = champion.setup;
   const RobotModel model = buildRobotModel(setup.robot, setup.robotSource);
   const double rate = args.number("rate", 0.0);
   if (args.has("rate") && !(rate > 0.0)) throw InputError("--rate: must be > 0 Hz, got " + args.value("rate"));

@@ -29,9 +29,9 @@ void addWalkOptions(ArgParser& p) {
   p.option("walk-time", "S", "Walk time in seconds (same as --set walk.time=S).");
 }
 
-WalkSetup loadWalkSetup(const ParsedArgs& args) {
+WalkFromFlags loadWalkFromFlags(const ParsedArgs& args) {
   if (!args.has("robot")) throw InputError("--robot: required (a robot file, e.g. robots/tetra_l3j.json)");
-  WalkSetup setup{args.value("robot"), loadRobot(args.value("robot")), "built-in defaults",
+  WalkFromFlags setup{args.value("robot"), loadRobot(args.value("robot")), "built-in defaults",
                   defaultParams()};
   if (args.has("params")) {
     setup.paramsSource = args.value("params");

@@ -14,7 +14,9 @@
 
 namespace leggen::cli {
 
-struct WalkSetup {
+/// A walk's inputs as the command line gave them: the robot built, the parameters with their
+/// overrides applied, and where each came from.
+struct WalkFromFlags {
   std::string robotPath;
   RobotModel robot;
   std::string paramsSource;  ///< the file, or "built-in defaults"
@@ -30,6 +32,6 @@ nlohmann::ordered_json walkFiguresJson(const WalkResult& result);
 /// Adds --robot, --params, --method, --pattern, --set and --walk-time to `parser`.
 void addWalkOptions(ArgParser& parser);
 /// Loads and checks them. @throws InputError (every message names its file or flag).
-WalkSetup loadWalkSetup(const ParsedArgs& args);
+WalkFromFlags loadWalkFromFlags(const ParsedArgs& args);
 
 }  // namespace leggen::cli

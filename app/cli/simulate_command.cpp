@@ -51,7 +51,7 @@ int simulateCommand(const Args& rawArgs) {
   const ParsedArgs args = parser.parse(rawArgs);
   if (args.has("genome") == args.has("random-genome"))
     throw InputError("leggen-cli simulate: give exactly one of --genome FILE or --random-genome");
-  WalkSetup setup = loadWalkSetup(args);
+  WalkFromFlags setup = loadWalkFromFlags(args);
 
   // The genome: from a file (whose method and pattern win unless the flags contradict them), or
   // drawn at random.

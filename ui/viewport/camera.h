@@ -36,7 +36,6 @@ class OrbitCamera {
   float yaw() const { return m_yaw; }      ///< deg
   float pitch() const { return m_pitch; }  ///< deg
   float distance() const { return m_distance; }  ///< m
-  float fieldOfView() const { return m_fovY; }   ///< vertical, deg
   void setFieldOfView(float deg) { m_fovY = deg; }
   /// Sets the view direction and distance (pitch and distance clamped to their ranges).
   void setView(float yawDeg, float pitchDeg, float distance);

@@ -15,7 +15,7 @@ namespace leggen::ui {
 
 /// What to replay: everything a walk needs, and (if known) the figures it was recorded with.
 struct ReplayRequest {
-  WalkSetupData setup;
+  WalkSetup setup;
   std::vector<double> genes;          ///< in genome-layout order
   std::optional<WalkResult> recorded; ///< figures from the run (champion.json, individuals.csv)
   std::string label;                  ///< e.g. "champion (generation 60, individual 42)"

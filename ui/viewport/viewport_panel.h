@@ -47,8 +47,6 @@ class ViewportPanel : public QWidget {
   /// Re-walks `request` and plays it from the start (replay mode). A request made while one is
   /// being walked replaces any waiting one; the newest wins.
   void startReplay(ReplayRequest request);
-  /// Whether a replay is being walked now.
-  bool replayPending() const { return m_watcher.isRunning() || m_next.has_value(); }
   /// Blocks until no replay is being walked (tests).
   void waitForReplay();
   /// The replay on screen, if any, and what it is.

@@ -80,7 +80,7 @@ struct EvolutionWorker::RunReporter {
 // thread) rather than when the next walk finishes: a 60 s hexapod walk takes about a second.
 class EvolutionWorker::StoppablePool final : public Evaluator {
  public:
-  StoppablePool(EvolutionWorker* worker, const WalkSetupData& setup, const QString& program, int workers)
+  StoppablePool(EvolutionWorker* worker, const WalkSetup& setup, const QString& program, int workers)
       : m_worker(worker), m_pool(setup, workerCommand(program), std::max(1, workers)) {
     m_pool.setInterruptHandler([worker] {
       if (worker->m_stopRequested) throw StopRequested{};
@@ -199,7 +199,7 @@ void EvolutionWorker::runBatch(const BatchRequest& request) {
     };
     // onRunStart replaces progress.run before each run starts; runBatch reads it afterwards.
     try {
-      status.failed = leggen::runBatch(set, plan, dir, [&](const WalkSetupData& setup) {
+      status.failed = leggen::runBatch(set, plan, dir, [&](const WalkSetup& setup) {
         return std::unique_ptr<Evaluator>(new StoppablePool(this, setup, request.workerProgram, request.workers));
       }, progress);
     } catch (const StopRequested&) {

@@ -797,7 +797,7 @@ bool MainWindow::exportBestGait(const QString& genomePath) {
   try {
     if (m_chartsDir.isEmpty()) throw InputError("no run yet: start one (F5) or open a run folder");
     const ReplayRequest best = championReplay(QDir(m_chartsDir).filePath(run_files::kChampion).toStdString());
-    const WalkSetupData& setup = best.setup;
+    const WalkSetup& setup = best.setup;
     const RobotModel model = buildRobotModel(setup.robot, setup.robotSource);
     // The trajectory first (a re-walk, every control period), then both files, each atomically.
     TrajectoryRecorder trajectory(model, 0.0);

@@ -38,7 +38,7 @@ std::optional<RunFolderInfo> runFolderInfo(const QString& dir, QString* error = 
 }
 
 void describeRun(QTreeWidgetItem* item, const RunFolderInfo& info, const QString& dir, const QString& name) {
-  const WalkSetupData& setup = info.config.setup;
+  const WalkSetup& setup = info.config.setup;
   item->setText(0, QStringLiteral("%1\n  %2 · %3 %4 · %5 · seed %6 · %7")
                        .arg(name, QString::fromStdString(setup.robot.name),
                             QString::fromStdString(toString(setup.method)),

@@ -37,7 +37,7 @@ struct BatchProgress {
 };
 
 /// Makes the evaluator for one run's setup (worker processes in the CLI, serial in tests).
-using EvaluatorFactory = std::function<std::unique_ptr<Evaluator>(const WalkSetupData&)>;
+using EvaluatorFactory = std::function<std::unique_ptr<Evaluator>(const WalkSetup&)>;
 
 /// Runs (or continues) every run of the plan. Writes DIR/batch.json first. Returns the number of
 /// runs that failed.

@@ -13,7 +13,7 @@
 namespace leggen {
 
 struct ChampionFile {
-  WalkSetupData setup;
+  WalkSetup setup;
   std::vector<double> genes;  ///< in genome-layout order
   WalkResult figures;         ///< what the recorded walk gave
   int generation = 0;

@@ -23,7 +23,7 @@
 namespace leggen {
 
 /// What every walk of a run shares.
-struct WalkSetupData {
+struct WalkSetup {
   RobotSpec robot;
   std::string robotSource;  ///< for messages
   Params params;
@@ -50,13 +50,13 @@ class Evaluator {
 class SerialEvaluator final : public Evaluator {
  public:
   /// @throws InputError if the setup is invalid.
-  explicit SerialEvaluator(const WalkSetupData& setup);
+  explicit SerialEvaluator(const WalkSetup& setup);
   std::vector<WalkResult> evaluate(const std::vector<std::vector<double>>& genomes,
                                    const WalkProgress& progress = {}) override;
   int parallelism() const override { return 1; }
 
  private:
-  WalkSetupData m_setup;
+  WalkSetup m_setup;
   RobotModel m_model;
 };
 
@@ -64,7 +64,7 @@ class ProcessPoolEvaluator final : public Evaluator {
  public:
   /// Starts `workers` (>= 1) processes running `command` (argv, e.g. {"/path/leggen-cli",
   /// "worker"}) and sends each the setup. @throws std::runtime_error if a process cannot start.
-  ProcessPoolEvaluator(const WalkSetupData& setup, std::vector<std::string> command, int workers);
+  ProcessPoolEvaluator(const WalkSetup& setup, std::vector<std::string> command, int workers);
   ~ProcessPoolEvaluator() override;
   ProcessPoolEvaluator(const ProcessPoolEvaluator&) = delete;
   ProcessPoolEvaluator& operator=(const ProcessPoolEvaluator&) = delete;

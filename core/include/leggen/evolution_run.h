@@ -119,6 +119,6 @@ class EvolutionRun {
 
 /// Individuals per generation of a run of `setup`: the GA's population, or CMA-ES's lambda for
 /// the setup's genome (populationSize). @throws InputError on a bad robot or gait combination.
-int generationSize(const WalkSetupData& setup);
+int generationSize(const WalkSetup& setup);
 
 }  // namespace leggen

@@ -36,7 +36,7 @@ std::vector<double> referenceTimeSteps(const VerifyParams& verify);
 /// the result does not depend on it) and picks the median. For an even count the lower of the
 /// two middle distances is the median. Precondition: `timeSteps` is not empty.
 /// @throws InputError on a bad genome.
-ReferenceCheck checkAtReference(const WalkSetupData& setup, std::span<const double> genes,
+ReferenceCheck checkAtReference(const WalkSetup& setup, std::span<const double> genes,
                                 const std::vector<double>& timeSteps, int threads = 2);
 
 /// Whether `check` walked exactly at `timeSteps`.

@@ -30,7 +30,7 @@ inline constexpr const char* kCheckpoint = "checkpoint.json";
 
 /// A run's inputs (config.json).
 struct RunConfig {
-  WalkSetupData setup;
+  WalkSetup setup;
   std::uint64_t seed = 1;
 };
 

@@ -93,7 +93,7 @@ std::unique_ptr<EvolutionRun> EvolutionRun::open(const std::string& dir) {
   return run;
 }
 
-int generationSize(const WalkSetupData& setup) {
+int generationSize(const WalkSetup& setup) {
   const RobotModel model = buildRobotModel(setup.robot, setup.robotSource);
   return populationSize(setup.params.optimizer,
                         genomeLayout(setup.method, setup.pattern, model, setup.params).size());

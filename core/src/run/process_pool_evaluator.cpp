@@ -68,7 +68,7 @@ std::string describeExit(pid_t pid) {
 
 }  // namespace
 
-ProcessPoolEvaluator::ProcessPoolEvaluator(const WalkSetupData& setup,
+ProcessPoolEvaluator::ProcessPoolEvaluator(const WalkSetup& setup,
                                            std::vector<std::string> command, int workers)
     : m_setupLine(run::encodeSetup(setup)), m_command(std::move(command)),
       m_failureFitness(setup.params.walk.failureFitness) {
@@ -226,10 +226,10 @@ std::vector<WalkResult> ProcessPoolEvaluator::evaluate(
 int runWorkerLoop(int inFd, int outFd) {
   std::string pending, line;
   if (!readLine(inFd, pending, line)) return 2;
-  std::unique_ptr<WalkSetupData> setup;
+  std::unique_ptr<WalkSetup> setup;
   std::unique_ptr<RobotModel> model;
   try {
-    setup = std::make_unique<WalkSetupData>(run::decodeSetup(line));
+    setup = std::make_unique<WalkSetup>(run::decodeSetup(line));
     model = std::make_unique<RobotModel>(buildRobotModel(setup->robot, setup->robotSource));
   } catch (const std::exception& e) {
     io::Json reply;

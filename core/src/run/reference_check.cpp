@@ -27,7 +27,7 @@ std::vector<double> referenceTimeSteps(const VerifyParams& verify) {
   return steps;
 }
 
-ReferenceCheck checkAtReference(const WalkSetupData& setup, std::span<const double> genes,
+ReferenceCheck checkAtReference(const WalkSetup& setup, std::span<const double> genes,
                                 const std::vector<double>& timeSteps, int threads) {
   const RobotModel model = buildRobotModel(setup.robot, setup.robotSource);
   ReferenceCheck check;

@@ -2,7 +2,7 @@
 
 namespace leggen {
 
-SerialEvaluator::SerialEvaluator(const WalkSetupData& setup)
+SerialEvaluator::SerialEvaluator(const WalkSetup& setup)
     : m_setup(setup), m_model(buildRobotModel(setup.robot, setup.robotSource)) {
   checkParams(m_setup.params, m_setup.robotSource);
 }

@@ -9,7 +9,7 @@ namespace leggen::run {
 
 using io::Json;
 
-std::string encodeSetup(const WalkSetupData& setup) {
+std::string encodeSetup(const WalkSetup& setup) {
   Json j;
   j["robot"] = Json::parse(robotToJsonText(setup.robot));
   j["robot_source"] = setup.robotSource;
@@ -19,9 +19,9 @@ std::string encodeSetup(const WalkSetupData& setup) {
   return j.dump() + "\n";
 }
 
-WalkSetupData decodeSetup(const std::string& line) {
+WalkSetup decodeSetup(const std::string& line) {
   const Json j = io::parseJson(line, "worker setup");
-  WalkSetupData setup;
+  WalkSetup setup;
   setup.robotSource = j.value("robot_source", std::string("worker setup"));
   setup.robot = parseRobot(j.at("robot").dump(), setup.robotSource).spec();
   setup.params = parseParams(j.at("params").dump(), setup.robotSource + " (parameters)");

@@ -15,9 +15,9 @@
 
 namespace leggen::run {
 
-std::string encodeSetup(const WalkSetupData& setup);
+std::string encodeSetup(const WalkSetup& setup);
 /// @throws InputError if the setup is malformed or invalid.
-WalkSetupData decodeSetup(const std::string& line);
+WalkSetup decodeSetup(const std::string& line);
 
 std::string encodeJob(const std::vector<double>& genes);
 std::vector<double> decodeJob(const std::string& line);

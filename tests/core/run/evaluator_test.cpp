@@ -12,8 +12,8 @@
 namespace leggen {
 namespace {
 
-WalkSetupData tinySetup(const char* robot) {
-  WalkSetupData setup;
+WalkSetup tinySetup(const char* robot) {
+  WalkSetup setup;
   setup.robotSource = testing::repoPath(std::string("robots/") + robot + ".json");
   setup.robot = loadRobot(setup.robotSource).spec();
   setup.params = defaultParams();
@@ -21,7 +21,7 @@ WalkSetupData tinySetup(const char* robot) {
   return setup;
 }
 
-std::vector<std::vector<double>> genomes(const WalkSetupData& setup, int count) {
+std::vector<std::vector<double>> genomes(const WalkSetup& setup, int count) {
   const RobotModel m = buildRobotModel(setup.robot, setup.robotSource);
   const GenomeLayout layout = genomeLayout(setup.method, setup.pattern, m, setup.params);
   Rng rng(2024);
@@ -46,7 +46,7 @@ void expectSameResults(const std::vector<WalkResult>& a, const std::vector<WalkR
 
 // Results do not depend on where the walks run: in this process, in one worker, in three.
 TEST(EvaluatorTest, WorkerProcessesGiveBitIdenticalResults) {
-  const WalkSetupData setup = tinySetup("hexa_l2j");
+  const WalkSetup setup = tinySetup("hexa_l2j");
   const auto batch = genomes(setup, 7);
   SerialEvaluator serial(setup);
   const auto here = serial.evaluate(batch);
@@ -76,7 +76,7 @@ TEST(EvaluatorTest, WorkerProcessesGiveBitIdenticalResults) {
 // A worker that dies costs one walk: that walk is scored as crashed, with the failure fitness
 // and the reason; the worker is restarted and every other walk is as it would have been.
 TEST(EvaluatorTest, DeadWorkerCostsOneWalkAndIsRestarted) {
-  const WalkSetupData setup = tinySetup("tetra_l2j");
+  const WalkSetup setup = tinySetup("tetra_l2j");
   const auto batch = genomes(setup, 5);
   SerialEvaluator serial(setup);
   const auto expected = serial.evaluate(batch);
@@ -104,7 +104,7 @@ TEST(EvaluatorTest, DeadWorkerCostsOneWalkAndIsRestarted) {
 // nothing. Called from another thread, while the walks run.
 TEST(EvaluatorTest, InterruptCallsTheHandlerWithoutWaitingForAWalk) {
   struct Abandon {};
-  const WalkSetupData setup = tinySetup("hexa_l3j");
+  const WalkSetup setup = tinySetup("hexa_l3j");
   const auto batch = genomes(setup, 4);
   {
     ProcessPoolEvaluator pool(setup, kWorker, 2);
@@ -133,7 +133,7 @@ TEST(EvaluatorTest, InterruptCallsTheHandlerWithoutWaitingForAWalk) {
 }
 
 TEST(EvaluatorTest, WorkerThatCannotStartIsReported) {
-  const WalkSetupData setup = tinySetup("tetra_l2j");
+  const WalkSetup setup = tinySetup("tetra_l2j");
   EXPECT_THROW(ProcessPoolEvaluator(setup, {"/nonexistent/leggen-cli", "worker"}, 1), std::runtime_error);
 }
 

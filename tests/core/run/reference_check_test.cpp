@@ -19,8 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-WalkSetupData tetraSetup(double walkTime) {
-  WalkSetupData s;
+WalkSetup tetraSetup(double walkTime) {
+  WalkSetup s;
   s.robotSource = testing::repoPath("robots/tetra_l2j.json");
   s.robot = loadRobot(s.robotSource).spec();
   s.params = defaultParams();
@@ -30,7 +30,7 @@ WalkSetupData tetraSetup(double walkTime) {
   return s;
 }
 
-std::vector<double> randomGenes(const WalkSetupData& s, std::uint64_t seed) {
+std::vector<double> randomGenes(const WalkSetup& s, std::uint64_t seed) {
   const RobotModel m = buildRobotModel(s.robot, s.robotSource);
   Rng rng(seed);
   return randomGenome(genomeLayout(s.method, s.pattern, m, s.params), rng);
@@ -45,7 +45,7 @@ TEST(ReferenceCheckTest, StepsHalveFromTheCoarsest) {
 // second way to the same numbers), the median is the middle distance, and the threads change
 // nothing.
 TEST(ReferenceCheckTest, WalksAtEveryStepAndKeepsTheMedianDistance) {
-  const WalkSetupData setup = tetraSetup(3.0);
+  const WalkSetup setup = tetraSetup(3.0);
   const RobotModel m = buildRobotModel(setup.robot, setup.robotSource);
   const std::vector<double> genes = randomGenes(setup, 4);
   const std::vector<double> steps = {0.005, 0.0025, 0.00125};
