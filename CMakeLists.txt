@@ -3,6 +3,7 @@ project(LegGenWorkbench VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Evolving stable gaits for simulated legged robots")
 
 option(LEG_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LEG_BUILD_UI "Build the workbench window and the Qt part of the command line (figures, videos)" ON)
 option(LEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -23,15 +24,21 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Svg Test OpenGL OpenGLWidgets Concurrent)
-qt_standard_project_setup()
+if(LEG_BUILD_UI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Svg Test OpenGL OpenGLWidgets Concurrent)
+  qt_standard_project_setup()
+endif()
 
 add_subdirectory(core)
-add_subdirectory(ui)
+if(LEG_BUILD_UI)
+  add_subdirectory(ui)
+endif()
 add_subdirectory(app)
 
-# The workbench window's throughput against headless (docs/benchmark.md).
-add_subdirectory(bench/workbench)
+if(LEG_BUILD_UI)
+  # The workbench window's throughput against headless (docs/benchmark.md).
+  add_subdirectory(bench/workbench)
+endif()
 
 # The MuJoCo yardstick of the benchmark (docs/benchmark.md), only where MuJoCo is installed
 # (Debian: libmujoco-dev, not in scripts/packages.txt; without it everything else builds as before).

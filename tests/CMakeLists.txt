@@ -17,14 +17,17 @@ function(leg_add_test name)
                                              ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     LEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    LEG_CLI_PATH="$<TARGET_FILE:leggen-cli>")
+    LEG_CLI_PATH="$<TARGET_FILE:leggen-cli>"
+    LEG_HAS_UI=$<BOOL:${LEG_BUILD_UI}>)
   leg_set_warnings(${name})
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(core)
 add_subdirectory(app)
-add_subdirectory(ui)
+if(LEG_BUILD_UI)
+  add_subdirectory(ui)
+endif()
 # The MuJoCo yardstick's model (bench/mujoco), only where MuJoCo was found.
 if(TARGET leggen_mujoco_bench)
   add_subdirectory(bench)

@@ -20,9 +20,6 @@ add_library(leggen_ui_viewport STATIC
   viewport/readout.cpp
   viewport/replay_bar.cpp
   viewport/replay_player.cpp
-  viewport/replay_recording.cpp
-  viewport/replay_source.cpp
-  viewport/scene_frame.cpp
   viewport/scene_renderer.cpp
   viewport/video_export.cpp
   viewport/viewport_panel.cpp

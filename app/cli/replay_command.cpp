@@ -1,63 +1,20 @@
-#include <QGuiApplication>
-#include <QStandardPaths>
-
-#include <unistd.h>
-
+#include <algorithm>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/qt_part.h"
 #include "cli/setup.h"
 #include "leggen/champion_file.h"
 #include "leggen/error.h"
 #include "leggen/genome_file.h"
 #include "leggen/trajectory.h"
-#include "viewport/replay_recording.h"
-#include "viewport/video_export.h"
+#include "leggen/replay/replay_recording.h"
 
 namespace leggen::cli {
-namespace {
-
-// OpenGL needs a display. Without one, the command runs itself again under a private virtual X
-// server (xvfb-run -a picks a free display number), which exits with the command's status.
-// Returns only if that is not needed or not possible (then `problem` says why).
-void runUnderXvfbIfHeadless(const Args& rawArgs, std::string* problem) {
-  const bool display = !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
-  const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
-  if (display || (!platform.isEmpty() && platform != "xcb")) return;
-  if (qEnvironmentVariableIsSet("LEGGEN_UNDER_XVFB")) {
-    *problem = "--video: the virtual X server started no display";
-    return;
-  }
-  const QString xvfbRun = QStandardPaths::findExecutable("xvfb-run");
-  if (xvfbRun.isEmpty()) {
-    *problem = "--video needs OpenGL, and there is no display (DISPLAY is not set) and no xvfb-run to "
-               "start a virtual one (apt-get install xvfb xauth)";
-    return;
-  }
-  std::error_code ec;
-  const std::string self = std::filesystem::read_symlink("/proc/self/exe", ec).string();
-  if (ec) {
-    *problem = "--video: cannot find this program's path to run it under xvfb-run: " + ec.message();
-    return;
-  }
-  std::vector<std::string> argv{xvfbRun.toStdString(), "-a", "-s", "-screen 0 640x480x24", self, "replay"};
-  argv.insert(argv.end(), rawArgs.begin(), rawArgs.end());
-  std::vector<char*> cargv;
-  for (std::string& a : argv) cargv.push_back(a.data());
-  cargv.push_back(nullptr);
-  std::fflush(stdout);
-  setenv("LEGGEN_UNDER_XVFB", "1", 1);
-  execv(cargv[0], cargv.data());
-  *problem = "--video: cannot run " + argv[0];
-}
-
-}  // namespace
 
 int replayCommand(const Args& rawArgs) {
   ArgParser parser("replay", "FILE.json [--csv OUT [--rate HZ]] [--video OUT [--size WxH] [--fps N]] [--json]",
@@ -111,46 +68,35 @@ int replayCommand(const Args& rawArgs) {
   if (args.has("rate") && !(rate > 0.0)) throw InputError("--rate: must be > 0 Hz, got " + args.value("rate"));
   TrajectoryRecorder trajectory(model, rate);
 
-  // A video: check its settings before walking or rendering anything, then find a display.
+  // A video: drawn by leggen-render (it runs this command itself). Its settings are checked
+  // before anything is walked or rendered, then a display is found.
   const bool video = args.has("video");
-  ui::VideoSettings videoSettings;
-  std::unique_ptr<QGuiApplication> app;
+  VideoRequest videoRequest;
   if (video) {
-    videoSettings.output = QString::fromStdString(args.value("video"));
-    if (const QString p = ui::parseVideoSize(QString::fromStdString(args.value("size", "1280x720")), &videoSettings.size);
-        !p.isEmpty())
-      throw InputError(p.toStdString());
-    videoSettings.fps = args.number("fps", 30.0);
-    videoSettings.start = args.number("start", 0.0);
-    videoSettings.end = args.number("end", -1.0);
-    if (const QString p = ui::checkVideoSettings(videoSettings, setup.params.walk.time); !p.isEmpty())
-      throw InputError(p.toStdString());
-    std::string problem;
-    runUnderXvfbIfHeadless(rawArgs, &problem);
-    if (!problem.empty()) throw std::runtime_error(problem);
-    static int argc = 1;
-    static char name[] = "leggen-cli";
-    static char* argv[] = {name, nullptr};
-    app = std::make_unique<QGuiApplication>(argc, argv);
-    videoSettings.camera.setPreset(ui::OrbitCamera::Preset::ThreeQuarter,
-                                   QVector3D(0.0f, static_cast<float>(0.6 * model.standingHeight()), 0.0f),
-                                   static_cast<float>(std::max(0.8, setup.robot.body.size[0] + 1.0)));
+    if (!qtPart().renderVideo) execRenderProgram("replay", rawArgs, "--video");
+    videoRequest.output = args.value("video");
+    videoRequest.size = args.value("size", "1280x720");
+    videoRequest.fps = args.number("fps", 30.0);
+    videoRequest.start = args.number("start", 0.0);
+    videoRequest.end = args.number("end", -1.0);
+    videoRequest.cameraHeight = 0.6 * model.standingHeight();
+    videoRequest.cameraDistance = std::max(0.8, setup.robot.body.size[0] + 1.0);
+    if (const std::string p = qtPart().checkVideo(videoRequest, setup.params.walk.time); !p.empty())
+      throw InputError(p);
+    qtPart().prepareVideo(rawArgs);
   }
 
-  ui::ReplayRequest request;
+  ReplayRequest request;
   request.setup = setup;
   request.genes = champion.genes;
   if (recorded) request.recorded = champion.figures;
   std::function<void(const WalkSample&)> onSample;
   if (args.has("csv")) onSample = [&](const WalkSample& s) { trajectory.record(s); };
-  const ui::ReplayRecording replay = ui::recordReplay(request, onSample);
+  const ReplayRecording replay = recordReplay(request, onSample);
   const WalkResult& r = replay.result;
   if (args.has("csv")) trajectory.save(args.value("csv"));
-  ui::VideoResult videoResult;
-  if (video) {
-    const std::string label = recorded ? "champion of " + file : file;
-    videoResult = ui::exportVideo(replay, QString::fromStdString(label), videoSettings);
-  }
+  VideoOutcome videoResult;
+  if (video) videoResult = qtPart().renderVideo(replay, recorded ? "champion of " + file : file, videoRequest);
 
   const WalkResult& want = champion.figures;
   const bool same = r.distance == want.distance && r.instability == want.instability &&
@@ -160,7 +106,7 @@ int replayCommand(const Args& rawArgs) {
     nlohmann::ordered_json out = walkFiguresJson(r);
     if (recorded) out["matches_recorded"] = same;
     if (video) {
-      out["video"] = videoResult.written.toStdString();
+      out["video"] = videoResult.written;
       out["video_frames"] = videoResult.frames;
       out["video_encoded"] = videoResult.encoded;
     }
@@ -180,9 +126,9 @@ int replayCommand(const Args& rawArgs) {
                   want.instability, want.contacts);
     if (args.has("csv")) std::printf("trajectory: %s (%zu rows)\n", args.value("csv").c_str(), trajectory.rows());
     if (video)
-      std::printf("video: %s (%d frames, %dx%d at %g frames/s%s%s)\n", videoResult.written.toStdString().c_str(),
-                  videoResult.frames, videoSettings.size.width(), videoSettings.size.height(), videoSettings.fps,
-                  videoResult.note.isEmpty() ? "" : "; ", videoResult.note.toStdString().c_str());
+      std::printf("video: %s (%d frames, %dx%d at %g frames/s%s%s)\n", videoResult.written.c_str(),
+                  videoResult.frames, videoResult.width, videoResult.height, videoRequest.fps,
+                  videoResult.note.empty() ? "" : "; ", videoResult.note.c_str());
   }
   return recorded && !same ? 1 : 0;
 }

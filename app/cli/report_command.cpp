@@ -1,96 +1,33 @@
-#include <QApplication>
-#include <QDir>
-#include <QString>
-
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <map>
 
-#include "charts/box_plot_chart.h"
-#include "charts/chart_export.h"
-#include "charts/fitness_chart.h"
-#include "charts/reference_chart.h"
-#include "charts/scatter_chart.h"
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/qt_part.h"
 #include "leggen/atomic_file.h"
 #include "leggen/batch_report.h"
 #include "leggen/error.h"
-#include "leggen/run_folder.h"
 
 namespace leggen::cli {
 namespace {
 
 namespace fs = std::filesystem;
 
-// The offscreen platform announces what it cannot do (size hints, a runtime folder); those
-// notices mean nothing for figures written to files, so they are dropped. Others pass through.
-void quietOffscreenNotices(QtMsgType type, const QMessageLogContext& context, const QString& message) {
-  if (message.contains("propagateSizeHints") || message.startsWith("QStandardPaths: XDG_RUNTIME_DIR"))
+// The figures, drawn here in leggen-render, or by leggen-render for leggen-cli.
+void writeFigures(const BatchReport& report, const std::string& dir) {
+  const std::string figuresDir = (fs::path(dir) / "figures").string();
+  if (qtPart().drawReportFigures) {
+    const std::vector<std::string> written = qtPart().drawReportFigures(report, figuresDir);
+    std::printf("%s: %zu figures (PNG and SVG)\n", figuresDir.c_str(), written.size());
     return;
-  std::fprintf(stderr, "%s\n", qPrintable(qFormatLogMessage(type, context, message)));
-}
-
-// Every walk of a run folder as (D, G, generation), and the champion's point.
-std::vector<ui::WalkPoint> walksOf(const RunRecord& run) {
-  std::vector<ui::WalkPoint> points;
-  for (const WalkRow& row : readWalkLog(run.dir))
-    points.push_back({row.walk.distance, row.walk.instability, row.generation});
-  return points;
-}
-
-class FigureWriter {
- public:
-  explicit FigureWriter(const std::string& dir) : m_dir(dir) { fs::create_directories(dir); }
-  void write(QChart* chart, const std::string& name) {
-    const QString base = QString::fromStdString((fs::path(m_dir) / name).string());
-    ui::exportChart(chart, ui::defaultFigureSize(), base + ".png", base + ".svg");
-    m_written.push_back(name);
   }
-  const std::vector<std::string>& written() const { return m_written; }
-
- private:
-  std::string m_dir;
-  std::vector<std::string> m_written;
-};
-
-void drawFigures(const BatchReport& report, FigureWriter& out) {
-  // F of every experiment, and per robot.
-  std::map<std::string, std::vector<ui::BoxSummary>> byRobot;
-  for (const ExperimentRecord& e : report.experiments) {
-    if (e.runs.empty()) continue;
-    ui::BoxSummary b = ui::fitnessBox(e);
-    b.name = QString::fromStdString(e.label + " " + e.method);
-    byRobot[e.robot].push_back(b);
-  }
-  if (byRobot.empty()) return;
-  out.write(ui::createFitnessBoxPlotChart(report.experiments, "F per experiment"), "fitness_by_experiment");
-  for (const auto& [robot, boxes] : byRobot)
-    out.write(ui::createBoxPlotChart(boxes, "fitness F of the champions", QString::fromStdString("F of " + robot), "experiment"),
-              "fitness_" + robot);
-  // Per experiment: best and mean F per generation over the seeds, and the first run alone with
-  // the instability-distance scatter of all its walks.
-  for (const ExperimentRecord& e : report.experiments) {
-    if (e.runs.empty()) continue;
-    const QString name = QString::fromStdString(e.label + ": " + e.robot + ", " + e.method + " " + e.pattern);
-    std::vector<std::vector<GenerationStats>> logs;
-    for (const RunRecord& r : e.runs) logs.push_back(r.generations);
-    out.write(ui::createSeedsFitnessChart(logs, name), "generations_" + e.label);
-    const RunRecord& first = e.runs.front();
-    const std::string seed = "seed" + std::to_string(first.seed);
-    out.write(ui::createFitnessChart(first.generations, name + QString(", seed %1").arg(first.seed)),
-              "generations_" + e.label + "_" + seed);
-    out.write(ui::createScatterChart(walksOf(first), "generation",
-                                     name + QString(", seed %1: every walk").arg(first.seed),
-                                     ui::WalkPoint{first.distance, first.instability, 0}),
-              "scatter_" + e.label + "_" + seed);
-  }
-  // The champions of the whole batch, one colour per experiment; and at the reference step.
-  out.write(ui::createChampionsChart(report, "Champions: instability against distance"), "champions");
-  if (hasReferenceChecks(report))
-    out.write(ui::createReferenceChart(report, "Champions at the reference step against evolved"), "reference");
+  const int status = runRenderProgram("report", {dir, "--figures-only"});
+  if (status < 0)
+    std::fprintf(stderr, "note: no figures: they are drawn by leggen-render (the Qt part of "
+                         "leggen-cli), which this build has none of (-DLEG_BUILD_UI=OFF)\n");
+  else if (status != 0)
+    throw std::runtime_error("leggen-render could not draw the figures (exit status " + std::to_string(status) + ")");
 }
 
 }  // namespace
@@ -105,6 +42,7 @@ int reportCommand(const Args& rawArgs) {
   parser.positional("DIR", "The batch folder.");
   parser.option("compare", "A:B", "Also compare experiments A and B (labels).", true);
   parser.flag("no-figures", "Write the tables only.");
+  parser.flag("figures-only", "Draw the figures only (the tables as they are).");
   if (ArgParser::wantsHelp(rawArgs)) {
     std::cout << parser.help();
     return 0;
@@ -119,22 +57,13 @@ int reportCommand(const Args& rawArgs) {
     named.emplace_back(pair.substr(0, colon), pair.substr(colon + 1));
   }
   const BatchReport report = readBatchReport(dir);
-  const std::vector<ComparisonFamily> families = compareExperiments(report, named);
-  writeFileAtomically((fs::path(dir) / "summary.csv").string(), summaryCsv(report));
-  writeFileAtomically((fs::path(dir) / "summary.md").string(), summaryMarkdown(report, families));
-  std::printf("%s/summary.csv, %s/summary.md\n", dir.c_str(), dir.c_str());
-  if (!args.has("no-figures")) {
-    // Qt Charts draws on the offscreen platform: no display needed.
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-    qInstallMessageHandler(quietOffscreenNotices);
-    int argc = 1;
-    char name[] = "leggen-cli";
-    char* argv[] = {name, nullptr};
-    QApplication app(argc, argv);
-    FigureWriter figures((fs::path(dir) / "figures").string());
-    drawFigures(report, figures);
-    std::printf("%s/figures: %zu figures (PNG and SVG)\n", dir.c_str(), figures.written().size());
+  if (!args.has("figures-only")) {
+    const std::vector<ComparisonFamily> families = compareExperiments(report, named);
+    writeFileAtomically((fs::path(dir) / "summary.csv").string(), summaryCsv(report));
+    writeFileAtomically((fs::path(dir) / "summary.md").string(), summaryMarkdown(report, families));
+    std::printf("%s/summary.csv, %s/summary.md\n", dir.c_str(), dir.c_str());
   }
+  if (!args.has("no-figures")) writeFigures(report, dir);
   return 0;
 }
 

@@ -107,10 +107,15 @@ TEST(BatchCliTest, TinyBatchWritesEveryFileAndItsSummaryMatchesTheRuns) {
   EXPECT_THAT(md, HasSubstr("| angles | TetraL2J | angles | trot | 2 |"));
   EXPECT_THAT(md, HasSubstr("### methods within TetraL2J"));
   EXPECT_THAT(md, HasSubstr("## At the reference steps"));
-  // Figures: PNG at the report's size (900 × 560) and SVG documents.
+  // Figures: PNG at the report's size (900 × 560) and SVG documents, drawn by leggen-render;
+  // a build without Qt has none (and the tables all the same).
+  if (!LEG_HAS_UI) {
+    EXPECT_FALSE(fs::exists(fs::path(dir) / "figures"));
+  }
   for (const char* figure : {"fitness_by_experiment", "fitness_TetraL2J", "generations_angles",
                              "generations_ellipse_seed1", "scatter_angles_seed1", "champions",
                              "reference"}) {
+    if (!LEG_HAS_UI) break;
     const fs::path png = fs::path(dir) / "figures" / (std::string(figure) + ".png");
     EXPECT_EQ(pngSize(png), (std::pair<std::uint32_t, std::uint32_t>{900, 560})) << png;
     const std::string svg = readFile(fs::path(dir) / "figures" / (std::string(figure) + ".svg"));

@@ -52,6 +52,29 @@ TEST(CliTest, VersionAndHelp) {
   }
 }
 
+// The command line, and so every walk worker, loads no Qt library: the dynamic loader lists
+// what the program needs.
+TEST(CliTest, TheCommandLineLoadsNoQt) {
+  const CliRun libraries = testing::runInShell("ldd " + std::string(LEG_CLI_PATH));
+  ASSERT_EQ(libraries.status, 0);
+  EXPECT_THAT(libraries.output, HasSubstr("libode"));
+  EXPECT_THAT(libraries.output, ::testing::Not(HasSubstr("libQt")));
+}
+
+// Without the Qt part a video is refused before anything is walked, saying why; with it,
+// leggen-render draws it (tests/ui/viewport/video_cli_test.cpp).
+TEST(CliTest, AVideoWithoutTheQtPartIsRefusedWithTheReason) {
+  if (LEG_HAS_UI) GTEST_SKIP() << "this build has leggen-render";
+  const std::string dir = ::testing::TempDir() + "/leggen_cli_video_headless";
+  std::filesystem::remove_all(dir);
+  const CliRun r = cli("replay " + repoPath("docs/results/tetra_l3j_angles_seed1/ga/champion.json") +
+                       " --video " + dir + "/walk.mp4");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.output, HasSubstr("--video needs leggen-render (the Qt part of leggen-cli)"));
+  EXPECT_THAT(r.output, HasSubstr("-DLEG_BUILD_UI=OFF"));
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
 TEST(CliTest, BadFlagsExitWithTwo) {
   EXPECT_EQ(cli("").status, 2);
   CliRun r = cli("dance");

@@ -5,7 +5,7 @@
 #include <QString>
 #include <QStringList>
 
-#include "viewport/replay_recording.h"
+#include "leggen/replay/replay_recording.h"
 
 namespace leggen::ui {
 

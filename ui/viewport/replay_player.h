@@ -9,7 +9,7 @@
 
 #include <memory>
 
-#include "viewport/replay_recording.h"
+#include "leggen/replay/replay_recording.h"
 
 namespace leggen::ui {
 

@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "viewport/camera.h"
-#include "viewport/scene_frame.h"
+#include "leggen/replay/scene_frame.h"
 
 class QPainter;
 

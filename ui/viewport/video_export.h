@@ -11,7 +11,7 @@
 #include <functional>
 
 #include "viewport/camera.h"
-#include "viewport/replay_recording.h"
+#include "leggen/replay/replay_recording.h"
 
 namespace leggen::ui {
 

@@ -15,7 +15,7 @@
 
 #include "leggen/robot_spec.h"
 #include "viewport/replay_player.h"
-#include "viewport/replay_recording.h"
+#include "leggen/replay/replay_recording.h"
 
 class QLabel;
 

@@ -42,7 +42,7 @@
 #include "leggen/trajectory.h"
 #include "leggen/version.h"
 #include "viewport/replay_bar.h"
-#include "viewport/replay_source.h"
+#include "leggen/replay/replay_source.h"
 #include "viewport/video_export.h"
 #include "viewport/viewport_panel.h"
 #include "viewport/viewport_widget.h"

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "viewport/camera.h"
-#include "viewport/scene_frame.h"
+#include "leggen/replay/scene_frame.h"
 
 namespace leggen::ui {
 namespace {

@@ -21,7 +21,7 @@
 #include "viewport/readout.h"
 #include "viewport/replay_bar.h"
 #include "viewport/replay_player.h"
-#include "viewport/replay_source.h"
+#include "leggen/replay/replay_source.h"
 #include "viewport/video_export.h"
 #include "viewport/viewport_panel.h"
 

@@ -36,7 +36,7 @@
 #include "test_support.h"
 #include "tiny_run.h"
 #include "viewport/offscreen_renderer.h"
-#include "viewport/replay_source.h"
+#include "leggen/replay/replay_source.h"
 #include "viewport/scene_renderer.h"
 #include "viewport/video_export.h"
 #include "viewport/viewport_panel.h"

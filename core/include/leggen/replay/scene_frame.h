@@ -11,7 +11,7 @@
 #include "leggen/robot_pose.h"
 #include "leggen/walk.h"
 
-namespace leggen::ui {
+namespace leggen {
 
 /// D, G, B and F of a walk from its start up to a moment (the paper's symbols, leggen/fitness.h).
 struct RunningFigures {
@@ -41,4 +41,4 @@ int pickPart(const std::vector<RobotPart>& parts, const std::vector<PartPose>& p
 /// "FL thigh: 0.050 × 0.160 × 0.050 m" (the box's x × y × z extents).
 std::string describePart(const RobotPart& part);
 
-}  // namespace leggen::ui
+}  // namespace leggen

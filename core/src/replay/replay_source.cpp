@@ -1,4 +1,4 @@
-#include "viewport/replay_source.h"
+#include "leggen/replay/replay_source.h"
 
 #include <filesystem>
 
@@ -6,7 +6,7 @@
 #include "leggen/error.h"
 #include "leggen/run_folder.h"
 
-namespace leggen::ui {
+namespace leggen {
 
 ReplayRequest championReplay(const std::string& path) {
   const ChampionFile c = readChampionFile(path);
@@ -46,4 +46,4 @@ ReplayRequest individualReplay(const std::string& runDir, int generation, int in
   return r;
 }
 
-}  // namespace leggen::ui
+}  // namespace leggen

@@ -6,9 +6,9 @@
 
 #include <string>
 
-#include "viewport/replay_recording.h"
+#include "leggen/replay/replay_recording.h"
 
-namespace leggen::ui {
+namespace leggen {
 
 /// The champion in `path` (a champion.json). @throws InputError naming the file and field.
 ReplayRequest championReplay(const std::string& path);
@@ -18,4 +18,4 @@ ReplayRequest championReplay(const std::string& path);
 /// walked again and have no row: the message says so) or its files are damaged.
 ReplayRequest individualReplay(const std::string& runDir, int generation, int index);
 
-}  // namespace leggen::ui
+}  // namespace leggen

@@ -1,10 +1,10 @@
-#include "viewport/scene_frame.h"
+#include "leggen/replay/scene_frame.h"
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
-namespace leggen::ui {
+namespace leggen {
 namespace {
 
 using V3 = std::array<double, 3>;
@@ -71,4 +71,4 @@ std::string describePart(const RobotPart& part) {
   return text;
 }
 
-}  // namespace leggen::ui
+}  // namespace leggen

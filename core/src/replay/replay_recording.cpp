@@ -1,11 +1,11 @@
-#include "viewport/replay_recording.h"
+#include "leggen/replay/replay_recording.h"
 
 #include <algorithm>
 #include <mutex>
 
 #include "leggen/fitness.h"
 
-namespace leggen::ui {
+namespace leggen {
 
 std::size_t ReplayRecording::frameAt(double t) const {
   if (frames.empty()) return 0;
@@ -85,4 +85,4 @@ ReplayRecording recordReplay(const ReplayRequest& request,
   return rec;
 }
 
-}  // namespace leggen::ui
+}  // namespace leggen

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "leggen/evaluator.h"
-#include "viewport/scene_frame.h"
+#include "leggen/replay/scene_frame.h"
 
-namespace leggen::ui {
+namespace leggen {
 
 /// What to replay: everything a walk needs, and (if known) the figures it was recorded with.
 struct ReplayRequest {
@@ -47,4 +47,4 @@ ReplayRecording recordReplay(const ReplayRequest& request,
 /// True when the two walks' D, G, B, F and outcome are equal bit for bit.
 bool sameFigures(const WalkResult& a, const WalkResult& b);
 
-}  // namespace leggen::ui
+}  // namespace leggen
