@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <system_error>
+#include <type_traits>
 
 #include "io/json_archive.h"
 #include "leggen/error.h"
@@ -56,21 +57,21 @@ std::vector<std::string_view> cellsOf(std::string_view line) {
   }
 }
 
-double numberCell(std::string_view cell, const std::string& where, const char* column) {
-  double v = 0.0;
+// A cell read exactly (std::from_chars: the shortest text a double was written with reads back
+// as that double), or an error naming the column.
+template <typename T>
+T cellValue(std::string_view cell, const std::string& where, const char* column) {
+  T v{};
   const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v);
   if (cell.empty() || r.ec != std::errc() || r.ptr != cell.data() + cell.size())
-    throw InputError(where + ": " + column + ": not a number: '" + std::string(cell) + "'");
+    throw InputError(where + ": " + column +
+                     (std::is_floating_point_v<T> ? ": not a number: '" : ": not a whole number: '") +
+                     std::string(cell) + "'");
   return v;
 }
 
-template <typename Int>
-Int integerCell(std::string_view cell, const std::string& where, const char* column) {
-  Int v = 0;
-  const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-  if (cell.empty() || r.ec != std::errc() || r.ptr != cell.data() + cell.size())
-    throw InputError(where + ": " + column + ": not a whole number: '" + std::string(cell) + "'");
-  return v;
+double numberCell(std::string_view cell, const std::string& where, const char* column) {
+  return cellValue<double>(cell, where, column);
 }
 
 WalkOutcome outcomeCell(std::string_view cell, const std::string& where) {
@@ -156,8 +157,8 @@ WalkRow parseWalkRow(std::string_view line, std::size_t genes, const std::string
   const std::vector<std::string_view> cells = cellsOf(line);
   expectCells(cells, kWalkColumns.size() + genes, where);
   WalkRow row;
-  row.generation = integerCell<int>(cells[0], where, kWalkColumns[0]);
-  row.index = integerCell<std::size_t>(cells[1], where, kWalkColumns[1]);
+  row.generation = cellValue<int>(cells[0], where, kWalkColumns[0]);
+  row.index = cellValue<std::size_t>(cells[1], where, kWalkColumns[1]);
   row.walk.fitness = numberCell(cells[2], where, kWalkColumns[2]);
   row.walk.distance = numberCell(cells[3], where, kWalkColumns[3]);
   row.walk.instability = numberCell(cells[4], where, kWalkColumns[4]);
@@ -187,8 +188,8 @@ GenerationRow parseGenerationRow(std::string_view line, const std::string& where
   expectCells(cells, kGenerationColumns.size(), where);
   GenerationRow row;
   GenerationStats& s = row.stats;
-  s.generation = integerCell<int>(cells[0], where, kGenerationColumns[0]);
-  s.evaluations = integerCell<std::size_t>(cells[1], where, kGenerationColumns[1]);
+  s.generation = cellValue<int>(cells[0], where, kGenerationColumns[0]);
+  s.evaluations = cellValue<std::size_t>(cells[1], where, kGenerationColumns[1]);
   double* const numbers[] = {&s.best, &s.mean, &s.min, &s.max, &s.stddev, &row.champion.distance,
                              &row.champion.instability, &row.champion.contacts, &row.elapsedSeconds};
   for (std::size_t i = 0; i < std::size(numbers); ++i)
