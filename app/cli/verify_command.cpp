@@ -2,13 +2,16 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <thread>
 
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "leggen/champion_file.h"
 #include "leggen/error.h"
+#include "leggen/folder_lock.h"
 #include "leggen/reference_check.h"
+#include "leggen/run_folder.h"
 #include "leggen/stats/descriptive.h"
 
 namespace leggen::cli {
@@ -75,6 +78,10 @@ int verifyCommand(const Args& rawArgs) {
     checkParams(asked, file.string() + " with the steps asked for");
     const std::vector<double> timeSteps = referenceTimeSteps(verify);
     if (args.has("force") || !champion.reference || !sameTimeSteps(*champion.reference, timeSteps)) {
+      // A run folder's champion file is the run's to write: not while a run is writing it.
+      std::unique_ptr<FolderLock> hold;
+      if (fs::exists(file.parent_path() / run_files::kConfig))
+        hold = std::make_unique<FolderLock>(file.parent_path().string());
       champion.reference = checkAtReference(champion.setup, champion.genes, timeSteps,
                                             static_cast<int>(threads));
       writeChampionFile(champion, file.string());

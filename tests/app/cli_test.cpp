@@ -20,10 +20,13 @@
 #include <nlohmann/json.hpp>
 
 #include "leggen/champion_file.h"
+#include "leggen/evolution_run.h"
+#include "leggen/folder_lock.h"
 #include "leggen/robot_model.h"
 #include "leggen/walk.h"
 #include "shell_run.h"
 #include "test_support.h"
+#include "tiny_run.h"
 
 namespace leggen {
 namespace {
@@ -265,6 +268,29 @@ TEST(CliTest, VerifyRecordsTheChampionsReferenceWalks) {
 }
 
 // The walk workers of a killed program end with it, even in the middle of a long walk.
+// A run folder that another process writes is refused by resume, evolve and verify (exit 2,
+// the holder named), and none of them touches it.
+TEST(CliTest, AFolderInUseIsRefusedByEveryWriter) {
+  const std::string dir = ::testing::TempDir() + "/leggen_cli_in_use";
+  std::filesystem::remove_all(dir);
+  {
+    SerialEvaluator evaluator(testing::tinyRunConfig("robots/tetra_l2j.json", 4, 1, 3).setup);
+    EvolutionRun::create(dir, testing::tinyRunConfig("robots/tetra_l2j.json", 4, 2, 3))->step(evaluator);
+  }
+  const std::string checkpoint = dir + "/checkpoint.json";
+  const auto before = std::filesystem::last_write_time(checkpoint);
+  const FolderLock held(dir);
+  const std::string holder = "in use by process " + std::to_string(getpid());
+  for (const std::string& command :
+       {"resume " + dir, "evolve --robot " + repoPath("robots/tetra_l2j.json") + " --out " + dir,
+        "verify " + dir + " --force --steps 1"}) {
+    const CliRun r = cli(command);
+    EXPECT_EQ(r.status, 2) << command << "\n" << r.output;
+    EXPECT_THAT(r.output, HasSubstr(holder)) << command;
+  }
+  EXPECT_EQ(std::filesystem::last_write_time(checkpoint), before);
+}
+
 TEST(CliTest, WorkersEndWithTheProgramThatStartedThem) {
   const std::string dir = ::testing::TempDir() + "/leggen_cli_orphans";
   std::filesystem::remove_all(dir);

@@ -158,6 +158,7 @@ void EvolutionWorker::run(const RunRequest& request) {
       // The interrupted generation was not recorded: end the walks still running, and reopen
       // the folder (at its last checkpoint) for the true status.
       evaluator.reset();
+      run.reset();  // lets go of the folder before holding it again
       run = EvolutionRun::open(request.dir.toStdString());
     }
     emit ended(statusOf(*run));

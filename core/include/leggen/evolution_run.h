@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "leggen/evaluator.h"
+#include "leggen/folder_lock.h"
 #include "leggen/ga/optimizer.h"
 #include "leggen/reference_check.h"
 #include "leggen/run_folder.h"
@@ -59,11 +60,14 @@ struct RunProgress {
 
 class EvolutionRun {
  public:
-  /// Starts a new run in `dir` (created if needed; must not already hold a run).
-  /// @throws InputError on a bad configuration or an occupied folder.
+  /// Starts a new run in `dir` (created if needed; must not already hold a run). The run holds
+  /// the folder (FolderLock) until it is destroyed.
+  /// @throws InputError on a bad configuration, an occupied folder, or one another process holds.
   static std::unique_ptr<EvolutionRun> create(const std::string& dir, const RunConfig& config);
-  /// Opens the run in `dir` to continue it (cuts the CSV files back to the last checkpoint).
-  /// @throws InputError if the folder holds no run, or its files are damaged.
+  /// Opens the run in `dir` to continue it (cuts the CSV files back to the last checkpoint),
+  /// holding the folder until it is destroyed.
+  /// @throws InputError if the folder holds no run, its files are damaged, or another process
+  /// holds it.
   static std::unique_ptr<EvolutionRun> open(const std::string& dir);
 
   ~EvolutionRun();
@@ -106,6 +110,7 @@ class EvolutionRun {
   void appendRows(const std::string& file, const std::string& rows);
 
   std::string m_dir;
+  std::unique_ptr<FolderLock> m_lock;  // this process writes the folder
   RunConfig m_config;
   std::unique_ptr<RobotModel> m_model;
   GenomeLayout m_layout;

@@ -4,6 +4,7 @@
 
 #include "leggen/atomic_file.h"
 #include "leggen/error.h"
+#include "leggen/folder_lock.h"
 
 namespace leggen {
 
@@ -45,6 +46,7 @@ int runBatch(const ExperimentSet& set, const std::vector<BatchRun>& plan, const 
   std::error_code error;
   fs::create_directories(dir, error);
   if (error) throw InputError(dir + ": cannot create the batch folder: " + error.message());
+  const FolderLock batchLock(dir);  // one batch writes a batch folder at a time
   writeFileAtomically((fs::path(dir) / "batch.json").string(), experimentSetToJsonText(set));
   int failed = 0;
   for (std::size_t i = 0; i < plan.size(); ++i) {

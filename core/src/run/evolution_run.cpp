@@ -45,12 +45,13 @@ std::unique_ptr<EvolutionRun> EvolutionRun::create(const std::string& dir, const
   run->m_dir = dir;
   run->m_config = config;
   run->initialise();  // validates everything before touching the disk
-  if (fs::exists(path(dir, run_files::kConfig)))
-    throw InputError(dir + ": already holds a run (continue it with `leggen-cli resume " + dir +
-                     "`, or choose another --out)");
   std::error_code error;
   fs::create_directories(dir, error);
   if (error) throw InputError(dir + ": cannot create the run folder: " + error.message());
+  run->m_lock = std::make_unique<FolderLock>(dir);  // then no other process can start one here
+  if (fs::exists(path(dir, run_files::kConfig)))
+    throw InputError(dir + ": already holds a run (continue it with `leggen-cli resume " + dir +
+                     "`, or choose another --out)");
   // The CSV headers first, then the configuration: a folder with a config.json is a run.
   writeFileAtomically(path(dir, run_files::kIndividuals), walkLogHeader(run->m_layout));
   writeFileAtomically(path(dir, run_files::kGenerations), generationLogHeader());
@@ -62,6 +63,7 @@ std::unique_ptr<EvolutionRun> EvolutionRun::create(const std::string& dir, const
 std::unique_ptr<EvolutionRun> EvolutionRun::open(const std::string& dir) {
   std::unique_ptr<EvolutionRun> run(new EvolutionRun());
   run->m_dir = dir;
+  if (fs::exists(path(dir, run_files::kConfig))) run->m_lock = std::make_unique<FolderLock>(dir);
   run->m_config = readRunConfig(dir);
   run->initialise();
 

@@ -174,7 +174,8 @@ TEST(EvolutionRunTest, ResumedRunEqualsUninterruptedRun) {
   resumed->run(evaluator);
   EXPECT_TRUE(resumed->finished());
   expectSameRun(whole, cut);
-  // Opening a finished run leaves it finished.
+  // Opening a finished run (once this one has let go of the folder) leaves it finished.
+  resumed.reset();
   EXPECT_TRUE(EvolutionRun::open(cut)->finished());
 }
 

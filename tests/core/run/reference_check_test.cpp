@@ -114,6 +114,7 @@ TEST(ReferenceCheckTest, AFinishedRunRecordsItsChampionsCheck) {
   }
   EXPECT_EQ(file.reference->median, expected.median);
   EXPECT_EQ(file.figures.distance, run->champion()->walk.distance);
+  run.reset();  // lets go of the folder: one writer at a time
   auto reopened = EvolutionRun::open(dir);
   EXPECT_FALSE(reopened->checkChampion(progress));
   EXPECT_EQ(checked, 1);
