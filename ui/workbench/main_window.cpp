@@ -545,10 +545,12 @@ bool MainWindow::openRobot(const QString& path) {
 }
 
 void MainWindow::loadPreset(const QString& name) {
+  // A preset is a new document, detached from any file: Save then asks where to write it, so a
+  // preset can never overwrite the file that was open. Unsaved changes are asked about first.
+  if (!maybeSaveRobot()) return;
   try {
-    RobotSpec spec = robotPreset(name);
-    m_document.replaceSpec(spec, tr("Load preset %1").arg(name));
-    if (m_document.filePath().isEmpty()) m_presetName = name;
+    m_document.reset(robotPreset(name), QString());
+    m_presetName = name;
   } catch (const std::exception& e) {
     showError(tr("Cannot load preset"), QString::fromUtf8(e.what()));
   }

@@ -68,6 +68,8 @@ class MainWindow : public QMainWindow {
   /// Evolution panel's number of workers; false (with the reason shown) if refused.
   bool startBatch(const QString& setFile, const QString& dir);
   void loadPreset(const QString& name);
+  /// Where the robot of a run started now comes from: its file, or the preset's file.
+  QString robotSource() const;
 
   /// The run whose charts are shown (the current run, or one picked in the Runs panel).
   QString chartsRunDir() const { return m_chartsDir; }
@@ -106,7 +108,6 @@ class MainWindow : public QMainWindow {
   void addRecentRun(const QString& dir);
   void readSettings();
   void writeSettings() const;
-  QString robotSource() const;
   void exportVideoInteractively();
 
   RobotDocument m_document;

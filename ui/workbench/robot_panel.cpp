@@ -15,6 +15,7 @@
 
 #include <memory>
 
+#include "leggen/robot_model.h"
 #include "workbench/form_panel.h"
 #include "workbench/robot_presets.h"
 
@@ -51,9 +52,12 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
   m_presets->setObjectName("robotPreset");
   m_presets->addItems(robotPresetNames());
   m_presets->setCurrentText(defaultRobotPreset());
-  m_presets->setToolTip(tr("The four robots of the paper"));
+  m_presets->setToolTip(tr("The four robots of the paper; empty when the robot is none of them"));
+  m_presets->setPlaceholderText(tr("(a robot of its own)"));
+  for (const QString& name : robotPresetNames()) m_presetTexts.emplace_back(name, robotToJsonText(robotPreset(name)));
   auto* apply = new QPushButton(tr("Load preset"));
   apply->setObjectName("loadPreset");
+  connect(m_presets, &QComboBox::currentIndexChanged, apply, [apply](int index) { apply->setEnabled(index >= 0); });
   connect(apply, &QPushButton::clicked, this,
           [this] { emit presetRequested(m_presets->currentText()); });
   presetRow->addWidget(new QLabel(tr("Preset")));
@@ -269,7 +273,16 @@ void RobotPanel::refresh() {
     m_attachX[static_cast<std::size_t>(p)]->setVisible(used);
   }
   for (QWidget* w : m_pawEditors) w->setEnabled(spec.legs.pawMode == PawMode::Parallel);
+  followDocument();
   showProblems();
+}
+
+void RobotPanel::followDocument() {
+  const std::string text = robotToJsonText(m_document->spec());
+  int shown = -1;
+  for (std::size_t i = 0; i < m_presetTexts.size(); ++i)
+    if (m_presetTexts[i].second == text) shown = m_presets->findText(m_presetTexts[i].first);
+  m_presets->setCurrentIndex(shown);
 }
 
 void RobotPanel::showProblems() {

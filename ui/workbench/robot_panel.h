@@ -44,6 +44,8 @@ class RobotPanel : public QWidget {
 
   void refresh();
   void showProblems();
+  /// Shows the preset the document is, exactly, or none (a robot of its own).
+  void followDocument();
   QDoubleSpinBox* doubleEditor(const QString& key, const QString& label, DoubleRef ref, double lo,
                                double hi, int decimals, double step);
   void addRow(QFormLayout* form, const QString& label, const QString& path,
@@ -55,6 +57,7 @@ class RobotPanel : public QWidget {
                     std::function<std::array<double, 2>&(RobotSpec&)> ref);
 
   RobotDocument* m_document;
+  std::vector<std::pair<QString, std::string>> m_presetTexts;  // name, canonical robot file text
   std::vector<Row> m_rows;
   std::vector<std::function<void()>> m_refreshers;  // each puts the spec's value in an editor
   std::vector<SpecProblem> m_problems;

@@ -221,6 +221,35 @@ TEST_F(WorkbenchTest, ImpossibleGaitCombinationsAreDisabledWithTheReason) {
   EXPECT_TRUE(model->item(1)->isEnabled());
 }
 
+// A preset is a new document: it never keeps the path of the file that was open, so Save can
+// not write one robot over another's file; the preset box shows which preset the robot is.
+TEST_F(WorkbenchTest, APresetDetachesTheDocumentFromTheOpenFile) {
+  const QString path = m_tmp.filePath("hexa_l3j.json");
+  ASSERT_TRUE(QFile::copy(QString::fromStdString(testing::repoPath("robots/hexa_l3j.json")), path));
+  const std::string original = readBytes(path);
+  auto* presets = m_window->robotPanel()->findChild<QComboBox*>("robotPreset");
+  auto* load = m_window->robotPanel()->findChild<QPushButton*>("loadPreset");
+  ASSERT_NE(presets, nullptr);
+  ASSERT_NE(load, nullptr);
+  ASSERT_TRUE(m_window->openRobot(path));
+  EXPECT_EQ(presets->currentText(), "HexaL3J");  // the file is the preset, exactly
+  EXPECT_EQ(m_window->robotSource(), path);
+  field<QDoubleSpinBox>(m_window->robotPanel(), "body.mass")->setValue(4.5);
+  EXPECT_EQ(presets->currentIndex(), -1);  // edited: a robot of its own
+  EXPECT_FALSE(load->isEnabled());
+  m_window->document()->undoStack()->undo();
+  EXPECT_EQ(presets->currentText(), "HexaL3J");
+
+  m_window->loadPreset("TetraL3J");
+  EXPECT_TRUE(m_window->document()->filePath().isEmpty());
+  EXPECT_FALSE(m_window->document()->isModified());
+  EXPECT_EQ(m_window->document()->spec().name, "TetraL3J");
+  EXPECT_FALSE(m_window->windowTitle().contains("hexa_l3j.json")) << m_window->windowTitle().toStdString();
+  EXPECT_EQ(m_window->robotSource(), "robots/tetra_l3j.json");
+  EXPECT_EQ(presets->currentText(), "TetraL3J");
+  EXPECT_EQ(readBytes(path), original);
+}
+
 TEST_F(WorkbenchTest, OpeningABadRobotFileShowsTheErrorAndKeepsTheRobot) {
   field<QDoubleSpinBox>(m_window->robotPanel(), "body.mass")->setValue(4.5);
   const std::string before = robotToJsonText(m_window->document()->spec());
