@@ -120,6 +120,7 @@ class EvolutionRun {
   bool m_finished = false;
   double m_elapsedBefore = 0.0;  // s spent in earlier sessions of this run
   double m_sessionStart = 0.0;   // steady clock at open/create, s
+  std::string m_configSha256;    // of config.json, vouched for by every checkpoint
 };
 
 /// Individuals per generation of a run of `setup`: the GA's population, or CMA-ES's lambda for

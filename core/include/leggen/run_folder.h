@@ -114,6 +114,9 @@ struct Checkpoint {
   bool finished = false;
   double elapsedSeconds = 0;
   std::uintmax_t generationLogBytes = 0, walkLogBytes = 0;  ///< the logs' sizes it saw
+  /// SHA-256 (hex) of config.json and of the logs' first generationLogBytes / walkLogBytes
+  /// bytes: what the checkpoint vouches for. Empty in checkpoints written before they existed.
+  std::string configSha256, generationLogSha256, walkLogSha256;
   std::optional<Champion> champion;
   nlohmann::json optimizer;  ///< the optimizer's saveState()
 };

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "common/sha256.h"
 #include "leggen/atomic_file.h"
 #include "leggen/champion_file.h"
 #include "leggen/assert.h"
@@ -55,8 +56,10 @@ std::unique_ptr<EvolutionRun> EvolutionRun::create(const std::string& dir, const
   // The CSV headers first, then the configuration: a folder with a config.json is a run.
   writeFileAtomically(path(dir, run_files::kIndividuals), walkLogHeader(run->m_layout));
   writeFileAtomically(path(dir, run_files::kGenerations), generationLogHeader());
+  const std::string configText = runConfigJsonText(config);
+  run->m_configSha256 = sha256Hex(configText);
   run->writeCheckpoint();
-  writeFileAtomically(path(dir, run_files::kConfig), runConfigJsonText(config));
+  writeFileAtomically(path(dir, run_files::kConfig), configText);
   return run;
 }
 
@@ -75,22 +78,52 @@ std::unique_ptr<EvolutionRun> EvolutionRun::open(const std::string& dir) {
   } catch (const std::exception& e) {
     throw InputError(path(dir, run_files::kCheckpoint) + ": damaged checkpoint: " + e.what());
   }
-  run->m_champion = checkpoint.champion;
-  run->m_finished = checkpoint.finished;
-  const std::string championFile = path(dir, run_files::kChampion);
-  if (run->m_finished && fs::exists(championFile)) run->m_reference = readChampionFile(championFile).reference;
-  run->m_elapsedBefore = checkpoint.elapsedSeconds;
-  // Cut the CSV files back to what the checkpoint saw: rows appended after it (by a run that
-  // was killed before its next checkpoint) will be written again, identically.
-  for (const auto& [file, size] : {std::pair{run_files::kGenerations, checkpoint.generationLogBytes},
-                                   std::pair{run_files::kIndividuals, checkpoint.walkLogBytes}}) {
+  // The checkpoint vouches for the folder: its config, the logs' bytes up to the sizes it saw,
+  // and a generation that agrees with the log's rows. Anything else was changed after it.
+  const auto damaged = [&](const std::string& what) {
+    return InputError(dir + ": the run folder is damaged: " + what);
+  };
+  const std::string configFile = path(dir, run_files::kConfig);
+  run->m_configSha256 = sha256OfFile(configFile, fs::file_size(configFile));
+  if (!checkpoint.configSha256.empty() && checkpoint.configSha256 != run->m_configSha256)
+    throw damaged(std::string(run_files::kConfig) + " is not the one its checkpoint vouches for (edited?)");
+  const std::pair<const char*, std::pair<std::uintmax_t, std::string>> logs[] = {
+      {run_files::kGenerations, {checkpoint.generationLogBytes, checkpoint.generationLogSha256}},
+      {run_files::kIndividuals, {checkpoint.walkLogBytes, checkpoint.walkLogSha256}}};
+  for (const auto& [file, recorded] : logs) {
     const std::string csv = path(dir, file);
     std::error_code error;
     const std::uintmax_t actual = fs::file_size(csv, error);
-    if (error || actual < size)
-      throw InputError(csv + ": shorter than its checkpoint recorded (" + std::to_string(size) +
+    if (error || actual < recorded.first)
+      throw InputError(csv + ": shorter than its checkpoint recorded (" + std::to_string(recorded.first) +
                        " bytes): the run folder is damaged");
-    if (actual > size) fs::resize_file(csv, size);
+    if (!recorded.second.empty() && sha256OfFile(csv, recorded.first) != recorded.second)
+      throw damaged(std::string(file) + ": its first " + std::to_string(recorded.first) +
+                    " bytes are not the ones its checkpoint vouches for (edited?)");
+  }
+  // Cut the CSV files back to what the checkpoint saw: rows appended after it (by a run that
+  // was killed before its next checkpoint) will be written again, identically.
+  for (const auto& [file, recorded] : logs)
+    if (fs::file_size(path(dir, file)) > recorded.first) fs::resize_file(path(dir, file), recorded.first);
+  const std::vector<GenerationRow> log = readGenerationLog(dir);
+  const int lastRow = log.empty() ? -1 : log.back().stats.generation;
+  const int expected = checkpoint.finished ? checkpoint.generation : checkpoint.generation - 1;
+  if (lastRow != expected || run->m_optimizer->generation() != checkpoint.generation)
+    throw damaged("its checkpoint is at generation " + std::to_string(checkpoint.generation) +
+                  (checkpoint.finished ? " (finished)" : "") + ", its optimizer at " +
+                  std::to_string(run->m_optimizer->generation()) + ", and generations.csv ends at " +
+                  (log.empty() ? std::string("no generation") : "generation " + std::to_string(lastRow)));
+  if (checkpoint.champion.has_value() != (lastRow >= 0))
+    throw damaged("its checkpoint's champion does not agree with its generations");
+
+  run->m_champion = checkpoint.champion;
+  run->m_finished = checkpoint.finished;
+  run->m_elapsedBefore = checkpoint.elapsedSeconds;
+  const std::string championFile = path(dir, run_files::kChampion);
+  if (run->m_champion && !fs::exists(championFile)) {
+    run->writeChampion();  // derived from the checkpoint and the config: nothing is lost
+  } else if (run->m_finished && fs::exists(championFile)) {
+    run->m_reference = readChampionFile(championFile).reference;
   }
   return run;
 }
@@ -204,6 +237,9 @@ void EvolutionRun::writeCheckpoint() {
   c.walkLogBytes = fs::file_size(path(m_dir, run_files::kIndividuals));
   c.champion = m_champion;
   c.optimizer = m_optimizer->saveState();
+  c.configSha256 = m_configSha256;
+  c.generationLogSha256 = sha256OfFile(path(m_dir, run_files::kGenerations), c.generationLogBytes);
+  c.walkLogSha256 = sha256OfFile(path(m_dir, run_files::kIndividuals), c.walkLogBytes);
   writeFileAtomically(path(m_dir, run_files::kCheckpoint), checkpointJsonText(c));
 }
 

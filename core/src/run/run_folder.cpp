@@ -302,6 +302,13 @@ std::string checkpointJsonText(const Checkpoint& c) {
   files[run_files::kGenerations] = c.generationLogBytes;
   files[run_files::kIndividuals] = c.walkLogBytes;
   j["files"] = files;
+  if (!c.configSha256.empty()) {
+    Json sha;
+    sha[run_files::kConfig] = c.configSha256;
+    sha[run_files::kGenerations] = c.generationLogSha256;
+    sha[run_files::kIndividuals] = c.walkLogSha256;
+    j["sha256"] = sha;
+  }
   j["champion"] = c.champion ? championToJson(*c.champion) : Json();
   j["optimizer"] = Json::parse(c.optimizer.dump());
   return j.dump() + "\n";
@@ -319,6 +326,12 @@ Checkpoint readCheckpoint(const std::string& dir) {
     c.elapsedSeconds = j.at("elapsed_s").get<double>();
     c.generationLogBytes = j.at("files").at(run_files::kGenerations).get<std::uintmax_t>();
     c.walkLogBytes = j.at("files").at(run_files::kIndividuals).get<std::uintmax_t>();
+    if (j.contains("sha256")) {
+      const Json& sha = j.at("sha256");
+      c.configSha256 = sha.at(run_files::kConfig).get<std::string>();
+      c.generationLogSha256 = sha.at(run_files::kGenerations).get<std::string>();
+      c.walkLogSha256 = sha.at(run_files::kIndividuals).get<std::string>();
+    }
     if (!j.at("champion").is_null()) c.champion = championFromJson(j.at("champion"));
     c.optimizer = nlohmann::json::parse(j.at("optimizer").dump());
     return c;

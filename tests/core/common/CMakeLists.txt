@@ -1,1 +1,1 @@
-leg_add_test(common_test SOURCES rng_test.cpp)
+leg_add_test(common_test SOURCES rng_test.cpp sha256_test.cpp)

@@ -1,6 +1,7 @@
 #include "leggen/evolution_run.h"
 
 #include <gtest/gtest.h>
+#include <gmock/gmock.h>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -217,6 +218,92 @@ TEST(EvolutionRunTest, BadFoldersAreReported) {
   // A CSV shorter than its checkpoint says is damage, not something to paper over.
   fs::resize_file(dir + "/individuals.csv", 10);
   EXPECT_NE(testing::inputErrorOf([&] { EvolutionRun::open(dir); }).find("damaged"), std::string::npos);
+}
+
+// A copy of the finished run `source` in a fresh folder named `name`.
+std::string copyOf(const std::string& source, const std::string& name) {
+  const std::string dir = freshDir(name);
+  fs::copy(source, dir, fs::copy_options::recursive);
+  return dir;
+}
+
+void writeText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+// The checkpoint vouches for config.json and the logs (SHA-256 of each, as far as it saw them)
+// and its generation must agree with generations.csv: any other change is named as damage, and
+// the folder is left as it was.
+TEST(EvolutionRunTest, ATamperedFolderIsNamedAsDamaged) {
+  const RunConfig config = tinyConfig(13);
+  SerialEvaluator evaluator(config.setup);
+  const std::string finished = freshDir("vouched_finished"), unfinished = freshDir("vouched_unfinished");
+  EvolutionRun::create(finished, config)->run(evaluator);
+  {
+    auto run = EvolutionRun::create(unfinished, config);
+    run->step(evaluator);
+    run->step(evaluator);
+  }
+  const nlohmann::json checkpoint = nlohmann::json::parse(readFile(finished + "/checkpoint.json"));
+  ASSERT_TRUE(checkpoint.contains("sha256"));
+  EXPECT_EQ(checkpoint["sha256"]["config.json"].get<std::string>().size(), 64u);
+
+  const auto damage = [](const std::string& dir) {
+    return testing::inputErrorOf([&] { EvolutionRun::open(dir); });
+  };
+  for (const std::string& source : {finished, unfinished}) {
+    const bool done = source == finished;
+    const std::string tag = done ? "f" : "u";
+    // The generation of the checkpoint edited, far out and negative.
+    for (int generation : {999, -5}) {
+      const std::string dir = copyOf(source, "gen" + std::to_string(generation) + tag);
+      nlohmann::json edited = nlohmann::json::parse(readFile(dir + "/checkpoint.json"));
+      edited["generation"] = generation;
+      writeText(dir + "/checkpoint.json", edited.dump());
+      EXPECT_EQ(damage(dir), dir + ": the run folder is damaged: its checkpoint is at generation " +
+                                 std::to_string(generation) + (done ? " (finished)" : "") +
+                                 ", its optimizer at " + (done ? "4" : "2") +
+                                 ", and generations.csv ends at generation " + (done ? "4" : "1"));
+    }
+    // The seed in config.json edited.
+    {
+      const std::string dir = copyOf(source, "seed" + tag);
+      std::string text = readFile(dir + "/config.json");
+      const std::size_t at = text.find("\"seed\": 13");
+      ASSERT_NE(at, std::string::npos);
+      text.replace(at, 10, "\"seed\": 14");
+      writeText(dir + "/config.json", text);
+      EXPECT_EQ(damage(dir), dir + ": the run folder is damaged: config.json is not the one its "
+                                   "checkpoint vouches for (edited?)");
+    }
+    // One digit of a recorded walk edited (the same length).
+    {
+      const std::string dir = copyOf(source, "row" + tag);
+      std::string text = readFile(dir + "/individuals.csv");
+      const std::size_t row = text.find('\n') + 1;
+      const std::size_t digit = text.find_first_of("123456789", text.find(',', text.find(',', row) + 1));
+      text[digit] = text[digit] == '9' ? '8' : static_cast<char>(text[digit] + 1);
+      writeText(dir + "/individuals.csv", text);
+      const std::string before = readFile(dir + "/individuals.csv");
+      EXPECT_THAT(damage(dir), ::testing::StartsWith(dir + ": the run folder is damaged: individuals.csv: its first "));
+      EXPECT_EQ(readFile(dir + "/individuals.csv"), before);  // nothing cut or rewritten
+    }
+  }
+  // An unfinished run whose champion.json was deleted gets it back from its checkpoint, and ends
+  // as the uninterrupted run.
+  {
+    const std::string dir = copyOf(unfinished, "no_champion");
+    fs::remove(dir + "/champion.json");
+    EvolutionRun::open(dir)->run(evaluator);
+    expectSameRun(finished, dir);
+  }
+  // A checkpoint written before checksums existed still opens (nothing to vouch with).
+  {
+    const std::string dir = copyOf(unfinished, "old_checkpoint");
+    nlohmann::json old = nlohmann::json::parse(readFile(dir + "/checkpoint.json"));
+    old.erase("sha256");
+    writeText(dir + "/checkpoint.json", old.dump());
+    EvolutionRun::open(dir)->run(evaluator);
+    expectSameRun(finished, dir);
+  }
 }
 
 }  // namespace
