@@ -44,11 +44,7 @@ int replayCommand(const Args& rawArgs) {
   // A champion carries its robot and parameters; a genome file needs them from the flags.
   ChampionFile champion;
   bool recorded = false;
-  {
-    std::ifstream in(file);
-    const auto j = nlohmann::ordered_json::parse(in, nullptr, false);
-    recorded = j.is_object() && j.value("schema", std::string()) == "leggen.champion/1";
-  }
+  recorded = isChampionFile(file);
   if (recorded) {
     champion = readChampionFile(file);
   } else {

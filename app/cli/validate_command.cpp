@@ -1,3 +1,4 @@
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -18,6 +19,8 @@ enum class FileKind { Robot, Params, Genome };
 // The kind of a file: by its "schema" key, else by its keys (a robot has "legs", a genome
 // "genes"), else a parameter file. Unreadable or non-JSON files are reported by the loader.
 FileKind guessKind(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) return FileKind::Params;  // its loader names it
   std::ifstream in(path);
   const nlohmann::ordered_json j = nlohmann::ordered_json::parse(in, nullptr, false);
   if (!j.is_object()) return FileKind::Params;

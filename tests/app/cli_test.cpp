@@ -78,6 +78,32 @@ TEST(CliTest, AVideoWithoutTheQtPartIsRefusedWithTheReason) {
   EXPECT_FALSE(std::filesystem::exists(dir));
 }
 
+// Files that are not what they should be are bad input (exit 2) named as what they are.
+TEST(CliTest, BrokenFilesAreNamedAsWhatTheyAre) {
+  const std::string dir = ::testing::TempDir() + "/leggen_cli_broken_files";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  nlohmann::json champion =
+      nlohmann::json::parse(std::ifstream(repoPath("docs/results/tetra_l3j_angles_seed1/ga/champion.json")));
+  champion.erase("genes");
+  std::ofstream(dir + "/no_genes.json") << champion.dump();
+  std::ofstream(dir + "/cut.json") << champion.dump().substr(0, 100);
+  const struct {
+    std::string command, message;
+  } cases[] = {
+      {"replay " + dir + "/no_genes.json", dir + "/no_genes.json: genes: missing"},
+      {"replay " + dir, dir + ": a folder, not a file"},
+      {"validate " + dir, dir + ": a folder, not a file"},
+      {"replay " + dir + "/none.json", dir + "/none.json: cannot open the file for reading"},
+      {"replay " + dir + "/cut.json", dir + "/cut.json: not valid JSON"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = cli(c.command);
+    EXPECT_EQ(r.status, 2) << c.command << "\n" << r.output;
+    EXPECT_THAT(r.output, HasSubstr(c.message)) << c.command;
+  }
+}
+
 TEST(CliTest, BadFlagsExitWithTwo) {
   EXPECT_EQ(cli("").status, 2);
   CliRun r = cli("dance");
@@ -89,6 +115,9 @@ TEST(CliTest, BadFlagsExitWithTwo) {
   r = cli("simulate --robot " + repoPath("robots/tetra_l3j.json") + " --random-genome --walk-time -1");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.output, HasSubstr("--walk-time: must be > 0 s"));
+  r = cli("simulate --robot " + repoPath("robots/tetra_l3j.json") + " --random-genome --set walk.failure_fitness=-1e308");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.output, HasSubstr("walk.failure_fitness: must be"));
   r = cli("worker --nice 20 < /dev/null");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.output, HasSubstr("--nice: must be 0 to 19, got 20"));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -197,6 +198,8 @@ Json parseJson(const std::string& text, const std::string& file) {
 }
 
 Json readJsonFile(const std::string& file) {
+  std::error_code error;
+  if (std::filesystem::is_directory(file, error)) throw InputError(file + ": a folder, not a file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file + ": cannot open the file for reading");
   std::ostringstream text;

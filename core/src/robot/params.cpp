@@ -66,7 +66,8 @@ template <class A>
 void visit(A& a, WalkParams& s) {
   a.field("time", s.time, kOpt, io::Rule{0.0, kMaxWalkTime, true, false, "s"});
   a.field("fall_time", s.fallTime, kOpt, io::positive("s"));
-  a.field("failure_fitness", s.failureFitness, kOpt, io::Rule{});
+  // Bounded so that a generation's mean and deviation stay finite (an F is of order 1 to 10).
+  a.field("failure_fitness", s.failureFitness, kOpt, io::within(-1e6, 1e6, ""));
   a.field("max_linear_speed", s.maxLinearSpeed, kOpt, io::positive("m/s"));
   a.field("max_angular_speed", s.maxAngularSpeed, kOpt, io::positive("rad/s"));
 }

@@ -49,6 +49,11 @@ void writeChampionFile(const ChampionFile& champion, const std::string& path) {
   writeFileAtomically(path, championToJsonText(champion, layout));
 }
 
+bool isChampionFile(const std::string& path) {
+  const io::Json j = io::readJsonFile(path);
+  return j.is_object() && j.value("schema", std::string()) == kChampionSchema;
+}
+
 ChampionFile readChampionFile(const std::string& path) {
   const io::Json j = io::readJsonFile(path);
   if (!j.is_object() || j.value("schema", std::string()) != kChampionSchema)
@@ -87,6 +92,8 @@ ChampionFile readChampionFile(const std::string& path) {
   GenomeFile genome;
   genome.method = c.setup.method;
   genome.pattern = c.setup.pattern;
+  if (!j.contains("genes") || !j.at("genes").is_object())
+    throw InputError(path + ": genes: missing (an object of the genome's genes by name)");
   for (const auto& item : j.at("genes").items()) {
     if (!item.value().is_number()) throw InputError(path + ": genes." + item.key() + ": must be a number");
     genome.genes.emplace_back(item.key(), item.value().get<double>());

@@ -35,6 +35,9 @@ std::string resolve(const fs::path& base, const std::string& path) {
   return p.is_absolute() ? p.string() : (base / p).lexically_normal().string();
 }
 
+// Runs per experiment: far beyond any study, and small enough that the plan fits in memory.
+constexpr std::uint64_t kMaxSeeds = 100000;
+
 bool usableLabel(const std::string& label) {
   if (label.empty() || label == "." || label == ".." || label == "figures") return false;
   for (char c : label)
@@ -57,12 +60,23 @@ ExperimentSet loadExperimentSet(const std::string& path) {
   reader.field("name", set.name, io::Need::Optional);
   if (reader.has("seeds")) {
     const Json& seeds = j.at("seeds");
-    if (seeds.is_number_unsigned() && seeds.get<std::uint64_t>() >= 1) {
+    if (seeds.is_number_unsigned() && seeds.get<std::uint64_t>() >= 1 &&
+        seeds.get<std::uint64_t>() <= kMaxSeeds) {
       for (std::uint64_t s = 1; s <= seeds.get<std::uint64_t>(); ++s) set.seeds.push_back(s);
-    } else if (seeds.is_array() && !seeds.empty()) {
+    } else if (seeds.is_number_unsigned() && seeds.get<std::uint64_t>() > kMaxSeeds) {
+      reader.problem("seeds", "at most " + std::to_string(kMaxSeeds) + " seeds (runs per experiment), got " + seeds.dump());
+    } else if (seeds.is_array() && !seeds.empty() && seeds.size() <= kMaxSeeds) {
+      std::set<std::uint64_t> seen;
       for (const Json& s : seeds)
-        if (s.is_number_unsigned()) set.seeds.push_back(s.get<std::uint64_t>());
-        else problems.push_back(path + ": seeds: every seed must be a whole number >= 0, got " + s.dump());
+        if (!s.is_number_unsigned())
+          problems.push_back(path + ": seeds: every seed must be a whole number >= 0, got " + s.dump());
+        else if (!seen.insert(s.get<std::uint64_t>()).second)
+          problems.push_back(path + ": seeds: " + s.dump() + " is listed twice (each seed is one run)");
+        else
+          set.seeds.push_back(s.get<std::uint64_t>());
+    } else if (seeds.is_array() && seeds.size() > kMaxSeeds) {
+      reader.problem("seeds", "at most " + std::to_string(kMaxSeeds) + " seeds (runs per experiment), got " +
+                                  std::to_string(seeds.size()));
     } else {
       reader.problem("seeds", "must be a count >= 1 or a list of seeds, got " + seeds.dump());
     }
@@ -89,8 +103,9 @@ ExperimentSet loadExperimentSet(const std::string& path) {
       e.field("method", method, io::Need::Required);
       e.field("pattern", pattern, io::Need::Optional);
       if (e.has("set")) spec.overrides = readOverrides(list[i].at("set"), path + ": " + at + ".set", problems);
+      const bool hasLabel = e.has("label");
       e.finish();
-      if (!spec.label.empty() && !usableLabel(spec.label))
+      if (hasLabel && !usableLabel(spec.label))
         problems.push_back(path + ": " + at + ".label: must be letters, digits, '-', '_' or '.' (it names a folder), got \"" + spec.label + "\"");
       if (!labels.insert(spec.label).second)
         problems.push_back(path + ": " + at + ".label: \"" + spec.label + "\" is used twice");

@@ -1,0 +1,49 @@
+#include "leggen/experiment_set.h"
+
+#include <gtest/gtest.h>
+#include <gmock/gmock.h>
+
+#include <chrono>
+#include <fstream>
+
+#include "test_support.h"
+
+namespace leggen {
+namespace {
+
+using ::testing::HasSubstr;
+
+// An experiment set with `seeds` (JSON text) and one experiment labelled `label`.
+std::string setFile(const std::string& name, const std::string& seeds, const std::string& label) {
+  const std::string path = ::testing::TempDir() + "/leggen_set_" + name + ".json";
+  std::ofstream(path) << R"({"schema": "leggen.experiments/1", "seeds": )" << seeds
+                      << R"(, "experiments": [{"label": ")" << label << R"(", "robot": ")"
+                      << testing::repoPath("robots/tetra_l2j.json") << R"(", "method": "angles"}]})";
+  return path;
+}
+
+TEST(ExperimentSetTest, AnEmptyLabelIsRefused) {
+  const std::string path = setFile("empty_label", "1", "");
+  EXPECT_THAT(testing::inputErrorOf([&] { loadExperimentSet(path); }),
+              HasSubstr(path + ": experiments[0].label: must be letters, digits, '-', '_' or '.' (it names a folder), got \"\""));
+}
+
+TEST(ExperimentSetTest, ASeedListedTwiceIsRefused) {
+  const std::string path = setFile("twice", "[1, 2, 1]", "a");
+  EXPECT_THAT(testing::inputErrorOf([&] { loadExperimentSet(path); }),
+              HasSubstr(path + ": seeds: 1 is listed twice (each seed is one run)"));
+  EXPECT_EQ(loadExperimentSet(setFile("distinct", "[3, 1, 2]", "a")).seeds, (std::vector<std::uint64_t>{3, 1, 2}));
+}
+
+// A count of a trillion seeds is refused at once, without building the list.
+TEST(ExperimentSetTest, AnAbsurdSeedCountIsRefusedAtOnce) {
+  const std::string path = setFile("trillion", "1000000000000", "a");
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THAT(testing::inputErrorOf([&] { loadExperimentSet(path); }),
+              HasSubstr("seeds: at most 100000 seeds (runs per experiment), got 1000000000000"));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+  EXPECT_EQ(loadExperimentSet(setFile("five", "5", "a")).seeds.size(), 5u);
+}
+
+}  // namespace
+}  // namespace leggen
