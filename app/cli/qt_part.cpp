@@ -12,12 +12,19 @@
 namespace leggen::cli {
 namespace {
 
-std::vector<char*> argvOf(std::vector<std::string>& words) {
+// `program command args…`, and the argv that points into it.
+struct CommandLine {
+  std::vector<std::string> words;
   std::vector<char*> argv;
-  for (std::string& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
-  return argv;
-}
+  CommandLine(const std::string& program, const std::string& command, const Args& args)
+      : words{program, command} {
+    words.insert(words.end(), args.begin(), args.end());
+    for (std::string& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    std::fflush(stdout);
+    std::fflush(stderr);
+  }
+};
 
 }  // namespace
 
@@ -39,27 +46,19 @@ void execRenderProgram(const std::string& command, const Args& args, const std::
   if (program.empty())
     throw InputError(what + " needs leggen-render (the Qt part of leggen-cli) next to this program; "
                      "this build has none (it was configured with -DLEG_BUILD_UI=OFF)");
-  std::vector<std::string> words{program, command};
-  words.insert(words.end(), args.begin(), args.end());
-  std::vector<char*> argv = argvOf(words);
-  std::fflush(stdout);
-  std::fflush(stderr);
-  execv(argv[0], argv.data());
+  CommandLine line(program, command, args);
+  execv(line.argv[0], line.argv.data());
   throw std::runtime_error("cannot run " + program);
 }
 
 int runRenderProgram(const std::string& command, const Args& args) {
   const std::string program = renderProgram();
   if (program.empty()) return -1;
-  std::vector<std::string> words{program, command};
-  words.insert(words.end(), args.begin(), args.end());
-  std::vector<char*> argv = argvOf(words);
-  std::fflush(stdout);
-  std::fflush(stderr);
+  CommandLine line(program, command, args);
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("cannot start " + program);
   if (pid == 0) {
-    execv(argv[0], argv.data());
+    execv(line.argv[0], line.argv.data());
     _exit(127);
   }
   int status = 0;

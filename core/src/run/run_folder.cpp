@@ -70,10 +70,6 @@ T cellValue(std::string_view cell, const std::string& where, const char* column)
   return v;
 }
 
-double numberCell(std::string_view cell, const std::string& where, const char* column) {
-  return cellValue<double>(cell, where, column);
-}
-
 WalkOutcome outcomeCell(std::string_view cell, const std::string& where) {
   for (WalkOutcome o : {WalkOutcome::Completed, WalkOutcome::Fell, WalkOutcome::BlewUp, WalkOutcome::Crashed})
     if (toString(o) == cell) return o;
@@ -159,14 +155,14 @@ WalkRow parseWalkRow(std::string_view line, std::size_t genes, const std::string
   WalkRow row;
   row.generation = cellValue<int>(cells[0], where, kWalkColumns[0]);
   row.index = cellValue<std::size_t>(cells[1], where, kWalkColumns[1]);
-  row.walk.fitness = numberCell(cells[2], where, kWalkColumns[2]);
-  row.walk.distance = numberCell(cells[3], where, kWalkColumns[3]);
-  row.walk.instability = numberCell(cells[4], where, kWalkColumns[4]);
-  row.walk.contacts = numberCell(cells[5], where, kWalkColumns[5]);
+  row.walk.fitness = cellValue<double>(cells[2], where, kWalkColumns[2]);
+  row.walk.distance = cellValue<double>(cells[3], where, kWalkColumns[3]);
+  row.walk.instability = cellValue<double>(cells[4], where, kWalkColumns[4]);
+  row.walk.contacts = cellValue<double>(cells[5], where, kWalkColumns[5]);
   row.walk.outcome = outcomeCell(cells[7], where);
   row.genes.reserve(genes);
   for (std::size_t g = 0; g < genes; ++g)
-    row.genes.push_back(numberCell(cells[kWalkColumns.size() + g], where, "gene"));
+    row.genes.push_back(cellValue<double>(cells[kWalkColumns.size() + g], where, "gene"));
   return row;
 }
 
@@ -193,7 +189,7 @@ GenerationRow parseGenerationRow(std::string_view line, const std::string& where
   double* const numbers[] = {&s.best, &s.mean, &s.min, &s.max, &s.stddev, &row.champion.distance,
                              &row.champion.instability, &row.champion.contacts, &row.elapsedSeconds};
   for (std::size_t i = 0; i < std::size(numbers); ++i)
-    *numbers[i] = numberCell(cells[2 + i], where, kGenerationColumns[2 + i]);
+    *numbers[i] = cellValue<double>(cells[2 + i], where, kGenerationColumns[2 + i]);
   return row;
 }
 
