@@ -7,6 +7,7 @@ add_library(leggen_cli_commands STATIC
   cli/bench_command.cpp
   cli/evolve_command.cpp
   cli/genome_command.cpp
+  cli/params_command.cpp
   cli/progress.cpp
   cli/qt_part.cpp
   cli/replay_command.cpp

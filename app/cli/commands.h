@@ -20,5 +20,6 @@ int batchCommand(const Args& args);
 int reportCommand(const Args& args);
 int benchCommand(const Args& args);
 int verifyCommand(const Args& args);
+int paramsCommand(const Args& args);
 
 }  // namespace leggen::cli

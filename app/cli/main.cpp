@@ -21,6 +21,8 @@ constexpr Command kCommands[] = {
     {"simulate", "walk a robot once with one genome and print D, G, B, F",
      leggen::cli::simulateCommand},
     {"validate", "check a robot, parameter or genome file", leggen::cli::validateCommand},
+    {"params", "list every run parameter: value, default, allowed values, meaning",
+     leggen::cli::paramsCommand},
     {"genome", "print the genome layout of a gait method for a robot", leggen::cli::genomeCommand},
     {"evolve", "evolve a gait and write a run folder", leggen::cli::evolveCommand},
     {"resume", "continue an interrupted run", leggen::cli::resumeCommand},

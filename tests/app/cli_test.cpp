@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <fstream>
+#include <map>
 #include <vector>
 #include <algorithm>
 #include <sstream>
@@ -15,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <map>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -131,6 +134,32 @@ TEST(CliTest, BadFlagsExitWithTwo) {
 
 // The benchmark's JSON (docs/benchmark.md): every key the issue names, and its derived figures
 // agree with the measured ones (no timing assertions: only how the figures relate).
+// `params` lists the catalog with the values a file and overrides give: here walk.time from
+// --set and ga.population from a file, the rest at their defaults.
+TEST(CliTest, ParamsListsEveryParameterWithItsValueAndDefault) {
+  const std::string file = ::testing::TempDir() + "/params_cli.json";
+  { std::ofstream(file) << R"({"ga": {"population": 12}})"; }
+  const CliRun r = cli("params --params " + file + " --set walk.time=10 --json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto list = nlohmann::json::parse(r.output);
+  std::map<std::string, nlohmann::json> byKey;
+  for (const auto& p : list) byKey[p["key"]] = p;
+  EXPECT_EQ(byKey.size(), list.size());
+  EXPECT_EQ(byKey["walk.time"]["value"], 10.0);
+  EXPECT_EQ(byKey["walk.time"]["default"], 60.0);
+  EXPECT_EQ(byKey["walk.time"]["unit"], "s");
+  EXPECT_EQ(byKey["ga.population"]["value"], 12);
+  EXPECT_EQ(byKey["ga.population"]["default"], 50);
+  EXPECT_EQ(byKey["gait.speed_rule"]["value"], "paper");
+  EXPECT_EQ(byKey["gait.speed_rule"]["choices"], nlohmann::json::array({"paper", "servo_fraction"}));
+  const CliRun table = cli("params --set ga.crossover=0.5");
+  ASSERT_EQ(table.status, 0) << table.output;
+  EXPECT_THAT(table.output, ::testing::ContainsRegex("ga\\.crossover +0\\.5 +0\\.6 +within \\[0, 1\\]"));
+  const CliRun typo = cli("params --set walk.tme=10");
+  EXPECT_EQ(typo.status, 2);
+  EXPECT_THAT(typo.output, HasSubstr("walk.tme: unknown parameter; did you mean walk.time?"));
+}
+
 TEST(CliTest, BenchJsonHoldsConsistentFigures) {
   const CliRun r = cli("bench --robot " + repoPath("robots/tetra_l2j.json") +
                        " --method angles --method locus --walk-time 1 --walks 2 --repeats 1"

@@ -16,16 +16,26 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "workbench/form_panel.h"
 #include "leggen/error.h"
+#include "leggen/param_catalog.h"
 
 namespace leggen::ui {
 namespace {
 
 const GaitMethod kMethods[] = {GaitMethod::Angles, GaitMethod::Locus, GaitMethod::Ellipse};
 const GaitPattern kPatterns[] = {GaitPattern::Trot, GaitPattern::Walk};
+
+// A catalog bound as a spin box's limit, moved inward by `inward` for an open bound; a
+// boundless side gets a large finite limit (a spin box needs one).
+double spinBound(double bound, double inward) {
+  constexpr double kLargest = 1e9;
+  return std::clamp(bound, -kLargest, kLargest) + inward;
+}
 
 }  // namespace
 
@@ -43,15 +53,18 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   m_problems->setWordWrap(true);
   layout->addWidget(m_problems);
 
-  // Helpers that bind an editor to a field of m_params (or of the panel).
-  auto dbl = [this](const QString& name, double lo, double hi, int decimals, double step,
-                    std::function<double&()> ref, const QString& suffix = {}) {
+  // Helpers that bind an editor to a parameter of m_params. Range, unit and tooltip come from the
+  // engine's parameter catalog; the panel adds only the label and the display precision.
+  auto dbl = [this](const char* key, int decimals, double step, std::function<double&()> ref) {
+    const ParamInfo& info = paramInfo(key);
     auto* spin = new QDoubleSpinBox;
-    spin->setObjectName(name);
-    spin->setRange(lo, hi);
+    spin->setObjectName(key);
+    const double tick = std::pow(10.0, -decimals);  // an open bound is kept out by one display step
+    spin->setRange(spinBound(info.min, info.minOpen ? tick : 0.0), spinBound(info.max, info.maxOpen ? -tick : 0.0));
     spin->setDecimals(decimals);
     spin->setSingleStep(step);
-    if (!suffix.isEmpty()) spin->setSuffix(" " + suffix);
+    if (!info.unit.empty()) spin->setSuffix(" " + QString::fromStdString(info.unit));
+    spin->setToolTip(QString::fromStdString(info.help));
     connect(spin, &QDoubleSpinBox::valueChanged, this, [this, ref](double v) {
       ref() = v;
       changed();
@@ -60,10 +73,13 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
     m_editors.push_back(spin);
     return spin;
   };
-  auto integer = [this](const QString& name, int lo, int hi, std::function<int&()> ref) {
+  auto integer = [this](const char* key, std::function<int&()> ref) {
+    const ParamInfo& info = paramInfo(key);
     auto* spin = new QSpinBox;
-    spin->setObjectName(name);
-    spin->setRange(lo, hi);
+    spin->setObjectName(key);
+    spin->setRange(static_cast<int>(spinBound(info.min, info.minOpen ? 1.0 : 0.0)),
+                   static_cast<int>(spinBound(info.max, info.maxOpen ? -1.0 : 0.0)));
+    spin->setToolTip(QString::fromStdString(info.help));
     connect(spin, &QSpinBox::valueChanged, this, [this, ref](int v) {
       ref() = v;
       changed();
@@ -73,12 +89,13 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
     return spin;
   };
 
-  // A choice of one of two values of a field: `items` name them, first the one `isFirst` says.
-  auto twoWay = [this](const QString& name, const QStringList& items, std::function<bool()> isFirst,
+  // A choice of one of two values of a parameter: `items` name them, first the one `isFirst` says.
+  auto twoWay = [this](const char* key, const QStringList& items, std::function<bool()> isFirst,
                        std::function<void(bool first)> set) {
     auto* box = new QComboBox;
-    box->setObjectName(name);
+    box->setObjectName(key);
     box->addItems(items);
+    box->setToolTip(QString::fromStdString(paramInfo(key).help));
     connect(box, &QComboBox::currentIndexChanged, this, [this, set](int i) {
       set(i == 0);
       changed();
@@ -103,20 +120,15 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   m_editors.push_back(kind);
   form->addRow(tr("Kind"), kind);
   auto& ga = m_params.optimizer.ga;
-  auto* population = integer("ga.population", 1, 100000, [&ga]() -> int& { return ga.population; });
-  population->setToolTip(tr("Individuals per generation (also sets the evaluation budget)"));
-  form->addRow(tr("Population"), population);
-  auto* generations = integer("ga.generations", 0, 100000, [&ga]() -> int& { return ga.generations; });
-  generations->setToolTip(tr("Generations bred after the initial one"));
-  form->addRow(tr("Generations"), generations);
-  auto* crossover = dbl("ga.crossover", 0.0, 1.0, 3, 0.05, [&ga]() -> double& { return ga.crossover; });
-  crossover->setToolTip(tr("Probability p_c that a selected pair is recombined (uniform crossover)"));
+  form->addRow(tr("Population"), integer("ga.population", [&ga]() -> int& { return ga.population; }));
+  form->addRow(tr("Generations"), integer("ga.generations", [&ga]() -> int& { return ga.generations; }));
+  auto* crossover = dbl("ga.crossover", 3, 0.05, [&ga]() -> double& { return ga.crossover; });
   form->addRow(tr("Crossover p_c"), crossover);
-  auto* mutation = dbl("ga.mutation", 0.0, 1.0, 3, 0.01, [&ga]() -> double& { return ga.mutation; });
-  mutation->setToolTip(tr("Per-gene mutation probability p_m (a new value inside the gene's range)"));
+  auto* mutation = dbl("ga.mutation", 3, 0.01, [&ga]() -> double& { return ga.mutation; });
   form->addRow(tr("Mutation p_m"), mutation);
   auto* elitism = new QCheckBox(tr("keep the previous best"));
   elitism->setObjectName("ga.elitism");
+  elitism->setToolTip(QString::fromStdString(paramInfo("ga.elitism").help));
   connect(elitism, &QCheckBox::toggled, this, [this](bool on) {
     m_params.optimizer.ga.elitism = on;
     changed();
@@ -132,11 +144,10 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Scaling"), scaling);
   m_gaEditors = {crossover, mutation, elitism, scaling};
   auto& cma = m_params.optimizer.cmaes;
-  auto* lambda = integer("cmaes.population", 0, 100000, [&cma]() -> int& { return cma.population; });
+  auto* lambda = integer("cmaes.population", [&cma]() -> int& { return cma.population; });
   lambda->setSpecialValueText(tr("default (4 + 3 ln n)"));
   form->addRow(tr("CMA-ES λ"), lambda);
-  auto* sigma = dbl("cmaes.sigma0", 0.01, 0.5, 3, 0.05, [&cma]() -> double& { return cma.sigma0; });
-  sigma->setToolTip(tr("Initial step size as a fraction of each gene's range"));
+  auto* sigma = dbl("cmaes.sigma0", 3, 0.05, [&cma]() -> double& { return cma.sigma0; });
   form->addRow(tr("CMA-ES σ₀"), sigma);
   m_cmaEditors = {lambda, sigma};
 
@@ -165,35 +176,32 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   m_editors.push_back(m_patternBox);
   form->addRow(tr("Pattern"), m_patternBox);
   auto& gait = m_params.gait;
-  form->addRow(tr("States per cycle"), integer("gait.states", 2, 64, [&gait]() -> int& { return gait.states; }));
-  form->addRow(tr("Speed k min"), dbl("gait.velocity_min", 0.0, 1.0, 2, 0.05,
+  form->addRow(tr("States per cycle"), integer("gait.states", [&gait]() -> int& { return gait.states; }));
+  form->addRow(tr("Speed k min"), dbl("gait.velocity_min", 2, 0.05,
                                       [&gait]() -> double& { return gait.velocityMin; }));
-  form->addRow(tr("Speed k max"), dbl("gait.velocity_max", 0.0, 1.0, 2, 0.05,
+  form->addRow(tr("Speed k max"), dbl("gait.velocity_max", 2, 0.05,
                                       [&gait]() -> double& { return gait.velocityMax; }));
   auto* rule = twoWay("gait.speed_rule",
                       {tr("paper (eq. 1: V = k × way, k in 1/s)"),
                        tr("servo fraction (k × max speed for the longest way)")},
                       [&gait] { return gait.speedRule == SpeedRule::Paper; },
                       [&gait](bool first) { gait.speedRule = first ? SpeedRule::Paper : SpeedRule::ServoFraction; });
-  rule->setToolTip(tr("How a state's k sets the joints' speeds (Angles and Locus)"));
   form->addRow(tr("Speed rule"), rule);
   auto* bounds = twoWay("gait.ellipse_layout",
                         {tr("paper (the leg's whole reach)"), tr("assisted (reachable paths only)")},
                         [&gait] { return gait.ellipseLayout == EllipseLayout::Paper; },
                         [&gait](bool first) { gait.ellipseLayout = first ? EllipseLayout::Paper : EllipseLayout::Assisted; });
-  bounds->setToolTip(tr("Bounds of the Ellipse genome"));
   form->addRow(tr("Ellipse bounds"), bounds);
 
   // Simulation.
   layout->addWidget(formGroup(tr("Simulation"), &form));
   auto& walk = m_params.walk;
   auto& physics = m_params.physics;
-  form->addRow(tr("Walk time"), dbl("walk.time", 0.1, 3600.0, 1, 5.0,
-                                    [&walk]() -> double& { return walk.time; }, "s"));
-  form->addRow(tr("Time step"), dbl("physics.time_step", 0.0001, 0.1, 4, 0.001,
-                                    [&physics]() -> double& { return physics.timeStep; }, "s"));
-  form->addRow(tr("Control period"), dbl("physics.control_period", 0.0001, 1.0, 4, 0.005,
-                                         [&physics]() -> double& { return physics.controlPeriod; }, "s"));
+  form->addRow(tr("Walk time"), dbl("walk.time", 1, 5.0, [&walk]() -> double& { return walk.time; }));
+  form->addRow(tr("Time step"), dbl("physics.time_step", 4, 0.001,
+                                    [&physics]() -> double& { return physics.timeStep; }));
+  form->addRow(tr("Control period"), dbl("physics.control_period", 4, 0.005,
+                                         [&physics]() -> double& { return physics.controlPeriod; }));
   form->addRow(tr("Friction"),
                twoWay("physics.friction_directions",
                       {tr("along the slip (the same in every direction)"), tr("ODE's fixed directions")},
@@ -202,11 +210,8 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
                         physics.frictionDirections = first ? FrictionDirections::Slip : FrictionDirections::Fixed;
                       }));
   auto& verify = m_params.verify;
-  auto* check = dbl("verify.time_step", 0.0, 0.1, 4, 0.0005,
-                    [&verify]() -> double& { return verify.timeStep; }, "s");
+  auto* check = dbl("verify.time_step", 4, 0.0005, [&verify]() -> double& { return verify.timeStep; });
   check->setSpecialValueText(tr("off"));
-  check->setToolTip(tr("When a run ends, its champion is walked again at this step, its half and "
-                       "its quarter; the walk of median distance is recorded beside the evolved one"));
   form->addRow(tr("Reference check"), check);
 
   // Run.

@@ -41,25 +41,6 @@ class SpecCommand : public QUndoCommand {
 
 }  // namespace
 
-std::vector<SpecProblem> splitProblems(const std::vector<std::string>& problems,
-                                       const std::string& source) {
-  std::vector<SpecProblem> out;
-  for (std::string p : problems) {
-    if (p.rfind(source + ": ", 0) == 0) p = p.substr(source.size() + 2);
-    const std::size_t colon = p.find(": ");
-    SpecProblem problem;
-    // A field path has no spaces; anything else is a message without a field.
-    if (colon != std::string::npos && p.substr(0, colon).find(' ') == std::string::npos) {
-      problem.path = QString::fromStdString(p.substr(0, colon));
-      problem.message = QString::fromStdString(p.substr(colon + 2));
-    } else {
-      problem.message = QString::fromStdString(p);
-    }
-    out.push_back(problem);
-  }
-  return out;
-}
-
 RobotDocument::RobotDocument(QObject* parent) : QObject(parent) {
   connect(&m_undo, &QUndoStack::cleanChanged, this,
           [this](bool clean) { emit modifiedChanged(!clean); });
@@ -129,7 +110,10 @@ std::vector<SpecProblem> RobotDocument::problems() const {
     parseRobot(robotToJsonText(m_spec), kCheckSource);
     return {};
   } catch (const InputError& e) {
-    return splitProblems(e.problems(), kCheckSource);
+    std::vector<SpecProblem> out;
+    for (const InputProblem& p : e.details())
+      out.push_back({QString::fromStdString(p.field), QString::fromStdString(p.message)});
+    return out;
   }
 }
 

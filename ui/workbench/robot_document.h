@@ -67,8 +67,4 @@ class RobotDocument : public QObject {
   QString m_filePath;
 };
 
-/// Splits InputError problems "source: field.path: message" into paths and messages.
-std::vector<SpecProblem> splitProblems(const std::vector<std::string>& problems,
-                                       const std::string& source);
-
 }  // namespace leggen::ui

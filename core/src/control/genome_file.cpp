@@ -11,7 +11,7 @@ namespace {
 constexpr const char* kGenomeSchema = "leggen.genome/1";
 
 GenomeFile genomeFromJson(const io::Json& json, const std::string& source) {
-  std::vector<std::string> problems;
+  std::vector<InputProblem> problems;
   io::JsonReader reader(json, source, "", problems);
   GenomeFile file;
   std::string schema = kGenomeSchema, method = "angles", pattern = "trot";
@@ -25,7 +25,7 @@ GenomeFile genomeFromJson(const io::Json& json, const std::string& source) {
     file.method = parseGaitMethod(method, source + ": method");
     file.pattern = parseGaitPattern(pattern, source + ": pattern");
   } catch (const InputError& e) {
-    problems.push_back(e.what());
+    problems.insert(problems.end(), e.details().begin(), e.details().end());
   }
   if (reader.has("genes")) {
     const io::Json& genes = json.at("genes");
@@ -56,25 +56,25 @@ GenomeFile readGenomeFile(const std::string& path) {
 std::vector<double> genesInLayout(const GenomeFile& file, const GenomeLayout& layout,
                                   const std::string& source) {
   std::map<std::string, double> byName(file.genes.begin(), file.genes.end());
-  std::vector<std::string> problems;
+  std::vector<InputProblem> problems;
   std::vector<double> genes;
   for (const GeneInfo& g : layout) {
     const auto it = byName.find(g.name);
     if (it == byName.end()) {
-      problems.push_back(source + ": genes." + g.name + ": missing (the " +
-                         toString(file.method) + " genome of this robot has " +
-                         std::to_string(layout.size()) + " genes)");
+      problems.push_back({source, "genes." + g.name,
+                          "missing (the " + toString(file.method) + " genome of this robot has " +
+                              std::to_string(layout.size()) + " genes)"});
       continue;
     }
     if (!(it->second >= g.lo && it->second <= g.hi))
-      problems.push_back(source + ": genes." + g.name + ": must be " +
-                         io::describeRule(io::within(g.lo, g.hi, g.unit.c_str())) + ", got " +
-                         io::formatNumber(it->second));
+      problems.push_back({source, "genes." + g.name,
+                          "must be " + io::describeRule(io::within(g.lo, g.hi, g.unit.c_str())) +
+                              ", got " + io::formatNumber(it->second)});
     genes.push_back(it->second);
     byName.erase(it);
   }
   for (const auto& [name, value] : byName)
-    problems.push_back(source + ": genes." + name + ": not a gene of this robot and method");
+    problems.push_back({source, "genes." + name, "not a gene of this robot and method"});
   if (!problems.empty()) throw InputError(std::move(problems));
   return genes;
 }

@@ -12,18 +12,15 @@ namespace {
 
 using detail::numberText;
 
-void checkProbability(std::vector<std::string>& problems, const char* field, double value) {
-  if (!(value >= 0.0 && value <= 1.0)) {
-    problems.push_back(std::string(field) + ": must be within [0, 1], got " + numberText(value));
-  }
+void checkProbability(std::vector<InputProblem>& problems, const char* field, double value) {
+  if (!(value >= 0.0 && value <= 1.0))
+    problems.push_back({"", field, "must be within [0, 1], got " + numberText(value)});
 }
 
-void checkAtLeast(std::vector<std::string>& problems, const char* field, std::int64_t value,
+void checkAtLeast(std::vector<InputProblem>& problems, const char* field, std::int64_t value,
                   std::int64_t min) {
-  if (value < min) {
-    problems.push_back(std::string(field) + ": must be >= " + std::to_string(min) + ", got " +
-                       std::to_string(value));
-  }
+  if (value < min)
+    problems.push_back({"", field, "must be >= " + std::to_string(min) + ", got " + std::to_string(value)});
 }
 
 }  // namespace
@@ -45,7 +42,7 @@ std::optional<OptimizerKind> parseOptimizerKind(std::string_view name) {
 }
 
 void validateSettings(const OptimizerSettings& settings) {
-  std::vector<std::string> problems;
+  std::vector<InputProblem> problems;
   const GaSettings& ga = settings.ga;
   checkAtLeast(problems, "ga.population", ga.population, 1);
   checkAtLeast(problems, "ga.generations", ga.generations, 0);
@@ -53,11 +50,11 @@ void validateSettings(const OptimizerSettings& settings) {
   checkProbability(problems, "ga.mutation", ga.mutation);
   const CmaEsSettings& cmaes = settings.cmaes;
   if (cmaes.population != 0 && cmaes.population < 2) {
-    problems.push_back("cmaes.population: must be 0 (default) or >= 2, got " +
-                       std::to_string(cmaes.population));
+    problems.push_back({"", "cmaes.population",
+                        "must be 0 (default) or >= 2, got " + std::to_string(cmaes.population)});
   }
   if (!(cmaes.sigma0 > 0.0 && cmaes.sigma0 <= 0.5)) {
-    problems.push_back("cmaes.sigma0: must be within (0, 0.5], got " + numberText(cmaes.sigma0));
+    problems.push_back({"", "cmaes.sigma0", "must be within (0, 0.5], got " + numberText(cmaes.sigma0)});
   }
   checkAtLeast(problems, "maxEvaluations", settings.maxEvaluations, 0);
   if (!problems.empty()) throw InputError(std::move(problems));

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "leggen/error.h"
@@ -49,12 +50,12 @@ bool inRange(double v, const Rule& r) {
 }  // namespace
 
 JsonReader::JsonReader(const Json& object, std::string file, std::string path,
-                       std::vector<std::string>& problems)
+                       std::vector<InputProblem>& problems)
     : m_object(object), m_file(std::move(file)), m_path(std::move(path)),
       m_problems(problems), m_isObject(object.is_object()) {
   if (!m_isObject)
-    m_problems.push_back(m_file + ": " + (m_path.empty() ? "(top level)" : m_path) +
-                         ": must be an object, got " + typeName(object));
+    m_problems.push_back({m_file, m_path.empty() ? "(top level)" : m_path,
+                          "must be an object, got " + typeName(object)});
 }
 
 std::string JsonReader::pathOf(const std::string& key) const {
@@ -62,7 +63,7 @@ std::string JsonReader::pathOf(const std::string& key) const {
 }
 
 void JsonReader::problem(const std::string& key, const std::string& what) {
-  m_problems.push_back(m_file + ": " + pathOf(key) + ": " + what);
+  m_problems.push_back({m_file, pathOf(key), what});
 }
 
 const Json* JsonReader::find(const char* key, Need need) {
@@ -84,7 +85,7 @@ bool JsonReader::has(const char* key) {
 bool JsonReader::readNumber(const Json& j, const std::string& path, double& out,
                             const Rule& rule) {
   auto report = [&](const std::string& what) {
-    m_problems.push_back(m_file + ": " + path + ": " + what);
+    m_problems.push_back({m_file, path, what});
     return false;
   };
   if (!j.is_number()) return report("must be a number, got " + typeName(j));
@@ -96,21 +97,23 @@ bool JsonReader::readNumber(const Json& j, const std::string& path, double& out,
   return true;
 }
 
-void JsonReader::field(const char* key, double& value, Need need, const Rule& rule) {
+void JsonReader::field(const char* key, double& value, Need need, const Rule& rule, const char*) {
   if (const Json* j = find(key, need)) readNumber(*j, pathOf(key), value, rule);
 }
 
-void JsonReader::field(const char* key, int& value, Need need, const Rule& rule) {
+void JsonReader::field(const char* key, int& value, Need need, const Rule& rule, const char*) {
   const Json* j = find(key, need);
   if (!j) return;
   double v = 0.0;
   if (!readNumber(*j, pathOf(key), v, rule)) return;
-  if (v != std::floor(v) || std::abs(v) > 1e9)
-    return problem(key, "must be a whole number, got " + formatNumber(v));
+  if (v != std::floor(v)) return problem(key, "must be a whole number, got " + formatNumber(v));
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    return problem(key, "must be a whole number within [" + formatNumber(std::numeric_limits<int>::min()) +
+                            ", " + formatNumber(std::numeric_limits<int>::max()) + "], got " + formatNumber(v));
   value = static_cast<int>(v);
 }
 
-void JsonReader::field(const char* key, bool& value, Need need) {
+void JsonReader::field(const char* key, bool& value, Need need, const char*) {
   const Json* j = find(key, need);
   if (!j) return;
   if (!j->is_boolean()) return problem(key, "must be true or false, got " + typeName(*j));

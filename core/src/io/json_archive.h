@@ -17,6 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "leggen/error.h"
+
 namespace leggen::io {
 
 using Json = nlohmann::ordered_json;
@@ -47,11 +49,13 @@ class JsonReader {
   /// Reads fields of `object` found at `path` (empty for the root) in `file`; problems are added
   /// to `problems`. An object that is not a JSON object is reported once and read as empty.
   JsonReader(const Json& object, std::string file, std::string path,
-             std::vector<std::string>& problems);
+             std::vector<InputProblem>& problems);
 
-  void field(const char* key, double& value, Need need, const Rule& rule);
-  void field(const char* key, int& value, Need need, const Rule& rule);
-  void field(const char* key, bool& value, Need need);
+  // `help` (one sentence on what the field means) is for the parameter catalog; readers and
+  // writers pass it by.
+  void field(const char* key, double& value, Need need, const Rule& rule, const char* help = nullptr);
+  void field(const char* key, int& value, Need need, const Rule& rule, const char* help = nullptr);
+  void field(const char* key, bool& value, Need need, const char* help = nullptr);
   void field(const char* key, std::string& value, Need need);
   void field(const char* key, std::vector<double>& value, Need need, const Rule& rule);
   template <std::size_t N>
@@ -60,7 +64,7 @@ class JsonReader {
   /// A string chosen from `options` (name, value) pairs.
   template <class E>
   void choice(const char* key, E& value, Need need,
-              std::initializer_list<std::pair<const char*, E>> options);
+              std::initializer_list<std::pair<const char*, E>> options, const char* help = nullptr);
 
   /// A nested object read with visit(reader, value).
   template <class T>
@@ -84,7 +88,7 @@ class JsonReader {
   const Json& m_object;
   std::string m_file;
   std::string m_path;
-  std::vector<std::string>& m_problems;
+  std::vector<InputProblem>& m_problems;
   std::set<std::string> m_known;
   bool m_isObject;
 };
@@ -94,16 +98,19 @@ class JsonWriter {
   explicit JsonWriter(Json& out) : m_out(out) { m_out = Json::object(); }
 
   template <class T>
-  void field(const char* key, const T& value, Need = Need::Required, const Rule& = {}) {
+  void field(const char* key, const T& value, Need = Need::Required, const Rule& = {},
+             const char* = nullptr) {
     m_out[key] = value;
   }
   void field(const char* key, const std::string& value, Need = Need::Required) {
     m_out[key] = value;
   }
-  void field(const char* key, const bool& value, Need = Need::Required) { m_out[key] = value; }
+  void field(const char* key, const bool& value, Need = Need::Required, const char* = nullptr) {
+    m_out[key] = value;
+  }
   template <class E>
   void choice(const char* key, const E& value, Need,
-              std::initializer_list<std::pair<const char*, E>> options) {
+              std::initializer_list<std::pair<const char*, E>> options, const char* = nullptr) {
     for (const auto& [name, option] : options)
       if (option == value) m_out[key] = name;
   }
@@ -165,7 +172,7 @@ void JsonReader::field(const char* key, std::array<double, N>& value, Need need,
 
 template <class E>
 void JsonReader::choice(const char* key, E& value, Need need,
-                        std::initializer_list<std::pair<const char*, E>> options) {
+                        std::initializer_list<std::pair<const char*, E>> options, const char*) {
   const Json* j = find(key, need);
   if (!j) return;
   std::string names;

@@ -29,46 +29,46 @@ JointLimits toRadians(const JointSpec& j) {
 }
 
 // Cross-field rules that a single field's range cannot express.
-void checkJoint(const JointSpec& j, const std::string& path, std::vector<std::string>& problems) {
+void checkJoint(const JointSpec& j, const std::string& path, const std::string& source,
+                std::vector<InputProblem>& problems) {
   const auto [lo, hi] = j.limitsDeg;
+  const std::string field = path + ".limits_deg";
   if (lo > hi)
-    problems.push_back(path + ".limits_deg: min must be <= max, got [" + io::formatNumber(lo) +
-                       ", " + io::formatNumber(hi) + "]");
+    problems.push_back({source, field, "min must be <= max, got [" + io::formatNumber(lo) + ", " +
+                                           io::formatNumber(hi) + "]"});
   else if (lo > 0.0 || hi < 0.0)
-    problems.push_back(path + ".limits_deg: must include 0 (the rest pose, leg straight down), got [" +
-                       io::formatNumber(lo) + ", " + io::formatNumber(hi) + "]");
+    problems.push_back({source, field, "must include 0 (the rest pose, leg straight down), got [" +
+                                           io::formatNumber(lo) + ", " + io::formatNumber(hi) + "]"});
 }
 
-std::vector<std::string> checkSpec(const RobotSpec& spec) {
-  std::vector<std::string> problems;
+std::vector<InputProblem> checkSpec(const RobotSpec& spec, const std::string& source) {
+  std::vector<InputProblem> problems;
+  auto report = [&](const std::string& field, const std::string& what) {
+    problems.push_back({source, field, what});
+  };
   const LegsSpec& legs = spec.legs;
-  if (spec.name.empty()) problems.push_back("name: must not be empty");
+  if (spec.name.empty()) report("name", "must not be empty");
   if (legs.count % 2 != 0 || legs.count < 2 || legs.count > 8)
-    problems.push_back("legs.count: must be an even number from 2 to 8, got " +
-                       std::to_string(legs.count));
+    report("legs.count", "must be an even number from 2 to 8, got " + std::to_string(legs.count));
   else if (static_cast<int>(legs.attachX.size()) != legs.count / 2)
-    problems.push_back("legs.attach_x: must list one x per pair of legs (" +
-                       std::to_string(legs.count / 2) + "), got " +
-                       std::to_string(legs.attachX.size()));
+    report("legs.attach_x", "must list one x per pair of legs (" + std::to_string(legs.count / 2) +
+                                "), got " + std::to_string(legs.attachX.size()));
   const double halfLength = spec.body.size[0] / 2.0;
   for (std::size_t i = 0; i < legs.attachX.size(); ++i) {
     const std::string path = "legs.attach_x[" + std::to_string(i) + "]";
     if (std::abs(legs.attachX[i]) > halfLength)
-      problems.push_back(path + ": must lie on the body, within [-" + io::formatNumber(halfLength) +
-                         ", " + io::formatNumber(halfLength) + "] m, got " +
-                         io::formatNumber(legs.attachX[i]));
+      report(path, "must lie on the body, within [-" + io::formatNumber(halfLength) + ", " +
+                       io::formatNumber(halfLength) + "] m, got " + io::formatNumber(legs.attachX[i]));
     if (i > 0 && !(legs.attachX[i] < legs.attachX[i - 1]))
-      problems.push_back(path + ": pairs must be listed front to back (decreasing x), got " +
-                         io::formatNumber(legs.attachX[i]) + " after " +
-                         io::formatNumber(legs.attachX[i - 1]));
+      report(path, "pairs must be listed front to back (decreasing x), got " +
+                       io::formatNumber(legs.attachX[i]) + " after " + io::formatNumber(legs.attachX[i - 1]));
   }
   if (std::abs(legs.attachY) > spec.body.size[1] / 2.0)
-    problems.push_back("legs.attach_y: must lie on the body, within +-" +
-                       io::formatNumber(spec.body.size[1] / 2.0) + " m, got " +
-                       io::formatNumber(legs.attachY));
-  checkJoint(legs.hip, "legs.hip", problems);
-  checkJoint(legs.knee, "legs.knee", problems);
-  if (legs.pawMode == PawMode::Parallel) checkJoint(legs.ankle, "legs.ankle", problems);
+    report("legs.attach_y", "must lie on the body, within +-" + io::formatNumber(spec.body.size[1] / 2.0) +
+                                " m, got " + io::formatNumber(legs.attachY));
+  checkJoint(legs.hip, "legs.hip", source, problems);
+  checkJoint(legs.knee, "legs.knee", source, problems);
+  if (legs.pawMode == PawMode::Parallel) checkJoint(legs.ankle, "legs.ankle", source, problems);
   return problems;
 }
 
@@ -81,11 +81,8 @@ double RobotModel::totalMass() const {
 }
 
 RobotModel buildRobotModel(const RobotSpec& spec, const std::string& source) {
-  std::vector<std::string> problems = checkSpec(spec);
-  if (!problems.empty()) {
-    for (std::string& p : problems) p = source + ": " + p;
-    throw InputError(std::move(problems));
-  }
+  std::vector<InputProblem> problems = checkSpec(spec, source);
+  if (!problems.empty()) throw InputError(std::move(problems));
   RobotModel model;
   model.m_spec = spec;
   model.m_hip = toRadians(spec.legs.hip);
@@ -111,7 +108,7 @@ RobotModel buildRobotModel(const RobotSpec& spec, const std::string& source) {
 namespace {
 
 RobotSpec specFromJson(const io::Json& json, const std::string& source) {
-  std::vector<std::string> problems;
+  std::vector<InputProblem> problems;
   RobotSpec spec;
   io::JsonReader reader(json, source, "", problems);
   std::string schema = kRobotSchema;

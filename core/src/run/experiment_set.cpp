@@ -15,16 +15,16 @@ using io::Json;
 constexpr const char* kSchema = "leggen.experiments/1";
 
 // {"walk.time": 60, "physics.stepper": "step"} → {"walk.time=60", "physics.stepper=\"step\""}.
-std::vector<std::string> readOverrides(const Json& j, const std::string& where,
-                                       std::vector<std::string>& problems) {
+std::vector<std::string> readOverrides(const Json& j, const std::string& file, const std::string& field,
+                                       std::vector<InputProblem>& problems) {
   std::vector<std::string> out;
   if (!j.is_object()) {
-    problems.push_back(where + ": must be an object of \"section.key\": value");
+    problems.push_back({file, field, "must be an object of \"section.key\": value"});
     return out;
   }
   for (const auto& item : j.items()) {
     if (item.key().find('.') == std::string::npos)
-      problems.push_back(where + "." + item.key() + ": must name section.key, e.g. \"walk.time\"");
+      problems.push_back({file, field + "." + item.key(), "must name section.key, e.g. \"walk.time\""});
     out.push_back(item.key() + "=" + item.value().dump());
   }
   return out;
@@ -50,7 +50,7 @@ bool usableLabel(const std::string& label) {
 ExperimentSet loadExperimentSet(const std::string& path) {
   const Json j = io::readJsonFile(path);
   const fs::path base = fs::path(path).parent_path();
-  std::vector<std::string> problems;
+  std::vector<InputProblem> problems;
   ExperimentSet set;
   set.source = path;
   io::JsonReader reader(j, path, "", problems);
@@ -69,9 +69,9 @@ ExperimentSet loadExperimentSet(const std::string& path) {
       std::set<std::uint64_t> seen;
       for (const Json& s : seeds)
         if (!s.is_number_unsigned())
-          problems.push_back(path + ": seeds: every seed must be a whole number >= 0, got " + s.dump());
+          reader.problem("seeds", "every seed must be a whole number >= 0, got " + s.dump());
         else if (!seen.insert(s.get<std::uint64_t>()).second)
-          problems.push_back(path + ": seeds: " + s.dump() + " is listed twice (each seed is one run)");
+          reader.problem("seeds", s.dump() + " is listed twice (each seed is one run)");
         else
           set.seeds.push_back(s.get<std::uint64_t>());
     } else if (seeds.is_array() && seeds.size() > kMaxSeeds) {
@@ -87,7 +87,7 @@ ExperimentSet loadExperimentSet(const std::string& path) {
     if (j.at("params").is_string()) set.params = resolve(base, j.at("params").get<std::string>());
     else reader.problem("params", "must be the path of a parameter file");
   }
-  if (reader.has("set")) set.overrides = readOverrides(j.at("set"), path + ": set", problems);
+  if (reader.has("set")) set.overrides = readOverrides(j.at("set"), path, "set", problems);
   if (!reader.has("experiments") || !j.at("experiments").is_array() || j.at("experiments").empty()) {
     reader.problem("experiments", "must be a non-empty list of experiments");
   } else {
@@ -102,19 +102,18 @@ ExperimentSet loadExperimentSet(const std::string& path) {
       e.field("robot", robot, io::Need::Required);
       e.field("method", method, io::Need::Required);
       e.field("pattern", pattern, io::Need::Optional);
-      if (e.has("set")) spec.overrides = readOverrides(list[i].at("set"), path + ": " + at + ".set", problems);
+      if (e.has("set")) spec.overrides = readOverrides(list[i].at("set"), path, at + ".set", problems);
       const bool hasLabel = e.has("label");
       e.finish();
       if (hasLabel && !usableLabel(spec.label))
-        problems.push_back(path + ": " + at + ".label: must be letters, digits, '-', '_' or '.' (it names a folder), got \"" + spec.label + "\"");
-      if (!labels.insert(spec.label).second)
-        problems.push_back(path + ": " + at + ".label: \"" + spec.label + "\" is used twice");
+        e.problem("label", "must be letters, digits, '-', '_' or '.' (it names a folder), got \"" + spec.label + "\"");
+      if (!labels.insert(spec.label).second) e.problem("label", "\"" + spec.label + "\" is used twice");
       spec.robot = robot.empty() ? "" : resolve(base, robot);
       try {
         spec.method = parseGaitMethod(method, path + ": " + at + ".method");
         spec.pattern = parseGaitPattern(pattern, path + ": " + at + ".pattern");
       } catch (const InputError& error) {
-        problems.push_back(error.what());
+        problems.insert(problems.end(), error.details().begin(), error.details().end());
       }
       set.experiments.push_back(std::move(spec));
     }

@@ -110,7 +110,13 @@ TEST(ParamsFileTest, OverridesApplyOrReportTheFlag) {
   EXPECT_EQ(p.physics.stepper, Stepper::QuickStep);
   EXPECT_EQ(p.walk.time, 2.5);
   EXPECT_THAT(inputErrorOf([&] { applyOverride(p, "ga.populaton=10"); }),
-              HasSubstr("--set ga.populaton=10: ga.populaton: unknown field"));
+              HasSubstr("--set ga.populaton=10: ga.populaton: unknown parameter; did you mean "
+                        "ga.population? (leggen-cli params lists every one)"));
+  // A name of another section is offered too; a key far from every parameter gets no guess.
+  EXPECT_THAT(inputErrorOf([&] { applyOverride(p, "ga.sigma0=0.2"); }),
+              HasSubstr("ga.sigma0: unknown parameter; did you mean cmaes.sigma0?"));
+  EXPECT_THAT(inputErrorOf([&] { applyOverride(p, "walk.speedometer=1"); }),
+              HasSubstr("walk.speedometer: unknown parameter (leggen-cli params lists every one)"));
   EXPECT_THAT(inputErrorOf([&] { applyOverride(p, "ga.population=ten"); }),
               HasSubstr("ga.population: must be a number, got a string"));
   EXPECT_THAT(inputErrorOf([&] { applyOverride(p, "population"); }),

@@ -50,6 +50,7 @@
 #include "workbench/runs_panel.h"
 #include "leggen/batch_report.h"
 #include "leggen/evolution_run.h"
+#include "leggen/param_catalog.h"
 #include "leggen/robot_model.h"
 #include "viewport/viewport_panel.h"
 #include "viewport/replay_bar.h"
@@ -201,6 +202,23 @@ TEST_F(WorkbenchTest, MethodVariantsFrictionAndTheReferenceCheckAreChoices) {
   EXPECT_EQ(field<QComboBox>(panel, "gait.speed_rule")->currentIndex(), 1);
   EXPECT_EQ(field<QComboBox>(panel, "physics.friction_directions")->currentIndex(), 1);
   EXPECT_EQ(check->text(), "off");
+}
+
+// The panel's limits, units and tooltips are the engine's (from the parameter docs, by hand).
+TEST_F(WorkbenchTest, EvolutionFieldsTakeTheirRangesAndHelpFromTheEngine) {
+  EvolutionPanel* panel = m_window->evolutionPanel();
+  auto* sigma = field<QDoubleSpinBox>(panel, "cmaes.sigma0");
+  EXPECT_EQ(sigma->maximum(), 0.5);
+  EXPECT_EQ(sigma->minimum(), 0.001);  // (0, 0.5] shown with 3 decimals: the open 0 kept out
+  EXPECT_EQ(sigma->toolTip(), "Initial step size as a fraction of each gene's range");
+  auto* time = field<QDoubleSpinBox>(panel, "walk.time");
+  EXPECT_EQ(time->maximum(), 86400.0);
+  EXPECT_EQ(time->suffix(), " s");
+  auto* generations = field<QSpinBox>(panel, "ga.generations");
+  EXPECT_EQ(generations->maximum(), 1000000);
+  EXPECT_EQ(field<QSpinBox>(panel, "gait.states")->minimum(), 2);
+  EXPECT_EQ(field<QComboBox>(panel, "gait.speed_rule")->toolTip().toStdString(),
+            paramInfo("gait.speed_rule").help);
 }
 
 TEST_F(WorkbenchTest, InvalidEvolutionSettingsBlockStart) {
