@@ -43,7 +43,9 @@ add_library(leggen_ui STATIC
   workbench/robot_document.cpp
   workbench/robot_panel.cpp
   workbench/robot_presets.cpp
+  workbench/run_status_bar.cpp
   workbench/runs_panel.cpp
+  workbench/video_dialog.cpp
   ${LEG_UI_RESOURCES})
 add_library(leggen::ui ALIAS leggen_ui)
 target_include_directories(leggen_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

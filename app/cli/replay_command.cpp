@@ -11,13 +11,14 @@
 #include "leggen/champion_file.h"
 #include "leggen/error.h"
 #include "leggen/genome_file.h"
+#include "leggen/replay/gait_export.h"
 #include "leggen/trajectory.h"
 #include "leggen/replay/replay_recording.h"
 
 namespace leggen::cli {
 
 int replayCommand(const Args& rawArgs) {
-  ArgParser parser("replay", "FILE.json [--csv OUT [--rate HZ]] [--video OUT [--size WxH] [--fps N]] [--json]",
+  ArgParser parser("replay", "FILE.json [--csv OUT [--rate HZ]] [--save-genome OUT] [--video OUT [--size WxH] [--fps N]] [--json]",
                    "Re-walks a champion (champion.json of a run) or a genome file and prints its\n"
                    "figures. For a champion, the figures must equal the recorded ones exactly\n"
                    "(exit status 1 if they do not). --csv writes the joint angles, feet and\n"
@@ -27,6 +28,7 @@ int replayCommand(const Args& rawArgs) {
   parser.option("robot", "FILE", "For a genome file: the robot to walk.");
   parser.option("params", "FILE", "For a genome file: parameters (default: built-in).");
   parser.option("csv", "OUT", "Write the trajectory as CSV.");
+  parser.option("save-genome", "OUT", "Write the walked genome as a genome file (leggen.genome/1).");
   parser.option("rate", "HZ", "Rows per second of the CSV (default: every control period).");
   parser.option("video", "OUT", "Render a video: OUT.mp4, OUT.webm, or a new folder for PNG frames.");
   parser.option("size", "WxH", "Video frame size in pixels, even (default 1280x720).");
@@ -62,7 +64,6 @@ int replayCommand(const Args& rawArgs) {
   const RobotModel model = buildRobotModel(setup.robot, setup.robotSource);
   const double rate = args.number("rate", 0.0);
   if (args.has("rate") && !(rate > 0.0)) throw InputError("--rate: must be > 0 Hz, got " + args.value("rate"));
-  TrajectoryRecorder trajectory(model, rate);
 
   // A video: drawn by leggen-render (it runs this command itself). Its settings are checked
   // before anything is walked or rendered, then a display is found.
@@ -86,11 +87,9 @@ int replayCommand(const Args& rawArgs) {
   request.setup = setup;
   request.genes = champion.genes;
   if (recorded) request.recorded = champion.figures;
-  std::function<void(const WalkSample&)> onSample;
-  if (args.has("csv")) onSample = [&](const WalkSample& s) { trajectory.record(s); };
-  const ReplayRecording replay = recordReplay(request, onSample);
+  const GaitExport walked = exportGait(request, {args.value("save-genome", ""), args.value("csv", ""), rate});
+  const ReplayRecording& replay = walked.replay;
   const WalkResult& r = replay.result;
-  if (args.has("csv")) trajectory.save(args.value("csv"));
   VideoOutcome videoResult;
   if (video) videoResult = qtPart().renderVideo(replay, recorded ? "champion of " + file : file, videoRequest);
 
@@ -120,7 +119,8 @@ int replayCommand(const Args& rawArgs) {
     if (recorded && !same)
       std::printf("F %+.17g  D %+.17g  G %.17g  B %.17g\n", want.fitness, want.distance,
                   want.instability, want.contacts);
-    if (args.has("csv")) std::printf("trajectory: %s (%zu rows)\n", args.value("csv").c_str(), trajectory.rows());
+    if (args.has("csv")) std::printf("trajectory: %s (%zu rows)\n", args.value("csv").c_str(), walked.trajectoryRows);
+    if (args.has("save-genome")) std::printf("genome: %s\n", args.value("save-genome").c_str());
     if (video)
       std::printf("video: %s (%d frames, %dx%d at %g frames/s%s%s)\n", videoResult.written.c_str(),
                   videoResult.frames, videoResult.width, videoResult.height, videoRequest.fps,

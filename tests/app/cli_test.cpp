@@ -134,6 +134,29 @@ TEST(CliTest, BadFlagsExitWithTwo) {
 
 // The benchmark's JSON (docs/benchmark.md): every key the issue names, and its derived figures
 // agree with the measured ones (no timing assertions: only how the figures relate).
+// replay writes the walked gait: the genome file holds the champion's genes by name, the CSV a
+// row per control period of the walk (60 s / 0.01 s) under its header; the figures still match.
+TEST(CliTest, ReplayWritesTheChampionsGenomeAndTrajectory) {
+  const std::string champion = repoPath("docs/results/tetra_l3j_angles_seed1/ga/champion.json");
+  const std::string dir = ::testing::TempDir() + "/leggen_cli_replay_export";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const CliRun r = cli("replay " + champion + " --save-genome " + dir + "/gait.json --csv " + dir + "/gait.csv");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("The figures equal the recorded ones exactly."));
+  EXPECT_THAT(r.output, HasSubstr("trajectory: " + dir + "/gait.csv (6000 rows)"));
+  std::ifstream championIn(champion), genomeIn(dir + "/gait.json");
+  const auto want = nlohmann::ordered_json::parse(championIn);
+  const auto genome = nlohmann::ordered_json::parse(genomeIn);
+  EXPECT_EQ(genome["schema"], "leggen.genome/1");
+  EXPECT_EQ(genome["method"], want["method"]);
+  EXPECT_EQ(genome["genes"], want["genes"]);
+  std::ifstream csv(dir + "/gait.csv");
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 6001);
+}
+
 // `params` lists the catalog with the values a file and overrides give: here walk.time from
 // --set and ga.population from a file, the rest at their defaults.
 TEST(CliTest, ParamsListsEveryParameterWithItsValueAndDefault) {

@@ -211,4 +211,11 @@ void ViewportPanel::showFrame() {
   m_viewport->setHud(hud);
 }
 
+void ViewportPanel::setWalksRunning(bool running) {
+  m_player.setFrameInterval(!m_viewport                         ? kReadoutIntervalMs
+                            : !running                          ? kIdleFrameIntervalMs
+                            : ViewportWidget::softwareRenderer() ? kBusySoftwareFrameIntervalMs
+                                                                 : kBusyFrameIntervalMs);
+}
+
 }  // namespace leggen::ui

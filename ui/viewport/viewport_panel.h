@@ -38,6 +38,15 @@ class ViewportPanel : public QWidget {
   ReplayPlayer* player() { return &m_player; }
   /// While a replay plays, the bar's readout changes at most this often (ms).
   static constexpr int kReadoutIntervalMs = 250;
+  /// The replay's frame interval (ms): about 66 frames/s when the cores are free; while walks run,
+  /// 15 frames/s (10 on a software renderer, where each frame costs the processor: measured
+  /// with leggen-workbench-bench) so the walk workers keep the cores.
+  static constexpr int kIdleFrameIntervalMs = 15;
+  static constexpr int kBusyFrameIntervalMs = 66;
+  static constexpr int kBusySoftwareFrameIntervalMs = 100;
+  /// Tells the replay whether walks are running beside it; it sets its frame rate by that
+  /// (without a viewport only the readout follows the replay, every kReadoutIntervalMs).
+  void setWalksRunning(bool running);
   ReplayBar* bar() { return m_bar; }
 
   /// Shows `spec` at rest (design mode). An invalid spec keeps the last valid shape on screen.

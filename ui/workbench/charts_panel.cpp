@@ -1,6 +1,7 @@
 #include "workbench/charts_panel.h"
 
 #include <QCursor>
+#include <QDir>
 #include <QFileInfo>
 #include <QSplitter>
 #include <QTimer>
@@ -24,6 +25,9 @@
 #include "charts/fitness_chart.h"
 #include "charts/scatter_chart.h"
 #include "leggen/batch_report.h"
+#include "leggen/champion_file.h"
+#include "leggen/error.h"
+#include "leggen/run_folder.h"
 
 namespace leggen::ui {
 namespace {
@@ -392,5 +396,44 @@ QChart* ChartsPanel::createScatterFigure() const {
   return createScatterChart(points, "generation", m_scatter->title(), champion);
 }
 
+
+bool ChartsPanel::showRunFolder(const QString& dir, QString* error) {
+  std::vector<GenerationRow> log;
+  std::vector<WalkRow> rows;
+  RunFolderInfo info;
+  try {
+    // A published run may leave out its logs (the walk log is large): the charts show what it has.
+    const std::string folder = dir.toStdString();
+    info = readRunFolderInfo(folder);
+    if (QFileInfo::exists(QDir(dir).filePath(run_files::kGenerations))) log = readGenerationLog(folder);
+    if (QFileInfo::exists(QDir(dir).filePath(run_files::kIndividuals))) rows = readWalkLog(folder);
+  } catch (const std::exception& e) {
+    *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  std::vector<WalkRecord> walks;
+  for (const WalkRow& row : rows) walks.push_back(walkRecordOf(row));
+  clear(static_cast<int>(log.size()),
+        QStringLiteral("%1 (%2)").arg(QString::fromStdString(info.config.setup.robot.name), QFileInfo(dir).fileName()));
+  for (const GenerationRow& row : log) addGeneration(row.stats);
+  addWalks(QVector<WalkRecord>(walks.begin(), walks.end()));
+  if (const std::optional<WalkRow> champion = championOf(rows)) setChampion(walkRecordOf(*champion));
+  // The champion file: the champion when the walk log is left out, and its walks at the reference
+  // steps once it has been checked.
+  const QString championFile = QDir(dir).filePath(run_files::kChampion);
+  if (QFileInfo::exists(championFile)) {
+    try {
+      const ChampionFile c = readChampionFile(championFile.toStdString());
+      if (rows.empty()) setChampion(walkRecordOf(c.generation, static_cast<int>(c.index), c.figures));
+      if (c.reference) {
+        const WalkResult& r = c.reference->reference().result;
+        setReferenceCheck(c.reference->reference().timeStep, walkRecordOf(-1, -1, r));
+      }
+    } catch (const InputError&) {
+      // A champion file being written or damaged: the charts show the CSV files only.
+    }
+  }
+  return true;
+}
 
 }  // namespace leggen::ui

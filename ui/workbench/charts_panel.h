@@ -64,6 +64,11 @@ class ChartsPanel : public QWidget {
   int fitnessPointCount() const;
   int scatterPointCount() const;
 
+  /// Shows the run folder `dir` as it is on disk (it may be being written, or published without
+  /// its logs): its generations, walks, champion and reference check. Returns false, with the
+  /// reason in `error`, when the folder cannot be read.
+  bool showRunFolder(const QString& dir, QString* error);
+
   /// Shows a batch (read by readBatchReport) in place of a run's charts, until the next clear().
   void showBatch(const BatchReport& report);
   bool showingBatch() const { return m_batchFitness != nullptr; }

@@ -3,26 +3,18 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
-#include <QComboBox>
-#include <QDialog>
-#include <QDialogButtonBox>
-#include <QFormLayout>
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QProgressBar>
 #include <QProgressDialog>
-#include <QSpinBox>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QStyle>
-#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
 
@@ -32,16 +24,16 @@
 #include "workbench/evolution_panel.h"
 #include "workbench/robot_panel.h"
 #include "workbench/robot_presets.h"
+#include "workbench/run_status_bar.h"
 #include "workbench/runs_panel.h"
+#include "workbench/video_dialog.h"
 #include "leggen/batch_report.h"
 #include "leggen/champion_file.h"
 #include "charts/chart_export.h"
-#include "leggen/atomic_file.h"
 #include "leggen/error.h"
-#include "leggen/genome_file.h"
-#include "leggen/trajectory.h"
 #include "leggen/version.h"
 #include "viewport/replay_bar.h"
+#include "leggen/replay/gait_export.h"
 #include "leggen/replay/replay_source.h"
 #include "viewport/video_export.h"
 #include "viewport/viewport_panel.h"
@@ -51,14 +43,6 @@ namespace leggen::ui {
 namespace {
 
 constexpr int kMaxRecent = 8;
-
-QString formatDuration(double seconds) {
-  if (!std::isfinite(seconds) || seconds < 0) return QStringLiteral("–");
-  const qint64 s = static_cast<qint64>(seconds + 0.5);
-  if (s >= 3600) return QStringLiteral("%1 h %2 min").arg(s / 3600).arg((s % 3600) / 60);
-  if (s >= 60) return QStringLiteral("%1 min %2 s").arg(s / 60).arg(s % 60);
-  return QStringLiteral("%1 s").arg(s);
-}
 
 QDockWidget* dock(const QString& title, const QString& name, QWidget* widget) {
   auto* d = new QDockWidget(title);
@@ -91,33 +75,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   createMenus();
   connectController();
 
-  // Status bar: state, progress, rate, ETA.
-  m_stateLabel = new QLabel(tr("Ready"));
-  m_stateLabel->setObjectName("runState");
-  m_stateLabel->setMinimumWidth(150);
-  m_progress = new QProgressBar;
-  m_progress->setObjectName("runProgress");
-  m_progress->setMaximumWidth(260);
-  m_progress->setRange(0, 1);
-  m_progress->setValue(0);
-  m_progress->setFormat(tr("%v / %m walks"));
-  m_rateLabel = new QLabel;
-  m_rateLabel->setObjectName("walkRate");
-  m_etaLabel = new QLabel;
-  m_etaLabel->setObjectName("runEta");
-  // Room for the longest usual texts, so the status bar does not jump as the figures change.
-  m_rateLabel->setMinimumWidth(m_rateLabel->fontMetrics().horizontalAdvance(tr("%1 walks/s").arg(888.8, 0, 'f', 1)));
-  m_etaLabel->setMinimumWidth(m_etaLabel->fontMetrics().horizontalAdvance(tr("ETA ≤ %1").arg("88 h 88 min")));
-  // Walks end many times a second: the status bar follows at most every kStatusIntervalMs
-  // (each change re-lays out and repaints it, CPU the walk workers would miss).
-  m_statusTimer = new QTimer(this);
-  m_statusTimer->setSingleShot(true);
-  m_statusTimer->setInterval(kStatusIntervalMs);
-  connect(m_statusTimer, &QTimer::timeout, this, [this] { updateRunStatus(m_walksUsed, m_budget); });
-  statusBar()->addPermanentWidget(m_stateLabel);
-  statusBar()->addPermanentWidget(m_progress);
-  statusBar()->addPermanentWidget(m_rateLabel);
-  statusBar()->addPermanentWidget(m_etaLabel);
+  m_runStatus = new RunStatusBar(statusBar());
 
   // Where runs go: the repository's runs/ folder next to robots/, else the user's data folder.
   const QString robots = robotsDirectory();
@@ -340,36 +298,24 @@ void MainWindow::createMenus() {
 
 void MainWindow::connectController() {
   connect(&m_controller, &EvolutionController::stateChanged, this, [this](EvolutionController::State st) {
-    static const char* names[] = {"Ready", "Running", "Paused", "Stopping…"};
-    m_stateLabel->setText(tr(names[static_cast<int>(st)]));
+    m_runStatus->showState(st);
     if (st == EvolutionController::State::Idle) {
       const QSignalBlocker block(m_pause);
       m_pause->setChecked(false);
     }
-    // While walks run, the replay draws at most 15 frames/s so the walk workers keep the cores
-    // (10 on a software renderer, where each frame costs the processor: leggen-workbench-bench);
-    // without a viewport only the readout follows it, 4 times a second.
-    const bool idle = st == EvolutionController::State::Idle;
-    m_viewportPanel->player()->setFrameInterval(!m_viewportPanel->viewport()     ? ViewportPanel::kReadoutIntervalMs
-                                                : idle                          ? 15
-                                                : ViewportWidget::softwareRenderer() ? 100
-                                                                                : 66);
+    m_viewportPanel->setWalksRunning(st != EvolutionController::State::Idle);
     updateActions();
   });
   connect(&m_controller, &EvolutionController::started, this, [this](const RunStatus& s) {
     m_runDir = s.dir;
     m_runGenerationSize = s.generationSize;
     m_referenceNote.clear();
-    m_budget = s.evaluationBudget;
-    m_walksAtStart = m_walksUsed = s.evaluationsUsed;
-    m_runClock.start();
-    updateRunStatus(s.evaluationsUsed, s.evaluationBudget);
+    m_runStatus->runStarted(s.evaluationsUsed, s.evaluationBudget);
     statusBar()->showMessage(tr("Evolving in %1").arg(s.dir));
   });
   connect(&m_controller, &EvolutionController::walkDone, this,
           [this](int, int, int, qint64 used, const WalkRecord& walk) {
-            m_walksUsed = used;
-            if (!m_statusTimer->isActive()) m_statusTimer->start();
+            m_runStatus->walkDone(used);
             m_chartsPanel->addWalk(walk);  // provisional until the generation's rows arrive
           });
   connect(&m_controller, &EvolutionController::walksRecorded, m_chartsPanel, &ChartsPanel::addWalks);
@@ -380,9 +326,7 @@ void MainWindow::connectController() {
           [this](double timeStep, const WalkRecord& reference) { showReferenceCheck(timeStep, reference); });
   connect(&m_controller, &EvolutionController::generationFinished, this,
           [this](const GenerationStats& stats, const WalkRecord& champion) {
-            m_statusTimer->stop();
-            m_walksUsed = static_cast<qint64>(stats.evaluations);
-            updateRunStatus(m_walksUsed, m_budget);
+            m_runStatus->generationDone(static_cast<qint64>(stats.evaluations));
             m_chartsPanel->addGeneration(stats);
             m_chartsPanel->setChampion(champion);
             m_viewportPanel->bar()->setGenerations(stats.generation, m_runGenerationSize);
@@ -406,9 +350,7 @@ void MainWindow::connectController() {
     m_chartsPanel->discardProvisionalWalks();  // a stopped generation was not recorded
     m_pendingReplay.reset();
     m_runsPanel->addRun(s.dir);
-    m_statusTimer->stop();
-    updateRunStatus(s.evaluationsUsed, s.evaluationBudget, true);  // the walks the folder holds
-    m_etaLabel->clear();
+    m_runStatus->runEnded(s.evaluationsUsed, s.evaluationBudget);  // the walks the folder holds
     m_lastMessage = s.finished ? (m_referenceNote.isEmpty() ? tr("Run finished: %1").arg(s.dir)
                                                             : tr("Run finished: %1; %2").arg(s.dir, m_referenceNote))
                                : tr("Run stopped before generation %1; resume it from the Runs panel: %2")
@@ -430,7 +372,7 @@ void MainWindow::connectController() {
           });
   connect(&m_controller, &EvolutionController::batchEnded, this, [this](const BatchStatus& s) {
     m_chartsPanel->discardProvisionalWalks();
-    m_etaLabel->clear();
+    m_runStatus->batchEnded();
     m_runsPanel->addRun(s.dir);
     showBatch(s.dir);
     m_lastMessage = s.stopped ? tr("Batch stopped; start it again on the same folder to continue: %1").arg(s.dir)
@@ -486,20 +428,6 @@ bool MainWindow::startRun() {
   m_pendingReplay.reset();
   m_viewportPanel->bar()->setGenerations(-1, 0);
   return m_controller.start(config, dir, m_evolutionPanel->workers());
-}
-
-void MainWindow::updateRunStatus(qint64 used, qint64 budget, bool ended) {
-  m_progress->setRange(0, static_cast<int>(std::max<qint64>(1, budget)));
-  m_progress->setValue(static_cast<int>(std::min(used, budget)));
-  const double seconds = m_runClock.isValid() ? m_runClock.elapsed() / 1000.0 : 0.0;
-  const double walked = static_cast<double>(used - m_walksAtStart);
-  // (Not in the first moments of a run: the rate would be noise. At its end: the run's own.)
-  if ((seconds > 0.2 || (ended && seconds > 0)) && walked > 0) {
-    const double rate = walked / seconds;
-    m_rateLabel->setText(tr("%1 walks/s").arg(rate, 0, 'f', 1));
-    // (The GA does not walk unchanged copies, so the budget is an upper bound: ETA is too.)
-    m_etaLabel->setText(tr("ETA ≤ %1").arg(formatDuration(static_cast<double>(budget - used) / rate)));
-  }
 }
 
 void MainWindow::updateTitle() {
@@ -671,51 +599,19 @@ void MainWindow::addRecentRun(const QString& dir) {
 }
 
 void MainWindow::showRunCharts(const QString& dir) {
-  std::vector<GenerationRow> log;
-  std::vector<WalkRow> rows;
-  RunFolderInfo info;
-  try {
-    // A published run may leave out its logs (the walk log is large): the charts show what it has.
-    const std::string folder = dir.toStdString();
-    info = readRunFolderInfo(folder);
-    if (QFileInfo::exists(QDir(dir).filePath(run_files::kGenerations))) log = readGenerationLog(folder);
-    if (QFileInfo::exists(QDir(dir).filePath(run_files::kIndividuals))) rows = readWalkLog(folder);
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Cannot show the run: %1").arg(QString::fromUtf8(e.what())));
+  QString error;
+  if (!m_chartsPanel->showRunFolder(dir, &error)) {
+    statusBar()->showMessage(tr("Cannot show the run: %1").arg(error));
     return;
   }
-  std::vector<WalkRecord> walks;
-  for (const WalkRow& row : rows) walks.push_back(walkRecordOf(row));
   m_chartsDir = dir;
   m_pendingReplay.reset();  // it was the live run's
   int lastGeneration = -1, population = 0;
-  for (const WalkRecord& w : walks) {
+  for (const WalkRecord& w : m_chartsPanel->walks()) {
     lastGeneration = std::max(lastGeneration, w.generation);
     population = std::max(population, w.index + 1);
   }
   m_viewportPanel->bar()->setGenerations(lastGeneration, population);
-  m_chartsPanel->clear(static_cast<int>(log.size()),
-                       QStringLiteral("%1 (%2)").arg(QString::fromStdString(info.config.setup.robot.name),
-                                                     QFileInfo(dir).fileName()));
-  for (const GenerationRow& row : log) m_chartsPanel->addGeneration(row.stats);
-  m_chartsPanel->addWalks(QVector<WalkRecord>(walks.begin(), walks.end()));
-  if (const std::optional<WalkRow> champion = championOf(rows)) m_chartsPanel->setChampion(walkRecordOf(*champion));
-  // The champion file: the champion when the walk log is left out, and its walks at the reference
-  // steps once it has been checked.
-  const QString championFile = QDir(dir).filePath(run_files::kChampion);
-  if (QFileInfo::exists(championFile)) {
-    try {
-      const ChampionFile c = readChampionFile(championFile.toStdString());
-      if (rows.empty())
-        m_chartsPanel->setChampion(walkRecordOf(c.generation, static_cast<int>(c.index), c.figures));
-      if (c.reference) {
-        const WalkResult& r = c.reference->reference().result;
-        m_chartsPanel->setReferenceCheck(c.reference->reference().timeStep, walkRecordOf(-1, -1, r));
-      }
-    } catch (const InputError&) {
-      // A champion file being written or damaged: the charts show the CSV files only.
-    }
-  }
 }
 
 void MainWindow::showReferenceCheck(double timeStep, const WalkRecord& reference) {
@@ -799,16 +695,8 @@ bool MainWindow::exportBestGait(const QString& genomePath) {
   try {
     if (m_chartsDir.isEmpty()) throw InputError("no run yet: start one (F5) or open a run folder");
     const ReplayRequest best = championReplay(QDir(m_chartsDir).filePath(run_files::kChampion).toStdString());
-    const WalkSetup& setup = best.setup;
-    const RobotModel model = buildRobotModel(setup.robot, setup.robotSource);
-    // The trajectory first (a re-walk, every control period), then both files, each atomically.
-    TrajectoryRecorder trajectory(model, 0.0);
-    recordReplay(best, [&](const WalkSample& s) { trajectory.record(s); });
-    writeFileAtomically(genomePath.toStdString(),
-                        genomeToJsonText(model.name(), setup.method, setup.pattern,
-                                         genomeLayout(setup.method, setup.pattern, model, setup.params), best.genes));
-    trajectory.save(csvPath.toStdString());
-    m_lastMessage = tr("Exported the best gait: %1 and %2 (%3 rows)").arg(genomePath, csvPath).arg(trajectory.rows());
+    const GaitExport written = exportGait(best, {genomePath.toStdString(), csvPath.toStdString()});
+    m_lastMessage = tr("Exported the best gait: %1 and %2 (%3 rows)").arg(genomePath, csvPath).arg(written.trajectoryRows);
     statusBar()->showMessage(m_lastMessage, 8000);
     return true;
   } catch (const std::exception& e) {
@@ -849,49 +737,18 @@ void MainWindow::exportVideoInteractively() {
   }
   QSettings settings;
   const QString base = settings.value("paths/videos", m_chartsDir.isEmpty() ? QDir::homePath() : m_chartsDir).toString();
-  const QString ffmpeg = findFfmpeg();
-  QString filter = ffmpeg.isEmpty() ? tr("PNG frames (a new folder) (*)")
-                                    : tr("MP4 video (*.mp4);;WebM video (*.webm);;PNG frames (a new folder) (*)");
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export video"), base + (ffmpeg.isEmpty() ? "/replay_frames" : "/replay.mp4"),
-                                                    filter, nullptr, QFileDialog::DontConfirmOverwrite);
-  if (path.isEmpty()) return;
-  settings.setValue("paths/videos", QFileInfo(path).absolutePath());
-
-  // Size and frame rate.
-  QDialog dialog(this);
-  dialog.setWindowTitle(tr("Video settings"));
-  auto* form = new QFormLayout(&dialog);
-  auto* size = new QComboBox(&dialog);
-  for (const char* s : {"640x360", "1280x720", "1920x1080", "800x800"}) size->addItem(s);
-  size->setCurrentIndex(1);
-  size->setEditable(true);
-  auto* fps = new QSpinBox(&dialog);
-  fps->setRange(1, 120);
-  fps->setValue(30);
-  fps->setSuffix(tr(" frames/s"));
-  form->addRow(tr("Size (pixels)"), size);
-  form->addRow(tr("Frame rate"), fps);
-  if (ffmpeg.isEmpty()) form->addRow(new QLabel(tr("ffmpeg is not installed: frames are written as PNG files.")));
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-  form->addRow(buttons);
-  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-  if (dialog.exec() != QDialog::Accepted) return;
-
-  VideoSettings video;
-  video.output = path;
-  video.fps = fps->value();
-  if (const QString problem = parseVideoSize(size->currentText(), &video.size); !problem.isEmpty()) {
-    showError(tr("Cannot export video"), problem);
-    return;
-  }
+  QString problem;
+  std::optional<VideoSettings> video = askForVideo(this, base, &problem);
+  if (!problem.isEmpty()) showError(tr("Cannot export video"), problem);
+  if (!video) return;
+  settings.setValue("paths/videos", QFileInfo(video->output).absolutePath());
   if (ViewportWidget* v = m_viewportPanel->viewport()) {
-    video.camera = v->camera();
-    video.follow = v->follow();
-    video.trails = v->showTrails();
-    video.contacts = v->showContacts();
+    video->camera = v->camera();
+    video->follow = v->follow();
+    video->trails = v->showTrails();
+    video->contacts = v->showContacts();
   }
-  exportVideo(video);
+  exportVideo(*video);
 }
 
 }  // namespace leggen::ui

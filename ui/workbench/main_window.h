@@ -4,7 +4,6 @@
 // paper's parameters, ready to press Start.
 #pragma once
 
-#include <QElapsedTimer>
 #include <QMainWindow>
 
 #include <optional>
@@ -14,10 +13,7 @@
 #include "workbench/robot_document.h"
 
 class QAction;
-class QLabel;
 class QMenu;
-class QProgressBar;
-class QTimer;
 
 namespace leggen::ui {
 
@@ -27,6 +23,7 @@ struct VideoSettings;
 class EvolutionPanel;
 class RobotPanel;
 class RunsPanel;
+class RunStatusBar;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -95,7 +92,6 @@ class MainWindow : public QMainWindow {
   void connectController();
   void updateTitle();
   void updateActions();
-  void updateRunStatus(qint64 used, qint64 budget, bool ended = false);
   void showError(const QString& title, const QString& message);
   bool maybeSaveRobot();
   bool saveRobot();
@@ -130,16 +126,7 @@ class MainWindow : public QMainWindow {
   QMenu* m_recentMenu = nullptr;
   QMenu* m_viewMenu = nullptr;
 
-  QLabel* m_stateLabel = nullptr;
-  QProgressBar* m_progress = nullptr;
-  QLabel* m_rateLabel = nullptr;
-  QLabel* m_etaLabel = nullptr;
-  QTimer* m_statusTimer = nullptr;
-  static constexpr int kStatusIntervalMs = 250;
-  QElapsedTimer m_runClock;
-  qint64 m_walksAtStart = 0;
-  qint64 m_walksUsed = 0;  // the newest figure, shown when m_statusTimer fires
-  qint64 m_budget = 0;
+  RunStatusBar* m_runStatus = nullptr;
 
   QString m_presetName;  // preset the document came from (while it has no file)
   QString m_runsDir;
@@ -149,8 +136,8 @@ class MainWindow : public QMainWindow {
   int m_followedIndex = -1;
   std::optional<std::pair<int, int>> m_pendingReplay;  // (generation, index) clicked before it was recorded
   QString m_lastMessage;
-  QString m_referenceNote;
-  int m_runGenerationSize = 0;  // individuals per generation of the run going  // the finished run's reference check, for the status bar
+  QString m_referenceNote;  // the finished run's reference check, for the status bar
+  int m_runGenerationSize = 0;  // individuals per generation of the run going
   QStringList m_recentRobots;
   bool m_askOnClose = true;
 };

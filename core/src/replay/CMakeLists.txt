@@ -1,1 +1,1 @@
-target_sources(leggen_core PRIVATE replay_recording.cpp replay_source.cpp scene_frame.cpp)
+target_sources(leggen_core PRIVATE gait_export.cpp replay_recording.cpp replay_source.cpp scene_frame.cpp)
