@@ -176,7 +176,8 @@ void MainWindow::createActions() {
   m_saveRobot->setShortcut(QKeySequence::Save);
   connect(m_saveRobot, &QAction::triggered, this, &MainWindow::saveRobot);
   m_saveRobotAs = new QAction(tr("Save robot &as…"), this);
-  m_saveRobotAs->setShortcut(QKeySequence::SaveAs);
+  // (Written out: QKeySequence::SaveAs is empty on some platforms and desktops.)
+  m_saveRobotAs->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
   connect(m_saveRobotAs, &QAction::triggered, this, &MainWindow::saveRobotAs);
   m_openRun = new QAction(s->standardIcon(QStyle::SP_DirOpenIcon), tr("Open &run folder…"), this);
   m_openRun->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
@@ -204,8 +205,9 @@ void MainWindow::createActions() {
   });
   m_stop = new QAction(s->standardIcon(QStyle::SP_MediaStop), tr("S&top"), this);
   m_stop->setObjectName("stopAction");
-  m_stop->setShortcuts({QKeySequence(Qt::Key_Escape), QKeySequence(Qt::SHIFT | Qt::Key_F5)});
-  m_stop->setToolTip(tr("Stop: the run folder keeps every finished generation and can be resumed (Esc)"));
+  // Not Esc: one Esc meant for a menu or a dialog must not end a run.
+  m_stop->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F5));
+  m_stop->setToolTip(tr("Stop: the run folder keeps every finished generation and can be resumed (Shift+F5)"));
   connect(m_stop, &QAction::triggered, &m_controller, &EvolutionController::stop);
   m_runBatch = new QAction(tr("Run &batch…"), this);
   m_runBatch->setObjectName("runBatchAction");
@@ -247,9 +249,12 @@ void MainWindow::createMenus() {
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   QAction* undo = m_document.undoStack()->createUndoAction(this, tr("&Undo"));
-  undo->setShortcut(QKeySequence::Undo);
+  undo->setObjectName("undoAction");
+  undo->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
   QAction* redo = m_document.undoStack()->createRedoAction(this, tr("&Redo"));
-  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+  redo->setObjectName("redoAction");
+  // Each key once: a key bound twice is ambiguous and Qt then fires neither.
+  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
   edit->addAction(undo);
   edit->addAction(redo);
   edit->addSeparator();

@@ -2,6 +2,8 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QKeyEvent>
+#include <QLineEdit>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -20,7 +22,35 @@
 #include "workbench/robot_presets.h"
 
 namespace leggen::ui {
+
 namespace {
+
+// A spin box's text field has an undo of its own, which would take Ctrl+Z from the window while
+// it has the focus; every edit is already a step of the robot's undo stack, so the keys go there.
+class UndoKeysToDocument : public QObject {
+ public:
+  using QObject::QObject;
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (event->type() == QEvent::ShortcutOverride) {
+      const auto* key = static_cast<QKeyEvent*>(event);
+      const QKeyCombination pressed = key->keyCombination();
+      for (const QKeyCombination undoKey : {Qt::CTRL | Qt::Key_Z, Qt::CTRL | Qt::SHIFT | Qt::Key_Z, Qt::CTRL | Qt::Key_Y})
+        if (pressed == undoKey) {
+          event->ignore();  // not taken by the field: the window's Undo/Redo shortcut fires
+          return true;
+        }
+    }
+    return QObject::eventFilter(watched, event);
+  }
+};
+
+void leaveUndoKeysToTheDocument(QAbstractSpinBox* spin) {
+  auto* filter = new UndoKeysToDocument(spin);
+  spin->installEventFilter(filter);
+  if (auto* text = spin->findChild<QLineEdit*>()) text->installEventFilter(filter);
+}
 
 constexpr int kMaxPairs = 4;  // legs.count is at most 8
 
@@ -89,6 +119,7 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
   m_legCount->setObjectName("legs.count");
   m_legCount->setRange(2, 2 * kMaxPairs);
   m_legCount->setSingleStep(2);
+  leaveUndoKeysToTheDocument(m_legCount);
   connect(m_legCount, &QSpinBox::valueChanged, this, [this](int count) {
     m_document->edit(tr("Change leg count"), [count](RobotSpec& s) {
       s.legs.count = count;
@@ -185,6 +216,7 @@ QDoubleSpinBox* RobotPanel::doubleEditor(const QString& key, const QString& labe
   spin->setDecimals(decimals);
   spin->setSingleStep(step);
   spin->setAccelerated(true);
+  leaveUndoKeysToTheDocument(spin);
   connect(spin, &QDoubleSpinBox::valueChanged, this, [this, ref, key, label](double v) {
     m_document->edit(tr("Change %1").arg(label.toLower()), [&](RobotSpec& s) { ref(s) = v; }, key);
   });

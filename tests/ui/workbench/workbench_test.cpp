@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <QApplication>
+#include <map>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QStandardItemModel>
@@ -153,6 +154,38 @@ TEST_F(WorkbenchTest, EditingAFieldChangesTheSpecAndUndoRestoresIt) {
   EXPECT_DOUBLE_EQ(mass->value(), 4.0);  // the form follows the document
   EXPECT_FALSE(m_window->document()->isModified());
   m_window->document()->undoStack()->redo();
+  EXPECT_DOUBLE_EQ(m_window->document()->spec().body.mass, 5.5);
+}
+
+// Every key is bound once (a key bound twice is ambiguous: Qt fires neither), Esc ends no run,
+// and Undo/Redo work by keyboard while a robot field has the focus.
+TEST_F(WorkbenchTest, ShortcutsAreUniqueAndUndoWorksFromAField) {
+  std::map<QString, QString> owner;
+  for (QAction* action : m_window->findChildren<QAction*>())
+    for (const QKeySequence& key : action->shortcuts()) {
+      const QString text = key.toString();
+      EXPECT_EQ(owner.count(text), 0u) << text.toStdString() << " is bound to both "
+                                       << owner[text].toStdString() << " and " << action->text().toStdString();
+      owner[text] = action->text();
+    }
+  EXPECT_EQ(owner.count("Esc"), 0u);
+  EXPECT_EQ(owner["Shift+F5"], m_window->stopAction()->text());
+  EXPECT_EQ(owner["Ctrl+Shift+S"], QString("Save robot &as…"));
+
+  m_window->show();
+  m_window->activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(m_window.get()));
+  auto* mass = field<QDoubleSpinBox>(m_window->robotPanel(), "body.mass");
+  m_window->findChild<QDockWidget*>("robotDock")->raise();
+  mass->setFocus();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return mass->hasFocus(); }, 2000));
+  mass->setValue(5.5);
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_DOUBLE_EQ(m_window->document()->spec().body.mass, 4.0);
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_DOUBLE_EQ(m_window->document()->spec().body.mass, 5.5);
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_Z, Qt::ControlModifier);
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_Y, Qt::ControlModifier);
   EXPECT_DOUBLE_EQ(m_window->document()->spec().body.mass, 5.5);
 }
 
