@@ -46,6 +46,8 @@ WalkFromFlags loadWalkFromFlags(const ParsedArgs& args) {
   checkParams(setup.params, setup.paramsSource + " with the command-line overrides");
   setup.method = parseGaitMethod(args.value("method", "angles"), "--method");
   setup.pattern = parseGaitPattern(args.value("pattern", "trot"), "--pattern");
+  if (std::string why; !gaitCombinationAllowed(setup.method, setup.pattern, &why))
+    throw InputError("--pattern " + toString(setup.pattern) + ": " + why + "; use --pattern trot");
   return setup;
 }
 

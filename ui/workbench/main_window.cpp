@@ -457,7 +457,8 @@ void MainWindow::updateActions() {
 
 void MainWindow::showError(const QString& title, const QString& message) {
   m_lastMessage = message;
-  statusBar()->showMessage(message.section('\n', 0, 0), 10000);
+  // The whole message on one line: a first line such as "The run cannot start:" alone says nothing.
+  statusBar()->showMessage(QString(message).replace('\n', ' '), 10000);
   auto* box = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
   box->setObjectName("errorBox");
   box->setAttribute(Qt::WA_DeleteOnClose);
@@ -554,7 +555,7 @@ void MainWindow::addRecentRobot(const QString& path) {
 void MainWindow::rebuildRecentMenu() {
   m_recentMenu->clear();
   for (const QString& path : m_recentRobots)
-    m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
+    m_recentMenu->addAction(QDir::toNativeSeparators(path), this, [this, path] {
       if (maybeSaveRobot()) openRobot(path);
     })->setToolTip(path);
   m_recentMenu->setEnabled(!m_recentRobots.isEmpty());

@@ -106,8 +106,7 @@ bool RobotDocument::save(const QString& path, QString* error) {
 
 std::vector<SpecProblem> RobotDocument::problems() const {
   try {
-    // Through the file format, so the field rules of the reader apply as well as the model's.
-    parseRobot(robotToJsonText(m_spec), kCheckSource);
+    buildRobotModel(m_spec, kCheckSource);  // the file's field rules and the model's
     return {};
   } catch (const InputError& e) {
     std::vector<SpecProblem> out;

@@ -190,11 +190,11 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
   layout->addWidget(formGroup(tr("Motors"), &form));
   addRow(form, tr("Max torque"), "motors.max_torque",
          {doubleEditor("motors.max_torque", tr("Max torque"),
-                       [](RobotSpec& s) -> double& { return s.motors.maxTorque; }, 0.01, 1000.0, 2, 0.5)},
+                       [](RobotSpec& s) -> double& { return s.motors.maxTorque; }, 0.0, 1000.0, 2, 0.5)},
          "N·m", tr("The angular motor's maximum force, > 0"));
   addRow(form, tr("Max speed"), "motors.max_speed",
          {doubleEditor("motors.max_speed", tr("Max speed"),
-                       [](RobotSpec& s) -> double& { return s.motors.maxSpeed; }, 0.01, 100.0, 2, 0.5)},
+                       [](RobotSpec& s) -> double& { return s.motors.maxSpeed; }, 0.0, 100.0, 2, 0.5)},
          "rad/s", tr("The fastest a joint may be driven, > 0"));
   layout->addWidget(formGroup(tr("Materials"), &form));
   addRow(form, tr("Friction μ"), "materials.friction",
@@ -208,6 +208,8 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
   refresh();
 }
 
+// Quantities that must be > 0 still take 0 in their box: the robot's check then names the
+// problem at the field (a box that refused 0 would silently put the old value back).
 QDoubleSpinBox* RobotPanel::doubleEditor(const QString& key, const QString& label, DoubleRef ref,
                                          double lo, double hi, int decimals, double step) {
   auto* spin = new QDoubleSpinBox;
@@ -261,7 +263,7 @@ void RobotPanel::addSizeRow(QFormLayout* form, const QString& label, const QStri
   const char* axes[] = {"x", "y", "z"};
   for (std::size_t i = 0; i < 3; ++i) {
     auto* spin = doubleEditor(QString("%1[%2]").arg(path).arg(i), label + " " + axes[i],
-                              [ref, i](RobotSpec& s) -> double& { return ref(s)[i]; }, 0.001, 10.0, 3,
+                              [ref, i](RobotSpec& s) -> double& { return ref(s)[i]; }, 0.0, 10.0, 3,
                               0.005);
     spin->setToolTip(tr("Full extent along %1 (x forward, y up, z lateral), > 0").arg(axes[i]));
     editors.push_back(spin);
@@ -271,7 +273,7 @@ void RobotPanel::addSizeRow(QFormLayout* form, const QString& label, const QStri
 
 void RobotPanel::addMassRow(QFormLayout* form, const QString& path,
                             std::function<double&(RobotSpec&)> ref) {
-  addRow(form, tr("Mass"), path, {doubleEditor(path, path, std::move(ref), 0.001, 1000.0, 3, 0.05)},
+  addRow(form, tr("Mass"), path, {doubleEditor(path, path, std::move(ref), 0.0, 1000.0, 3, 0.05)},
          "kg", tr("> 0"));
 }
 

@@ -57,8 +57,9 @@ class RobotModel {
   JointLimits m_hip{}, m_knee{}, m_ankle{};
 };
 
-/// Checks `spec` and derives the model. `source` names where the spec came from (a file path),
-/// for messages. @throws InputError listing every problem found.
+/// Checks `spec` (every field rule of the robot file, then the rules across fields) and derives
+/// the model. `source` names where the spec came from (a file path), for messages.
+/// @throws InputError listing every problem found.
 RobotModel buildRobotModel(const RobotSpec& spec, const std::string& source);
 
 /// Reads a robot file (strictly: see docs/robot-file.md) without checking cross-field rules.

@@ -39,7 +39,7 @@ bool gaitCombinationAllowed(GaitMethod method, GaitPattern pattern, std::string*
     if (why)
       *why = "the " + toString(method) +
              " method evolves the timing of every leg in its states, so it takes no phase "
-             "pattern: use --pattern trot (the paper's setting for it)";
+             "pattern: it runs as trot (the paper's setting for it)";
     return false;
   }
   return true;

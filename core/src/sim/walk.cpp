@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "control/servo.h"
+#include "io/json_archive.h"
 #include "leggen/assert.h"
 #include "leggen/fitness.h"
 #include "leggen/noise_envelope.h"
@@ -204,7 +205,7 @@ WalkResult Walk::run(GaitController& controller) {
     std::string reason;
     if (!physicsSane(m_robot, walk, reason)) {
       result.outcome = WalkOutcome::BlewUp;
-      result.reason = "physics blew up at t = " + std::to_string(t) + " s: " + reason;
+      result.reason = "physics blew up at t = " + io::formatNumber(std::round(t * 1e6) / 1e6) + " s: " + reason;
       break;
     }
     // Sensors, once per control period.
@@ -217,8 +218,7 @@ WalkResult Walk::run(GaitController& controller) {
     airborne = touching == 0 ? airborne + dt : 0.0;
     if (airborne > walk.fallTime + 1e-9 && !m_options.holdBodyInAir) {
       result.outcome = WalkOutcome::Fell;
-      result.reason = "every endpoint was off the ground for more than " +
-                      std::to_string(walk.fallTime) + " s";
+      result.reason = "every endpoint was off the ground for more than " + io::formatNumber(walk.fallTime) + " s";
       break;
     }
   }

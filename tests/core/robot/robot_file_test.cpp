@@ -91,6 +91,22 @@ TEST(RobotFileTest, NegativeSizeNamesFileFieldAndValue) {
   EXPECT_THAT(errorFor(r), HasSubstr("robots/x.json: legs.thigh.size[1]: must be > 0 m, got -0.12"));
 }
 
+// A spec made in code (the workbench's form) meets the same field rules as a file: a mass of 0
+// is refused with its field, before any body is built (ODE would only warn and go on).
+TEST(RobotFileTest, ASpecMadeInCodeMeetsTheFileRules) {
+  RobotSpec spec = readRobotSpec(testing::repoPath("robots/tetra_l3j.json"));
+  spec.body.mass = 0.0;
+  spec.legs.shin.size[0] = -0.05;
+  try {
+    buildRobotModel(spec, "form");
+    FAIL() << "a mass of 0 was accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.details().size(), 2u) << e.what();
+    EXPECT_EQ(e.details()[0], (InputProblem{"form", "body.mass", "must be > 0 kg, got 0"}));
+    EXPECT_EQ(e.details()[1], (InputProblem{"form", "legs.shin.size[0]", "must be > 0 m, got -0.05"}));
+  }
+}
+
 TEST(RobotFileTest, UnknownKeyIsRejected) {
   Json r = paperRobotJson("tetra_l3j");
   r["legs"]["femur_lenght"] = 0.2;

@@ -14,6 +14,7 @@
 #include <QStandardItemModel>
 #include <QDir>
 #include <QDockWidget>
+#include <QStatusBar>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
@@ -198,6 +199,9 @@ TEST_F(WorkbenchTest, AnInvalidValueIsShownAtItsFieldAndBlocksStart) {
   EXPECT_FALSE(m_window->startRun());
   EXPECT_FALSE(m_window->controller()->busy());
   EXPECT_TRUE(m_window->lastMessage().contains("legs.hip.limits_deg")) << m_window->lastMessage().toStdString();
+  // The status bar says why, not only that it cannot.
+  EXPECT_THAT(m_window->statusBar()->currentMessage().toStdString(),
+              ::testing::HasSubstr("The run cannot start: • robot: legs.hip.limits_deg: must include 0"));
   auto* box = m_window->findChild<QMessageBox*>("errorBox");
   ASSERT_NE(box, nullptr);
   EXPECT_TRUE(box->isVisible());
@@ -206,6 +210,17 @@ TEST_F(WorkbenchTest, AnInvalidValueIsShownAtItsFieldAndBlocksStart) {
   m_window->document()->undoStack()->undo();
   EXPECT_TRUE(m_window->robotPanel()->errorAt("legs.hip.limits_deg").isEmpty());
   EXPECT_TRUE(m_window->startProblems().isEmpty());
+}
+
+// A mass of 0 typed into its box stays there and is named at the field (it is not silently
+// replaced by the old value), and Start is refused.
+TEST_F(WorkbenchTest, AZeroMassIsKeptAndNamedAtItsField) {
+  auto* mass = field<QDoubleSpinBox>(m_window->robotPanel(), "body.mass");
+  mass->setValue(0.0);
+  EXPECT_EQ(mass->value(), 0.0);
+  EXPECT_EQ(m_window->document()->spec().body.mass, 0.0);
+  EXPECT_THAT(m_window->robotPanel()->errorAt("body.mass").toStdString(), ::testing::HasSubstr("must be > 0 kg"));
+  EXPECT_FALSE(m_window->startRun());
 }
 
 // The paper's method and physics are what the panel starts with; each variant is one choice away,
