@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -17,6 +18,28 @@ namespace leggen::testing {
 /// not rely on it).
 inline std::string repoPath(const std::string& relative) {
   return std::string(LEG_SOURCE_DIR) + "/" + relative;
+}
+
+/// What freshDir leaves at its path: nothing (for code that makes the folder itself) or an empty
+/// folder.
+enum class FreshDir { Absent, Empty };
+
+/// The path ::testing::TempDir()/leggen_<name>, rid of whatever an earlier test left there, and
+/// made as an empty folder if `state` says so. CTest runs every test in a process of its own and
+/// several at once: `name` must be unique among all the tests (prefix it with the test's area).
+inline std::string freshDir(const std::string& name, FreshDir state) {
+  const std::string dir = ::testing::TempDir() + "/leggen_" + name;
+  std::filesystem::remove_all(dir);
+  if (state == FreshDir::Empty) std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// The bytes of a file (empty when it cannot be read).
+inline std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 /// The paper robots, as file names under robots/.

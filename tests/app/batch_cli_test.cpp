@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "shell_run.h"
 #include "test_support.h"
 
 namespace leggen {
@@ -23,13 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::FreshDir;
+using testing::freshDir;
+using testing::readFile;
 
 // Two experiments × two seeds, a small budget.
 std::string writeTinySet(const std::string& name, int generations) {
@@ -42,15 +39,9 @@ std::string writeTinySet(const std::string& name, int generations) {
   return file.string();
 }
 
-int run(const std::string& arguments) {
-  const int status = std::system((std::string(LEG_CLI_PATH) + " " + arguments + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string freshDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/leggen_batch_" + name;
-  fs::remove_all(dir);
-  return dir;
+// leggen-cli with `arguments`: its exit status (-1 if it did not exit) and what it printed.
+testing::ShellRun run(const std::string& arguments) {
+  return testing::runInShell(std::string(LEG_CLI_PATH) + " " + arguments);
 }
 
 // Width and height from a PNG's IHDR chunk (big-endian at bytes 16..23).
@@ -66,8 +57,9 @@ std::pair<std::uint32_t, std::uint32_t> pngSize(const fs::path& file) {
 
 TEST(BatchCliTest, TinyBatchWritesEveryFileAndItsSummaryMatchesTheRuns) {
   const std::string set = writeTinySet("tiny_set", 2);
-  const std::string dir = freshDir("tiny");
-  ASSERT_EQ(run("batch " + set + " --out " + dir + " --workers 2"), 0);
+  const std::string dir = freshDir("batch_tiny", FreshDir::Absent);
+  const testing::ShellRun batch = run("batch " + set + " --out " + dir + " --workers 2");
+  ASSERT_EQ(batch.status, 0) << batch.output;
   for (const char* label : {"angles", "ellipse"})
     for (const char* seed : {"seed-1", "seed-2"})
       for (const char* file : {"config.json", "generations.csv", "individuals.csv", "champion.json", "checkpoint.json"})
@@ -124,14 +116,17 @@ TEST(BatchCliTest, TinyBatchWritesEveryFileAndItsSummaryMatchesTheRuns) {
   }
   // Running it again does nothing: the run folders are finished and stay as they were.
   const std::string before = readFile(fs::path(dir) / "ellipse" / "seed-2" / "checkpoint.json");
-  ASSERT_EQ(run("batch " + set + " --out " + dir + " --workers 2 --no-report"), 0);
+  const testing::ShellRun again = run("batch " + set + " --out " + dir + " --workers 2 --no-report");
+  ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_EQ(readFile(fs::path(dir) / "ellipse" / "seed-2" / "checkpoint.json"), before);
 }
 
 TEST(BatchCliTest, KilledBatchRerunEndsIdentical) {
   const std::string set = writeTinySet("kill_set", 25);
-  const std::string whole = freshDir("whole"), killed = freshDir("killed");
-  ASSERT_EQ(run("batch " + set + " --out " + whole + " --workers 2 --no-report"), 0);
+  const std::string whole = freshDir("batch_whole", FreshDir::Absent);
+  const std::string killed = freshDir("batch_killed", FreshDir::Absent);
+  const testing::ShellRun first = run("batch " + set + " --out " + whole + " --workers 2 --no-report");
+  ASSERT_EQ(first.status, 0) << first.output;
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
@@ -147,7 +142,8 @@ TEST(BatchCliTest, KilledBatchRerunEndsIdentical) {
   int status = 0;
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the batch ended before it could be killed";
-  ASSERT_EQ(run("batch " + set + " --out " + killed + " --workers 1 --no-report"), 0);
+  const testing::ShellRun rerun = run("batch " + set + " --out " + killed + " --workers 1 --no-report");
+  ASSERT_EQ(rerun.status, 0) << rerun.output;
   for (const char* label : {"angles", "ellipse"})
     for (const char* seed : {"seed-1", "seed-2"}) {
       const fs::path a = fs::path(whole) / label / seed, b = fs::path(killed) / label / seed;
@@ -162,14 +158,14 @@ TEST(BatchCliTest, BadExperimentIsReportedAndOthersRun) {
     "experiments": [
       {"label": "good", "robot": ")" << testing::repoPath("robots/tetra_l2j.json") << R"(", "method": "angles"},
       {"label": "walkangles", "robot": ")" << testing::repoPath("robots/tetra_l2j.json") << R"(", "method": "angles", "pattern": "walk"}]})";
-  const std::string dir = freshDir("bad");
-  EXPECT_EQ(run("batch " + file.string() + " --out " + dir + " --no-report"), 1);
+  const std::string dir = freshDir("batch_bad", FreshDir::Absent);
+  EXPECT_EQ(run("batch " + file.string() + " --out " + dir + " --no-report").status, 1);
   EXPECT_TRUE(fs::exists(fs::path(dir) / "good" / "seed-1" / "champion.json"));
   EXPECT_FALSE(fs::exists(fs::path(dir) / "walkangles"));
   // A file that is not an experiment set is refused at once, naming the field.
   const fs::path broken = fs::path(::testing::TempDir()) / "broken_set.json";
   std::ofstream(broken) << R"({"seeds": 0, "experiments": []})";
-  EXPECT_EQ(run("batch " + broken.string() + " --out " + freshDir("broken")), 2);
+  EXPECT_EQ(run("batch " + broken.string() + " --out " + freshDir("batch_broken", FreshDir::Absent)).status, 2);
 }
 
 }  // namespace

@@ -71,8 +71,7 @@ TEST(CliTest, TheCommandLineLoadsNoQt) {
 // leggen-render draws it (tests/ui/viewport/video_cli_test.cpp).
 TEST(CliTest, AVideoWithoutTheQtPartIsRefusedWithTheReason) {
   if (LEG_HAS_UI) GTEST_SKIP() << "this build has leggen-render";
-  const std::string dir = ::testing::TempDir() + "/leggen_cli_video_headless";
-  std::filesystem::remove_all(dir);
+  const std::string dir = testing::freshDir("cli_video_headless", testing::FreshDir::Absent);
   const CliRun r = cli("replay " + repoPath("docs/results/tetra_l3j_angles_seed1/ga/champion.json") +
                        " --video " + dir + "/walk.mp4");
   EXPECT_EQ(r.status, 2);
@@ -83,9 +82,7 @@ TEST(CliTest, AVideoWithoutTheQtPartIsRefusedWithTheReason) {
 
 // Files that are not what they should be are bad input (exit 2) named as what they are.
 TEST(CliTest, BrokenFilesAreNamedAsWhatTheyAre) {
-  const std::string dir = ::testing::TempDir() + "/leggen_cli_broken_files";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const std::string dir = testing::freshDir("cli_broken_files", testing::FreshDir::Empty);
   nlohmann::json champion =
       nlohmann::json::parse(std::ifstream(repoPath("docs/results/tetra_l3j_angles_seed1/ga/champion.json")));
   champion.erase("genes");
@@ -267,17 +264,11 @@ TEST(CliTest, GenomeCommandPrintsTheLayout) {
   EXPECT_THAT(r.output, HasSubstr("s1.BR.knee"));
 }
 
-std::string fileText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 // `verify` walks a champion that has no check (a run whose parameters asked for none) at the
 // steps asked for, records what runWalk gives at each with slip-aligned friction, does nothing the
 // second time, and the same again with --force.
 TEST(CliTest, VerifyRecordsTheChampionsReferenceWalks) {
-  const std::string dir = ::testing::TempDir() + "/leggen_cli_verify";
-  std::filesystem::remove_all(dir);
+  const std::string dir = testing::freshDir("cli_verify", testing::FreshDir::Absent);
   const CliRun evolve = cli("evolve --robot " + repoPath("robots/tetra_l2j.json") + " --out " + dir +
                             " --workers 1 --set ga.population=4 --set ga.generations=1 "
                             "--set walk.time=2 --set verify.time_step=0");
@@ -305,11 +296,11 @@ TEST(CliTest, VerifyRecordsTheChampionsReferenceWalks) {
   char expected[32];
   std::snprintf(expected, sizeof expected, "%.1f%%", 100 * gap);
   EXPECT_THAT(verify.output, HasSubstr(expected));
-  const std::string checked = fileText(file);
+  const std::string checked = testing::readFile(file);
   EXPECT_EQ(cli("verify " + dir + " --time-step 0.005 --steps 2").status, 0);
-  EXPECT_EQ(fileText(file), checked);
+  EXPECT_EQ(testing::readFile(file), checked);
   EXPECT_EQ(cli("verify " + dir + " --time-step 0.005 --steps 2 --force").status, 0);
-  EXPECT_EQ(fileText(file), checked);
+  EXPECT_EQ(testing::readFile(file), checked);
   // Bad input: exit status 2 and what is wrong.
   CliRun bad = cli("verify " + dir + " --steps 9");
   EXPECT_EQ(bad.status, 2);
@@ -322,15 +313,14 @@ TEST(CliTest, VerifyRecordsTheChampionsReferenceWalks) {
   bad = cli("verify " + dir + " --time-step 0.003");
   EXPECT_EQ(bad.status, 2);
   EXPECT_THAT(bad.output, HasSubstr("must divide physics.control_period"));
-  EXPECT_EQ(fileText(file), checked);
+  EXPECT_EQ(testing::readFile(file), checked);
 }
 
 // The walk workers of a killed program end with it, even in the middle of a long walk.
 // A run folder that another process writes is refused by resume, evolve and verify (exit 2,
 // the holder named), and none of them touches it.
 TEST(CliTest, AFolderInUseIsRefusedByEveryWriter) {
-  const std::string dir = ::testing::TempDir() + "/leggen_cli_in_use";
-  std::filesystem::remove_all(dir);
+  const std::string dir = testing::freshDir("cli_in_use", testing::FreshDir::Absent);
   {
     SerialEvaluator evaluator(testing::tinyRunConfig("robots/tetra_l2j.json", 4, 1, 3).setup);
     EvolutionRun::create(dir, testing::tinyRunConfig("robots/tetra_l2j.json", 4, 2, 3))->step(evaluator);
@@ -350,8 +340,7 @@ TEST(CliTest, AFolderInUseIsRefusedByEveryWriter) {
 }
 
 TEST(CliTest, WorkersEndWithTheProgramThatStartedThem) {
-  const std::string dir = ::testing::TempDir() + "/leggen_cli_orphans";
-  std::filesystem::remove_all(dir);
+  const std::string dir = testing::freshDir("cli_orphans", testing::FreshDir::Absent);
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {

@@ -114,10 +114,7 @@ TEST(ParamCatalogTest, SuggestsWhatATypoMeant) {
 
 // Every parameter is documented in docs/params-file.md, in its section's table.
 TEST(ParamCatalogTest, EveryParameterIsInTheParameterFileDocs) {
-  std::ifstream in(testing::repoPath("docs/params-file.md"));
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string doc = text.str();
+  const std::string doc = testing::readFile(testing::repoPath("docs/params-file.md"));
   ASSERT_FALSE(doc.empty());
   for (const ParamInfo& p : paramCatalog()) {
     const std::string section = p.key.substr(0, p.key.find('.'));

@@ -191,9 +191,7 @@ TEST(RobotFileTest, FailedSaveLeavesTheOldFileIntact) {
     ++files;
   }
   EXPECT_EQ(files, 2);  // robot.json and blocked.json: no temporary left
-  std::ifstream in(path);
-  const std::string after((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(after, before);
+  EXPECT_EQ(testing::readFile(path), before);
   std::filesystem::remove_all(dir);
 }
 

@@ -16,6 +16,7 @@
 
 #include "leggen/batch_report.h"
 #include "leggen/champion_file.h"
+#include "shell_run.h"
 #include "test_support.h"
 #include "tiny_run.h"
 
@@ -23,22 +24,12 @@ namespace leggen {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::FreshDir;
+using testing::freshDir;
+using testing::readFile;
 
 // A tiny run: 6 individuals, 4 generations after the first, 2 s walks.
 RunConfig tinyConfig(std::uint64_t seed = 3) { return testing::tinyRunConfig("robots/tetra_l2j.json", 6, 4, seed); }
-
-std::string freshDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/leggen_run_" + name;
-  fs::remove_all(dir);
-  return dir;
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<std::vector<std::string>> readCsv(const std::string& path) { return testing::readCsvCells(path); }
 
@@ -65,7 +56,7 @@ void expectSameRun(const std::string& a, const std::string& b) {
 }
 
 TEST(EvolutionRunTest, TinyRunWritesEveryFileAndBestNeverDecreases) {
-  const std::string dir = freshDir("tiny");
+  const std::string dir = freshDir("run_tiny", FreshDir::Absent);
   const RunConfig config = tinyConfig();
   auto run = EvolutionRun::create(dir, config);
   SerialEvaluator evaluator(config.setup);
@@ -143,7 +134,8 @@ TEST(EvolutionRunTest, TinyRunWritesEveryFileAndBestNeverDecreases) {
 
 TEST(EvolutionRunTest, OneAndTwoWorkersGiveTheSameRun) {
   const RunConfig config = tinyConfig(5);
-  const std::string one = freshDir("one_worker"), two = freshDir("two_workers");
+  const std::string one = freshDir("run_one_worker", FreshDir::Absent);
+  const std::string two = freshDir("run_two_workers", FreshDir::Absent);
   {
     ProcessPoolEvaluator evaluator(config.setup, {LEG_CLI_PATH, "worker"}, 1);
     EvolutionRun::create(one, config)->run(evaluator);
@@ -160,7 +152,8 @@ TEST(EvolutionRunTest, OneAndTwoWorkersGiveTheSameRun) {
 TEST(EvolutionRunTest, ResumedRunEqualsUninterruptedRun) {
   const RunConfig config = tinyConfig(7);
   SerialEvaluator evaluator(config.setup);
-  const std::string whole = freshDir("whole"), cut = freshDir("cut");
+  const std::string whole = freshDir("run_whole", FreshDir::Absent);
+  const std::string cut = freshDir("run_cut", FreshDir::Absent);
   EvolutionRun::create(whole, config)->run(evaluator);
   {
     auto run = EvolutionRun::create(cut, config);
@@ -183,11 +176,13 @@ TEST(EvolutionRunTest, ResumedRunEqualsUninterruptedRun) {
 // The real thing: `leggen-cli evolve` killed with SIGKILL at some moment, then
 // `leggen-cli resume`, against an uninterrupted `leggen-cli evolve`.
 TEST(EvolutionRunTest, KilledProcessResumesToTheSameResult) {
-  const std::string whole = freshDir("cli_whole"), killed = freshDir("cli_killed");
+  const std::string whole = freshDir("run_cli_whole", FreshDir::Absent);
+  const std::string killed = freshDir("run_cli_killed", FreshDir::Absent);
   const std::string args = std::string(" evolve --robot ") + testing::repoPath("robots/tetra_l2j.json") +
                            " --seed 11 --workers 2 --walk-time 2 --set ga.population=8"
                            " --set ga.generations=30 --out ";
-  ASSERT_EQ(std::system((LEG_CLI_PATH + args + whole + " > /dev/null 2>&1").c_str()), 0);
+  const testing::ShellRun uninterrupted = testing::runInShell(LEG_CLI_PATH + args + whole);
+  ASSERT_EQ(uninterrupted.status, 0) << uninterrupted.output;
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
@@ -203,18 +198,19 @@ TEST(EvolutionRunTest, KilledProcessResumesToTheSameResult) {
   int status = 0;
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it could be killed";
-  ASSERT_EQ(std::system((std::string(LEG_CLI_PATH) + " resume " + killed + " --workers 1 > /dev/null 2>&1").c_str()), 0);
+  const testing::ShellRun resume = testing::runInShell(std::string(LEG_CLI_PATH) + " resume " + killed + " --workers 1");
+  ASSERT_EQ(resume.status, 0) << resume.output;
   expectSameRun(whole, killed);
 }
 
 TEST(EvolutionRunTest, BadFoldersAreReported) {
   const RunConfig config = tinyConfig();
-  const std::string dir = freshDir("occupied");
+  const std::string dir = freshDir("run_occupied", FreshDir::Absent);
   EvolutionRun::create(dir, config);
   EXPECT_NE(testing::inputErrorOf([&] { EvolutionRun::create(dir, config); }).find("already holds a run"),
             std::string::npos);
-  EXPECT_NE(testing::inputErrorOf([&] { EvolutionRun::open(freshDir("empty")); }).find("holds no run"),
-            std::string::npos);
+  const std::string absent = freshDir("run_empty", FreshDir::Absent);
+  EXPECT_NE(testing::inputErrorOf([&] { EvolutionRun::open(absent); }).find("holds no run"), std::string::npos);
   // A CSV shorter than its checkpoint says is damage, not something to paper over.
   fs::resize_file(dir + "/individuals.csv", 10);
   EXPECT_NE(testing::inputErrorOf([&] { EvolutionRun::open(dir); }).find("damaged"), std::string::npos);
@@ -222,7 +218,7 @@ TEST(EvolutionRunTest, BadFoldersAreReported) {
 
 // A copy of the finished run `source` in a fresh folder named `name`.
 std::string copyOf(const std::string& source, const std::string& name) {
-  const std::string dir = freshDir(name);
+  const std::string dir = freshDir("run_" + name, FreshDir::Absent);
   fs::copy(source, dir, fs::copy_options::recursive);
   return dir;
 }
@@ -235,7 +231,8 @@ void writeText(const std::string& path, const std::string& text) { std::ofstream
 TEST(EvolutionRunTest, ATamperedFolderIsNamedAsDamaged) {
   const RunConfig config = tinyConfig(13);
   SerialEvaluator evaluator(config.setup);
-  const std::string finished = freshDir("vouched_finished"), unfinished = freshDir("vouched_unfinished");
+  const std::string finished = freshDir("run_vouched_finished", FreshDir::Absent);
+  const std::string unfinished = freshDir("run_vouched_unfinished", FreshDir::Absent);
   EvolutionRun::create(finished, config)->run(evaluator);
   {
     auto run = EvolutionRun::create(unfinished, config);

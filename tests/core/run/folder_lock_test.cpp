@@ -19,13 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-
-std::string freshDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/leggen_lock_" + name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using testing::FreshDir;
+using testing::freshDir;
 
 std::string hostName() {
   char name[256] = {};
@@ -34,7 +29,7 @@ std::string hostName() {
 }
 
 TEST(FolderLockTest, ASecondWriterIsRefusedNamingTheHolder) {
-  const std::string dir = freshDir("second");
+  const std::string dir = freshDir("lock_second", FreshDir::Empty);
   {
     const FolderLock first(dir);
     EXPECT_TRUE(fs::exists(fs::path(dir) / kFolderLockNote));
@@ -49,17 +44,16 @@ TEST(FolderLockTest, ASecondWriterIsRefusedNamingTheHolder) {
 }
 
 TEST(FolderLockTest, TheNoteOfAHolderThatIsGoneDoesNotHoldTheFolder) {
-  const std::string dir = freshDir("stale");
+  const std::string dir = freshDir("lock_stale", FreshDir::Empty);
   std::ofstream(fs::path(dir) / kFolderLockNote) << R"({"pid": 999999999, "host": "gone", "since": "x"})";
   const FolderLock lock(dir);  // the kernel's lock is free: the note is replaced
-  std::ifstream in(fs::path(dir) / kFolderLockNote);
-  const std::string note((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string note = testing::readFile(fs::path(dir) / kFolderLockNote);
   EXPECT_THAT(note, HasSubstr("\"pid\":" + std::to_string(getpid())));
 }
 
 // A holder killed with SIGKILL leaves its note behind but not its lock.
 TEST(FolderLockTest, AnotherProcessHoldsTheFolderUntilItDies) {
-  const std::string dir = freshDir("other");
+  const std::string dir = freshDir("lock_other", FreshDir::Empty);
   int ready[2];
   ASSERT_EQ(pipe(ready), 0);
   const pid_t child = fork();
@@ -90,7 +84,7 @@ TEST(FolderLockTest, AnotherProcessHoldsTheFolderUntilItDies) {
 // Two runs on one folder: the second create, or an open while the first runs, is refused and
 // writes nothing.
 TEST(FolderLockTest, ARunHoldsItsFolder) {
-  const std::string dir = freshDir("run") + "/run";
+  const std::string dir = freshDir("lock_run", FreshDir::Empty) + "/run";
   const RunConfig config = testing::tinyRunConfig("robots/tetra_l2j.json", 4, 1, 2);
   std::unique_ptr<EvolutionRun> first = EvolutionRun::create(dir, config);
   const std::uintmax_t before = fs::file_size(fs::path(dir) / run_files::kCheckpoint);

@@ -86,8 +86,7 @@ TEST(ReferenceCheckTest, GapIsTheRelativeDifferenceInDistance) {
 // A finished run walks its champion at the reference steps once, records the walks in
 // champion.json (read back exactly), and a reopened run does not walk them again.
 TEST(ReferenceCheckTest, AFinishedRunRecordsItsChampionsCheck) {
-  const std::string dir = ::testing::TempDir() + "/leggen_reference_run";
-  fs::remove_all(dir);
+  const std::string dir = testing::freshDir("reference_run", testing::FreshDir::Absent);
   RunConfig config = testing::tinyRunConfig("robots/tetra_l2j.json", 4, 1, 5);
   config.setup.params.verify = {0.005, 2};
   auto run = EvolutionRun::create(dir, config);
@@ -122,8 +121,7 @@ TEST(ReferenceCheckTest, AFinishedRunRecordsItsChampionsCheck) {
 
 // Parameters that ask for no check (as the first schema's files do) get none.
 TEST(ReferenceCheckTest, NoCheckWhenTheParametersAskForNone) {
-  const std::string dir = ::testing::TempDir() + "/leggen_reference_none";
-  fs::remove_all(dir);
+  const std::string dir = testing::freshDir("reference_none", testing::FreshDir::Absent);
   RunConfig config = testing::tinyRunConfig("robots/tetra_l2j.json", 4, 0, 5);
   config.setup.params.verify.timeStep = 0.0;
   auto run = EvolutionRun::create(dir, config);

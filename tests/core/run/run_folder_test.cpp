@@ -14,13 +14,8 @@ namespace leggen {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string freshDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/leggen_run_folder_" + name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using testing::FreshDir;
+using testing::freshDir;
 
 void writeText(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
@@ -90,7 +85,7 @@ TEST(RunFolderTest, AGenerationRowRoundTrips) {
 }
 
 TEST(RunFolderTest, TheWalkLogIsReadAsItGrowsOneWholeLineAtATime) {
-  const std::string dir = freshDir("growing");
+  const std::string dir = freshDir("run_folder_growing", FreshDir::Empty);
   const std::string file = dir + "/" + run_files::kIndividuals;
   writeText(file, "generation,index,fitness,distance,instability,contacts,fell,outcome,a,b,c\n");
   WalkLogReader reader(dir);
@@ -113,7 +108,7 @@ TEST(RunFolderTest, TheWalkLogIsReadAsItGrowsOneWholeLineAtATime) {
 }
 
 TEST(RunFolderTest, ALogWithTheWrongHeaderIsRefused) {
-  const std::string dir = freshDir("header");
+  const std::string dir = freshDir("run_folder_header", FreshDir::Empty);
   writeText(dir + "/" + run_files::kIndividuals, "generation,index,fitness,distance,outcome\n");
   EXPECT_EQ(testing::inputErrorOf([&] { readWalkLog(dir); }),
             dir + "/individuals.csv: line 1: not the header of a walk log (column 5 must be instability)");
@@ -123,7 +118,7 @@ TEST(RunFolderTest, ALogWithTheWrongHeaderIsRefused) {
 }
 
 TEST(RunFolderTest, ARunsOwnFilesReadBackAsItRecordedThem) {
-  const std::string dir = freshDir("tiny") + "/run";
+  const std::string dir = freshDir("run_folder_tiny", FreshDir::Empty) + "/run";
   const RunConfig config = testing::tinyRunConfig("robots/tetra_l2j.json", 6, 2, 11);
   std::vector<WalkRow> handed;
   std::vector<GenerationStats> stats;
@@ -174,7 +169,7 @@ TEST(RunFolderTest, ARunsOwnFilesReadBackAsItRecordedThem) {
 }
 
 TEST(RunFolderTest, AFolderWithoutAConfigIsNoRun) {
-  const std::string dir = freshDir("empty");
+  const std::string dir = freshDir("run_folder_empty", FreshDir::Empty);
   EXPECT_EQ(testing::inputErrorOf([&] { readRunFolderInfo(dir); }), dir + ": holds no run (no config.json)");
 }
 

@@ -54,17 +54,13 @@
 #include "leggen/robot_model.h"
 #include "viewport/viewport_panel.h"
 #include "viewport/replay_bar.h"
+#include "shell_run.h"
 #include "test_support.h"
 
 namespace leggen::ui {
 namespace {
 
-std::string readBytes(const QString& path) {
-  std::ifstream in(path.toStdString(), std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string readBytes(const QString& path) { return testing::readFile(path.toStdString()); }
 
 int lineCount(const QString& path) {
   const std::string text = readBytes(path);
@@ -426,9 +422,9 @@ QString writeTinySet(const QTemporaryDir& tmp, int generations) {
 }
 
 void runCliBatch(const QString& set, const QString& dir) {
-  const std::string command = std::string(LEG_CLI_PATH) + " batch " + set.toStdString() + " --out " +
-                              dir.toStdString() + " --workers 2 --no-report > /dev/null 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0);
+  const testing::ShellRun batch = testing::runInShell(std::string(LEG_CLI_PATH) + " batch " + set.toStdString() +
+                                                      " --out " + dir.toStdString() + " --workers 2 --no-report");
+  ASSERT_EQ(batch.status, 0) << batch.output;
 }
 
 TEST(BatchInWorkbenchTest, RunsPanelListsABatchAndChartsShowIt) {
