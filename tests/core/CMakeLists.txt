@@ -1,4 +1,5 @@
 add_subdirectory(common)
+add_subdirectory(io)
 add_subdirectory(robot)
 add_subdirectory(sim)
 add_subdirectory(control)
