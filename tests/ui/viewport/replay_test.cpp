@@ -204,6 +204,7 @@ TEST(ViewportPanelTest, TheBarsReadoutFollowsPlaybackAtMostFourTimesASecondAndEx
   clock.start();
   player->play();
   EXPECT_EQ(play->text(), "Pause");
+  // Time on purpose: a second of playback, over which the readout's rate of change is measured.
   QTest::qWait(1000);
   player->pause();
   const double seconds = clock.elapsed() / 1000.0;

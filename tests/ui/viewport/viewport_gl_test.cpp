@@ -23,6 +23,7 @@
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -343,7 +344,10 @@ TEST(ViewportGlTest, FollowTheChampionDuringALiveRun) {
   ASSERT_TRUE(panel->followChampion());
   ASSERT_TRUE(window.startRun()) << window.lastMessage().toStdString();
   ASSERT_TRUE(ended.wait(60000));
-  QTest::qWait(50);  // the last generation's signal
+  // The last generation's signal (generations 0 to 3: four points of best F) starts the
+  // champion's replay.
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.chartsPanel()->fitnessPointCount() == 4; }, 30000))
+      << window.chartsPanel()->fitnessPointCount() << " generations shown";
   panel->waitForReplay();
   const ChampionFile champion = readChampionFile(window.currentRunDir().toStdString() + "/champion.json");
   ASSERT_TRUE(panel->replayRequest().has_value());
@@ -368,8 +372,9 @@ TEST(ViewportGlTest, Screenshot) {
   panel->waitForReplay();
   panel->player()->pause();
   panel->player()->seek(8.0);
+  const qint64 painted = panel->viewport()->framesPainted();
   panel->viewport()->setPreset(OrbitCamera::Preset::ThreeQuarter);
-  QTest::qWait(200);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->viewport()->framesPainted() > painted; }, 30000));
   // The screen's pixels (the viewport is a native OpenGL window: QWidget::grab would miss it).
   const QRect area(panel->mapTo(&window, QPoint(0, 0)), panel->size());
   const QImage shot = window.screen()->grabWindow(window.winId()).toImage().copy(area);
@@ -399,7 +404,8 @@ TEST(ViewportGlTest, WorkbenchScreenshot) {
   ASSERT_TRUE(window.startRun()) << window.lastMessage().toStdString();
   while (generations.count() < 8) ASSERT_TRUE(generations.wait(60000));
   window.viewportPanel()->waitForReplay();
-  QTest::qWait(1500);  // the replay walks a little, the charts repaint
+  // Time on purpose, for the picture: the replay walks a little, the charts repaint.
+  QTest::qWait(1500);
   const QImage shot = window.screen()->grabWindow(window.winId()).toImage();
   ASSERT_TRUE(shot.save(QDir(QString::fromLocal8Bit(out)).filePath("screenshot-workbench.png")));
   window.controller()->stopAndWait();
@@ -425,7 +431,7 @@ TEST(ViewportGlTest, FrameRateDuringALiveRun) {
     const qint64 before = panel->viewport()->framesPainted();
     QElapsedTimer idle;
     idle.start();
-    QTest::qWait(4000);
+    QTest::qWait(4000);  // time on purpose: the frames painted in 4 s are the measurement
     std::printf("[ frame rate     ] viewport %.1f frames/s replaying with no run going (%dx%d pixels, %s, %d samples)\n",
                 static_cast<double>(panel->viewport()->framesPainted() - before) / (idle.elapsed() / 1000.0),
                 panel->viewport()->width(), panel->viewport()->height(),
@@ -451,10 +457,14 @@ TEST(ViewportGlTest, FrameRateDuringALiveRun) {
   // From the first champion's replay to the end of the run (or 90 s).
   QElapsedTimer clock;
   clock.start();
-  while (!still && replays == 0 && clock.elapsed() < 60000) QTest::qWait(20);
+  if (!still) {
+    EXPECT_TRUE(QTest::qWaitFor([&] { return replays > 0; }, 60000)) << "no champion replayed";
+  }
   clock.restart();
   const qint64 before = viewport->framesPainted();
-  while (window.controller()->busy() && runClock.elapsed() < 90000) QTest::qWait(100);
+  // Up to 90 s from the start: a run still going then is measured that far (and stopped below).
+  static_cast<void>(QTest::qWaitFor([&] { return !window.controller()->busy(); },
+                                     static_cast<int>(std::max<qint64>(0, 90000 - runClock.elapsed()))));
   const double seconds = clock.elapsed() / 1000.0;
   const double fps = static_cast<double>(viewport->framesPainted() - before) / seconds;
   const int walks = window.chartsPanel()->scatterPointCount();

@@ -118,10 +118,7 @@ class WorkbenchTest : public ::testing::Test {
     return dir;
   }
   bool waitForIdle(int timeoutMs) {
-    QElapsedTimer clock;
-    clock.start();
-    while (m_window->controller()->busy() && clock.elapsed() < timeoutMs) QTest::qWait(20);
-    return !m_window->controller()->busy();
+    return QTest::qWaitFor([&] { return !m_window->controller()->busy(); }, timeoutMs);
   }
 
   QTemporaryDir m_tmp;
@@ -385,7 +382,7 @@ TEST(ChartsPanelTest, ProvisionalWalksGiveWayToRecordedRows) {
   for (const WalkRecord& w : {c, a, b}) panel.addWalk(w);  // in the order they finished
   EXPECT_EQ(panel.provisionalWalkCount(), 3);
   EXPECT_EQ(panel.scatterPointCount(), 0);  // drawn in a bunch, a moment later
-  QTest::qWait(ChartsPanel::kWalkPlotIntervalMs + 150);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel.scatterPointCount() == 3; }, 10000));
   EXPECT_EQ(panel.scatterPointCount(), 3);
   panel.addWalks({a, b, c});
   EXPECT_EQ(panel.scatterPointCount(), 3);
@@ -394,12 +391,14 @@ TEST(ChartsPanelTest, ProvisionalWalksGiveWayToRecordedRows) {
   for (int i = 0; i < 3; ++i) EXPECT_EQ(panel.walks()[i].index, i);
   panel.addWalk({1, 0, 0.9, 0.9, 0.1, 2.0});
   panel.addWalk({1, 1, 0.8, 0.8, 0.1, 2.0});
-  QTest::qWait(ChartsPanel::kWalkPlotIntervalMs + 150);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel.scatterPointCount() == 5; }, 10000));
   EXPECT_EQ(panel.scatterPointCount(), 5);
   panel.addWalk({1, 2, 0.7, 0.7, 0.1, 2.0});  // not drawn yet when the generation is dropped
   panel.discardProvisionalWalks();
   EXPECT_EQ(panel.scatterPointCount(), 3);
   EXPECT_EQ(panel.walks().size(), 3u);
+  // Time on purpose: longer than the plot interval, so that a draw the discard failed to cancel
+  // would have happened (nothing to wait for when all goes well).
   QTest::qWait(ChartsPanel::kWalkPlotIntervalMs + 150);
   EXPECT_EQ(panel.scatterPointCount(), 3);
   EXPECT_EQ(panel.walks().back().index, 2);
@@ -575,11 +574,10 @@ TEST_F(WorkbenchTest, PauseHoldsTheRunAndResumeGoesOn) {
   QSignalSpy ended(m_window->controller(), &EvolutionController::ended);
   ASSERT_TRUE(m_window->startRun());
   m_window->pauseAction()->setChecked(true);
-  QElapsedTimer clock;
-  clock.start();
-  while (m_window->controller()->state() != EvolutionController::State::Paused && clock.elapsed() < 30000)
-    QTest::qWait(10);
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return m_window->controller()->state() == EvolutionController::State::Paused; }, 30000));
   ASSERT_EQ(m_window->controller()->state(), EvolutionController::State::Paused);
+  // Time on purpose: a paused run must not go on to its end meanwhile.
   QTest::qWait(300);
   EXPECT_EQ(ended.count(), 0);
   m_window->pauseAction()->setChecked(false);
@@ -713,6 +711,7 @@ TEST_F(WorkbenchTest, StopAbandonsTheWalksInProgressAtOnce) {
   QSignalSpy walkDone(m_window->controller(), &EvolutionController::walkDone);
   QSignalSpy ended(m_window->controller(), &EvolutionController::ended);
   ASSERT_TRUE(m_window->startRun());
+  // Time on purpose: the walks get going (the workers start and walk for a while) before stop().
   QTest::qWait(1500);
   const int walked = walkDone.count();
   ASSERT_LT(walked, 6) << "every walk fell within 1.5 s: none left to abandon";
@@ -803,7 +802,8 @@ TEST_F(WorkbenchTest, ScreenshotDuringARun) {
   QSignalSpy generations(m_window->controller(), &EvolutionController::generationFinished);
   ASSERT_TRUE(m_window->startRun());
   while (generations.count() < 8) ASSERT_TRUE(generations.wait(60000));
-  QTest::qWait(150);  // let the last walk signals arrive and the charts repaint
+  // Time on purpose, for the picture only: the last walk signals arrive and the charts repaint.
+  QTest::qWait(150);
   const QImage image = m_window->grab().toImage();
   EXPECT_EQ(image.size(), QSize(1280, 800) * image.devicePixelRatio());
   // Offscreen there is no OpenGL (the viewport shows its message): the README's screenshot, with
