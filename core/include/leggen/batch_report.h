@@ -55,7 +55,8 @@ struct ComparisonFamily {
 };
 
 /// Methods within each robot, robots within each method, and the `named` pairs of labels:
-/// two-sided Mann–Whitney U on the champions' F. Experiments with fewer than 2 runs are left out.
+/// two-sided Mann–Whitney U on the finished runs' champions' F. Experiments with fewer than 2
+/// finished runs are left out.
 /// @throws InputError naming a label of `named` that is not in the report.
 std::vector<ComparisonFamily> compareExperiments(
     const BatchReport& report, const std::vector<std::pair<std::string, std::string>>& named);

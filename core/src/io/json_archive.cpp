@@ -196,18 +196,19 @@ Json parseJson(const std::string& text, const std::string& file) {
     if (const auto close = what.find("] "); what.rfind("[json.exception", 0) == 0 &&
                                             close != std::string::npos)
       what = what.substr(close + 2);
-    throw InputError(file + ": not valid JSON: " + what);
+    throw InputError(std::vector<InputProblem>{{file, "", "not valid JSON: " + what}});
   }
 }
 
 Json readJsonFile(const std::string& file) {
   std::error_code error;
-  if (std::filesystem::is_directory(file, error)) throw InputError(file + ": a folder, not a file");
+  auto fail = [&](const char* what) { return InputError(std::vector<InputProblem>{{file, "", what}}); };
+  if (std::filesystem::is_directory(file, error)) throw fail("a folder, not a file");
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file + ": cannot open the file for reading");
+  if (!in) throw fail("cannot open the file for reading");
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw InputError(file + ": cannot read the file");
+  if (in.bad()) throw fail("cannot read the file");
   return parseJson(text.str(), file);
 }
 

@@ -101,13 +101,19 @@ BatchReport readBatchReport(const std::string& dir) {
 
 std::vector<ComparisonFamily> compareExperiments(
     const BatchReport& report, const std::vector<std::pair<std::string, std::string>>& named) {
-  auto compare = [](const ExperimentRecord& a, const ExperimentRecord& b) {
-    const std::vector<double> fa = a.values(&RunRecord::fitness), fb = b.values(&RunRecord::fitness);
-    return compareGroups(a.label, fa, b.label, fb);
+  // Only finished runs: an unfinished run's champion is the best so far, not its result.
+  auto finishedF = [](const ExperimentRecord& e) {
+    std::vector<double> f;
+    for (const RunRecord& r : e.runs)
+      if (r.finished) f.push_back(r.fitness);
+    return f;
+  };
+  auto compare = [&](const ExperimentRecord& a, const ExperimentRecord& b) {
+    return compareGroups(a.label, finishedF(a), b.label, finishedF(b));
   };
   std::vector<const ExperimentRecord*> usable;
   for (const ExperimentRecord& e : report.experiments)
-    if (e.runs.size() >= 2) usable.push_back(&e);
+    if (finishedF(e).size() >= 2) usable.push_back(&e);
   // Families: methods within each robot, robots within each method (in order of appearance).
   std::vector<ComparisonFamily> families;
   std::map<std::string, std::size_t> familyIndex;
@@ -136,7 +142,7 @@ std::vector<ComparisonFamily> compareExperiments(
       }
       if (!a || !b)
         throw InputError("--compare " + first + ":" + second + ": " + (!a ? first : second) +
-                         " is not an experiment of this batch with at least 2 runs");
+                         " is not an experiment of this batch with at least 2 finished runs");
       chosen.comparisons.push_back(compare(*a, *b));
     }
   }
@@ -205,7 +211,7 @@ std::string summaryMarkdown(const BatchReport& report, const std::vector<Compari
         "p adjusted by Holm's method within each family. Effect sizes: A = P(F of the first > F of "
         "the second) + ½ P(tie), and the rank-biserial correlation r = 2A − 1.\n";
   for (const ComparisonFamily& f : families) {
-    md += "\n### " + f.name + "\n\n| A | B | n | U | p | p (Holm) | A | r | larger median |\n";
+    md += "\n### " + f.name + "\n\n| first | second | n | U | p | p (Holm) | A | r | larger median |\n";
     md += "|---|---|---|---|---|---|---|---|---|\n";
     for (const PairwiseComparison& c : f.comparisons) {
       md += "| " + c.name1 + " | " + c.name2 + " | " + std::to_string(c.test.n1) + "+" +

@@ -10,6 +10,7 @@
 //   5 + 3 (56 arrangements):  u = 0, 1, 2, 3, 4, 5: 1, 1, 2, 3, 4, 5
 //   5 + 5 (252 arrangements): u = 0: 1
 #include "leggen/batch_report.h"
+#include "leggen/error.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -133,6 +134,25 @@ BatchReport sixExperiments() {
   return report;
 }
 
+// An unfinished run's champion is the best so far, not a result: it stays out of the test.
+// {1, 2, 3} against {4, 5} with a sixth run (F 0) still going: U = 0 over 10 arrangements, p =
+// 2 x 1/10 = 0.2; with one finished run left the experiment is not compared at all.
+TEST(BatchComparisonsTest, OnlyFinishedRunsAreCompared) {
+  BatchReport report;
+  report.experiments = {experiment("ga", "HexaL3J", "angles", {3, 1, 2}),
+                        experiment("es", "HexaL3J", "ellipse", {4, 5, 0})};
+  report.experiments[1].runs[2].finished = false;
+  const PairwiseComparison c = compareExperiments(report, {})[0].comparisons[0];
+  EXPECT_EQ(c.test.n1, 3u);
+  EXPECT_EQ(c.test.n2, 2u);
+  EXPECT_EQ(c.test.u, 0.0);
+  EXPECT_NEAR(c.test.p, 0.2, kTight);
+  EXPECT_EQ(c.median2, 4.5);
+  report.experiments[1].runs[1].finished = false;
+  EXPECT_THAT(compareExperiments(report, {}), IsEmpty());
+  EXPECT_THROW(compareExperiments(report, {{"ga", "es"}}), InputError);
+}
+
 TEST(BatchComparisonsTest, MethodsWithinEachRobotAndRobotsWithinEachMethod) {
   const std::vector<ComparisonFamily> families = compareExperiments(sixExperiments(), {});
   ASSERT_THAT(familyNames(families), ElementsAre("methods within HexaL3J", "robots within angles"));
@@ -228,14 +248,14 @@ TEST(BatchComparisonsTest, NamedPairsAreAFamilyOfTheirOwn) {
 TEST(BatchComparisonsTest, ANamedLabelMustBeAnExperimentWithTwoRuns) {
   const BatchReport report = sixExperiments();
   EXPECT_EQ(testing::inputErrorOf([&] { compareExperiments(report, {{"HA", "XX"}}); }),
-            "--compare HA:XX: XX is not an experiment of this batch with at least 2 runs");
+            "--compare HA:XX: XX is not an experiment of this batch with at least 2 finished runs");
   EXPECT_EQ(testing::inputErrorOf([&] { compareExperiments(report, {{"XX", "YY"}}); }),
-            "--compare XX:YY: XX is not an experiment of this batch with at least 2 runs");
+            "--compare XX:YY: XX is not an experiment of this batch with at least 2 finished runs");
   // TE has one run, TL none: both are left out, named or not.
   EXPECT_EQ(testing::inputErrorOf([&] { compareExperiments(report, {{"TE", "HA"}}); }),
-            "--compare TE:HA: TE is not an experiment of this batch with at least 2 runs");
+            "--compare TE:HA: TE is not an experiment of this batch with at least 2 finished runs");
   EXPECT_EQ(testing::inputErrorOf([&] { compareExperiments(report, {{"HA", "HE"}, {"HA", "TL"}}); }),
-            "--compare HA:TL: TL is not an experiment of this batch with at least 2 runs");
+            "--compare HA:TL: TL is not an experiment of this batch with at least 2 finished runs");
 }
 
 TEST(BatchComparisonsTest, NothingToCompare) {
@@ -255,15 +275,15 @@ TEST(BatchComparisonsTest, TheMarkdownTablesPrintTheComparisons) {
   const BatchReport report = sixExperiments();
   const std::string md = summaryMarkdown(report, compareExperiments(report, {{"HL", "HA"}}));
   EXPECT_THAT(md, HasSubstr("# Batch batches/six\n"));
-  EXPECT_THAT(md, HasSubstr("\n### methods within HexaL3J\n\n| A | B | n | U | p | p (Holm) | A | r | larger median |\n"
+  EXPECT_THAT(md, HasSubstr("\n### methods within HexaL3J\n\n| first | second | n | U | p | p (Holm) | A | r | larger median |\n"
                             "|---|---|---|---|---|---|---|---|---|\n"
                             "| HA | HE | 5+5 | 0 | 0.0079 (exact) | 0.0238 | 0.00 | -1.00 | HE |\n"
                             "| HA | HL | 5+3 | 3 | 0.2500 (exact) | 0.5000 | 0.20 | -0.60 | HL |\n"
                             "| HE | HL | 5+3 | 5 | 0.5714 (exact) | 0.5714 | 0.33 | -0.33 | HL |\n"));
-  EXPECT_THAT(md, HasSubstr("\n### robots within angles\n\n| A | B | n | U | p | p (Holm) | A | r | larger median |\n"
+  EXPECT_THAT(md, HasSubstr("\n### robots within angles\n\n| first | second | n | U | p | p (Holm) | A | r | larger median |\n"
                             "|---|---|---|---|---|---|---|---|---|\n"
                             "| HA | TA | 5+3 | 0 | 0.0357 (exact) | 0.0357 | 1.00 | +1.00 | HA |\n"));
-  EXPECT_THAT(md, HasSubstr("\n### chosen pairs\n\n| A | B | n | U | p | p (Holm) | A | r | larger median |\n"
+  EXPECT_THAT(md, HasSubstr("\n### chosen pairs\n\n| first | second | n | U | p | p (Holm) | A | r | larger median |\n"
                             "|---|---|---|---|---|---|---|---|---|\n"
                             "| HL | HA | 3+5 | 3 | 0.2500 (exact) | 0.2500 | 0.80 | +0.60 | HL |\n"));
   // Runs short of the plan are shown as "n of planned"; an experiment without runs has no figures.
