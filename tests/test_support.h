@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen::testing {
 

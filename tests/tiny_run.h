@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "leggen/evolution_run.h"
+#include "leggen/run/evolution_run.h"
 #include "test_support.h"
 
 namespace leggen::testing {

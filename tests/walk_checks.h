@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "leggen/genome_file.h"
-#include "leggen/walk.h"
+#include "leggen/control/genome_file.h"
+#include "leggen/sim/walk.h"
 
 namespace leggen::testing {
 

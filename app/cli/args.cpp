@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen::cli {
 

@@ -4,8 +4,8 @@
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "cli/worker_pool.h"
-#include "leggen/batch.h"
-#include "leggen/error.h"
+#include "leggen/run/batch.h"
+#include "leggen/common/error.h"
 
 namespace leggen::cli {
 

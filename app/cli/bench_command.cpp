@@ -11,11 +11,11 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/worker_pool.h"
-#include "leggen/bench.h"
-#include "leggen/error.h"
-#include "leggen/evaluator.h"
-#include "leggen/evolution_run.h"
-#include "leggen/genome_file.h"
+#include "leggen/sim/bench.h"
+#include "leggen/common/error.h"
+#include "leggen/run/evaluator.h"
+#include "leggen/run/evolution_run.h"
+#include "leggen/control/genome_file.h"
 
 namespace leggen::cli {
 namespace {

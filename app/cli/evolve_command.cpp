@@ -12,9 +12,9 @@
 #include "cli/progress.h"
 #include "cli/setup.h"
 #include "cli/worker_pool.h"
-#include "leggen/error.h"
-#include "leggen/evolution_run.h"
-#include "leggen/reference_check.h"
+#include "leggen/common/error.h"
+#include "leggen/run/evolution_run.h"
+#include "leggen/run/reference_check.h"
 
 namespace leggen::cli {
 namespace {

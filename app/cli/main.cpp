@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "leggen/error.h"
-#include "leggen/version.h"
+#include "leggen/common/error.h"
+#include "leggen/common/version.h"
 
 namespace {
 

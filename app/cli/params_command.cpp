@@ -5,8 +5,8 @@
 
 #include "cli/commands.h"
 #include "cli/setup.h"
-#include "leggen/param_catalog.h"
-#include "leggen/params.h"
+#include "leggen/robot/param_catalog.h"
+#include "leggen/robot/params.h"
 
 namespace leggen::cli {
 namespace {

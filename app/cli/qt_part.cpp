@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen::cli {
 namespace {

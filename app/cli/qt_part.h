@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "leggen/batch_report.h"
+#include "leggen/run/batch_report.h"
 #include "leggen/replay/replay_recording.h"
 
 namespace leggen::cli {

@@ -8,11 +8,11 @@
 #include "cli/commands.h"
 #include "cli/qt_part.h"
 #include "cli/setup.h"
-#include "leggen/champion_file.h"
-#include "leggen/error.h"
-#include "leggen/genome_file.h"
+#include "leggen/run/champion_file.h"
+#include "leggen/common/error.h"
+#include "leggen/control/genome_file.h"
 #include "leggen/replay/gait_export.h"
-#include "leggen/trajectory.h"
+#include "leggen/io/trajectory.h"
 #include "leggen/replay/replay_recording.h"
 
 namespace leggen::cli {

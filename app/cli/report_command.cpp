@@ -5,9 +5,9 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/qt_part.h"
-#include "leggen/atomic_file.h"
-#include "leggen/batch_report.h"
-#include "leggen/error.h"
+#include "leggen/io/atomic_file.h"
+#include "leggen/run/batch_report.h"
+#include "leggen/common/error.h"
 
 namespace leggen::cli {
 namespace {

@@ -1,6 +1,6 @@
 #include "cli/setup.h"
 
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen::cli {
 

@@ -7,10 +7,10 @@
 #include "cli/args.h"
 #include <nlohmann/json.hpp>
 
-#include "leggen/gait.h"
-#include "leggen/params.h"
-#include "leggen/robot_model.h"
-#include "leggen/walk.h"
+#include "leggen/control/gait.h"
+#include "leggen/robot/params.h"
+#include "leggen/robot/robot_model.h"
+#include "leggen/sim/walk.h"
 
 namespace leggen::cli {
 

@@ -8,11 +8,11 @@
 
 #include "cli/commands.h"
 #include "cli/setup.h"
-#include "leggen/atomic_file.h"
-#include "leggen/error.h"
-#include "leggen/genome_file.h"
-#include "leggen/trajectory.h"
-#include "leggen/walk.h"
+#include "leggen/io/atomic_file.h"
+#include "leggen/common/error.h"
+#include "leggen/control/genome_file.h"
+#include "leggen/io/trajectory.h"
+#include "leggen/sim/walk.h"
 
 namespace leggen::cli {
 namespace {

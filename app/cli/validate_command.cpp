@@ -6,10 +6,10 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
-#include "leggen/error.h"
-#include "leggen/genome_file.h"
-#include "leggen/params.h"
-#include "leggen/robot_model.h"
+#include "leggen/common/error.h"
+#include "leggen/control/genome_file.h"
+#include "leggen/robot/params.h"
+#include "leggen/robot/robot_model.h"
 
 namespace leggen::cli {
 namespace {

@@ -7,11 +7,11 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
-#include "leggen/champion_file.h"
-#include "leggen/error.h"
-#include "leggen/folder_lock.h"
-#include "leggen/reference_check.h"
-#include "leggen/run_folder.h"
+#include "leggen/run/champion_file.h"
+#include "leggen/common/error.h"
+#include "leggen/run/folder_lock.h"
+#include "leggen/run/reference_check.h"
+#include "leggen/run/run_folder.h"
 #include "leggen/stats/descriptive.h"
 
 namespace leggen::cli {

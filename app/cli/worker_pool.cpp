@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen::cli {
 

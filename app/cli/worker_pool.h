@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "cli/args.h"
-#include "leggen/evaluator.h"
+#include "leggen/run/evaluator.h"
 
 namespace leggen::cli {
 

@@ -3,7 +3,7 @@
 #include <QIcon>
 
 #include "workbench/main_window.h"
-#include "leggen/version.h"
+#include "leggen/common/version.h"
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);

@@ -9,7 +9,7 @@
 
 #include "cli/commands.h"
 #include "cli/qt_part.h"
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 #include "render/render_hooks.h"
 
 int main(int argc, char** argv) {

@@ -11,7 +11,7 @@
 #include "charts/fitness_chart.h"
 #include "charts/reference_chart.h"
 #include "charts/scatter_chart.h"
-#include "leggen/run_folder.h"
+#include "leggen/run/run_folder.h"
 
 namespace leggen::render {
 namespace {

@@ -10,11 +10,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "leggen/bench.h"
-#include "leggen/error.h"
-#include "leggen/genome_file.h"
-#include "leggen/rng.h"
-#include "leggen/walk.h"
+#include "leggen/sim/bench.h"
+#include "leggen/common/error.h"
+#include "leggen/control/genome_file.h"
+#include "leggen/common/rng.h"
+#include "leggen/sim/walk.h"
 #include "mujoco_walk.h"
 
 namespace leggen::mujoco_bench {

@@ -6,8 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "leggen/bench.h"
-#include "leggen/robot_pose.h"
+#include "leggen/sim/bench.h"
+#include "leggen/sim/robot_pose.h"
 
 namespace leggen::mujoco_bench {
 namespace {

@@ -35,9 +35,9 @@
 
 #include "workbench/evolution_panel.h"
 #include "workbench/main_window.h"
-#include "leggen/error.h"
-#include "leggen/gait.h"
-#include "leggen/params.h"
+#include "leggen/common/error.h"
+#include "leggen/control/gait.h"
+#include "leggen/robot/params.h"
 #include "viewport/replay_bar.h"
 #include "viewport/viewport_panel.h"
 

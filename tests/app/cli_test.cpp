@@ -22,11 +22,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "leggen/champion_file.h"
-#include "leggen/evolution_run.h"
-#include "leggen/folder_lock.h"
-#include "leggen/robot_model.h"
-#include "leggen/walk.h"
+#include "leggen/run/champion_file.h"
+#include "leggen/run/evolution_run.h"
+#include "leggen/run/folder_lock.h"
+#include "leggen/robot/robot_model.h"
+#include "leggen/sim/walk.h"
 #include "shell_run.h"
 #include "test_support.h"
 #include "tiny_run.h"

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "leggen/params.h"
-#include "leggen/robot_model.h"
+#include "leggen/robot/params.h"
+#include "leggen/robot/robot_model.h"
 #include "mujoco_walk.h"
 #include "test_support.h"
 

@@ -20,7 +20,7 @@
 #include "charts/chart_export.h"
 #include "charts/fitness_chart.h"
 #include "charts/scatter_chart.h"
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen::ui {
 namespace {

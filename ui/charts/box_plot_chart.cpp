@@ -10,7 +10,7 @@
 #include <algorithm>
 
 #include "charts/chart_style.h"
-#include "leggen/batch_report.h"
+#include "leggen/run/batch_report.h"
 #include "leggen/stats/descriptive.h"
 
 namespace leggen::ui {

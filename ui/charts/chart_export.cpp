@@ -7,7 +7,7 @@
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen::ui {
 namespace {

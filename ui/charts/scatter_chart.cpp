@@ -7,7 +7,7 @@
 #include <algorithm>
 
 #include "charts/chart_style.h"
-#include "leggen/batch_report.h"
+#include "leggen/run/batch_report.h"
 
 namespace leggen::ui {
 namespace {

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 #include "viewport/offscreen_renderer.h"
 #include "viewport/readout.h"
 

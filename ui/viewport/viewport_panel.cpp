@@ -9,8 +9,8 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
-#include "leggen/error.h"
-#include "leggen/robot_model.h"
+#include "leggen/common/error.h"
+#include "leggen/robot/robot_model.h"
 #include "viewport/readout.h"
 #include "viewport/replay_bar.h"
 #include "viewport/viewport_widget.h"

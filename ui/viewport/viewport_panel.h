@@ -13,7 +13,7 @@
 #include <memory>
 #include <optional>
 
-#include "leggen/robot_spec.h"
+#include "leggen/robot/robot_spec.h"
 #include "viewport/replay_player.h"
 #include "leggen/replay/replay_recording.h"
 

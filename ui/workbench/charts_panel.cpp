@@ -24,10 +24,10 @@
 #include "charts/chart_style.h"
 #include "charts/fitness_chart.h"
 #include "charts/scatter_chart.h"
-#include "leggen/batch_report.h"
-#include "leggen/champion_file.h"
-#include "leggen/error.h"
-#include "leggen/run_folder.h"
+#include "leggen/run/batch_report.h"
+#include "leggen/run/champion_file.h"
+#include "leggen/common/error.h"
+#include "leggen/run/run_folder.h"
 
 namespace leggen::ui {
 namespace {

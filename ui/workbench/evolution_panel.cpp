@@ -21,8 +21,8 @@
 #include <memory>
 
 #include "workbench/form_panel.h"
-#include "leggen/error.h"
-#include "leggen/param_catalog.h"
+#include "leggen/common/error.h"
+#include "leggen/robot/param_catalog.h"
 
 namespace leggen::ui {
 namespace {

@@ -8,8 +8,8 @@
 #include <functional>
 #include <vector>
 
-#include "leggen/gait.h"
-#include "leggen/params.h"
+#include "leggen/control/gait.h"
+#include "leggen/robot/params.h"
 
 class QCheckBox;
 class QComboBox;

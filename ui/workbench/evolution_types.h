@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "leggen/evolution_run.h"
+#include "leggen/run/evolution_run.h"
 #include "leggen/ga/optimizer.h"
 
 namespace leggen::ui {

@@ -2,9 +2,9 @@
 
 #include <filesystem>
 
-#include "leggen/batch.h"
-#include "leggen/error.h"
-#include "leggen/experiment_set.h"
+#include "leggen/run/batch.h"
+#include "leggen/common/error.h"
+#include "leggen/run/experiment_set.h"
 
 namespace leggen::ui {
 namespace {

@@ -9,7 +9,7 @@
 #include <mutex>
 
 #include "workbench/evolution_types.h"
-#include "leggen/evaluator.h"
+#include "leggen/run/evaluator.h"
 
 namespace leggen::ui {
 

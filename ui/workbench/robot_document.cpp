@@ -3,8 +3,8 @@
 #include <QFileInfo>
 #include <QUndoCommand>
 
-#include "leggen/error.h"
-#include "leggen/robot_model.h"
+#include "leggen/common/error.h"
+#include "leggen/robot/robot_model.h"
 
 namespace leggen::ui {
 namespace {

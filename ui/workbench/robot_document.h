@@ -11,7 +11,7 @@
 #include <functional>
 #include <vector>
 
-#include "leggen/robot_spec.h"
+#include "leggen/robot/robot_spec.h"
 
 namespace leggen::ui {
 

@@ -17,7 +17,7 @@
 
 #include <memory>
 
-#include "leggen/robot_model.h"
+#include "leggen/robot/robot_model.h"
 #include "workbench/form_panel.h"
 #include "workbench/robot_presets.h"
 

@@ -4,8 +4,8 @@
 #include <QDir>
 #include <QFile>
 
-#include "leggen/error.h"
-#include "leggen/robot_model.h"
+#include "leggen/common/error.h"
+#include "leggen/robot/robot_model.h"
 
 // Q_INIT_RESOURCE must be called outside any namespace.
 static void initLeggenResources() { Q_INIT_RESOURCE(leggen); }

@@ -5,7 +5,7 @@
 #include <QString>
 #include <QStringList>
 
-#include "leggen/robot_spec.h"
+#include "leggen/robot/robot_spec.h"
 
 namespace leggen::ui {
 

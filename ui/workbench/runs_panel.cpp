@@ -11,9 +11,9 @@
 #include <QTreeWidgetItemIterator>
 #include <QVBoxLayout>
 
-#include "leggen/batch_report.h"
+#include "leggen/run/batch_report.h"
 #include "leggen/ga/optimizer_settings.h"
-#include "leggen/run_folder.h"
+#include "leggen/run/run_folder.h"
 
 namespace leggen::ui {
 namespace {

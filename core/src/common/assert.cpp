@@ -1,4 +1,4 @@
-#include "leggen/assert.h"
+#include "leggen/common/assert.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen {
 namespace {

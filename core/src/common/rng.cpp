@@ -1,8 +1,8 @@
-#include "leggen/rng.h"
+#include "leggen/common/rng.h"
 
 #include <cmath>
 
-#include "leggen/assert.h"
+#include "leggen/common/assert.h"
 
 namespace leggen {
 namespace {

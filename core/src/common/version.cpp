@@ -1,4 +1,4 @@
-#include "leggen/version.h"
+#include "leggen/common/version.h"
 
 namespace leggen {
 

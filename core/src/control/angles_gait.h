@@ -18,7 +18,7 @@
 #include <span>
 #include <vector>
 
-#include "leggen/gait.h"
+#include "leggen/control/gait.h"
 
 namespace leggen {
 

@@ -39,7 +39,7 @@
 
 #include <Eigen/Core>
 
-#include "leggen/gait.h"
+#include "leggen/control/gait.h"
 #include "leggen/kinematics/planar_leg.h"
 
 namespace leggen {

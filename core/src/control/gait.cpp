@@ -1,11 +1,11 @@
-#include "leggen/gait.h"
+#include "leggen/control/gait.h"
 
 #include "control/angles_gait.h"
 #include "control/ellipse_gait.h"
 #include "control/leg_geometry.h"
 #include "control/locus_gait.h"
 #include "io/json_archive.h"
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen {
 
@@ -66,7 +66,7 @@ void checkGenome(const GenomeLayout& layout, std::span<const double> genome) {
                          io::describeRule(io::within(g.lo, g.hi, g.unit.c_str())) + ", got " +
                          io::formatNumber(genome[i]));
   }
-  if (!problems.empty()) throw InputError(std::move(problems));
+  if (!problems.empty()) throw InputError(problems);
 }
 
 }  // namespace

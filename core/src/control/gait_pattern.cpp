@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "leggen/assert.h"
+#include "leggen/common/assert.h"
 
 namespace leggen {
 

@@ -20,7 +20,7 @@
 
 #include <vector>
 
-#include "leggen/gait.h"
+#include "leggen/control/gait.h"
 
 namespace leggen {
 

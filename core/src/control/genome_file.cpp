@@ -1,9 +1,9 @@
-#include "leggen/genome_file.h"
+#include "leggen/control/genome_file.h"
 
 #include <map>
 
 #include "io/json_archive.h"
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen {
 namespace {

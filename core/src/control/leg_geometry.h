@@ -3,7 +3,7 @@
 #pragma once
 
 #include "leggen/kinematics/planar_leg.h"
-#include "leggen/robot_model.h"
+#include "leggen/robot/robot_model.h"
 
 namespace leggen {
 

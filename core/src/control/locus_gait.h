@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "control/angles_gait.h"
-#include "leggen/gait.h"
+#include "leggen/control/gait.h"
 
 namespace leggen {
 

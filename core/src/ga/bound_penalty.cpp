@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "leggen/assert.h"
+#include "leggen/common/assert.h"
 
 namespace leggen {
 namespace {

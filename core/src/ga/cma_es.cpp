@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "leggen/assert.h"
+#include "leggen/common/assert.h"
 #include "state_json.h"
 
 namespace leggen {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "leggen/assert.h"
-#include "leggen/error.h"
+#include "leggen/common/assert.h"
+#include "leggen/common/error.h"
 #include "number_text.h"
 
 namespace leggen {
@@ -30,7 +30,7 @@ void validateBounds(const std::vector<GeneBounds>& bounds) {
       problems.push_back(where + "lo must be <= hi, got " + range);
     }
   }
-  if (!problems.empty()) throw InputError(std::move(problems));
+  if (!problems.empty()) throw InputError(problems);
 }
 
 std::size_t indexOfBest(const std::vector<Individual>& population) {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "leggen/assert.h"
+#include "leggen/common/assert.h"
 
 namespace leggen {
 
@@ -47,7 +47,7 @@ std::vector<double> scaleFitness(std::span<const double> raw, ScalingMode mode, 
   LEG_DEMAND(!raw.empty(), "scaleFitness needs at least one score");
   const auto [minIt, maxIt] = std::minmax_element(raw.begin(), raw.end());
   const double rawMin = *minIt;
-  const std::vector<double> zeros(raw.size(), 0.0);
+  std::vector<double> zeros(raw.size(), 0.0);
 
   // GAlib refuses negative scores: every fitness becomes 0 (selection turns uniform).
   if (rawMin < 0.0 && mode == ScalingMode::Faithful) return zeros;

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 #include "leggen/ga/cma_es.h"
 #include "leggen/ga/simple_ga.h"
 #include "number_text.h"

@@ -1,6 +1,6 @@
 #include "leggen/ga/simple_ga.h"
 
-#include "leggen/assert.h"
+#include "leggen/common/assert.h"
 #include "state_json.h"
 
 namespace leggen {

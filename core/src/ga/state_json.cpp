@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen::detail {
 

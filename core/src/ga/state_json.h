@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "leggen/ga/genome.h"
-#include "leggen/rng.h"
+#include "leggen/common/rng.h"
 
 namespace leggen::detail {
 

@@ -1,4 +1,4 @@
-#include "leggen/atomic_file.h"
+#include "leggen/io/atomic_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -9,7 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen {
 

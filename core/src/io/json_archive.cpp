@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen::io {
 

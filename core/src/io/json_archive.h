@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen::io {
 

@@ -1,8 +1,8 @@
-#include "leggen/trajectory.h"
+#include "leggen/io/trajectory.h"
 
 #include <charconv>
 
-#include "leggen/atomic_file.h"
+#include "leggen/io/atomic_file.h"
 
 namespace leggen {
 

@@ -3,7 +3,7 @@
 #include "kinematics/extreme_pose.h"
 #include "kinematics/leg_math.h"
 #include "kinematics/powell_dogleg.h"
-#include "leggen/assert.h"
+#include "leggen/common/assert.h"
 
 #include <algorithm>
 #include <limits>

@@ -1,7 +1,7 @@
 #include "leggen/kinematics/leg_reach.h"
 
 #include "kinematics/extreme_pose.h"
-#include "leggen/assert.h"
+#include "leggen/common/assert.h"
 
 namespace leggen {
 

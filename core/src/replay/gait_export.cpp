@@ -1,9 +1,9 @@
 #include "leggen/replay/gait_export.h"
 
-#include "leggen/atomic_file.h"
-#include "leggen/genome_file.h"
-#include "leggen/robot_model.h"
-#include "leggen/trajectory.h"
+#include "leggen/io/atomic_file.h"
+#include "leggen/control/genome_file.h"
+#include "leggen/robot/robot_model.h"
+#include "leggen/io/trajectory.h"
 
 namespace leggen {
 

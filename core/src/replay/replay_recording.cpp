@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <mutex>
 
-#include "leggen/fitness.h"
+#include "leggen/sim/fitness.h"
 
 namespace leggen {
 

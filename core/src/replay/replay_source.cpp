@@ -2,9 +2,9 @@
 
 #include <filesystem>
 
-#include "leggen/champion_file.h"
-#include "leggen/error.h"
-#include "leggen/run_folder.h"
+#include "leggen/run/champion_file.h"
+#include "leggen/common/error.h"
+#include "leggen/run/run_folder.h"
 
 namespace leggen {
 

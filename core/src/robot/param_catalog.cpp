@@ -1,8 +1,8 @@
-#include "leggen/param_catalog.h"
+#include "leggen/robot/param_catalog.h"
 
 #include <algorithm>
 
-#include "leggen/assert.h"
+#include "leggen/common/assert.h"
 #include "robot/params_visit.h"
 
 namespace leggen {

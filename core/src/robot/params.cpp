@@ -1,11 +1,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "leggen/atomic_file.h"
+#include "leggen/io/atomic_file.h"
 #include "io/json_archive.h"
-#include "leggen/error.h"
-#include "leggen/params.h"
-#include "leggen/param_catalog.h"
+#include "leggen/common/error.h"
+#include "leggen/robot/params.h"
+#include "leggen/robot/param_catalog.h"
 #include "robot/params_visit.h"
 
 namespace leggen {

@@ -1,12 +1,12 @@
 // The field list of the parameter file: one visit() per section, shared by the reader, the
-// writer and the parameter catalog (leggen/param_catalog.h). A new parameter is one line here,
-// with its range, unit and help, and a member with its default in leggen/params.h.
+// writer and the parameter catalog (leggen/robot/param_catalog.h). A new parameter is one line here,
+// with its range, unit and help, and a member with its default in leggen/robot/params.h.
 #pragma once
 
 #include <cstdint>
 
 #include "io/json_archive.h"
-#include "leggen/params.h"
+#include "leggen/robot/params.h"
 
 namespace leggen {
 

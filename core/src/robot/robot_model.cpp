@@ -1,11 +1,11 @@
-#include "leggen/robot_model.h"
+#include "leggen/robot/robot_model.h"
 
 #include <cmath>
 #include <numbers>
 
-#include "leggen/atomic_file.h"
+#include "leggen/io/atomic_file.h"
 #include "io/json_archive.h"
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 #include "robot/robot_visit.h"
 
 namespace leggen {

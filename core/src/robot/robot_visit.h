@@ -4,7 +4,7 @@
 #include <type_traits>
 
 #include "io/json_archive.h"
-#include "leggen/robot_spec.h"
+#include "leggen/robot/robot_spec.h"
 
 namespace leggen {
 

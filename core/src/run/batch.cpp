@@ -1,10 +1,10 @@
-#include "leggen/batch.h"
+#include "leggen/run/batch.h"
 
 #include <filesystem>
 
-#include "leggen/atomic_file.h"
-#include "leggen/error.h"
-#include "leggen/folder_lock.h"
+#include "leggen/io/atomic_file.h"
+#include "leggen/common/error.h"
+#include "leggen/run/folder_lock.h"
 
 namespace leggen {
 

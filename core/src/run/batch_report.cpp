@@ -1,4 +1,4 @@
-#include "leggen/batch_report.h"
+#include "leggen/run/batch_report.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -8,10 +8,10 @@
 #include <sstream>
 
 #include "io/json_archive.h"
-#include "leggen/champion_file.h"
-#include "leggen/error.h"
-#include "leggen/reference_check.h"
-#include "leggen/run_folder.h"
+#include "leggen/run/champion_file.h"
+#include "leggen/common/error.h"
+#include "leggen/run/reference_check.h"
+#include "leggen/run/run_folder.h"
 #include "leggen/stats/descriptive.h"
 
 namespace leggen {

@@ -1,11 +1,11 @@
-#include "leggen/champion_file.h"
+#include "leggen/run/champion_file.h"
 
 #include <algorithm>
 
 #include "io/json_archive.h"
-#include "leggen/atomic_file.h"
-#include "leggen/error.h"
-#include "leggen/genome_file.h"
+#include "leggen/io/atomic_file.h"
+#include "leggen/common/error.h"
+#include "leggen/control/genome_file.h"
 #include "run/worker_protocol.h"
 
 namespace leggen {

@@ -1,4 +1,4 @@
-#include "leggen/evolution_run.h"
+#include "leggen/run/evolution_run.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,10 +7,10 @@
 #include <thread>
 
 #include "common/sha256.h"
-#include "leggen/atomic_file.h"
-#include "leggen/champion_file.h"
-#include "leggen/assert.h"
-#include "leggen/error.h"
+#include "leggen/io/atomic_file.h"
+#include "leggen/run/champion_file.h"
+#include "leggen/common/assert.h"
+#include "leggen/common/error.h"
 
 namespace leggen {
 namespace {

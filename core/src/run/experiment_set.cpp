@@ -1,10 +1,10 @@
-#include "leggen/experiment_set.h"
+#include "leggen/run/experiment_set.h"
 
 #include <filesystem>
 #include <set>
 
 #include "io/json_archive.h"
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen {
 namespace {

@@ -1,4 +1,4 @@
-#include "leggen/folder_lock.h"
+#include "leggen/run/folder_lock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -13,8 +13,8 @@
 #include <sstream>
 
 #include "io/json_archive.h"
-#include "leggen/atomic_file.h"
-#include "leggen/error.h"
+#include "leggen/io/atomic_file.h"
+#include "leggen/common/error.h"
 
 namespace leggen {
 namespace {

@@ -10,8 +10,8 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "leggen/error.h"
-#include "leggen/evaluator.h"
+#include "leggen/common/error.h"
+#include "leggen/run/evaluator.h"
 #include "io/json_archive.h"
 #include "run/worker_protocol.h"
 

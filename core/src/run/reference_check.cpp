@@ -1,4 +1,4 @@
-#include "leggen/reference_check.h"
+#include "leggen/run/reference_check.h"
 
 #include <algorithm>
 #include <atomic>
@@ -8,7 +8,7 @@
 #include <numeric>
 #include <thread>
 
-#include "leggen/walk.h"
+#include "leggen/sim/walk.h"
 
 namespace leggen {
 

@@ -1,4 +1,4 @@
-#include "leggen/run_folder.h"
+#include "leggen/run/run_folder.h"
 
 #include <array>
 #include <charconv>
@@ -8,9 +8,9 @@
 #include <type_traits>
 
 #include "io/json_archive.h"
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 #include "leggen/ga/optimizer_settings.h"
-#include "leggen/version.h"
+#include "leggen/common/version.h"
 #include "run/worker_protocol.h"
 
 namespace leggen {

@@ -1,4 +1,4 @@
-#include "leggen/evaluator.h"
+#include "leggen/run/evaluator.h"
 
 namespace leggen {
 

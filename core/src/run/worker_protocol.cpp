@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "io/json_archive.h"
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen::run {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "leggen/evaluator.h"
+#include "leggen/run/evaluator.h"
 
 namespace leggen::run {
 

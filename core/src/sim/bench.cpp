@@ -1,4 +1,4 @@
-#include "leggen/bench.h"
+#include "leggen/sim/bench.h"
 
 #include <time.h>
 

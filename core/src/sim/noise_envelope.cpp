@@ -1,10 +1,10 @@
-#include "leggen/noise_envelope.h"
+#include "leggen/sim/noise_envelope.h"
 
 #include <bit>
 #include <cmath>
 #include <cstdint>
 
-#include "leggen/rng.h"
+#include "leggen/common/rng.h"
 
 namespace leggen {
 

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <mutex>
 
-#include "leggen/assert.h"
+#include "leggen/common/assert.h"
 
 namespace leggen::sim {
 namespace {

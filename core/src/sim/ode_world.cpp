@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "leggen/assert.h"
+#include "leggen/common/assert.h"
 #include "sim/ode_runtime.h"
 
 namespace leggen::sim {

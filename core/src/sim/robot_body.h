@@ -6,8 +6,8 @@
 #include <array>
 #include <vector>
 
-#include "leggen/robot_model.h"
-#include "leggen/robot_pose.h"
+#include "leggen/robot/robot_model.h"
+#include "leggen/sim/robot_pose.h"
 #include "sim/ode_world.h"
 
 namespace leggen::sim {

@@ -1,4 +1,4 @@
-#include "leggen/robot_pose.h"
+#include "leggen/sim/robot_pose.h"
 
 #include "sim/ode_world.h"
 #include "sim/robot_body.h"

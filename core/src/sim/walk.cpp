@@ -1,4 +1,4 @@
-#include "leggen/walk.h"
+#include "leggen/sim/walk.h"
 
 #include <ode/ode.h>
 
@@ -7,9 +7,9 @@
 
 #include "control/servo.h"
 #include "io/json_archive.h"
-#include "leggen/assert.h"
-#include "leggen/fitness.h"
-#include "leggen/noise_envelope.h"
+#include "leggen/common/assert.h"
+#include "leggen/sim/fitness.h"
+#include "leggen/sim/noise_envelope.h"
 #include "sim/ode_world.h"
 #include "sim/robot_body.h"
 

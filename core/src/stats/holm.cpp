@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "leggen/assert.h"
+#include "leggen/common/assert.h"
 
 namespace leggen {
 

@@ -1,4 +1,4 @@
-#include "leggen/rng.h"
+#include "leggen/common/rng.h"
 
 #include <gtest/gtest.h>
 

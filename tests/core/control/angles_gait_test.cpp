@@ -8,7 +8,7 @@
 #include <tuple>
 #include <utility>
 
-#include "leggen/gait.h"
+#include "leggen/control/gait.h"
 #include "test_support.h"
 
 namespace leggen {
@@ -154,7 +154,7 @@ TEST(AnglesGaitTest, BadGenomesAreRejected) {
   EXPECT_THAT(testing::inputErrorOf([&] {
                 genomeLayout(GaitMethod::Angles, GaitPattern::Walk, tetra, params);
               }),
-              HasSubstr("use --pattern trot"));
+              HasSubstr("takes no phase pattern: it runs as trot"));
 }
 
 }  // namespace

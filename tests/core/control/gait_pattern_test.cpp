@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "leggen/gait.h"
+#include "leggen/control/gait.h"
 #include "test_support.h"
 
 namespace leggen {
@@ -126,7 +126,7 @@ TEST(GaitPatternTest, OnlyEllipseCombinesWithWalk) {
   EXPECT_TRUE(gaitCombinationAllowed(GaitMethod::Ellipse, GaitPattern::Trot));
   EXPECT_TRUE(gaitCombinationAllowed(GaitMethod::Locus, GaitPattern::Trot));
   EXPECT_FALSE(gaitCombinationAllowed(GaitMethod::Locus, GaitPattern::Walk, &why));
-  EXPECT_THAT(why, HasSubstr("use --pattern trot"));
+  EXPECT_THAT(why, HasSubstr("takes no phase pattern: it runs as trot"));
   const RobotModel m = loadRobot(testing::repoPath("robots/tetra_l2j.json"));
   EXPECT_THAT(testing::inputErrorOf([&] {
                 genomeLayout(GaitMethod::Locus, GaitPattern::Walk, m, defaultParams());

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "control/leg_geometry.h"
-#include "leggen/genome_file.h"
-#include "leggen/walk.h"
+#include "leggen/control/genome_file.h"
+#include "leggen/sim/walk.h"
 #include "test_support.h"
 #include "walk_checks.h"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen {
 namespace {

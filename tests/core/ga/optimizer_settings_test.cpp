@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 #include "leggen/ga/cma_es.h"
 #include "leggen/ga/simple_ga.h"
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/ga/ga_test_support.h"
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 
 namespace leggen {
 namespace {

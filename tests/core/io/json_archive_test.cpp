@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "leggen/error.h"
+#include "leggen/common/error.h"
 #include "test_support.h"
 
 namespace leggen {
@@ -100,7 +100,7 @@ TEST(DescribeRuleTest, EveryFormOfRule) {
   EXPECT_EQ(io::describeRule(io::within(1e-7, 1e5, "s")), "within [1e-07, 1e+05] s");
 }
 
-// ---- InputProblem and InputError (leggen/error.h) ----------------------------------------------
+// ---- InputProblem and InputError (leggen/common/error.h) ----------------------------------------------
 
 TEST(InputProblemTest, TextLeavesOutTheEmptyParts) {
   EXPECT_EQ((InputProblem{"robots/x.json", "legs.thigh.size[1]", "must be > 0 m, got -0.12"}).text(),

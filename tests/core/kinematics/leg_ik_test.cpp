@@ -1,7 +1,7 @@
 #include "leggen/kinematics/leg_ik.h"
 
 #include "core/kinematics/kinematics_test_support.h"
-#include "leggen/rng.h"
+#include "leggen/common/rng.h"
 
 #include <gtest/gtest.h>
 

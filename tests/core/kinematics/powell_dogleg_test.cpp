@@ -2,7 +2,7 @@
 #include "kinematics/powell_dogleg.h"
 
 #include "core/kinematics/kinematics_test_support.h"
-#include "leggen/rng.h"
+#include "leggen/common/rng.h"
 
 #include <gtest/gtest.h>
 #include <unsupported/Eigen/NonLinearOptimization>

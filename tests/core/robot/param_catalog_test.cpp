@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "leggen/error.h"
-#include "leggen/param_catalog.h"
-#include "leggen/params.h"
+#include "leggen/common/error.h"
+#include "leggen/robot/param_catalog.h"
+#include "leggen/robot/params.h"
 #include "test_support.h"
 
 namespace leggen {

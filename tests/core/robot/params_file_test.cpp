@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
 
-#include "leggen/params.h"
+#include "leggen/robot/params.h"
 #include "test_support.h"
 
 namespace leggen {

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "leggen/robot_model.h"
+#include "leggen/robot/robot_model.h"
 #include "test_support.h"
 
 namespace leggen {

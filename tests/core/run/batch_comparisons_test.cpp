@@ -1,4 +1,4 @@
-// The batch report's comparisons (leggen/batch_report.h) on reports built in memory: which
+// The batch report's comparisons (leggen/run/batch_report.h) on reports built in memory: which
 // experiments are compared in which family, that the test is run on the champions' F of the
 // first experiment against the second, and Holm's adjustment within each family. The statistics
 // themselves are tested in tests/core/stats/; here every figure is worked out by hand from the
@@ -9,8 +9,8 @@
 //   3 + 3 (20 arrangements):  u = 0, 1, 2, 3: 1, 1, 2, 3
 //   5 + 3 (56 arrangements):  u = 0, 1, 2, 3, 4, 5: 1, 1, 2, 3, 4, 5
 //   5 + 5 (252 arrangements): u = 0: 1
-#include "leggen/batch_report.h"
-#include "leggen/error.h"
+#include "leggen/run/batch_report.h"
+#include "leggen/common/error.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

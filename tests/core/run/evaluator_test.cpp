@@ -1,4 +1,4 @@
-#include "leggen/evaluator.h"
+#include "leggen/run/evaluator.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 
 #include <thread>
 
-#include "leggen/genome_file.h"
+#include "leggen/control/genome_file.h"
 #include "test_support.h"
 
 namespace leggen {

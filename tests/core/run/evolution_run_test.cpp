@@ -1,4 +1,4 @@
-#include "leggen/evolution_run.h"
+#include "leggen/run/evolution_run.h"
 
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
@@ -14,8 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "leggen/batch_report.h"
-#include "leggen/champion_file.h"
+#include "leggen/run/batch_report.h"
+#include "leggen/run/champion_file.h"
 #include "shell_run.h"
 #include "test_support.h"
 #include "tiny_run.h"

@@ -1,4 +1,4 @@
-#include "leggen/experiment_set.h"
+#include "leggen/run/experiment_set.h"
 
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>

@@ -1,4 +1,4 @@
-#include "leggen/folder_lock.h"
+#include "leggen/run/folder_lock.h"
 
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "leggen/evolution_run.h"
+#include "leggen/run/evolution_run.h"
 #include "test_support.h"
 #include "tiny_run.h"
 

@@ -1,4 +1,4 @@
-#include "leggen/reference_check.h"
+#include "leggen/run/reference_check.h"
 
 #include <gtest/gtest.h>
 
@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <limits>
 
-#include "leggen/champion_file.h"
-#include "leggen/evolution_run.h"
-#include "leggen/genome_file.h"
-#include "leggen/walk.h"
+#include "leggen/run/champion_file.h"
+#include "leggen/run/evolution_run.h"
+#include "leggen/control/genome_file.h"
+#include "leggen/sim/walk.h"
 #include "test_support.h"
 #include "tiny_run.h"
 

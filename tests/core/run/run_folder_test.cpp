@@ -1,12 +1,12 @@
-#include "leggen/run_folder.h"
+#include "leggen/run/run_folder.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "leggen/evolution_run.h"
-#include "leggen/evaluator.h"
+#include "leggen/run/evolution_run.h"
+#include "leggen/run/evaluator.h"
 #include "test_support.h"
 #include "tiny_run.h"
 

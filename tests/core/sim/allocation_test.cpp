@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <tuple>
 
-#include "leggen/genome_file.h"
-#include "leggen/walk.h"
+#include "leggen/control/genome_file.h"
+#include "leggen/sim/walk.h"
 #include "test_support.h"
 
 extern "C" {

@@ -1,4 +1,4 @@
-#include "leggen/fitness.h"
+#include "leggen/sim/fitness.h"
 
 #include <gtest/gtest.h>
 

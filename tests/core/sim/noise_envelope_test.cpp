@@ -1,4 +1,4 @@
-#include "leggen/noise_envelope.h"
+#include "leggen/sim/noise_envelope.h"
 
 #include <gtest/gtest.h>
 
@@ -6,9 +6,9 @@
 #include <cmath>
 #include <map>
 
-#include "leggen/genome_file.h"
-#include "leggen/reference_check.h"
-#include "leggen/walk.h"
+#include "leggen/control/genome_file.h"
+#include "leggen/run/reference_check.h"
+#include "leggen/sim/walk.h"
 #include "test_support.h"
 
 namespace leggen {

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "leggen/walk.h"
+#include "leggen/sim/walk.h"
 #include "sim/contact_model.h"
 #include "sim/ode_world.h"
 #include "test_support.h"

@@ -1,10 +1,10 @@
-#include "leggen/robot_pose.h"
+#include "leggen/sim/robot_pose.h"
 
 #include <gtest/gtest.h>
 
-#include "leggen/genome_file.h"
-#include "leggen/rng.h"
-#include "leggen/walk.h"
+#include "leggen/control/genome_file.h"
+#include "leggen/common/rng.h"
+#include "leggen/sim/walk.h"
 #include "test_support.h"
 
 namespace leggen {

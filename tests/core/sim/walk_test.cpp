@@ -1,4 +1,4 @@
-#include "leggen/walk.h"
+#include "leggen/sim/walk.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "control/servo.h"
-#include "leggen/genome_file.h"
+#include "leggen/control/genome_file.h"
 #include "test_support.h"
 #include "walk_checks.h"
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "leggen/assert.h"
+#include "leggen/common/assert.h"
 
 namespace leggen::testing {
 

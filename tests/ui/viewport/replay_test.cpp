@@ -15,7 +15,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "leggen/evolution_run.h"
+#include "leggen/run/evolution_run.h"
 #include "test_support.h"
 #include "tiny_run.h"
 #include "viewport/readout.h"

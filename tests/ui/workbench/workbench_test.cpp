@@ -39,7 +39,7 @@
 #include <fstream>
 #include <optional>
 
-#include "leggen/champion_file.h"
+#include "leggen/run/champion_file.h"
 #include <iterator>
 #include <sstream>
 
@@ -50,10 +50,10 @@
 #include "workbench/robot_panel.h"
 #include "workbench/robot_presets.h"
 #include "workbench/runs_panel.h"
-#include "leggen/batch_report.h"
-#include "leggen/evolution_run.h"
-#include "leggen/param_catalog.h"
-#include "leggen/robot_model.h"
+#include "leggen/run/batch_report.h"
+#include "leggen/run/evolution_run.h"
+#include "leggen/robot/param_catalog.h"
+#include "leggen/robot/robot_model.h"
 #include "viewport/viewport_panel.h"
 #include "viewport/replay_bar.h"
 #include "shell_run.h"

@@ -24,7 +24,7 @@
 
 #include <optional>
 
-#include "leggen/joint_limits.h"
+#include "leggen/robot/joint_limits.h"
 
 namespace leggen {
 

@@ -1,5 +1,5 @@
 // A gait written out for use elsewhere: its genome file (leggen.genome/1, docs/genome-file.md)
-// and its joint trajectory (CSV, leggen/trajectory.h), from one re-walk. `leggen-cli replay
+// and its joint trajectory (CSV, leggen/io/trajectory.h), from one re-walk. `leggen-cli replay
 // --save-genome/--csv` and the workbench's File → Export best gait both use it.
 #pragma once
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "leggen/evaluator.h"
+#include "leggen/run/evaluator.h"
 #include "leggen/replay/scene_frame.h"
 
 namespace leggen {

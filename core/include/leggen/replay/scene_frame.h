@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "leggen/robot_pose.h"
-#include "leggen/walk.h"
+#include "leggen/sim/robot_pose.h"
+#include "leggen/sim/walk.h"
 
 namespace leggen {
 
-/// D, G, B and F of a walk from its start up to a moment (the paper's symbols, leggen/fitness.h).
+/// D, G, B and F of a walk from its start up to a moment (the paper's symbols, leggen/sim/fitness.h).
 struct RunningFigures {
   double distance = 0.0;     ///< D, m
   double instability = 0.0;  ///< G, rad/s

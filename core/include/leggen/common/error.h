@@ -1,7 +1,7 @@
 // Errors raised by the engine.
 //
 // Three kinds of failure get three treatments (core/DESIGN.md):
-//  - programmer errors: LEG_DEMAND / LEG_ASSERT (leggen/assert.h);
+//  - programmer errors: LEG_DEMAND / LEG_ASSERT (leggen/common/assert.h);
 //  - bad user input (robot, parameter, genome files, command-line values): InputError, thrown
 //    before any state changes, with a message that names the file, the field and the problem;
 //  - expected outcomes of a walk (fell, blew up): values of WalkOutcome, never exceptions.

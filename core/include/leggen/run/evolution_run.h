@@ -24,11 +24,11 @@
 #include <string>
 #include <vector>
 
-#include "leggen/evaluator.h"
-#include "leggen/folder_lock.h"
+#include "leggen/run/evaluator.h"
+#include "leggen/run/folder_lock.h"
 #include "leggen/ga/optimizer.h"
-#include "leggen/reference_check.h"
-#include "leggen/run_folder.h"
+#include "leggen/run/reference_check.h"
+#include "leggen/run/run_folder.h"
 
 namespace leggen {
 

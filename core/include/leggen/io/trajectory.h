@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "leggen/robot_model.h"
-#include "leggen/walk.h"
+#include "leggen/robot/robot_model.h"
+#include "leggen/sim/walk.h"
 
 namespace leggen {
 

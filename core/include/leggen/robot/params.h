@@ -91,7 +91,7 @@ struct SensorParams {
   GyroFrame gyroscope = GyroFrame::Body;
 };
 
-/// The noise envelope (leggen/noise_envelope.h): per walk, drawn from its genome, variations of
+/// The noise envelope (leggen/sim/noise_envelope.h): per walk, drawn from its genome, variations of
 /// the physics around the nominal settings. All 0: off (the default).
 struct NoiseParams {
   double friction = 0.0;         ///< the friction coefficient × U[1 − f, 1 + f]

@@ -7,7 +7,7 @@
 
 #include <span>
 
-#include "leggen/params.h"
+#include "leggen/robot/params.h"
 
 namespace leggen {
 

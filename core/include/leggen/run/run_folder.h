@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "leggen/evaluator.h"
+#include "leggen/run/evaluator.h"
 #include "leggen/ga/optimizer.h"
 
 namespace leggen {

@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "leggen/gait.h"
-#include "leggen/rng.h"
+#include "leggen/control/gait.h"
+#include "leggen/common/rng.h"
 
 namespace leggen {
 

@@ -5,9 +5,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "leggen/gait.h"
-#include "leggen/params.h"
-#include "leggen/robot_model.h"
+#include "leggen/control/gait.h"
+#include "leggen/robot/params.h"
+#include "leggen/robot/robot_model.h"
 
 namespace leggen {
 

@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include "leggen/evaluator.h"
+#include "leggen/run/evaluator.h"
 
 namespace leggen {
 

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "leggen/gait.h"
-#include "leggen/params.h"
-#include "leggen/robot_model.h"
-#include "leggen/robot_pose.h"
+#include "leggen/control/gait.h"
+#include "leggen/robot/params.h"
+#include "leggen/robot/robot_model.h"
+#include "leggen/sim/robot_pose.h"
 
 namespace leggen {
 
@@ -64,7 +64,7 @@ struct WalkOptions {
   std::function<void(const WalkSample&)> onSample;
   /// If set, every joint velocity command the walk gives (each control period: hip, knee[,
   /// ankle] of every leg, rad/s) is appended here, so a bare ODE loop can replay the walk
-  /// (timeBareOdeWalk in leggen/bench.h).
+  /// (timeBareOdeWalk in leggen/sim/bench.h).
   std::vector<double>* recordCommands = nullptr;
   /// Multiplies the robot's friction coefficient (the noise envelope's draw; 1 otherwise).
   double frictionScale = 1.0;
@@ -76,7 +76,7 @@ WalkResult runWalk(const RobotModel& model, const Params& params, GaitController
                    const WalkOptions& options = {});
 
 /// makeGaitController + runWalk, under the noise envelope's variations for this genome when
-/// params.noise asks for them (leggen/noise_envelope.h). @throws InputError on a bad genome or
+/// params.noise asks for them (leggen/sim/noise_envelope.h). @throws InputError on a bad genome or
 /// method.
 WalkResult runWalk(const RobotModel& model, const Params& params, GaitMethod method,
                    GaitPattern pattern, std::span<const double> genome,

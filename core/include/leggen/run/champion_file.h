@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "leggen/evaluator.h"
-#include "leggen/reference_check.h"
+#include "leggen/run/evaluator.h"
+#include "leggen/run/reference_check.h"
 
 namespace leggen {
 

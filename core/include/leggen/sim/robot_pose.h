@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "leggen/robot_model.h"
+#include "leggen/robot/robot_model.h"
 
 namespace leggen {
 

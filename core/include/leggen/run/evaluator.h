@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "leggen/gait.h"
-#include "leggen/params.h"
-#include "leggen/robot_model.h"
-#include "leggen/walk.h"
+#include "leggen/control/gait.h"
+#include "leggen/robot/params.h"
+#include "leggen/robot/robot_model.h"
+#include "leggen/sim/walk.h"
 
 namespace leggen {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "leggen/evolution_run.h"
-#include "leggen/experiment_set.h"
+#include "leggen/run/evolution_run.h"
+#include "leggen/run/experiment_set.h"
 
 namespace leggen {
 

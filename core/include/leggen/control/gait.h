@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "leggen/params.h"
-#include "leggen/robot_model.h"
+#include "leggen/robot/params.h"
+#include "leggen/robot/robot_model.h"
 
 namespace leggen {
 

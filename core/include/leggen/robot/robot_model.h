@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "leggen/joint_limits.h"
-#include "leggen/robot_spec.h"
+#include "leggen/robot/joint_limits.h"
+#include "leggen/robot/robot_spec.h"
 
 namespace leggen {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "leggen/gait.h"
+#include "leggen/control/gait.h"
 
 namespace leggen {
 
