@@ -13,7 +13,8 @@ namespace leggen::testing {
 
 /// A tiny run of the robot file `robot` (repository-relative): `population` individuals,
 /// `generations` bred after the first, 2 s walks, the paper's other parameters.
-inline RunConfig tinyRunConfig(const std::string& robot, int population, int generations, std::uint64_t seed) {
+inline RunConfig tinyRunConfig(const std::string& robot, int population, int generations,
+                               std::uint64_t seed) {
   RunConfig c;
   c.setup.robotSource = repoPath(robot);
   c.setup.robot = loadRobot(c.setup.robotSource).spec();

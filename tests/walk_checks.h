@@ -19,9 +19,9 @@ enum class BlowUps { None, StoppedCleanly };
 /// time and checks that none blew up (or, with BlowUps::StoppedCleanly, that those that did were
 /// stopped cleanly): each walked its full time (all samples) or was stopped by the fall rule
 /// (earlier, with a reason), with finite figures either way. Returns how many blew up.
-inline int expectRandomGenomesWalkSafely(const RobotModel& m, const Params& params,
-                                         GaitMethod method, GaitPattern pattern,
-                                         std::uint64_t seeds, BlowUps allowed = BlowUps::None) {
+inline int expectRandomGenomesWalkSafely(const RobotModel& m, const Params& params, GaitMethod method,
+                                         GaitPattern pattern, std::uint64_t seeds,
+                                         BlowUps allowed = BlowUps::None) {
   int blownUp = 0;
   const GenomeLayout layout = genomeLayout(method, pattern, m, params);
   const long samples = std::lround(params.walk.time / params.physics.controlPeriod);
@@ -33,8 +33,8 @@ inline int expectRandomGenomesWalkSafely(const RobotModel& m, const Params& para
       EXPECT_EQ(allowed, BlowUps::StoppedCleanly) << "seed " << seed << ": " << r.reason;
       EXPECT_EQ(r.fitness, params.walk.failureFitness) << "seed " << seed;
     }
-    EXPECT_TRUE(std::isfinite(r.distance) && std::isfinite(r.instability) &&
-                std::isfinite(r.contacts) && std::isfinite(r.fitness))
+    EXPECT_TRUE(std::isfinite(r.distance) && std::isfinite(r.instability) && std::isfinite(r.contacts) &&
+                std::isfinite(r.fitness))
         << "seed " << seed;
     if (r.outcome == WalkOutcome::Completed) {
       EXPECT_DOUBLE_EQ(r.simulatedTime, params.walk.time) << "seed " << seed;
@@ -48,9 +48,8 @@ inline int expectRandomGenomesWalkSafely(const RobotModel& m, const Params& para
 }
 
 /// The same genome walked twice gives bit-identical figures.
-inline void expectWalksTwiceIdentically(const RobotModel& m, const Params& params,
-                                        GaitMethod method, GaitPattern pattern,
-                                        const std::vector<double>& genome) {
+inline void expectWalksTwiceIdentically(const RobotModel& m, const Params& params, GaitMethod method,
+                                        GaitPattern pattern, const std::vector<double>& genome) {
   const WalkResult a = runWalk(m, params, method, pattern, genome);
   const WalkResult b = runWalk(m, params, method, pattern, genome);
   EXPECT_EQ(a.distance, b.distance);

@@ -43,8 +43,8 @@ long ParsedArgs::integer(const std::string& name, long fallback) const {
 ArgParser::ArgParser(std::string command, std::string usage, std::string about)
     : m_command(std::move(command)), m_usage(std::move(usage)), m_about(std::move(about)) {}
 
-void ArgParser::option(const std::string& name, const std::string& valueName,
-                       const std::string& help, bool repeatable) {
+void ArgParser::option(const std::string& name, const std::string& valueName, const std::string& help,
+                       bool repeatable) {
   m_specs.push_back({name, valueName, help, true, repeatable});
 }
 
@@ -103,8 +103,7 @@ ParsedArgs ArgParser::parse(const std::vector<std::string>& args) const {
     parsed.m_values[name].push_back(value);
   }
   if (parsed.m_positional.size() < m_positionals.size())
-    throw InputError(where + "missing " + m_positionals[parsed.m_positional.size()].first +
-                     " (see --help)");
+    throw InputError(where + "missing " + m_positionals[parsed.m_positional.size()].first + " (see --help)");
   return parsed;
 }
 

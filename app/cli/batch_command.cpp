@@ -4,8 +4,8 @@
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "cli/worker_pool.h"
-#include "leggen/run/batch.h"
 #include "leggen/common/error.h"
+#include "leggen/run/batch.h"
 
 namespace leggen::cli {
 
@@ -47,19 +47,21 @@ int batchCommand(const Args& rawArgs) {
   long budget = 0;
   for (const BatchRun& run : plan)
     if (run.error.empty()) budget += static_cast<long>(evaluationBudget(run.config.setup.params.optimizer));
-  std::fprintf(stderr, "Batch %s: %zu experiments × %zu seeds = %zu runs, up to %ld walks, %d worker%s -> %s\n",
-               set.source.c_str(), set.experiments.size(), set.seeds.size(), plan.size(), budget,
-               workers, workers == 1 ? "" : "s", dir.c_str());
+  std::fprintf(stderr,
+               "Batch %s: %zu experiments × %zu seeds = %zu runs, up to %ld walks, %d worker%s -> %s\n",
+               set.source.c_str(), set.experiments.size(), set.seeds.size(), plan.size(), budget, workers,
+               workers == 1 ? "" : "s", dir.c_str());
   ProgressDisplay display(budget, 0);
   long walksBeforeRun = 0, runWalks = 0;
   bool skipped = false;  // the current run was finished before
   BatchProgress progress;
   progress.onRunStart = [&](std::size_t i, const BatchRun& run, bool finished) {
     skipped = finished;
-    display.setLabel("run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) + " " +
-                     run.label + " seed " + std::to_string(run.seed));
-    if (finished) display.note("run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) +
-                               " " + run.label + " seed " + std::to_string(run.seed) + ": finished before, skipped");
+    display.setLabel("run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) + " " + run.label +
+                     " seed " + std::to_string(run.seed));
+    if (finished)
+      display.note("run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) + " " + run.label +
+                   " seed " + std::to_string(run.seed) + ": finished before, skipped");
   };
   progress.run.onWalk = [&](const WalkDone& w) { display.walk(w.generation, w.done, w.total); };
   progress.run.onGeneration = [&](const GenerationDone& g) {
@@ -70,7 +72,8 @@ int batchCommand(const Args& rawArgs) {
     display.note(referenceCheckNote(steps));
   };
   progress.onRunEnd = [&](std::size_t i, const BatchRun& run, const std::string& error) {
-    if (run.error.empty()) walksBeforeRun += static_cast<long>(evaluationBudget(run.config.setup.params.optimizer));
+    if (run.error.empty())
+      walksBeforeRun += static_cast<long>(evaluationBudget(run.config.setup.params.optimizer));
     runWalks = 0;
     display.setDone(walksBeforeRun);
     const std::string name = "run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) + " " +
@@ -78,9 +81,12 @@ int batchCommand(const Args& rawArgs) {
     if (!skipped || !error.empty())
       display.note(error.empty() ? name + ": done (" + run.dir + ")" : name + ": FAILED: " + error);
   };
-  const int failed = runBatch(set, plan, dir, [&](const WalkSetup& setup) {
-    return std::unique_ptr<Evaluator>(new ProcessPoolEvaluator(setup, workerArgv(), workers));
-  }, progress);
+  const int failed = runBatch(
+      set, plan, dir,
+      [&](const WalkSetup& setup) {
+        return std::unique_ptr<Evaluator>(new ProcessPoolEvaluator(setup, workerArgv(), workers));
+      },
+      progress);
   display.finish();
   std::printf("Batch folder: %s (%zu runs, %d failed)\n", dir.c_str(), plan.size(), failed);
   int status = failed > 0 ? 1 : 0;

@@ -11,11 +11,11 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/worker_pool.h"
-#include "leggen/sim/bench.h"
 #include "leggen/common/error.h"
+#include "leggen/control/genome_file.h"
 #include "leggen/run/evaluator.h"
 #include "leggen/run/evolution_run.h"
-#include "leggen/control/genome_file.h"
+#include "leggen/sim/bench.h"
 
 namespace leggen::cli {
 namespace {
@@ -31,8 +31,7 @@ double wallSeconds() {
 }
 
 // Walks per second (wall) of `genomes` walked by `workers` worker processes.
-double poolThroughput(const WalkSetup& setup, const std::vector<std::vector<double>>& genomes,
-                      int workers) {
+double poolThroughput(const WalkSetup& setup, const std::vector<std::vector<double>>& genomes, int workers) {
   ProcessPoolEvaluator pool(setup, workerArgv(), workers);
   const double start = wallSeconds();
   pool.evaluate(genomes);
@@ -93,14 +92,18 @@ int benchCommand(const Args& rawArgs) {
   parser.option("walks", "N", "Walks timed per figure (default 3).");
   parser.option("repeats", "N", "Times each walk is timed, keeping the fastest (default 3).");
   parser.option("workers", "N", "Workers for the parallel figure (default: all cores).");
-  parser.option("parallel-walks", "N", "Walks timed for the parallel figure (default 50: one\n"
-                                       "generation of the paper's GA, tail included).");
+  parser.option("parallel-walks", "N",
+                "Walks timed for the parallel figure (default 50: one\n"
+                "generation of the paper's GA, tail included).");
   parser.flag("no-parallel", "Skip the worker-process figures.");
-  parser.flag("full-run", "Also time a whole evolution run of each configuration at the paper's\n"
-                          "budget with all workers, against its bare-physics limit (slow: about\n"
-                          "10 minutes for TetraL3J / Angles on 2 cores).");
-  parser.option("set", "KEY=VALUE", "Override a parameter, e.g. physics.time_step=0.005, to\n"
-                                    "measure what a setting costs. (repeatable)", true);
+  parser.flag("full-run",
+              "Also time a whole evolution run of each configuration at the paper's\n"
+              "budget with all workers, against its bare-physics limit (slow: about\n"
+              "10 minutes for TetraL3J / Angles on 2 cores).");
+  parser.option("set", "KEY=VALUE",
+                "Override a parameter, e.g. physics.time_step=0.005, to\n"
+                "measure what a setting costs. (repeatable)",
+                true);
   parser.flag("json", "Print one JSON object with a list `configurations`.");
   if (ArgParser::wantsHelp(rawArgs)) {
     std::cout << parser.help();
@@ -140,8 +143,8 @@ int benchCommand(const Args& rawArgs) {
     const RobotModel robot = loadRobot(robotPath);
     for (GaitMethod method : methods) {
       // The paper's pattern: walk for the quadrupeds' ellipse, trot otherwise (docs/method.md).
-      const GaitPattern pattern = method == GaitMethod::Ellipse && robot.legCount() == 4
-                                      ? GaitPattern::Walk : GaitPattern::Trot;
+      const GaitPattern pattern =
+          method == GaitMethod::Ellipse && robot.legCount() == 4 ? GaitPattern::Walk : GaitPattern::Trot;
       WalkSetup setup{robot.spec(), robotPath, params, method, pattern};
       const GenomeLayout layout = genomeLayout(method, pattern, robot, setup.params);
       std::vector<std::vector<double>> genomes;
@@ -197,23 +200,26 @@ int benchCommand(const Args& rawArgs) {
       if (args.has("full-run")) c["full_run"] = fullRunFigure(setup, robot, workers);
       if (!args.has("json")) {
         std::printf("%-9s %-8s %-5s %8.2f %7.0f %8.3fs %8.3fs %8.3f %7d %10s %7s %10s %9.2e\n",
-                    robot.name().c_str(), toString(method).c_str(), toString(pattern).c_str(),
-                    1.0 / ours, walkTime / ours, ours, bare, ours / bare, workers,
+                    robot.name().c_str(), toString(method).c_str(), toString(pattern).c_str(), 1.0 / ours,
+                    walkTime / ours, ours, bare, ours / bare, workers,
                     c.contains("walks_per_second_all_workers")
-                        ? std::to_string(c["walks_per_second_all_workers"].get<double>()).substr(0, 6).c_str() : "-",
+                        ? std::to_string(c["walks_per_second_all_workers"].get<double>()).substr(0, 6).c_str()
+                        : "-",
                     c.contains("parallel_efficiency")
-                        ? std::to_string(c["parallel_efficiency"].get<double>()).substr(0, 5).c_str() : "-",
+                        ? std::to_string(c["parallel_efficiency"].get<double>()).substr(0, 5).c_str()
+                        : "-",
                     c.contains("ik_solves_per_second")
-                        ? std::to_string(static_cast<long>(c["ik_solves_per_second"].get<double>())).c_str() : "-",
+                        ? std::to_string(static_cast<long>(c["ik_solves_per_second"].get<double>())).c_str()
+                        : "-",
                     c["ga_seconds_per_generation"].get<double>());
         if (c.contains("full_run")) {
           const auto& f = c["full_run"];
-          std::printf("  full run, %d workers: %.1f min for %lld walks (nominal %lld); bare-physics "
-                      "limit %.1f min (%.3f s per complete bare walk); ratio %.3f\n",
-                      workers, f["minutes"].get<double>(), f["walks_made"].get<long long>(),
-                      f["nominal_walks"].get<long long>(), f["bare_physics_limit_minutes"].get<double>(),
-                      f["bare_ode_cpu_seconds_per_complete_walk"].get<double>(),
-                      f["ratio_to_limit"].get<double>());
+          std::printf(
+              "  full run, %d workers: %.1f min for %lld walks (nominal %lld); bare-physics "
+              "limit %.1f min (%.3f s per complete bare walk); ratio %.3f\n",
+              workers, f["minutes"].get<double>(), f["walks_made"].get<long long>(),
+              f["nominal_walks"].get<long long>(), f["bare_physics_limit_minutes"].get<double>(),
+              f["bare_ode_cpu_seconds_per_complete_walk"].get<double>(), f["ratio_to_limit"].get<double>());
         }
         std::fflush(stdout);
       }

@@ -23,15 +23,14 @@ namespace {
 void printChampion(const EvolutionRun& run) {
   const Champion& c = *run.champion();
   std::printf("Champion (generation %d, individual %zu): F %+.6f  D %+.4f m  G %.4f rad/s  B %.3f\n",
-              c.generation, c.index, c.walk.fitness, c.walk.distance, c.walk.instability,
-              c.walk.contacts);
+              c.generation, c.index, c.walk.fitness, c.walk.distance, c.walk.instability, c.walk.contacts);
   if (const auto& ref = run.reference())
-    std::printf("  at the reference step %g s: F %+.6f  D %+.4f m  G %.4f rad/s  B %.3f "
-                "(gap in D %.1f%%)\n",
-                ref->reference().timeStep, ref->reference().result.fitness,
-                ref->reference().result.distance, ref->reference().result.instability,
-                ref->reference().result.contacts,
-                100.0 * referenceGap(c.walk.distance, ref->reference().result.distance));
+    std::printf(
+        "  at the reference step %g s: F %+.6f  D %+.4f m  G %.4f rad/s  B %.3f "
+        "(gap in D %.1f%%)\n",
+        ref->reference().timeStep, ref->reference().result.fitness, ref->reference().result.distance,
+        ref->reference().result.instability, ref->reference().result.contacts,
+        100.0 * referenceGap(c.walk.distance, ref->reference().result.distance));
   std::printf("Run folder: %s\n  replay the champion: leggen-cli replay %s/champion.json\n",
               run.dir().c_str(), run.dir().c_str());
 }
@@ -40,9 +39,8 @@ void printChampion(const EvolutionRun& run) {
 int runToEnd(EvolutionRun& run, int workers) {
   ProcessPoolEvaluator evaluator(run.config().setup, workerArgv(), workers);
   const auto& setup = run.config().setup;
-  std::fprintf(stderr, "Evolving %s, %s %s, %s, seed %llu, %d worker%s: %s\n",
-               run.model().name().c_str(), toString(setup.method).c_str(),
-               toString(setup.pattern).c_str(),
+  std::fprintf(stderr, "Evolving %s, %s %s, %s, seed %llu, %d worker%s: %s\n", run.model().name().c_str(),
+               toString(setup.method).c_str(), toString(setup.pattern).c_str(),
                std::string(optimizerKindName(setup.params.optimizer.kind)).c_str(),
                static_cast<unsigned long long>(run.config().seed), workers, workers == 1 ? "" : "s",
                run.dir().c_str());
@@ -63,9 +61,10 @@ int runToEnd(EvolutionRun& run, int workers) {
   display.finish();
   printChampion(run);
   if (evaluator.restarts() > 0)
-    std::printf("  %d walk worker%s died and were restarted; their walks are scored as failed "
-                "(see individuals.csv, outcome 'crashed')\n",
-                evaluator.restarts(), evaluator.restarts() == 1 ? "" : "s");
+    std::printf(
+        "  %d walk worker%s died and were restarted; their walks are scored as failed "
+        "(see individuals.csv, outcome 'crashed')\n",
+        evaluator.restarts(), evaluator.restarts() == 1 ? "" : "s");
   return 0;
 }
 

@@ -18,8 +18,7 @@ struct Command {
 };
 
 constexpr Command kCommands[] = {
-    {"simulate", "walk a robot once with one genome and print D, G, B, F",
-     leggen::cli::simulateCommand},
+    {"simulate", "walk a robot once with one genome and print D, G, B, F", leggen::cli::simulateCommand},
     {"validate", "check a robot, parameter or genome file", leggen::cli::validateCommand},
     {"params", "list every run parameter: value, default, allowed values, meaning",
      leggen::cli::paramsCommand},
@@ -37,14 +36,16 @@ constexpr Command kCommands[] = {
 };
 
 void printUsage() {
-  std::printf("Usage: leggen-cli COMMAND [options]   (leggen-cli COMMAND --help for its options)\n\n"
-              "LegGen Workbench %s: evolves stable gaits for simulated legged robots.\n\n"
-              "Commands:\n",
-              leggen::versionString());
+  std::printf(
+      "Usage: leggen-cli COMMAND [options]   (leggen-cli COMMAND --help for its options)\n\n"
+      "LegGen Workbench %s: evolves stable gaits for simulated legged robots.\n\n"
+      "Commands:\n",
+      leggen::versionString());
   for (const Command& c : kCommands) std::printf("  %-10s %s\n", c.name, c.summary);
-  std::printf("\nOptions:\n  --help      show this help\n  --version   print the version\n"
-              "\nExit status: 0 success, 1 failure (e.g. a walk whose physics blew up), "
-              "2 bad input (a bad file or flag).\n");
+  std::printf(
+      "\nOptions:\n  --help      show this help\n  --version   print the version\n"
+      "\nExit status: 0 success, 1 failure (e.g. a walk whose physics blew up), "
+      "2 bad input (a bad file or flag).\n");
 }
 
 }  // namespace

@@ -10,13 +10,15 @@
 namespace leggen::cli {
 
 ProgressDisplay::ProgressDisplay(long totalWalks, long walksDone, std::FILE* out)
-    : m_out(out), m_live(::isatty(::fileno(out)) != 0), m_total(totalWalks),
-      m_done(walksDone), m_start(std::chrono::steady_clock::now()),
+    : m_out(out),
+      m_live(::isatty(::fileno(out)) != 0),
+      m_total(totalWalks),
+      m_done(walksDone),
+      m_start(std::chrono::steady_clock::now()),
       m_lastDraw(m_start) {}
 
 double ProgressDisplay::walksPerSecond() const {
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
   // Only walks made here count: runs finished or half-done before (a resumed batch) would
   // otherwise show thousands of walks per second.
   return seconds > 0 ? static_cast<double>(m_walked) / seconds : 0.0;
@@ -52,8 +54,8 @@ void ProgressDisplay::walk(int generation, std::size_t done, std::size_t total) 
   std::fflush(m_out);
 }
 
-void ProgressDisplay::generation(int generation, long evaluations, double best, double mean,
-                                 double bestD, double bestG, double bestB) {
+void ProgressDisplay::generation(int generation, long evaluations, double best, double mean, double bestD,
+                                 double bestG, double bestB) {
   m_best = best;
   m_mean = mean;
   m_haveStats = true;

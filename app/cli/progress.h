@@ -17,8 +17,8 @@ class ProgressDisplay {
   /// A walk of `generation` finished (`done` of `total` in this generation).
   void walk(int generation, std::size_t done, std::size_t total);
   /// A generation finished.
-  void generation(int generation, long evaluations, double best, double mean, double bestD,
-                  double bestG, double bestB);
+  void generation(int generation, long evaluations, double best, double mean, double bestD, double bestG,
+                  double bestB);
   /// Ends the live line.
   void finish();
   /// A prefix for the live line (e.g. the run of a batch).

@@ -10,20 +10,20 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "leggen/run/batch_report.h"
 #include "leggen/replay/replay_recording.h"
+#include "leggen/run/batch_report.h"
 
 namespace leggen::cli {
 
 /// A video of a replayed walk, as the replay command's flags give it.
 struct VideoRequest {
-  std::string output;          ///< OUT.mp4, OUT.webm, or a folder for PNG frames
+  std::string output;  ///< OUT.mp4, OUT.webm, or a folder for PNG frames
   std::string size = "1280x720";
   double fps = 30.0;
   double start = 0.0;
-  double end = -1.0;           ///< < 0: the walk's end
-  double cameraHeight = 0.3;   ///< m: where the camera looks, above the body's start
-  double cameraDistance = 1.0; ///< m
+  double end = -1.0;            ///< < 0: the walk's end
+  double cameraHeight = 0.3;    ///< m: where the camera looks, above the body's start
+  double cameraDistance = 1.0;  ///< m
 };
 
 struct VideoOutcome {
@@ -36,13 +36,15 @@ struct VideoOutcome {
 
 struct QtPart {
   /// Draws the report's figures into `dir` (PNG and SVG); returns their names.
-  std::function<std::vector<std::string>(const BatchReport& report, const std::string& dir)> drawReportFigures;
+  std::function<std::vector<std::string>(const BatchReport& report, const std::string& dir)>
+      drawReportFigures;
   /// The request's problems for a walk of `duration` s (empty when fine), before anything is walked.
   std::function<std::string(const VideoRequest& request, double duration)> checkVideo;
   /// Finds a display for OpenGL; may run the command `replayArgs` again under xvfb-run.
   std::function<void(const Args& replayArgs)> prepareVideo;
   std::function<VideoOutcome(const ReplayRecording& recording, const std::string& label,
-                             const VideoRequest& request)> renderVideo;
+                             const VideoRequest& request)>
+      renderVideo;
 };
 
 /// The hooks of this process (set by leggen-render's main; empty in leggen-cli).

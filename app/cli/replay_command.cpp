@@ -8,22 +8,24 @@
 #include "cli/commands.h"
 #include "cli/qt_part.h"
 #include "cli/setup.h"
-#include "leggen/run/champion_file.h"
 #include "leggen/common/error.h"
 #include "leggen/control/genome_file.h"
-#include "leggen/replay/gait_export.h"
 #include "leggen/io/trajectory.h"
+#include "leggen/replay/gait_export.h"
 #include "leggen/replay/replay_recording.h"
+#include "leggen/run/champion_file.h"
 
 namespace leggen::cli {
 
 int replayCommand(const Args& rawArgs) {
-  ArgParser parser("replay", "FILE.json [--csv OUT [--rate HZ]] [--save-genome OUT] [--video OUT [--size WxH] [--fps N]] [--json]",
-                   "Re-walks a champion (champion.json of a run) or a genome file and prints its\n"
-                   "figures. For a champion, the figures must equal the recorded ones exactly\n"
-                   "(exit status 1 if they do not). --csv writes the joint angles, feet and\n"
-                   "contacts over time. --video renders the walk (OUT.mp4 or OUT.webm with ffmpeg,\n"
-                   "else PNG frames; a folder: PNG frames); without a display it runs under xvfb-run.");
+  ArgParser parser(
+      "replay",
+      "FILE.json [--csv OUT [--rate HZ]] [--save-genome OUT] [--video OUT [--size WxH] [--fps N]] [--json]",
+      "Re-walks a champion (champion.json of a run) or a genome file and prints its\n"
+      "figures. For a champion, the figures must equal the recorded ones exactly\n"
+      "(exit status 1 if they do not). --csv writes the joint angles, feet and\n"
+      "contacts over time. --video renders the walk (OUT.mp4 or OUT.webm with ffmpeg,\n"
+      "else PNG frames; a folder: PNG frames); without a display it runs under xvfb-run.");
   parser.positional("FILE", "champion.json, or a genome file (then --robot is needed).");
   parser.option("robot", "FILE", "For a genome file: the robot to walk.");
   parser.option("params", "FILE", "For a genome file: parameters (default: built-in).");
@@ -63,7 +65,8 @@ int replayCommand(const Args& rawArgs) {
   const WalkSetup& setup = champion.setup;
   const RobotModel model = buildRobotModel(setup.robot, setup.robotSource);
   const double rate = args.number("rate", 0.0);
-  if (args.has("rate") && !(rate > 0.0)) throw InputError("--rate: must be > 0 Hz, got " + args.value("rate"));
+  if (args.has("rate") && !(rate > 0.0))
+    throw InputError("--rate: must be > 0 Hz, got " + args.value("rate"));
 
   // A video: drawn by leggen-render (it runs this command itself). Its settings are checked
   // before anything is walked or rendered, then a display is found.
@@ -91,12 +94,12 @@ int replayCommand(const Args& rawArgs) {
   const ReplayRecording& replay = walked.replay;
   const WalkResult& r = replay.result;
   VideoOutcome videoResult;
-  if (video) videoResult = qtPart().renderVideo(replay, recorded ? "champion of " + file : file, videoRequest);
+  if (video)
+    videoResult = qtPart().renderVideo(replay, recorded ? "champion of " + file : file, videoRequest);
 
   const WalkResult& want = champion.figures;
   const bool same = r.distance == want.distance && r.instability == want.instability &&
-                    r.contacts == want.contacts && r.fitness == want.fitness &&
-                    r.outcome == want.outcome;
+                    r.contacts == want.contacts && r.fitness == want.fitness && r.outcome == want.outcome;
   if (args.has("json")) {
     nlohmann::ordered_json out = walkFiguresJson(r);
     if (recorded) out["matches_recorded"] = same;
@@ -107,8 +110,8 @@ int replayCommand(const Args& rawArgs) {
     }
     std::cout << out.dump() << "\n";
   } else {
-    std::printf("%s: %s on %s, %s %s\n", file.c_str(), recorded ? "champion" : "genome",
-                model.name().c_str(), toString(setup.method).c_str(), toString(setup.pattern).c_str());
+    std::printf("%s: %s on %s, %s %s\n", file.c_str(), recorded ? "champion" : "genome", model.name().c_str(),
+                toString(setup.method).c_str(), toString(setup.pattern).c_str());
     std::printf("outcome   %s after %.2f s%s%s\n", toString(r.outcome).c_str(), r.simulatedTime,
                 r.reason.empty() ? "" : ": ", r.reason.c_str());
     std::printf("F %+.6f  D %+.4f m  G %.4f rad/s  B %.3f\n", r.fitness, r.distance, r.instability,
@@ -117,9 +120,10 @@ int replayCommand(const Args& rawArgs) {
       std::printf("%s\n", same ? "The figures equal the recorded ones exactly."
                                : "MISMATCH: the recorded figures were different:");
     if (recorded && !same)
-      std::printf("F %+.17g  D %+.17g  G %.17g  B %.17g\n", want.fitness, want.distance,
-                  want.instability, want.contacts);
-    if (args.has("csv")) std::printf("trajectory: %s (%zu rows)\n", args.value("csv").c_str(), walked.trajectoryRows);
+      std::printf("F %+.17g  D %+.17g  G %.17g  B %.17g\n", want.fitness, want.distance, want.instability,
+                  want.contacts);
+    if (args.has("csv"))
+      std::printf("trajectory: %s (%zu rows)\n", args.value("csv").c_str(), walked.trajectoryRows);
     if (args.has("save-genome")) std::printf("genome: %s\n", args.value("save-genome").c_str());
     if (video)
       std::printf("video: %s (%d frames, %dx%d at %g frames/s%s%s)\n", videoResult.written.c_str(),

@@ -5,9 +5,9 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/qt_part.h"
+#include "leggen/common/error.h"
 #include "leggen/io/atomic_file.h"
 #include "leggen/run/batch_report.h"
-#include "leggen/common/error.h"
 
 namespace leggen::cli {
 namespace {
@@ -24,10 +24,12 @@ void writeFigures(const BatchReport& report, const std::string& dir) {
   }
   const int status = runRenderProgram("report", {dir, "--figures-only"});
   if (status < 0)
-    std::fprintf(stderr, "note: no figures: they are drawn by leggen-render (the Qt part of "
-                         "leggen-cli), which this build has none of (-DLEG_BUILD_UI=OFF)\n");
+    std::fprintf(stderr,
+                 "note: no figures: they are drawn by leggen-render (the Qt part of "
+                 "leggen-cli), which this build has none of (-DLEG_BUILD_UI=OFF)\n");
   else if (status != 0)
-    throw std::runtime_error("leggen-render could not draw the figures (exit status " + std::to_string(status) + ")");
+    throw std::runtime_error("leggen-render could not draw the figures (exit status " +
+                             std::to_string(status) + ")");
 }
 
 }  // namespace

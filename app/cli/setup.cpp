@@ -24,15 +24,14 @@ void addWalkOptions(ArgParser& p) {
            "Parameter file; default: the built-in paper parameters (resources/params/paper.json).");
   p.option("method", "M", "Gait method: angles, locus or ellipse (default angles).");
   p.option("pattern", "P", "Gait pattern: trot or walk (default trot).");
-  p.option("set", "KEY=VALUE", "Override a parameter, e.g. walk.time=10 or physics.time_step=0.005.",
-           true);
+  p.option("set", "KEY=VALUE", "Override a parameter, e.g. walk.time=10 or physics.time_step=0.005.", true);
   p.option("walk-time", "S", "Walk time in seconds (same as --set walk.time=S).");
 }
 
 WalkFromFlags loadWalkFromFlags(const ParsedArgs& args) {
   if (!args.has("robot")) throw InputError("--robot: required (a robot file, e.g. robots/tetra_l3j.json)");
   WalkFromFlags setup{args.value("robot"), loadRobot(args.value("robot")), "built-in defaults",
-                  defaultParams()};
+                      defaultParams()};
   if (args.has("params")) {
     setup.paramsSource = args.value("params");
     setup.params = loadParams(setup.paramsSource);

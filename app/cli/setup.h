@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "cli/args.h"
 #include <nlohmann/json.hpp>
+#include "cli/args.h"
 
 #include "leggen/control/gait.h"
 #include "leggen/robot/params.h"

@@ -8,9 +8,9 @@
 
 #include "cli/commands.h"
 #include "cli/setup.h"
-#include "leggen/io/atomic_file.h"
 #include "leggen/common/error.h"
 #include "leggen/control/genome_file.h"
+#include "leggen/io/atomic_file.h"
 #include "leggen/io/trajectory.h"
 #include "leggen/sim/walk.h"
 
@@ -61,8 +61,8 @@ int simulateCommand(const Args& rawArgs) {
     genomeSource = args.value("genome");
     const GenomeFile file = readGenomeFile(genomeSource);
     if (args.has("method") && file.method != setup.method)
-      throw InputError("--method " + toString(setup.method) + ": " + genomeSource +
-                       " holds a " + toString(file.method) + " genome");
+      throw InputError("--method " + toString(setup.method) + ": " + genomeSource + " holds a " +
+                       toString(file.method) + " genome");
     setup.method = file.method;
     if (!args.has("pattern")) setup.pattern = file.pattern;
     genome = genesInLayout(file, genomeLayout(setup.method, setup.pattern, setup.robot, setup.params),
@@ -75,21 +75,21 @@ int simulateCommand(const Args& rawArgs) {
   }
   if (args.has("save-genome")) {
     const GenomeLayout layout = genomeLayout(setup.method, setup.pattern, setup.robot, setup.params);
-    const std::string text = genomeToJsonText(setup.robot.name(), setup.method, setup.pattern,
-                                              layout, genome);
+    const std::string text =
+        genomeToJsonText(setup.robot.name(), setup.method, setup.pattern, layout, genome);
     writeFileAtomically(args.value("save-genome"), text);
   }
 
   const double rate = args.number("rate", 0.0);
-  if (args.has("rate") && !(rate > 0.0)) throw InputError("--rate: must be > 0 Hz, got " + args.value("rate"));
+  if (args.has("rate") && !(rate > 0.0))
+    throw InputError("--rate: must be > 0 Hz, got " + args.value("rate"));
   TrajectoryRecorder trajectory(setup.robot, rate);
   WalkOptions options;
   if (args.has("trajectory")) options.onSample = [&](const WalkSample& s) { trajectory.record(s); };
 
   const double cpu0 = cpuSeconds();
   const auto wall0 = std::chrono::steady_clock::now();
-  const WalkResult r =
-      runWalk(setup.robot, setup.params, setup.method, setup.pattern, genome, options);
+  const WalkResult r = runWalk(setup.robot, setup.params, setup.method, setup.pattern, genome, options);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const double cpu = cpuSeconds() - cpu0;
 
@@ -107,13 +107,11 @@ int simulateCommand(const Args& rawArgs) {
     std::printf("robot        %s (%s)\n", setup.robot.name().c_str(), setup.robotPath.c_str());
     std::printf("gait         %s, %s; genome %s\n", toString(setup.method).c_str(),
                 toString(setup.pattern).c_str(), genomeSource.c_str());
-    std::printf("outcome      %s after %.2f s simulated (%ld samples)%s%s\n",
-                toString(r.outcome).c_str(), r.simulatedTime, r.samples,
-                r.reason.empty() ? "" : ": ", r.reason.c_str());
+    std::printf("outcome      %s after %.2f s simulated (%ld samples)%s%s\n", toString(r.outcome).c_str(),
+                r.simulatedTime, r.samples, r.reason.empty() ? "" : ": ", r.reason.c_str());
     std::printf("D distance     %+.4f m\n", r.distance);
     std::printf("G instability  %.4f rad/s\n", r.instability);
-    std::printf("B contacts     %.4f of %d endpoints on the ground\n", r.contacts,
-                setup.robot.legCount());
+    std::printf("B contacts     %.4f of %d endpoints on the ground\n", r.contacts, setup.robot.legCount());
     std::printf("F fitness      %+.6f\n", r.fitness);
     std::printf("cost         %.3f s wall, %.3f s CPU (%.0f x real time)\n", wall, cpu,
                 cpu > 0 ? r.simulatedTime / cpu : 0.0);

@@ -26,10 +26,8 @@ FileKind guessKind(const std::string& path) {
   if (!j.is_object()) return FileKind::Params;
   const auto schema = j.find("schema");
   const std::string name = schema != j.end() && schema->is_string() ? schema->get<std::string>() : "";
-  if (name.rfind("leggen.robot", 0) == 0 || (name.empty() && j.contains("legs")))
-    return FileKind::Robot;
-  if (name.rfind("leggen.genome", 0) == 0 || (name.empty() && j.contains("genes")))
-    return FileKind::Genome;
+  if (name.rfind("leggen.robot", 0) == 0 || (name.empty() && j.contains("legs"))) return FileKind::Robot;
+  if (name.rfind("leggen.genome", 0) == 0 || (name.empty() && j.contains("genes"))) return FileKind::Genome;
   return FileKind::Params;
 }
 
@@ -51,9 +49,8 @@ int validateCommand(const Args& rawArgs) {
   switch (guessKind(path)) {
     case FileKind::Robot: {
       const RobotModel robot = loadRobot(path);
-      std::cout << path << ": valid robot file (" << robot.name() << ", " << robot.legCount()
-                << " legs, " << robot.jointsPerLeg() << " joints per leg, "
-                << robot.totalMass() << " kg)\n";
+      std::cout << path << ": valid robot file (" << robot.name() << ", " << robot.legCount() << " legs, "
+                << robot.jointsPerLeg() << " joints per leg, " << robot.totalMass() << " kg)\n";
       break;
     }
     case FileKind::Params:
@@ -67,9 +64,8 @@ int validateCommand(const Args& rawArgs) {
         const Params params = args.has("params") ? loadParams(args.value("params")) : defaultParams();
         genesInLayout(file, genomeLayout(file.method, file.pattern, robot, params), path);
       }
-      std::cout << path << ": valid genome file (" << toString(file.method) << ", "
-                << file.genes.size() << " genes"
-                << (args.has("robot") ? ", matches " + args.value("robot") : "") << ")\n";
+      std::cout << path << ": valid genome file (" << toString(file.method) << ", " << file.genes.size()
+                << " genes" << (args.has("robot") ? ", matches " + args.value("robot") : "") << ")\n";
       break;
     }
   }

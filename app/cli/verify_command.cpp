@@ -7,8 +7,8 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
-#include "leggen/run/champion_file.h"
 #include "leggen/common/error.h"
+#include "leggen/run/champion_file.h"
 #include "leggen/run/folder_lock.h"
 #include "leggen/run/reference_check.h"
 #include "leggen/run/run_folder.h"
@@ -28,8 +28,7 @@ std::vector<fs::path> championFiles(const fs::path& dir) {
   for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir))
     if (e.is_regular_file() && e.path().filename() == "champion.json") files.push_back(e.path());
   std::sort(files.begin(), files.end());
-  if (files.empty())
-    throw InputError(dir.string() + ": holds no champion.json (not a run or batch folder)");
+  if (files.empty()) throw InputError(dir.string() + ": holds no champion.json (not a run or batch folder)");
   return files;
 }
 
@@ -59,13 +58,13 @@ int verifyCommand(const Args& rawArgs) {
   const long steps = args.integer("steps", 0);
   if (args.has("steps") && (steps < 1 || steps > 8))
     throw InputError("--steps: must be within [1, 8], got " + args.value("steps"));
-  const long threads = args.integer(
-      "threads", static_cast<long>(std::max(1u, std::thread::hardware_concurrency())));
+  const long threads =
+      args.integer("threads", static_cast<long>(std::max(1u, std::thread::hardware_concurrency())));
   if (threads < 1) throw InputError("--threads: must be at least 1, got " + args.value("threads"));
   const std::vector<fs::path> files = championFiles(args.positional().at(0));
 
-  std::printf("%-40s %10s %10s %9s %8s %10s %10s\n", "champion", "D (m)", "D_ref (m)", "dt_ref",
-              "gap", "F", "F_ref");
+  std::printf("%-40s %10s %10s %9s %8s %10s %10s\n", "champion", "D (m)", "D_ref (m)", "dt_ref", "gap", "F",
+              "F_ref");
   std::vector<double> gaps;
   for (const fs::path& file : files) {
     ChampionFile champion = readChampionFile(file.string());
@@ -82,24 +81,22 @@ int verifyCommand(const Args& rawArgs) {
       std::unique_ptr<FolderLock> hold;
       if (fs::exists(file.parent_path() / run_files::kConfig))
         hold = std::make_unique<FolderLock>(file.parent_path().string());
-      champion.reference = checkAtReference(champion.setup, champion.genes, timeSteps,
-                                            static_cast<int>(threads));
+      champion.reference =
+          checkAtReference(champion.setup, champion.genes, timeSteps, static_cast<int>(threads));
       writeChampionFile(champion, file.string());
     }
     const ReferenceWalk& ref = champion.reference->reference();
     const double gap = referenceGap(champion.figures.distance, ref.result.distance);
     gaps.push_back(gap);
-    const std::string name = fs::relative(file.parent_path(), fs::path(args.positional().at(0)))
-                                 .string();
+    const std::string name = fs::relative(file.parent_path(), fs::path(args.positional().at(0))).string();
     std::printf("%-40s %+10.4f %+10.4f %9g %7.1f%% %+10.4f %+10.4f\n",
-                name == "." ? file.parent_path().string().c_str() : name.c_str(),
-                champion.figures.distance, ref.result.distance, ref.timeStep, 100.0 * gap,
-                champion.figures.fitness, ref.result.fitness);
+                name == "." ? file.parent_path().string().c_str() : name.c_str(), champion.figures.distance,
+                ref.result.distance, ref.timeStep, 100.0 * gap, champion.figures.fitness, ref.result.fitness);
     std::fflush(stdout);
   }
   if (gaps.size() > 1)
-    std::printf("%zu champions: median gap %.1f%%, worst %.1f%%\n", gaps.size(),
-                100.0 * median(gaps), 100.0 * maximum(gaps));
+    std::printf("%zu champions: median gap %.1f%%, worst %.1f%%\n", gaps.size(), 100.0 * median(gaps),
+                100.0 * maximum(gaps));
   return 0;
 }
 

@@ -2,8 +2,8 @@
 #include <QApplication>
 #include <QIcon>
 
-#include "workbench/main_window.h"
 #include "leggen/common/version.h"
+#include "workbench/main_window.h"
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);

@@ -21,8 +21,7 @@ namespace fs = std::filesystem;
 // The offscreen platform announces what it cannot do (size hints, a runtime folder); those
 // notices mean nothing for figures written to files, so they are dropped. Others pass through.
 void quietOffscreenNotices(QtMsgType type, const QMessageLogContext& context, const QString& message) {
-  if (message.contains("propagateSizeHints") || message.startsWith("QStandardPaths: XDG_RUNTIME_DIR"))
-    return;
+  if (message.contains("propagateSizeHints") || message.startsWith("QStandardPaths: XDG_RUNTIME_DIR")) return;
   std::fprintf(stderr, "%s\n", qPrintable(qFormatLogMessage(type, context, message)));
 }
 
@@ -61,7 +60,8 @@ void drawFigures(const BatchReport& report, FigureWriter& out) {
   if (byRobot.empty()) return;
   out.write(ui::createFitnessBoxPlotChart(report.experiments, "F per experiment"), "fitness_by_experiment");
   for (const auto& [robot, boxes] : byRobot)
-    out.write(ui::createBoxPlotChart(boxes, "fitness F of the champions", QString::fromStdString("F of " + robot), "experiment"),
+    out.write(ui::createBoxPlotChart(boxes, "fitness F of the champions",
+                                     QString::fromStdString("F of " + robot), "experiment"),
               "fitness_" + robot);
   // Per experiment: best and mean F per generation over the seeds, and the first run alone with
   // the instability-distance scatter of all its walks.
@@ -83,7 +83,8 @@ void drawFigures(const BatchReport& report, FigureWriter& out) {
   // The champions of the whole batch, one colour per experiment; and at the reference step.
   out.write(ui::createChampionsChart(report, "Champions: instability against distance"), "champions");
   if (hasReferenceChecks(report))
-    out.write(ui::createReferenceChart(report, "Champions at the reference step against evolved"), "reference");
+    out.write(ui::createReferenceChart(report, "Champions at the reference step against evolved"),
+              "reference");
 }
 
 }  // namespace

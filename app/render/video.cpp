@@ -40,18 +40,22 @@ std::string checkVideo(const cli::VideoRequest& request, double duration) {
 // OpenGL needs a display. Without one, the command runs itself again under a private virtual X
 // server (xvfb-run -a picks a free display number), which exits with the command's status.
 void prepareVideo(const cli::Args& replayArgs) {
-  const bool display = !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+  const bool display =
+      !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
   const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
   if (!display && (platform.isEmpty() || platform == "xcb")) {
     if (qEnvironmentVariableIsSet("LEGGEN_UNDER_XVFB"))
       throw std::runtime_error("--video: the virtual X server started no display");
     const QString xvfbRun = QStandardPaths::findExecutable("xvfb-run");
     if (xvfbRun.isEmpty())
-      throw std::runtime_error("--video needs OpenGL, and there is no display (DISPLAY is not set) and no "
-                               "xvfb-run to start a virtual one (apt-get install xvfb xauth)");
+      throw std::runtime_error(
+          "--video needs OpenGL, and there is no display (DISPLAY is not set) and no "
+          "xvfb-run to start a virtual one (apt-get install xvfb xauth)");
     std::error_code ec;
     const std::string self = std::filesystem::read_symlink("/proc/self/exe", ec).string();
-    if (ec) throw std::runtime_error("--video: cannot find this program's path to run it under xvfb-run: " + ec.message());
+    if (ec)
+      throw std::runtime_error("--video: cannot find this program's path to run it under xvfb-run: " +
+                               ec.message());
     std::vector<std::string> argv{xvfbRun.toStdString(), "-a", "-s", "-screen 0 640x480x24", self, "replay"};
     argv.insert(argv.end(), replayArgs.begin(), replayArgs.end());
     std::vector<char*> cargv;
@@ -70,8 +74,8 @@ cli::VideoOutcome renderVideo(const ReplayRecording& recording, const std::strin
   std::string problem;
   const ui::VideoSettings settings = settingsOf(request, &problem);
   const ui::VideoResult r = ui::exportVideo(recording, QString::fromStdString(label), settings);
-  return {r.frames, settings.size.width(), settings.size.height(), r.written.toStdString(), r.encoded,
-          r.note.toStdString()};
+  return {r.frames,  settings.size.width(), settings.size.height(), r.written.toStdString(),
+          r.encoded, r.note.toStdString()};
 }
 
 }  // namespace leggen::render

@@ -10,10 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "leggen/sim/bench.h"
 #include "leggen/common/error.h"
-#include "leggen/control/genome_file.h"
 #include "leggen/common/rng.h"
+#include "leggen/control/genome_file.h"
+#include "leggen/sim/bench.h"
 #include "leggen/sim/walk.h"
 #include "mujoco_walk.h"
 
@@ -59,26 +59,40 @@ Options parseOptions(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       std::cout << kUsage;
       std::exit(0);
-    } else if (a == "--robot") o.robots.push_back(value());
-    else if (a == "--genomes") o.genomes = std::stoi(value());
-    else if (a == "--walk-time") o.walkTime = std::stod(value());
-    else if (a == "--repeats") o.repeats = std::stoi(value());
-    else if (a == "--dt") o.mujoco.timeStep = std::stod(value());
-    else if (a == "--kv") o.mujoco.kv = std::stod(value());
-    else if (a == "--bounded-servo") o.mujoco.motor = MotorModel::Bounded;
-    else if (a == "--euler") o.mujoco.implicit = false;
-    else if (a == "--impratio") o.mujoco.impratio = std::stod(value());
-    else if (a == "--elliptic") o.mujoco.ellipticCone = true;
-    else if (a == "--accuracy-time") o.accuracyTime = std::stod(value());
-    else if (a == "--no-accuracy") o.accuracy = false;
-    else if (a == "--json") o.json = true;
-    else throw InputError("unknown argument " + a + "\n" + kUsage);
+    } else if (a == "--robot")
+      o.robots.push_back(value());
+    else if (a == "--genomes")
+      o.genomes = std::stoi(value());
+    else if (a == "--walk-time")
+      o.walkTime = std::stod(value());
+    else if (a == "--repeats")
+      o.repeats = std::stoi(value());
+    else if (a == "--dt")
+      o.mujoco.timeStep = std::stod(value());
+    else if (a == "--kv")
+      o.mujoco.kv = std::stod(value());
+    else if (a == "--bounded-servo")
+      o.mujoco.motor = MotorModel::Bounded;
+    else if (a == "--euler")
+      o.mujoco.implicit = false;
+    else if (a == "--impratio")
+      o.mujoco.impratio = std::stod(value());
+    else if (a == "--elliptic")
+      o.mujoco.ellipticCone = true;
+    else if (a == "--accuracy-time")
+      o.accuracyTime = std::stod(value());
+    else if (a == "--no-accuracy")
+      o.accuracy = false;
+    else if (a == "--json")
+      o.json = true;
+    else
+      throw InputError("unknown argument " + a + "\n" + kUsage);
   }
   if (o.robots.empty())
     for (const char* name : {"hexa_l3j", "hexa_l2j", "tetra_l3j", "tetra_l2j"})
       o.robots.push_back(std::string("robots/") + name + ".json");
-  if (o.genomes < 0 || o.repeats < 1 || !(o.walkTime > 0) || !(o.mujoco.timeStep > 0) ||
-      !(o.mujoco.kv > 0) || !(o.accuracyTime > 0))
+  if (o.genomes < 0 || o.repeats < 1 || !(o.walkTime > 0) || !(o.mujoco.timeStep > 0) || !(o.mujoco.kv > 0) ||
+      !(o.accuracyTime > 0))
     throw InputError("a count, time or gain is out of range\n" + std::string(kUsage));
   return o;
 }
@@ -118,8 +132,8 @@ OdeFigures odeWalk(const RobotModel& model, const Params& params, const std::vec
   const double period = params.physics.controlPeriod;
   options.onSample = [&](const WalkSample& s) {
     for (int l = 0; l < model.legCount(); ++l)
-      slip.add(l, s.touching[static_cast<std::size_t>(l)] != 0,
-               s.p_WEndpoint[static_cast<std::size_t>(l)], period);
+      slip.add(l, s.touching[static_cast<std::size_t>(l)] != 0, s.p_WEndpoint[static_cast<std::size_t>(l)],
+               period);
   };
   OdeFigures f;
   f.walk = runWalk(model, params, GaitMethod::Angles, GaitPattern::Trot, genome, options);
@@ -127,9 +141,8 @@ OdeFigures odeWalk(const RobotModel& model, const Params& params, const std::vec
   return f;
 }
 
-nlohmann::ordered_json benchCase(const std::string& robotFile, const RobotModel& model,
-                                 const Params& params, const std::string& gait,
-                                 const std::vector<double>& genome, const Options& o,
+nlohmann::ordered_json benchCase(const std::string& robotFile, const RobotModel& model, const Params& params,
+                                 const std::string& gait, const std::vector<double>& genome, const Options& o,
                                  MujocoRobot& mujoco) {
   std::vector<double> commands;
   const OdeFigures ode = odeWalk(model, params, genome, &commands);
@@ -150,8 +163,8 @@ nlohmann::ordered_json benchCase(const std::string& robotFile, const RobotModel&
       mujocoReplayWalk(mujoco, commands, mujocoSteps, params.physics.controlPeriod, true);
   std::unique_ptr<GaitController> controller =
       makeGaitController(GaitMethod::Angles, GaitPattern::Trot, model, params, genome);
-  const MujocoWalkResult closed = mujocoControlledWalk(mujoco, *controller, ode.walk.simulatedTime,
-                                                       params.physics.controlPeriod);
+  const MujocoWalkResult closed =
+      mujocoControlledWalk(mujoco, *controller, ode.walk.simulatedTime, params.physics.controlPeriod);
   nlohmann::ordered_json j;
   j["robot"] = model.name();
   j["robot_file"] = robotFile;
@@ -186,8 +199,12 @@ nlohmann::ordered_json accuracyCase(const RobotModel& model, const Params& base,
     Params p = params;
     p.physics.timeStep = dt;
     const OdeFigures f = odeWalk(model, p, trot, nullptr);
-    rows.push_back({{"engine", "ode"}, {"mode", "walk"}, {"dt", dt}, {"outcome", toString(f.walk.outcome)},
-                    {"distance", f.walk.distance}, {"mean_contacts", f.walk.contacts},
+    rows.push_back({{"engine", "ode"},
+                    {"mode", "walk"},
+                    {"dt", dt},
+                    {"outcome", toString(f.walk.outcome)},
+                    {"distance", f.walk.distance},
+                    {"mean_contacts", f.walk.contacts},
                     {"stance_slip_m_per_s", f.slipSpeed}});
   }
   for (double dt : {0.01, 0.001}) {
@@ -196,25 +213,36 @@ nlohmann::ordered_json accuracyCase(const RobotModel& model, const Params& base,
     MujocoRobot robot(model, params, s);
     std::unique_ptr<GaitController> c =
         makeGaitController(GaitMethod::Angles, GaitPattern::Trot, model, params, trot);
-    const MujocoWalkResult r = mujocoControlledWalk(robot, *c, params.walk.time, params.physics.controlPeriod);
-    rows.push_back({{"engine", "mujoco"}, {"mode", "closed_loop"}, {"dt", dt},
-                    {"outcome", r.blewUp ? "blew_up" : "completed"}, {"distance", r.distance},
-                    {"mean_contacts", r.meanContacts}, {"stance_slip_m_per_s", r.meanSlipSpeed}, {"servo_excess_share", r.servoExcessShare},
+    const MujocoWalkResult r =
+        mujocoControlledWalk(robot, *c, params.walk.time, params.physics.controlPeriod);
+    rows.push_back({{"engine", "mujoco"},
+                    {"mode", "closed_loop"},
+                    {"dt", dt},
+                    {"outcome", r.blewUp ? "blew_up" : "completed"},
+                    {"distance", r.distance},
+                    {"mean_contacts", r.meanContacts},
+                    {"stance_slip_m_per_s", r.meanSlipSpeed},
+                    {"servo_excess_share", r.servoExcessShare},
                     {"max_servo_excess_nm", r.maxServoExcess}});
   }
   {
     std::vector<double> commands;
     odeWalk(model, params, trot, &commands);
     MujocoRobot robot(model, params, o.mujoco);
-    const MujocoWalkResult r = mujocoReplayWalk(
-        robot, commands, std::lround(params.walk.time / o.mujoco.timeStep), params.physics.controlPeriod, true);
-    rows.push_back({{"engine", "mujoco"}, {"mode", "replay_ode_dt_0.01"}, {"dt", o.mujoco.timeStep},
-                    {"outcome", r.blewUp ? "blew_up" : "completed"}, {"distance", r.distance},
-                    {"mean_contacts", r.meanContacts}, {"stance_slip_m_per_s", r.meanSlipSpeed}, {"servo_excess_share", r.servoExcessShare},
+    const MujocoWalkResult r =
+        mujocoReplayWalk(robot, commands, std::lround(params.walk.time / o.mujoco.timeStep),
+                         params.physics.controlPeriod, true);
+    rows.push_back({{"engine", "mujoco"},
+                    {"mode", "replay_ode_dt_0.01"},
+                    {"dt", o.mujoco.timeStep},
+                    {"outcome", r.blewUp ? "blew_up" : "completed"},
+                    {"distance", r.distance},
+                    {"mean_contacts", r.meanContacts},
+                    {"stance_slip_m_per_s", r.meanSlipSpeed},
+                    {"servo_excess_share", r.servoExcessShare},
                     {"max_servo_excess_nm", r.maxServoExcess}});
   }
-  return {{"robot", model.name()}, {"gait", "tripod_trot"}, {"walk_time", params.walk.time},
-          {"rows", rows}};
+  return {{"robot", model.name()}, {"gait", "tripod_trot"}, {"walk_time", params.walk.time}, {"rows", rows}};
 }
 
 int run(const Options& o) {
@@ -223,7 +251,8 @@ int run(const Options& o) {
   checkParams(params, "parameters");
   nlohmann::ordered_json out;
   out["mujoco_version"] = mj_version();
-  out["mujoco"] = {{"dt", o.mujoco.timeStep}, {"kv", o.mujoco.kv},
+  out["mujoco"] = {{"dt", o.mujoco.timeStep},
+                   {"kv", o.mujoco.kv},
                    {"integrator", o.mujoco.implicit ? "implicit" : "Euler"},
                    {"motor", o.mujoco.motor == MotorModel::Bounded ? "bounded" : "clamped"},
                    {"impratio", o.mujoco.impratio},
@@ -233,12 +262,12 @@ int run(const Options& o) {
   out["repeats"] = o.repeats;
   nlohmann::ordered_json cases = nlohmann::ordered_json::array();
   if (!o.json)
-    std::printf("MuJoCo %d, dt %g, kv %g, %s integrator, %s servo; %g s walks, fastest of %d\n\n"
-                "%-9s %-12s %9s %9s %9s %7s | %8s %8s %8s | %7s %7s\n",
-                mj_version(), o.mujoco.timeStep, o.mujoco.kv, o.mujoco.implicit ? "implicit" : "Euler",
-                o.mujoco.motor == MotorModel::Bounded ? "bounded" : "clamped",
-                o.walkTime, o.repeats, "robot", "gait", "ODE s", "bare s", "MuJoCo s", "Mj/bare",
-                "D ODE", "D Mj rep", "D Mj cl", "slip O", "slip Mj");
+    std::printf(
+        "MuJoCo %d, dt %g, kv %g, %s integrator, %s servo; %g s walks, fastest of %d\n\n"
+        "%-9s %-12s %9s %9s %9s %7s | %8s %8s %8s | %7s %7s\n",
+        mj_version(), o.mujoco.timeStep, o.mujoco.kv, o.mujoco.implicit ? "implicit" : "Euler",
+        o.mujoco.motor == MotorModel::Bounded ? "bounded" : "clamped", o.walkTime, o.repeats, "robot", "gait",
+        "ODE s", "bare s", "MuJoCo s", "Mj/bare", "D ODE", "D Mj rep", "D Mj cl", "slip O", "slip Mj");
   for (const std::string& file : o.robots) {
     const RobotModel model = loadRobot(file);
     MujocoRobot mujoco(model, params, o.mujoco);
@@ -252,15 +281,15 @@ int run(const Options& o) {
     for (const auto& [gait, genome] : gaits) {
       nlohmann::ordered_json c = benchCase(file, model, params, gait, genome, o, mujoco);
       if (!o.json) {
-        std::printf("%-9s %-12s %9.3f %9.3f %9.3f %7.2f | %8.3f %8.3f %8.3f | %7.4f %7.4f%s\n",
-                    model.name().c_str(), gait.c_str(), c["ode_cpu_seconds"].get<double>(),
-                    c["bare_ode_cpu_seconds"].get<double>(), c["mujoco_cpu_seconds"].get<double>(),
-                    c["mujoco_over_bare_ode"].get<double>(), c["ode_distance"].get<double>(),
-                    c["mujoco_replay_distance"].get<double>(),
-                    c["mujoco_closed_loop_distance"].get<double>(),
-                    c["ode_stance_slip_m_per_s"].get<double>(),
-                    c["mujoco_replay_stance_slip_m_per_s"].get<double>(),
-                    c["ode_outcome"] == "completed" ? "" : (" (ODE " + c["ode_outcome"].get<std::string>() + ")").c_str());
+        std::printf(
+            "%-9s %-12s %9.3f %9.3f %9.3f %7.2f | %8.3f %8.3f %8.3f | %7.4f %7.4f%s\n", model.name().c_str(),
+            gait.c_str(), c["ode_cpu_seconds"].get<double>(), c["bare_ode_cpu_seconds"].get<double>(),
+            c["mujoco_cpu_seconds"].get<double>(), c["mujoco_over_bare_ode"].get<double>(),
+            c["ode_distance"].get<double>(), c["mujoco_replay_distance"].get<double>(),
+            c["mujoco_closed_loop_distance"].get<double>(), c["ode_stance_slip_m_per_s"].get<double>(),
+            c["mujoco_replay_stance_slip_m_per_s"].get<double>(),
+            c["ode_outcome"] == "completed" ? ""
+                                            : (" (ODE " + c["ode_outcome"].get<std::string>() + ")").c_str());
         std::fflush(stdout);
       }
       cases.push_back(std::move(c));
@@ -274,9 +303,8 @@ int run(const Options& o) {
       if (model.legCount() != 6) continue;
       nlohmann::ordered_json a = accuracyCase(model, params, o);
       if (!o.json) {
-        std::printf("\nAccuracy: %s, tripod trot, %g s\n%-7s %-20s %7s %9s %9s %10s\n",
-                    model.name().c_str(), o.accuracyTime, "engine", "mode", "dt", "D (m)", "contacts",
-                    "slip (m/s)");
+        std::printf("\nAccuracy: %s, tripod trot, %g s\n%-7s %-20s %7s %9s %9s %10s\n", model.name().c_str(),
+                    o.accuracyTime, "engine", "mode", "dt", "D (m)", "contacts", "slip (m/s)");
         for (const auto& r : a["rows"])
           std::printf("%-7s %-20s %7g %9.3f %9.2f %10.4f%s\n", r["engine"].get<std::string>().c_str(),
                       r["mode"].get<std::string>().c_str(), r["dt"].get<double>(),

@@ -31,8 +31,7 @@ const char* const kJointNames[] = {"hip", "knee", "ankle"};
 
 }  // namespace
 
-std::string mujocoModelXml(const RobotModel& model, const Params& params,
-                           const MujocoSettings& settings) {
+std::string mujocoModelXml(const RobotModel& model, const Params& params, const MujocoSettings& settings) {
   const std::vector<RobotPart> parts = robotParts(model);
   const std::vector<PartPose> pose = restPose(model);
   const RobotSpec& spec = model.spec();
@@ -44,7 +43,8 @@ std::string mujocoModelXml(const RobotModel& model, const Params& params,
     << "  <option timestep=\"" << num(settings.timeStep) << "\" gravity=\""
     << vec(0.0, -params.physics.gravity, 0.0) << "\" integrator=\""
     << (settings.implicit ? "implicit" : "Euler") << "\" impratio=\"" << num(settings.impratio)
-    << "\" cone=\"" << (settings.ellipticCone ? "elliptic" : "pyramidal") << "\"/>\n"
+    << "\" cone=\"" << (settings.ellipticCone ? "elliptic" : "pyramidal")
+    << "\"/>\n"
     // Parts touch the ground only: contype 1 / conaffinity 0 on the robot, the reverse on the
     // ground. MuJoCo's default friction triple with the spec's sliding coefficient.
     << "  <default>\n"
@@ -54,12 +54,11 @@ std::string mujocoModelXml(const RobotModel& model, const Params& params,
     << "  </default>\n"
     << "  <worldbody>\n"
     // The plane's normal is its local z: turned by −90° about x onto +y.
-    << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 1\" quat=\"" << num(std::sqrt(0.5))
-    << " " << num(-std::sqrt(0.5)) << " 0 0\" contype=\"0\" conaffinity=\"1\"/>\n";
+    << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 1\" quat=\"" << num(std::sqrt(0.5)) << " "
+    << num(-std::sqrt(0.5)) << " 0 0\" contype=\"0\" conaffinity=\"1\"/>\n";
   auto box = [&](const RobotPart& part, double mass, const std::string& indent) {
     x << indent << "<geom name=\"" << partName(part) << "\" size=\""
-      << vec(part.size[0] / 2, part.size[1] / 2, part.size[2] / 2) << "\" mass=\"" << num(mass)
-      << "\"/>\n";
+      << vec(part.size[0] / 2, part.size[1] / 2, part.size[2] / 2) << "\" mass=\"" << num(mass) << "\"/>\n";
   };
   // The trunk: a free body at its rest pose.
   const PartPose& trunk = pose[0];
@@ -97,14 +96,14 @@ std::string mujocoModelXml(const RobotModel& model, const Params& params,
   for (const std::string& joint : jointNames)
     // A velocity servo, force = kv ctrl − kv qvel, clamped: MuJoCo's <velocity> spelled out; the
     // gains are set once compiled and per step (MujocoRobot::step).
-    x << "    <general name=\"" << joint << "\" joint=\"" << joint << "\" gainprm=\"1\" biastype=\"affine\" biasprm=\"0 0 -1\" forcelimited=\"true\" forcerange=\""
+    x << "    <general name=\"" << joint << "\" joint=\"" << joint
+      << "\" gainprm=\"1\" biastype=\"affine\" biasprm=\"0 0 -1\" forcelimited=\"true\" forcerange=\""
       << num(-torque) << " " << num(torque) << "\"/>\n";
   x << "  </actuator>\n</mujoco>\n";
   return x.str();
 }
 
-MujocoRobot::MujocoRobot(const RobotModel& model, const Params& params,
-                         const MujocoSettings& settings)
+MujocoRobot::MujocoRobot(const RobotModel& model, const Params& params, const MujocoSettings& settings)
     : m_robot(model), m_settings(settings) {
   const std::string xml = mujocoModelXml(model, params, settings);
   const double start = processCpuSeconds();
@@ -184,8 +183,8 @@ void MujocoRobot::step() {
   for (std::size_t j = 0; j < m_target.size(); ++j) {
     const int a = m_actuator[j];
     const double error = m_target[j] - m_data->qvel[m_dof[j]];
-    m_saturated[j] = m_settings.motor == MotorModel::Bounded &&
-                     std::abs(error) * m_minInertia[j] >= h * torque;
+    m_saturated[j] =
+        m_settings.motor == MotorModel::Bounded && std::abs(error) * m_minInertia[j] >= h * torque;
     if (m_saturated[j]) {
       // Full torque for a whole step cannot reach the target: a constant torque, with no
       // implicit damping term.
@@ -293,8 +292,8 @@ struct Observer {
 
 }  // namespace
 
-MujocoWalkResult mujocoReplayWalk(MujocoRobot& robot, const std::vector<double>& commands,
-                                  long steps, double controlPeriod, bool measureSlip) {
+MujocoWalkResult mujocoReplayWalk(MujocoRobot& robot, const std::vector<double>& commands, long steps,
+                                  double controlPeriod, bool measureSlip) {
   robot.reset();
   const mjModel* m = robot.model();
   const double dt = m->opt.timestep;
@@ -322,8 +321,8 @@ MujocoWalkResult mujocoReplayWalk(MujocoRobot& robot, const std::vector<double>&
   return r;
 }
 
-MujocoWalkResult mujocoControlledWalk(MujocoRobot& robot, GaitController& controller,
-                                      double walkTime, double controlPeriod) {
+MujocoWalkResult mujocoControlledWalk(MujocoRobot& robot, GaitController& controller, double walkTime,
+                                      double controlPeriod) {
   robot.reset();
   const mjModel* m = robot.model();
   const RobotModel& model = robot.robot();

@@ -58,8 +58,7 @@ struct MujocoSettings {
 
 /// The MJCF text of `model` under `params` (gravity, friction from the spec) and `settings`.
 /// Solver, contact softness (solref/solimp) and everything else are MuJoCo's defaults.
-std::string mujocoModelXml(const RobotModel& model, const Params& params,
-                           const MujocoSettings& settings);
+std::string mujocoModelXml(const RobotModel& model, const Params& params, const MujocoSettings& settings);
 
 /// A compiled model and its data, with the indices a walk needs. Not copyable.
 class MujocoRobot {
@@ -150,13 +149,13 @@ struct MujocoWalkResult {
 /// control period, hip, knee[, ankle] of every leg) for `steps` steps of the model's time step,
 /// from the start pose, setting them once per control period. `measureSlip` adds the foot
 /// sampling (outside the timed share only when false: time with it off).
-MujocoWalkResult mujocoReplayWalk(MujocoRobot& robot, const std::vector<double>& commands,
-                                  long steps, double controlPeriod, bool measureSlip);
+MujocoWalkResult mujocoReplayWalk(MujocoRobot& robot, const std::vector<double>& commands, long steps,
+                                  double controlPeriod, bool measureSlip);
 
 /// Walks `controller` closed-loop: it reads MuJoCo's joint angles once per control period, as in
 /// our walk; the walk's rules are applied to its output (speeds clamped to the motor's maximum;
 /// the ankle servoed to keep the paw parallel). For `walkTime` s.
-MujocoWalkResult mujocoControlledWalk(MujocoRobot& robot, GaitController& controller,
-                                      double walkTime, double controlPeriod);
+MujocoWalkResult mujocoControlledWalk(MujocoRobot& robot, GaitController& controller, double walkTime,
+                                      double controlPeriod);
 
 }  // namespace leggen::mujoco_bench

@@ -33,13 +33,13 @@
 #include <string>
 #include <vector>
 
-#include "workbench/evolution_panel.h"
-#include "workbench/main_window.h"
 #include "leggen/common/error.h"
 #include "leggen/control/gait.h"
 #include "leggen/robot/params.h"
 #include "viewport/replay_bar.h"
 #include "viewport/viewport_panel.h"
+#include "workbench/evolution_panel.h"
+#include "workbench/main_window.h"
 
 extern char** environ;
 
@@ -59,11 +59,13 @@ struct Options {
 };
 
 [[noreturn]] void usage(const std::string& problem) {
-  std::fprintf(stderr,
-               "leggen-workbench-bench: %s\n"
-               "usage: leggen-workbench-bench [--robot FILE] [--set KEY=VALUE]... [--method M] [--pattern P]\n"
-               "                              [--seed N] [--workers N] [--repeats N] [--probe-ms N] [--no-follow] [--keep DIR]\n",
-               problem.c_str());
+  std::fprintf(
+      stderr,
+      "leggen-workbench-bench: %s\n"
+      "usage: leggen-workbench-bench [--robot FILE] [--set KEY=VALUE]... [--method M] [--pattern P]\n"
+      "                              [--seed N] [--workers N] [--repeats N] [--probe-ms N] [--no-follow] "
+      "[--keep DIR]\n",
+      problem.c_str());
   std::exit(2);
 }
 
@@ -88,16 +90,26 @@ Options parse(int argc, char** argv) {
     if (a == "--help" || a == "-h") usage("the window's walks/s against leggen-cli evolve's");
     if (i + 1 >= argc) usage(a + ": missing value (or unknown option)");
     const std::string v = argv[++i];
-    if (a == "--robot") o.robot = v;
-    else if (a == "--set") o.sets.push_back(v);
-    else if (a == "--method") o.method = v;
-    else if (a == "--pattern") o.pattern = v;
-    else if (a == "--seed") o.seed = static_cast<unsigned long long>(positive(a, v));
-    else if (a == "--workers") o.workers = static_cast<int>(positive(a, v));
-    else if (a == "--repeats") o.repeats = static_cast<int>(positive(a, v));
-    else if (a == "--probe-ms") o.probeMs = static_cast<int>(positive(a, v));
-    else if (a == "--keep") o.keep = v;
-    else usage("unknown option " + a);
+    if (a == "--robot")
+      o.robot = v;
+    else if (a == "--set")
+      o.sets.push_back(v);
+    else if (a == "--method")
+      o.method = v;
+    else if (a == "--pattern")
+      o.pattern = v;
+    else if (a == "--seed")
+      o.seed = static_cast<unsigned long long>(positive(a, v));
+    else if (a == "--workers")
+      o.workers = static_cast<int>(positive(a, v));
+    else if (a == "--repeats")
+      o.repeats = static_cast<int>(positive(a, v));
+    else if (a == "--probe-ms")
+      o.probeMs = static_cast<int>(positive(a, v));
+    else if (a == "--keep")
+      o.keep = v;
+    else
+      usage("unknown option " + a);
   }
   return o;
 }
@@ -164,16 +176,20 @@ double displayServerCpu() {
 struct Arm {
   double seconds = 0;
   long walks = 0;
-  double ownCpu = 0;       // the leggen-cli evolve process, or the window's process
-  double workersCpu = 0;   // the walk worker processes
-  std::string walkRows;  // individuals.csv: the same run must give the same bytes
+  double ownCpu = 0;      // the leggen-cli evolve process, or the window's process
+  double workersCpu = 0;  // the walk worker processes
+  std::string walkRows;   // individuals.csv: the same run must give the same bytes
   double walksPerSecond() const { return walks / seconds; }
 };
 
 Arm runHeadless(const Options& o, const std::string& cli, const QString& dir) {
-  std::vector<std::string> args{cli, "evolve", "--robot", o.robot, "--method", o.method, "--pattern", o.pattern,
-                                "--seed", std::to_string(o.seed), "--workers", std::to_string(o.workers),
-                                "--out", dir.toStdString()};
+  std::vector<std::string> args{cli,         "evolve",
+                                "--robot",   o.robot,
+                                "--method",  o.method,
+                                "--pattern", o.pattern,
+                                "--seed",    std::to_string(o.seed),
+                                "--workers", std::to_string(o.workers),
+                                "--out",     dir.toStdString()};
   for (const std::string& s : o.sets) args.insert(args.end(), {"--set", s});
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -194,7 +210,8 @@ Arm runHeadless(const Options& o, const std::string& cli, const QString& dir) {
   Arm arm;
   arm.seconds = clock.elapsed() / 1000.0;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::fprintf(stderr, "leggen-workbench-bench: `%s evolve ...` failed (exit %d); run it by hand to see why\n",
+    std::fprintf(stderr,
+                 "leggen-workbench-bench: `%s evolve ...` failed (exit %d); run it by hand to see why\n",
                  cli.c_str(), WIFEXITED(status) ? WEXITSTATUS(status) : -1);
     std::exit(1);
   }
@@ -309,9 +326,9 @@ int main(int argc, char** argv) {
   std::printf("Workbench throughput: %s, %s %s, seed %llu, %d workers, platform %s, viewport %s\n",
               o.robot.c_str(), o.method.c_str(), o.pattern.c_str(), o.seed, o.workers,
               qPrintable(QGuiApplication::platformName()),
-              QGuiApplication::platformName() == "offscreen" ? "placeholder (no OpenGL)"
-                                                             : (o.follow ? "OpenGL, following the champion"
-                                                                         : "OpenGL, idle"));
+              QGuiApplication::platformName() == "offscreen"
+                  ? "placeholder (no OpenGL)"
+                  : (o.follow ? "OpenGL, following the champion" : "OpenGL, idle"));
   for (const std::string& s : o.sets) std::printf("  --set %s\n", s.c_str());
   std::printf("%-6s %-9s %7s %9s %8s %11s %12s\n", "repeat", "arm", "walks", "seconds", "walks/s",
               "own CPU s", "workers CPU s");
@@ -324,25 +341,29 @@ int main(int argc, char** argv) {
     const QString dir = QDir(root).filePath(QString("r%1").arg(r + 1));
     const auto doHeadless = [&] { headless = runHeadless(o, cli, dir + "-headless"); };
     const auto doWindow = [&] { window = runWindow(o, cli, dir + "-window"); };
-    if (r % 2 == 0) doHeadless(), doWindow();
-    else doWindow(), doHeadless();
-    std::printf("%-6d %-9s %7ld %9.2f %8.3f %11s %12.1f\n", r + 1, "headless", headless.walks, headless.seconds,
-                headless.walksPerSecond(), "-", headless.workersCpu);
+    if (r % 2 == 0)
+      doHeadless(), doWindow();
+    else
+      doWindow(), doHeadless();
+    std::printf("%-6d %-9s %7ld %9.2f %8.3f %11s %12.1f\n", r + 1, "headless", headless.walks,
+                headless.seconds, headless.walksPerSecond(), "-", headless.workersCpu);
     std::printf("%-6d %-9s %7ld %9.2f %8.3f %11.2f %12.1f\n", r + 1, "window", window.walks, window.seconds,
                 window.walksPerSecond(), window.ownCpu, window.workersCpu);
     std::printf("       window process CPU by thread:");
     for (const auto& [name, cpu] : window.threads)
       if (cpu >= 0.005) std::printf(" %s %.2f s,", name.c_str(), cpu);
     std::printf(" threads that ended %.2f s\n", window.exitedThreadsCpu);
-    if (window.displayCpu >= 0) std::printf("       display server CPU during the run: %.2f s\n", window.displayCpu);
+    if (window.displayCpu >= 0)
+      std::printf("       display server CPU during the run: %.2f s\n", window.displayCpu);
     std::vector<double> late = window.lateMs;
     std::sort(late.begin(), late.end());
     const auto over50 = late.end() - std::lower_bound(late.begin(), late.end(), 50.0);
-    std::printf("       event loop: a %d ms timer, %zu ticks, late by %.1f ms at the median, %.1f ms at the 99th "
-                "percentile, %.0f ms at most (%td ticks 50 ms late or more); %d champion replays\n",
-                o.probeMs, late.size(), late.empty() ? 0.0 : late[late.size() / 2],
-                late.empty() ? 0.0 : late[late.size() * 99 / 100], late.empty() ? 0.0 : late.back(), over50,
-                window.replays);
+    std::printf(
+        "       event loop: a %d ms timer, %zu ticks, late by %.1f ms at the median, %.1f ms at the 99th "
+        "percentile, %.0f ms at most (%td ticks 50 ms late or more); %d champion replays\n",
+        o.probeMs, late.size(), late.empty() ? 0.0 : late[late.size() / 2],
+        late.empty() ? 0.0 : late[late.size() * 99 / 100], late.empty() ? 0.0 : late.back(), over50,
+        window.replays);
     std::printf("       workers' CPU per walk, window / headless: %.3f\n",
                 (window.workersCpu / window.walks) / (headless.workersCpu / headless.walks));
     sameRuns = sameRuns && headless.walkRows == window.walkRows;

@@ -1,7 +1,7 @@
 // `leggen-cli batch` and `report` as a user runs them: every file, the summary against the run
 // folders, a second run that changes nothing, and a batch killed midway that ends identical.
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,19 +23,23 @@ namespace leggen {
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
 using testing::FreshDir;
 using testing::freshDir;
+using ::testing::HasSubstr;
 using testing::readFile;
 
 // Two experiments × two seeds, a small budget.
 std::string writeTinySet(const std::string& name, int generations) {
   const fs::path file = fs::path(::testing::TempDir()) / (name + ".json");
   std::ofstream(file) << R"({"schema": "leggen.experiments/1", "name": "tiny", "seeds": 2,
-    "set": {"ga.population": 6, "ga.generations": )" << generations << R"(, "walk.time": 2},
+    "set": {"ga.population": 6, "ga.generations": )"
+                      << generations << R"(, "walk.time": 2},
     "experiments": [
-      {"label": "angles", "robot": ")" << testing::repoPath("robots/tetra_l2j.json") << R"(", "method": "angles"},
-      {"label": "ellipse", "robot": ")" << testing::repoPath("robots/tetra_l2j.json") << R"(", "method": "ellipse", "pattern": "walk"}]})";
+      {"label": "angles", "robot": ")"
+                      << testing::repoPath("robots/tetra_l2j.json") << R"(", "method": "angles"},
+      {"label": "ellipse", "robot": ")"
+                      << testing::repoPath("robots/tetra_l2j.json")
+                      << R"(", "method": "ellipse", "pattern": "walk"}]})";
   return file.string();
 }
 
@@ -62,7 +66,8 @@ TEST(BatchCliTest, TinyBatchWritesEveryFileAndItsSummaryMatchesTheRuns) {
   ASSERT_EQ(batch.status, 0) << batch.output;
   for (const char* label : {"angles", "ellipse"})
     for (const char* seed : {"seed-1", "seed-2"})
-      for (const char* file : {"config.json", "generations.csv", "individuals.csv", "champion.json", "checkpoint.json"})
+      for (const char* file :
+           {"config.json", "generations.csv", "individuals.csv", "champion.json", "checkpoint.json"})
         EXPECT_TRUE(fs::exists(fs::path(dir) / label / seed / file)) << label << "/" << seed << "/" << file;
   // summary.csv: per experiment, the mean of the champions' F over the two seeds.
   std::ifstream summary(fs::path(dir) / "summary.csv");
@@ -82,7 +87,8 @@ TEST(BatchCliTest, TinyBatchWritesEveryFileAndItsSummaryMatchesTheRuns) {
     const double f1 = j1["figures"]["fitness"].get<double>(), f2 = j2["figures"]["fitness"].get<double>();
     EXPECT_EQ(c[4], "2");
     EXPECT_NEAR(std::stod(c[5]), (f1 + f2) / 2, 1e-12 * (1 + std::abs(f1 + f2)));
-    EXPECT_NEAR(std::stod(c[6]), std::abs(f1 - f2) / std::sqrt(2.0), 1e-12 * (1 + std::abs(f1 - f2)));  // sd of two
+    EXPECT_NEAR(std::stod(c[6]), std::abs(f1 - f2) / std::sqrt(2.0),
+                1e-12 * (1 + std::abs(f1 - f2)));  // sd of two
     // Every finished run checked its champion: the reference distances' mean, and the gaps.
     EXPECT_EQ(c[13], "2");
     const double r1 = j1["reference"]["figures"]["distance"].get<double>();
@@ -105,8 +111,7 @@ TEST(BatchCliTest, TinyBatchWritesEveryFileAndItsSummaryMatchesTheRuns) {
     EXPECT_FALSE(fs::exists(fs::path(dir) / "figures"));
   }
   for (const char* figure : {"fitness_by_experiment", "fitness_TetraL2J", "generations_angles",
-                             "generations_ellipse_seed1", "scatter_angles_seed1", "champions",
-                             "reference"}) {
+                             "generations_ellipse_seed1", "scatter_angles_seed1", "champions", "reference"}) {
     if (!LEG_HAS_UI) break;
     const fs::path png = fs::path(dir) / "figures" / (std::string(figure) + ".png");
     EXPECT_EQ(pngSize(png), (std::pair<std::uint32_t, std::uint32_t>{900, 560})) << png;
@@ -156,8 +161,11 @@ TEST(BatchCliTest, BadExperimentIsReportedAndOthersRun) {
   const fs::path file = fs::path(::testing::TempDir()) / "bad_set.json";
   std::ofstream(file) << R"({"seeds": 1, "set": {"ga.population": 4, "ga.generations": 1, "walk.time": 1},
     "experiments": [
-      {"label": "good", "robot": ")" << testing::repoPath("robots/tetra_l2j.json") << R"(", "method": "angles"},
-      {"label": "walkangles", "robot": ")" << testing::repoPath("robots/tetra_l2j.json") << R"(", "method": "angles", "pattern": "walk"}]})";
+      {"label": "good", "robot": ")"
+                      << testing::repoPath("robots/tetra_l2j.json") << R"(", "method": "angles"},
+      {"label": "walkangles", "robot": ")"
+                      << testing::repoPath("robots/tetra_l2j.json")
+                      << R"(", "method": "angles", "pattern": "walk"}]})";
   const std::string dir = freshDir("batch_bad", FreshDir::Absent);
   EXPECT_EQ(run("batch " + file.string() + " --out " + dir + " --no-report").status, 1);
   EXPECT_TRUE(fs::exists(fs::path(dir) / "good" / "seed-1" / "champion.json"));
@@ -165,7 +173,8 @@ TEST(BatchCliTest, BadExperimentIsReportedAndOthersRun) {
   // A file that is not an experiment set is refused at once, naming the field.
   const fs::path broken = fs::path(::testing::TempDir()) / "broken_set.json";
   std::ofstream(broken) << R"({"seeds": 0, "experiments": []})";
-  EXPECT_EQ(run("batch " + broken.string() + " --out " + freshDir("batch_broken", FreshDir::Absent)).status, 2);
+  EXPECT_EQ(run("batch " + broken.string() + " --out " + freshDir("batch_broken", FreshDir::Absent)).status,
+            2);
 }
 
 }  // namespace

@@ -1,31 +1,29 @@
 // leggen-cli as a user runs it: exit statuses, messages and outputs, in real processes.
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <sys/wait.h>
 
-#include <cstdio>
-#include <fstream>
-#include <map>
-#include <vector>
+#include <unistd.h>
 #include <algorithm>
-#include <sstream>
-#include <thread>
 #include <chrono>
 #include <csignal>
-#include <unistd.h>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <map>
+#include <memory>
+#include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "leggen/robot/robot_model.h"
 #include "leggen/run/champion_file.h"
 #include "leggen/run/evolution_run.h"
 #include "leggen/run/folder_lock.h"
-#include "leggen/robot/robot_model.h"
 #include "leggen/sim/walk.h"
 #include "shell_run.h"
 #include "test_support.h"
@@ -115,7 +113,8 @@ TEST(CliTest, BadFlagsExitWithTwo) {
   r = cli("simulate --robot " + repoPath("robots/tetra_l3j.json") + " --random-genome --walk-time -1");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.output, HasSubstr("--walk-time: must be > 0 s"));
-  r = cli("simulate --robot " + repoPath("robots/tetra_l3j.json") + " --random-genome --set walk.failure_fitness=-1e308");
+  r = cli("simulate --robot " + repoPath("robots/tetra_l3j.json") +
+          " --random-genome --set walk.failure_fitness=-1e308");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.output, HasSubstr("walk.failure_fitness: must be"));
   r = cli("worker --nice 20 < /dev/null");
@@ -138,7 +137,8 @@ TEST(CliTest, ReplayWritesTheChampionsGenomeAndTrajectory) {
   const std::string dir = ::testing::TempDir() + "/leggen_cli_replay_export";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  const CliRun r = cli("replay " + champion + " --save-genome " + dir + "/gait.json --csv " + dir + "/gait.csv");
+  const CliRun r =
+      cli("replay " + champion + " --save-genome " + dir + "/gait.json --csv " + dir + "/gait.csv");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("The figures equal the recorded ones exactly."));
   EXPECT_THAT(r.output, HasSubstr("trajectory: " + dir + "/gait.csv (6000 rows)"));
@@ -233,8 +233,10 @@ TEST(CliTest, SavedGenomeReplaysExactlyAndTrajectoryIsWritten) {
   const std::string dir = ::testing::TempDir() + "/leggen_cli_test";
   std::filesystem::create_directories(dir);
   const std::string robot = repoPath("robots/tetra_l2j.json");
-  CliRun first = cli("simulate --robot " + robot + " --random-genome --seed 3 --walk-time 5 --json"
-                  " --save-genome " + dir + "/g.json --trajectory " + dir + "/t.csv");
+  CliRun first = cli("simulate --robot " + robot +
+                     " --random-genome --seed 3 --walk-time 5 --json"
+                     " --save-genome " +
+                     dir + "/g.json --trajectory " + dir + "/t.csv");
   ASSERT_EQ(first.status, 0) << first.output;
   CliRun second = cli("simulate --robot " + robot + " --genome " + dir + "/g.json --walk-time 5 --json");
   ASSERT_EQ(second.status, 0) << second.output;
@@ -273,7 +275,8 @@ TEST(CliTest, SimulateRunsEveryMethodAndPattern) {
 // The genome command prints every gene with its bounds: 3 pairs × 4 + 2 = 14 for a hexapod's
 // ellipse, and each gene's bounds as the layout gives them.
 TEST(CliTest, GenomeCommandPrintsTheLayout) {
-  CliRun r = cli("genome --robot " + repoPath("robots/hexa_l2j.json") + " --method ellipse --pattern walk --json");
+  CliRun r =
+      cli("genome --robot " + repoPath("robots/hexa_l2j.json") + " --method ellipse --pattern walk --json");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto j = nlohmann::ordered_json::parse(r.output);
   ASSERT_EQ(j.size(), 14u);

@@ -79,7 +79,7 @@ TEST_P(MujocoModelTest, StandsAtItsStandingHeight) {
   const RobotModel m = robot(GetParam().robot);
   MujocoRobot r(m, defaultParams(), MujocoSettings{});
   EXPECT_NEAR(r.bodyPosition()[1], m.standingHeight() + 0.001, 1e-12);  // the walk's start
-  for (int s = 0; s < 500; ++s) r.step();  // 5 s, all targets 0
+  for (int s = 0; s < 500; ++s) r.step();                               // 5 s, all targets 0
   const double sink = m.standingHeight() - r.bodyPosition()[1];
   EXPECT_GT(sink, 0.1e-3);
   EXPECT_LT(sink, 0.5e-3);

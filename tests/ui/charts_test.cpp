@@ -98,11 +98,10 @@ TEST_F(ChartsTest, InstabilityAgainstDistance) {
   std::vector<WalkPoint> points;
   for (int i = 0; i < 500; ++i)
     points.push_back({std::sin(i * 0.37) * 3.0, 0.5 + std::abs(std::cos(i * 0.11)), i / 50});
-  expectFigure(createScatterChart(points, "generation", "G against D", WalkPoint{2.9, 0.6, 9}),
-               "scatter");
-  expectFigure(createCategoryScatterChart({{1, 0.5, 0}, {2, 0.7, 1}, {-1, 0.9, 2}},
-                                          {"01", "02", "03"}, "champions"),
-               "scatter_categories", QSize(500, 500));
+  expectFigure(createScatterChart(points, "generation", "G against D", WalkPoint{2.9, 0.6, 9}), "scatter");
+  expectFigure(
+      createCategoryScatterChart({{1, 0.5, 0}, {2, 0.7, 1}, {-1, 0.9, 2}}, {"01", "02", "03"}, "champions"),
+      "scatter_categories", QSize(500, 500));
 }
 
 TEST_F(ChartsTest, BoxPlots) {
@@ -124,21 +123,21 @@ TEST_F(ChartsTest, BoxPlotAxesFitTheValues) {
     return std::pair{y->min(), y->max()};
   };
   // Whiskers 0.8 to 12.9 (the champions' F of the paper-small batch, roughly).
-  const auto [lo, hi] = range(createBoxPlotChart({{"01", 0.8, 1.6, 1.9, 2.0, 2.8, {}},
-                                                  {"09", 8.5, 8.6, 9.6, 10.9, 12.9, {}}},
-                                                 "F", "t", "experiment"));
+  const auto [lo, hi] = range(createBoxPlotChart(
+      {{"01", 0.8, 1.6, 1.9, 2.0, 2.8, {}}, {"09", 8.5, 8.6, 9.6, 10.9, 12.9, {}}}, "F", "t", "experiment"));
   EXPECT_EQ(lo, 0.0);
   EXPECT_GE(hi, 12.9);
   EXPECT_LE(hi, 15.0);
-  const auto [nlo, nhi] = range(createBoxPlotChart({{"01", -0.2, 0.3, 0.5, 0.9, 1.4, {-0.6}}}, "F", "t", "experiment"));
+  const auto [nlo, nhi] =
+      range(createBoxPlotChart({{"01", -0.2, 0.3, 0.5, 0.9, 1.4, {-0.6}}}, "F", "t", "experiment"));
   EXPECT_LT(nlo, -0.6);
   EXPECT_GE(nhi, 1.4);
 }
 
 TEST_F(ChartsTest, UnwritablePathIsReported) {
-  EXPECT_THROW(exportChart(createFitnessChart(sampleLog(0), "x"), QSize(100, 100),
-                           "/nonexistent/dir/x.png", ""),
-               InputError);
+  EXPECT_THROW(
+      exportChart(createFitnessChart(sampleLog(0), "x"), QSize(100, 100), "/nonexistent/dir/x.png", ""),
+      InputError);
 }
 
 }  // namespace

@@ -30,7 +30,6 @@ QChart* createBoxPlotChart(const std::vector<BoxSummary>& boxes, const QString& 
 BoxSummary fitnessBox(const ExperimentRecord& experiment);
 
 /// Box plots of the champions' F, one box per experiment that has runs (named by label).
-QChart* createFitnessBoxPlotChart(const std::vector<ExperimentRecord>& experiments,
-                                  const QString& title);
+QChart* createFitnessBoxPlotChart(const std::vector<ExperimentRecord>& experiments, const QString& title);
 
 }  // namespace leggen::ui

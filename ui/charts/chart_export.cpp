@@ -14,8 +14,8 @@ namespace {
 
 void commit(QSaveFile& file) {
   if (!file.commit())
-    throw InputError(file.fileName().toStdString() + ": cannot write the figure: " +
-                     file.errorString().toStdString());
+    throw InputError(file.fileName().toStdString() +
+                     ": cannot write the figure: " + file.errorString().toStdString());
 }
 
 }  // namespace
@@ -29,16 +29,19 @@ void exportChart(QChart* chart, QSize size, const QString& pngPath, const QStrin
   if (!pngPath.isEmpty()) {
     QSaveFile file(pngPath);
     if (!file.open(QIODevice::WriteOnly))
-      throw InputError(pngPath.toStdString() + ": cannot write the figure: " + file.errorString().toStdString());
+      throw InputError(pngPath.toStdString() +
+                       ": cannot write the figure: " + file.errorString().toStdString());
     QImageWriter writer(&file, "png");
     if (!writer.write(view.grab().toImage()))
-      throw InputError(pngPath.toStdString() + ": cannot encode the PNG: " + writer.errorString().toStdString());
+      throw InputError(pngPath.toStdString() +
+                       ": cannot encode the PNG: " + writer.errorString().toStdString());
     commit(file);
   }
   if (!svgPath.isEmpty()) {
     QSaveFile file(svgPath);
     if (!file.open(QIODevice::WriteOnly))
-      throw InputError(svgPath.toStdString() + ": cannot write the figure: " + file.errorString().toStdString());
+      throw InputError(svgPath.toStdString() +
+                       ": cannot write the figure: " + file.errorString().toStdString());
     QSvgGenerator svg;
     svg.setOutputDevice(&file);
     svg.setSize(size);

@@ -41,9 +41,8 @@ void styleChart(QChart* chart, const QString& title) {
 
 QColor rampColor(int i, int count) {
   // Anchors of the viridis colour map; interpolated linearly.
-  static const std::array<QColor, 5> kAnchors = {QColor(68, 1, 84), QColor(59, 82, 139),
-                                                 QColor(33, 145, 140), QColor(94, 201, 98),
-                                                 QColor(253, 231, 37)};
+  static const std::array<QColor, 5> kAnchors = {QColor(68, 1, 84), QColor(59, 82, 139), QColor(33, 145, 140),
+                                                 QColor(94, 201, 98), QColor(253, 231, 37)};
   const double t = count > 1 ? static_cast<double>(i) / (count - 1) : 0.0;
   const double x = std::clamp(t, 0.0, 1.0) * (kAnchors.size() - 1);
   const int k = std::min(static_cast<int>(x), static_cast<int>(kAnchors.size()) - 2);
@@ -57,9 +56,9 @@ QColor rampColor(int i, int count) {
 QColor seriesColor(int i) {
   // Tableau's 10 plus two darker ones: twelve distinct colours, one per paper experiment.
   static const std::array<QColor, 12> kColors = {
-      QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44),  QColor(214, 39, 40),
-      QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127),
-      QColor(188, 189, 34), QColor(23, 190, 207), QColor(0, 0, 128),    QColor(128, 0, 0)};
+      QColor(31, 119, 180),  QColor(255, 127, 14), QColor(44, 160, 44),   QColor(214, 39, 40),
+      QColor(148, 103, 189), QColor(140, 86, 75),  QColor(227, 119, 194), QColor(127, 127, 127),
+      QColor(188, 189, 34),  QColor(23, 190, 207), QColor(0, 0, 128),     QColor(128, 0, 0)};
   return kColors[static_cast<std::size_t>(i) % kColors.size()];
 }
 

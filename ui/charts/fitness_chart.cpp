@@ -76,8 +76,7 @@ QChart* createFitnessChart(const std::vector<GenerationStats>& log, const QStrin
   return chart;
 }
 
-QChart* createSeedsFitnessChart(const std::vector<std::vector<GenerationStats>>& runs,
-                                const QString& title) {
+QChart* createSeedsFitnessChart(const std::vector<std::vector<GenerationStats>>& runs, const QString& title) {
   std::size_t generations = 0;
   for (const auto& run : runs) generations = std::max(generations, run.size());
   auto* chart = new QChart;

@@ -17,7 +17,6 @@ QChart* createFitnessChart(const std::vector<GenerationStats>& log, const QStrin
 /// Several runs (seeds) of one experiment: the mean over runs of the best so far, a band of ± one
 /// sample standard deviation around it, and the mean over runs of the generation's mean F.
 /// Generations missing from shorter runs are left out of their means.
-QChart* createSeedsFitnessChart(const std::vector<std::vector<GenerationStats>>& runs,
-                                const QString& title);
+QChart* createSeedsFitnessChart(const std::vector<std::vector<GenerationStats>>& runs, const QString& title);
 
 }  // namespace leggen::ui

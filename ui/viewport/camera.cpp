@@ -75,9 +75,7 @@ void OrbitCamera::pan(float dxPixels, float dyPixels, const QSize& viewport) {
   m_target += (-dxPixels * right() + dyPixels * up()) * metresPerPixel;
 }
 
-void OrbitCamera::zoom(float steps) {
-  setView(m_yaw, m_pitch, m_distance * std::pow(0.85f, steps));
-}
+void OrbitCamera::zoom(float steps) { setView(m_yaw, m_pitch, m_distance * std::pow(0.85f, steps)); }
 
 void OrbitCamera::setPreset(Preset preset, const QVector3D& target, float size) {
   m_target = target;

@@ -25,16 +25,16 @@ class OrbitCamera {
  public:
   enum class Preset { Side, Top, ThreeQuarter };
 
-  static constexpr float kMinPitch = -10.0f;  ///< deg (a little below the ground plane)
-  static constexpr float kMaxPitch = 89.0f;   ///< deg (straight down is degenerate)
-  static constexpr float kMinDistance = 0.1f; ///< m
+  static constexpr float kMinPitch = -10.0f;   ///< deg (a little below the ground plane)
+  static constexpr float kMaxPitch = 89.0f;    ///< deg (straight down is degenerate)
+  static constexpr float kMinDistance = 0.1f;  ///< m
   static constexpr float kMaxDistance = 200.0f;
   static constexpr float kOrbitDegPerPixel = 0.4f;
 
   QVector3D target() const { return m_target; }
   void setTarget(const QVector3D& target) { m_target = target; }
-  float yaw() const { return m_yaw; }      ///< deg
-  float pitch() const { return m_pitch; }  ///< deg
+  float yaw() const { return m_yaw; }            ///< deg
+  float pitch() const { return m_pitch; }        ///< deg
   float distance() const { return m_distance; }  ///< m
   void setFieldOfView(float deg) { m_fovY = deg; }
   /// Sets the view direction and distance (pitch and distance clamped to their ranges).

@@ -41,7 +41,8 @@ bool OffscreenRenderer::create(const QSize& size, QString* error) {
   format.setSamples(4);
   m_fbo = std::make_unique<QOpenGLFramebufferObject>(size, format);
   if (!m_fbo->isValid()) {
-    if (error) *error = QStringLiteral("cannot create a %1×%2 framebuffer").arg(size.width()).arg(size.height());
+    if (error)
+      *error = QStringLiteral("cannot create a %1×%2 framebuffer").arg(size.width()).arg(size.height());
     return false;
   }
   if (!m_renderer.initialize()) {

@@ -94,21 +94,24 @@ ReplayBar::ReplayBar(ReplayPlayer* player, QWidget* parent) : QWidget(parent), m
   auto* choose = new QToolBar(this);
   choose->setIconSize(QSize(16, 16));
   for (QWidget* w : std::initializer_list<QWidget*>{m_title, champion, m_generation, m_index, m_walk, design,
-                                                     m_followChampion})
+                                                    m_followChampion})
     choose->addWidget(w);
   choose->addSeparator();
-  const struct { const char* name; int preset; } views[] = {
-      {"Side", static_cast<int>(OrbitCamera::Preset::Side)},
-      {"Top", static_cast<int>(OrbitCamera::Preset::Top)},
-      {"¾", static_cast<int>(OrbitCamera::Preset::ThreeQuarter)},
-      {"Reset", -1}};
+  const struct {
+    const char* name;
+    int preset;
+  } views[] = {{"Side", static_cast<int>(OrbitCamera::Preset::Side)},
+               {"Top", static_cast<int>(OrbitCamera::Preset::Top)},
+               {"¾", static_cast<int>(OrbitCamera::Preset::ThreeQuarter)},
+               {"Reset", -1}};
   for (const auto& v : views) {
     auto* b = button(tr(v.name), {}, tr("Camera: %1 view").arg(tr(v.name)), this);
     b->setToolButtonStyle(Qt::ToolButtonTextOnly);
     connect(b, &QToolButton::clicked, this, [this, p = v.preset] { emit presetRequested(p); });
     choose->addWidget(b);
   }
-  for (QWidget* w : std::initializer_list<QWidget*>{m_followRobot, m_trails, m_contacts}) choose->addWidget(w);
+  for (QWidget* w : std::initializer_list<QWidget*>{m_followRobot, m_trails, m_contacts})
+    choose->addWidget(w);
   m_title->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Preferred);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 0, 4, 2);

@@ -45,7 +45,8 @@ void ReplayPlayer::togglePlaying() { m_playing ? pause() : play(); }
 
 void ReplayPlayer::stepForward() {
   pause();
-  if (m_recording && m_frame + 1 < m_recording->frames.size()) showTime(m_recording->frames[m_frame + 1].time);
+  if (m_recording && m_frame + 1 < m_recording->frames.size())
+    showTime(m_recording->frames[m_frame + 1].time);
 }
 
 void ReplayPlayer::stepBack() {

@@ -72,8 +72,8 @@ std::vector<float> cubeVertices() {
     const QVector3D u = std::abs(f[1]) > 0.5f ? QVector3D(0, 0, 1) : QVector3D(0, 1, 0);
     const QVector3D w = QVector3D::crossProduct(nn, u);
     const QVector3D c = 0.5f * nn;
-    const QVector3D corners[4] = {c - 0.5f * u - 0.5f * w, c + 0.5f * u - 0.5f * w,
-                                  c + 0.5f * u + 0.5f * w, c - 0.5f * u + 0.5f * w};
+    const QVector3D corners[4] = {c - 0.5f * u - 0.5f * w, c + 0.5f * u - 0.5f * w, c + 0.5f * u + 0.5f * w,
+                                  c - 0.5f * u + 0.5f * w};
     for (int i : {0, 1, 2, 0, 2, 3})
       v.insert(v.end(), {corners[i].x(), corners[i].y(), corners[i].z(), nn.x(), nn.y(), nn.z()});
   }
@@ -82,7 +82,8 @@ std::vector<float> cubeVertices() {
 
 QMatrix4x4 partMatrix(const PartPose& pose, const Vec3& size) {
   QMatrix4x4 m;
-  m.translate(static_cast<float>(pose.p_W[0]), static_cast<float>(pose.p_W[1]), static_cast<float>(pose.p_W[2]));
+  m.translate(static_cast<float>(pose.p_W[0]), static_cast<float>(pose.p_W[1]),
+              static_cast<float>(pose.p_W[2]));
   m.rotate(QQuaternion(static_cast<float>(pose.q_W[0]), static_cast<float>(pose.q_W[1]),
                        static_cast<float>(pose.q_W[2]), static_cast<float>(pose.q_W[3])));
   m.scale(static_cast<float>(size[0]), static_cast<float>(size[1]), static_cast<float>(size[2]));
@@ -116,7 +117,7 @@ const QColor kArrow(30, 110, 120);
 const QColor kContact(220, 30, 30);
 const QColor kHover(255, 240, 120);
 const QColor kTrails[] = {QColor(170, 60, 200), QColor(60, 170, 200), QColor(200, 120, 40),
-                          QColor(90, 180, 70), QColor(200, 60, 120), QColor(80, 90, 200)};
+                          QColor(90, 180, 70),  QColor(200, 60, 120), QColor(80, 90, 200)};
 
 }  // namespace
 
@@ -179,9 +180,9 @@ void SceneRenderer::createVertexArray(QOpenGLVertexArrayObject& vao, QOpenGLBuff
   int location = 0, offset = 0;
   for (int n : sizes) {
     m_gl.glEnableVertexAttribArray(static_cast<unsigned>(location));
-    m_gl.glVertexAttribPointer(static_cast<unsigned>(location++), n, GL_FLOAT, GL_FALSE,
-                               stride * static_cast<int>(sizeof(float)),
-                               reinterpret_cast<const void*>(static_cast<std::uintptr_t>(offset) * sizeof(float)));
+    m_gl.glVertexAttribPointer(
+        static_cast<unsigned>(location++), n, GL_FLOAT, GL_FALSE, stride * static_cast<int>(sizeof(float)),
+        reinterpret_cast<const void*>(static_cast<std::uintptr_t>(offset) * sizeof(float)));
     offset += n;
   }
   vao.release();
@@ -194,8 +195,8 @@ void SceneRenderer::drawOverlay(const QImage& overlay, const QRegion& changed, c
   m_gl.glBindTexture(GL_TEXTURE_2D, m_overlayTexture);
   m_gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   if (overlay.size() != m_overlaySize) {  // a new size: the whole image
-    m_gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, overlay.width(), overlay.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                      overlay.constBits());
+    m_gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, overlay.width(), overlay.height(), 0, GL_RGBA,
+                      GL_UNSIGNED_BYTE, overlay.constBits());
     m_overlaySize = overlay.size();
   } else {  // only what changed since the last frame
     m_gl.glPixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<int>(overlay.bytesPerLine() / 4));
@@ -254,7 +255,8 @@ void SceneRenderer::release() {
   m_ready = false;
 }
 
-void SceneRenderer::drawBox(const QMatrix4x4& viewProj, const QMatrix4x4& model, const QColor& color, bool lit) {
+void SceneRenderer::drawBox(const QMatrix4x4& viewProj, const QMatrix4x4& model, const QColor& color,
+                            bool lit) {
   m_program->setUniformValue("uViewProj", viewProj);
   m_program->setUniformValue("uModel", model);
   m_program->setUniformValue("uNormalMatrix", model.normalMatrix());
@@ -316,7 +318,8 @@ void SceneRenderer::render(const SceneView& view, const OrbitCamera& camera, con
   m_program->bind();
   m_program->setUniformValue("uLightDir", QVector3D(0.35f, 1.0f, 0.55f).normalized());
   const QMatrix4x4 viewProj =
-      camera.projectionMatrix(static_cast<float>(pixels.width()) / std::max(1, pixels.height())) * camera.viewMatrix();
+      camera.projectionMatrix(static_cast<float>(pixels.width()) / std::max(1, pixels.height())) *
+      camera.viewMatrix();
 
   // Ground, grid, start line and the walking direction (an arrow beside the start, pointing +x).
   drawGround(viewProj, camera.target().x(), camera.target().z());
@@ -397,7 +400,9 @@ QVector<QRect> SceneRenderer::paintLabels(QPainter& painter, const SceneView& vi
   // Metre marks along the track, on the near side.
   const int x0 = static_cast<int>(std::floor(camera.target().x())) - 12;
   for (int x = x0; x <= x0 + 24; ++x)
-    if (x != 0) label(QVector3D(static_cast<float>(x), 0, static_cast<float>(side)), QStringLiteral("%1 m").arg(x), QColor(60, 66, 58));
+    if (x != 0)
+      label(QVector3D(static_cast<float>(x), 0, static_cast<float>(side)), QStringLiteral("%1 m").arg(x),
+            QColor(60, 66, 58));
   label(QVector3D(0, 0, static_cast<float>(side)), QStringLiteral("start → x"), kStart.darker(140));
   if (view.showDistance && view.frame && !view.frame->parts.empty()) {
     const auto& p = view.frame->parts.front().p_W;

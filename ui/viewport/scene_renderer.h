@@ -10,24 +10,24 @@
 
 #include <QColor>
 #include <QImage>
-#include <QRect>
-#include <QRegion>
-#include <QVector>
 #include <QOpenGLBuffer>
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLShaderProgram>
 #include <QOpenGLVertexArrayObject>
+#include <QRect>
+#include <QRegion>
 #include <QSize>
 #include <QString>
 #include <QStringList>
+#include <QVector>
 
 #include <array>
 #include <initializer_list>
 #include <memory>
 #include <vector>
 
-#include "viewport/camera.h"
 #include "leggen/replay/scene_frame.h"
+#include "viewport/camera.h"
 
 class QPainter;
 

@@ -38,10 +38,12 @@ QString checkFolder(const QString& folder) {
   const QFileInfo info(folder);
   if (info.exists() && !info.isDir()) return QStringLiteral("%1: exists and is not a folder").arg(folder);
   if (info.exists() && !QDir(folder).isEmpty())
-    return QStringLiteral("%1: the folder exists and is not empty (frames go into a new or empty folder)").arg(folder);
+    return QStringLiteral("%1: the folder exists and is not empty (frames go into a new or empty folder)")
+        .arg(folder);
   const QFileInfo parent(info.absolutePath());
   if (!parent.isDir()) return QStringLiteral("%1: the folder %2 does not exist").arg(folder, info.path());
-  if (!parent.isWritable()) return QStringLiteral("%1: the folder %2 is not writable").arg(folder, info.path());
+  if (!parent.isWritable())
+    return QStringLiteral("%1: the folder %2 is not writable").arg(folder, info.path());
   return {};
 }
 
@@ -58,7 +60,8 @@ QString findFfmpeg() {
 QString parseVideoSize(const QString& text, QSize* size) {
   static const QRegularExpression pattern("^(\\d{1,5})[xX](\\d{1,5})$");
   const auto m = pattern.match(text.trimmed());
-  if (!m.hasMatch()) return QStringLiteral("--size: must be WIDTHxHEIGHT in pixels, e.g. 1280x720, got '%1'").arg(text);
+  if (!m.hasMatch())
+    return QStringLiteral("--size: must be WIDTHxHEIGHT in pixels, e.g. 1280x720, got '%1'").arg(text);
   *size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
   return {};
 }
@@ -74,8 +77,11 @@ QString checkVideoSettings(const VideoSettings& s, double duration) {
   if (w < 16 || h < 16 || w > 4096 || h > 4096)
     problems << QStringLiteral("--size: width and height must be 16 to 4096 pixels, got %1x%2").arg(w).arg(h);
   else if (w % 2 || h % 2)
-    problems << QStringLiteral("--size: width and height must be even (video codecs need it), got %1x%2").arg(w).arg(h);
-  if (!(s.fps >= 1.0 && s.fps <= 120.0)) problems << QStringLiteral("--fps: must be 1 to 120, got %1").arg(s.fps);
+    problems << QStringLiteral("--size: width and height must be even (video codecs need it), got %1x%2")
+                    .arg(w)
+                    .arg(h);
+  if (!(s.fps >= 1.0 && s.fps <= 120.0))
+    problems << QStringLiteral("--fps: must be 1 to 120, got %1").arg(s.fps);
   const double end = s.end < 0 ? duration : s.end;
   if (!(s.start >= 0.0) || !(end > s.start) || s.start >= duration)
     problems << QStringLiteral("the time range %1 to %2 s is not inside the walk (0 to %3 s)")
@@ -89,10 +95,14 @@ QString checkVideoSettings(const VideoSettings& s, double duration) {
   } else {
     const QFileInfo info(s.output);
     const QFileInfo parent(info.absolutePath());
-    if (info.isDir()) problems << QStringLiteral("%1: is a folder").arg(s.output);
-    else if (!parent.isDir()) problems << QStringLiteral("%1: the folder %2 does not exist").arg(s.output, info.path());
-    else if (!parent.isWritable()) problems << QStringLiteral("%1: the folder %2 is not writable").arg(s.output, info.path());
-    else if (info.exists() && !info.isWritable()) problems << QStringLiteral("%1: is not writable").arg(s.output);
+    if (info.isDir())
+      problems << QStringLiteral("%1: is a folder").arg(s.output);
+    else if (!parent.isDir())
+      problems << QStringLiteral("%1: the folder %2 does not exist").arg(s.output, info.path());
+    else if (!parent.isWritable())
+      problems << QStringLiteral("%1: the folder %2 is not writable").arg(s.output, info.path());
+    else if (info.exists() && !info.isWritable())
+      problems << QStringLiteral("%1: is not writable").arg(s.output);
   }
   return problems.join("\n");
 }
@@ -103,11 +113,13 @@ VideoResult exportVideo(const ReplayRecording& recording, const QString& label, 
     throw InputError(p.toStdString());
   VideoResult result;
   const Kind asked = kindOf(settings.output);
-  const QString ffmpeg = asked == Kind::Frames ? QString() : (settings.ffmpeg.isEmpty() ? findFfmpeg() : settings.ffmpeg);
+  const QString ffmpeg =
+      asked == Kind::Frames ? QString() : (settings.ffmpeg.isEmpty() ? findFfmpeg() : settings.ffmpeg);
   const bool encode = asked != Kind::Frames && !ffmpeg.isEmpty();
   const QString framesDir = framesFolderFor(settings.output);
   if (asked != Kind::Frames && !encode) {
-    result.note = QStringLiteral("ffmpeg is not installed (apt-get install ffmpeg): wrote PNG frames instead");
+    result.note =
+        QStringLiteral("ffmpeg is not installed (apt-get install ffmpeg): wrote PNG frames instead");
     if (const QString p = checkFolder(framesDir); !p.isEmpty()) throw InputError(p.toStdString());
   }
 
@@ -120,22 +132,49 @@ VideoResult exportVideo(const ReplayRecording& recording, const QString& label, 
   QProcess process;
   std::unique_ptr<QTemporaryDir> tempFrames;
   if (encode) {
-    QStringList args{"-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "bgra",
-                     "-s", QStringLiteral("%1x%2").arg(settings.size.width()).arg(settings.size.height()),
-                     "-r", QString::number(settings.fps), "-i", "-"};
+    QStringList args{
+        "-hide_banner", "-loglevel",
+        "error",        "-y",
+        "-f",           "rawvideo",
+        "-pix_fmt",     "bgra",
+        "-s",           QStringLiteral("%1x%2").arg(settings.size.width()).arg(settings.size.height()),
+        "-r",           QString::number(settings.fps),
+        "-i",           "-"};
     if (asked == Kind::Mp4)
-      args << "-c:v" << "libx264" << "-preset" << "veryfast" << "-crf" << "23" << "-pix_fmt" << "yuv420p"
-           << "-movflags" << "+faststart" << "-f" << "mp4";
+      args << "-c:v"
+           << "libx264"
+           << "-preset"
+           << "veryfast"
+           << "-crf"
+           << "23"
+           << "-pix_fmt"
+           << "yuv420p"
+           << "-movflags"
+           << "+faststart"
+           << "-f"
+           << "mp4";
     else
-      args << "-c:v" << "libvpx" << "-deadline" << "realtime" << "-cpu-used" << "8" << "-b:v" << "2M"
-           << "-pix_fmt" << "yuv420p" << "-f" << "webm";
+      args << "-c:v"
+           << "libvpx"
+           << "-deadline"
+           << "realtime"
+           << "-cpu-used"
+           << "8"
+           << "-b:v"
+           << "2M"
+           << "-pix_fmt"
+           << "yuv420p"
+           << "-f"
+           << "webm";
     args << partial;
     process.setProcessChannelMode(QProcess::SeparateChannels);
     process.start(ffmpeg, args);
     if (!process.waitForStarted(10000)) throw std::runtime_error("cannot start " + ffmpeg.toStdString());
   } else {
-    tempFrames = std::make_unique<QTemporaryDir>(QFileInfo(framesDir).absolutePath() + "/.leggen-frames-XXXXXX");
-    if (!tempFrames->isValid()) throw InputError((framesDir + ": cannot create a folder beside it").toStdString());
+    tempFrames =
+        std::make_unique<QTemporaryDir>(QFileInfo(framesDir).absolutePath() + "/.leggen-frames-XXXXXX");
+    if (!tempFrames->isValid())
+      throw InputError((framesDir + ": cannot create a folder beside it").toStdString());
   }
 
   // Render every frame at t = start + k / fps, with trails, contacts and the readout.
@@ -171,7 +210,8 @@ VideoResult exportVideo(const ReplayRecording& recording, const QString& label, 
       while (ok && process.bytesToWrite() > (8 << 20)) ok = process.waitForBytesWritten(30000);
       ok = ok && process.state() == QProcess::Running;
     } else {
-      ok = image.save(QDir(tempFrames->path()).filePath(QStringLiteral("frame_%1.png").arg(k, 5, 10, QChar('0'))));
+      ok = image.save(
+          QDir(tempFrames->path()).filePath(QStringLiteral("frame_%1.png").arg(k, 5, 10, QChar('0'))));
     }
     if (!ok) {
       const std::string why = encode ? process.readAllStandardError().toStdString() : std::string();

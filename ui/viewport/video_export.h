@@ -10,29 +10,29 @@
 
 #include <functional>
 
-#include "viewport/camera.h"
 #include "leggen/replay/replay_recording.h"
+#include "viewport/camera.h"
 
 namespace leggen::ui {
 
 struct VideoSettings {
-  QString output;              ///< OUT.mp4, OUT.webm, or a folder for PNG frames
-  QSize size{1280, 720};       ///< pixels; even (video codecs need it), 16 to 4096
-  double fps = 30.0;           ///< frames per second of walk time, 1 to 120
-  double start = 0.0;          ///< s of walk time
-  double end = -1.0;           ///< s; < 0: the walk's end
-  OrbitCamera camera;          ///< the view (its target follows the body when `follow`)
+  QString output;         ///< OUT.mp4, OUT.webm, or a folder for PNG frames
+  QSize size{1280, 720};  ///< pixels; even (video codecs need it), 16 to 4096
+  double fps = 30.0;      ///< frames per second of walk time, 1 to 120
+  double start = 0.0;     ///< s of walk time
+  double end = -1.0;      ///< s; < 0: the walk's end
+  OrbitCamera camera;     ///< the view (its target follows the body when `follow`)
   bool follow = true;
   bool trails = true;
   bool contacts = true;
-  QString ffmpeg;              ///< program; empty: findFfmpeg()
+  QString ffmpeg;  ///< program; empty: findFfmpeg()
 };
 
 struct VideoResult {
   int frames = 0;
-  QString written;   ///< the file, or the folder of PNG frames
+  QString written;       ///< the file, or the folder of PNG frames
   bool encoded = false;  ///< a video file (false: PNG frames)
-  QString note;      ///< e.g. why frames were written instead of a video
+  QString note;          ///< e.g. why frames were written instead of a video
 };
 
 /// The ffmpeg program: $LEGGEN_FFMPEG if set (an empty or missing path means "none"), else

@@ -27,8 +27,8 @@ ViewportPanel::ViewportPanel(QWidget* parent, bool allowOpenGl) : QWidget(parent
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(0);
-  const QString problem = allowOpenGl ? ViewportWidget::openGlProblem()
-                                      : QStringLiteral("The 3D viewport is switched off.");
+  const QString problem =
+      allowOpenGl ? ViewportWidget::openGlProblem() : QStringLiteral("The 3D viewport is switched off.");
   if (problem.isEmpty()) {
     m_viewport = new ViewportWidget(this);
     layout->addWidget(m_viewport, 1);
@@ -38,7 +38,8 @@ ViewportPanel::ViewportPanel(QWidget* parent, bool allowOpenGl) : QWidget(parent
     m_message->setAlignment(Qt::AlignCenter);
     m_message->setWordWrap(true);
     m_message->setMinimumSize(240, 200);
-    m_message->setStyleSheet("QLabel#viewportMessage { background: #1d2a38; color: #c9d6e3; padding: 16px; }");
+    m_message->setStyleSheet(
+        "QLabel#viewportMessage { background: #1d2a38; color: #c9d6e3; padding: 16px; }");
     layout->addWidget(m_message, 1);
   }
   m_bar = new ReplayBar(&m_player, this);
@@ -48,7 +49,8 @@ ViewportPanel::ViewportPanel(QWidget* parent, bool allowOpenGl) : QWidget(parent
   connect(&m_player, &ReplayPlayer::playingChanged, this, [this](bool playing) {
     if (!playing) showFrame();  // the readout of the frame it stopped at
   });
-  connect(&m_watcher, &QFutureWatcher<std::shared_ptr<ReplayRecording>>::finished, this, &ViewportPanel::replayWalked);
+  connect(&m_watcher, &QFutureWatcher<std::shared_ptr<ReplayRecording>>::finished, this,
+          &ViewportPanel::replayWalked);
   connect(m_bar, &ReplayBar::championRequested, this, &ViewportPanel::championRequested);
   connect(m_bar, &ReplayBar::individualRequested, this, &ViewportPanel::individualRequested);
   connect(m_bar, &ReplayBar::designRequested, this, [this] {
@@ -66,8 +68,10 @@ ViewportPanel::ViewportPanel(QWidget* parent, bool allowOpenGl) : QWidget(parent
   });
   if (m_viewport) {
     connect(m_bar, &ReplayBar::presetRequested, this, [this](int preset) {
-      if (preset < 0) m_viewport->resetView();
-      else m_viewport->setPreset(static_cast<OrbitCamera::Preset>(preset));
+      if (preset < 0)
+        m_viewport->resetView();
+      else
+        m_viewport->setPreset(static_cast<OrbitCamera::Preset>(preset));
     });
     connect(m_bar->followRobotBox(), &QCheckBox::toggled, this, [this](bool on) {
       if (m_replaying) m_viewport->setFollow(on);
@@ -212,8 +216,8 @@ void ViewportPanel::showFrame() {
 }
 
 void ViewportPanel::setWalksRunning(bool running) {
-  m_player.setFrameInterval(!m_viewport                         ? kReadoutIntervalMs
-                            : !running                          ? kIdleFrameIntervalMs
+  m_player.setFrameInterval(!m_viewport                          ? kReadoutIntervalMs
+                            : !running                           ? kIdleFrameIntervalMs
                             : ViewportWidget::softwareRenderer() ? kBusySoftwareFrameIntervalMs
                                                                  : kBusyFrameIntervalMs);
 }

@@ -13,9 +13,9 @@
 #include <memory>
 #include <optional>
 
+#include "leggen/replay/replay_recording.h"
 #include "leggen/robot/robot_spec.h"
 #include "viewport/replay_player.h"
-#include "leggen/replay/replay_recording.h"
 
 class QLabel;
 

@@ -3,12 +3,12 @@
 #include <QGuiApplication>
 #include <QMouseEvent>
 #include <QOffscreenSurface>
-#include <QOpenGLWindow>
-#include <QVBoxLayout>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QOpenGLWindow>
 #include <QPainter>
 #include <QToolTip>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -27,7 +27,8 @@ class ViewportGlWindow : public QOpenGLWindow {
  protected:
   void initializeGL() override { m_owner->initializeGl(); }
   void paintGL() override {
-    m_owner->paintGl(QSize(static_cast<int>(width() * devicePixelRatio()), static_cast<int>(height() * devicePixelRatio())),
+    m_owner->paintGl(QSize(static_cast<int>(width() * devicePixelRatio()),
+                           static_cast<int>(height() * devicePixelRatio())),
                      devicePixelRatio());
   }
   void mousePressEvent(QMouseEvent* e) override { m_owner->mousePressed(e); }
@@ -121,8 +122,9 @@ QString ViewportWidget::openGlProblem() {
   static const QString problem = [] {
     const QString platform = QGuiApplication::platformName();
     if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))
-      return QStringLiteral("The 3D viewport needs OpenGL, which the '%1' platform does not offer "
-                            "(run with a display or under a virtual X server: xvfb-run).")
+      return QStringLiteral(
+                 "The 3D viewport needs OpenGL, which the '%1' platform does not offer "
+                 "(run with a display or under a virtual X server: xvfb-run).")
           .arg(platform);
     QSurfaceFormat wanted;
     wanted.setVersion(3, 3);
@@ -130,8 +132,9 @@ QString ViewportWidget::openGlProblem() {
     QOpenGLContext context;
     context.setFormat(wanted);
     if (!context.create())
-      return QStringLiteral("The 3D viewport needs OpenGL 3.3, but no OpenGL context could be created "
-                            "on this display.");
+      return QStringLiteral(
+          "The 3D viewport needs OpenGL 3.3, but no OpenGL context could be created "
+          "on this display.");
     const QSurfaceFormat got = context.format();
     if (got.majorVersion() * 10 + got.minorVersion() < 33)
       return QStringLiteral("The 3D viewport needs OpenGL 3.3; this display offers %1.%2.")
@@ -141,7 +144,8 @@ QString ViewportWidget::openGlProblem() {
     surface.setFormat(got);
     surface.create();
     if (context.makeCurrent(&surface)) {
-      rendererName() = QString::fromLatin1(reinterpret_cast<const char*>(context.functions()->glGetString(GL_RENDERER)));
+      rendererName() =
+          QString::fromLatin1(reinterpret_cast<const char*>(context.functions()->glGetString(GL_RENDERER)));
       context.doneCurrent();
     }
     return QString();
@@ -205,7 +209,8 @@ void ViewportWidget::resetView() { setPreset(OrbitCamera::Preset::ThreeQuarter);
 void ViewportWidget::setPreset(OrbitCamera::Preset preset) {
   QVector3D target(0.0f, 0.15f, 0.0f);
   if (!m_frame.parts.empty())
-    target = QVector3D(static_cast<float>(m_frame.parts[0].p_W[0]), 0.6f * static_cast<float>(m_frame.parts[0].p_W[1]),
+    target = QVector3D(static_cast<float>(m_frame.parts[0].p_W[0]),
+                       0.6f * static_cast<float>(m_frame.parts[0].p_W[1]),
                        static_cast<float>(m_frame.parts[0].p_W[2]));
   m_camera.setPreset(preset, target, sceneSize());
   refresh();
@@ -243,7 +248,8 @@ void ViewportWidget::paintGl(const QSize& pixels, qreal dpr) {
   QPainter painter(&m_labels);
   QVector<QRect> boxes;
   if (!m_renderer.initialized()) {
-    painter.drawText(QRect(QPoint(0, 0), m_window->size()), Qt::AlignCenter | Qt::TextWordWrap, m_renderer.error());
+    painter.drawText(QRect(QPoint(0, 0), m_window->size()), Qt::AlignCenter | Qt::TextWordWrap,
+                     m_renderer.error());
     boxes.push_back(QRect(QPoint(0, 0), m_window->size()));
   } else {
     boxes = SceneRenderer::paintLabels(painter, m_view, m_camera, m_window->size());
@@ -252,7 +258,9 @@ void ViewportWidget::paintGl(const QSize& pixels, qreal dpr) {
   // In device pixels, as rectangles that do not overlap (each pixel is blended once).
   m_labelRegion = QRegion();
   for (const QRect& box : boxes)
-    m_labelRegion += QRectF(QPointF(box.topLeft()) * dpr, QSizeF(box.size()) * dpr).toAlignedRect().intersected(m_labels.rect());
+    m_labelRegion += QRectF(QPointF(box.topLeft()) * dpr, QSizeF(box.size()) * dpr)
+                         .toAlignedRect()
+                         .intersected(m_labels.rect());
   m_renderer.drawOverlay(m_labels, changed + m_labelRegion, m_labelRegion);
 }
 
@@ -270,8 +278,10 @@ void ViewportWidget::mouseMoved(QMouseEvent* event) {
   }
   const QPoint d = pos - m_lastMouse;
   m_lastMouse = pos;
-  if (m_panning) m_camera.pan(static_cast<float>(d.x()), static_cast<float>(d.y()), m_window->size());
-  else m_camera.orbit(static_cast<float>(d.x()), static_cast<float>(d.y()));
+  if (m_panning)
+    m_camera.pan(static_cast<float>(d.x()), static_cast<float>(d.y()), m_window->size());
+  else
+    m_camera.orbit(static_cast<float>(d.x()), static_cast<float>(d.y()));
   refresh();
 }
 
@@ -295,8 +305,10 @@ void ViewportWidget::updateHover(const QPointF& pos) {
   m_view.hoveredPart = part;
   refresh();
   const QString text = part >= 0 ? QString::fromStdString(describePart(m_parts[part])) : QString();
-  if (part >= 0) QToolTip::showText(m_window->mapToGlobal(pos.toPoint()), text, this);
-  else QToolTip::hideText();
+  if (part >= 0)
+    QToolTip::showText(m_window->mapToGlobal(pos.toPoint()), text, this);
+  else
+    QToolTip::hideText();
   emit partHovered(text);
 }
 

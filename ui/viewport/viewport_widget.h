@@ -13,8 +13,8 @@
 
 #include <QImage>
 #include <QRegion>
-#include <QWidget>
 #include <QStringList>
+#include <QWidget>
 
 #include "viewport/camera.h"
 #include "viewport/scene_renderer.h"
@@ -99,8 +99,8 @@ class ViewportWidget : public QWidget {
   QPoint m_lastMouse;
   bool m_panning = false;
   qint64 m_framesPainted = 0;
-  QImage m_labels;               // the labels over the picture, kept between frames
-  QRegion m_labelRegion;         // where m_labels holds them (device pixels)
+  QImage m_labels;                       // the labels over the picture, kept between frames
+  QRegion m_labelRegion;                 // where m_labels holds them (device pixels)
   ViewportGlWindow* m_window = nullptr;  // owned by the container
 };
 

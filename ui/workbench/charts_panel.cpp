@@ -24,9 +24,9 @@
 #include "charts/chart_style.h"
 #include "charts/fitness_chart.h"
 #include "charts/scatter_chart.h"
+#include "leggen/common/error.h"
 #include "leggen/run/batch_report.h"
 #include "leggen/run/champion_file.h"
-#include "leggen/common/error.h"
 #include "leggen/run/run_folder.h"
 
 namespace leggen::ui {
@@ -150,8 +150,10 @@ void ChartsPanel::showBatch(const BatchReport& report) {
   showRunCharts();
   m_batch = std::make_unique<BatchReport>(report);
   const QString name = QFileInfo(QString::fromStdString(report.dir)).fileName();
-  m_batchFitness = createFitnessBoxPlotChart(report.experiments, tr("Champions' F per experiment — %1").arg(name));
-  m_batchChampions = createChampionsChart(report, tr("Champions: instability against distance — %1").arg(name));
+  m_batchFitness =
+      createFitnessBoxPlotChart(report.experiments, tr("Champions' F per experiment — %1").arg(name));
+  m_batchChampions =
+      createChampionsChart(report, tr("Champions: instability against distance — %1").arg(name));
   m_fitnessView->setChart(m_batchFitness);
   m_scatterView->setChart(m_batchChampions);
 }
@@ -188,7 +190,8 @@ void ChartsPanel::clear(int generations, const QString& title) {
   m_championSeries->clear();
   m_referenceSeries->clear();
   m_selectedSeries->clear();
-  m_fitness->setTitle(title.isEmpty() ? tr("Fitness per generation") : tr("Fitness per generation — %1").arg(title));
+  m_fitness->setTitle(title.isEmpty() ? tr("Fitness per generation")
+                                      : tr("Fitness per generation — %1").arg(title));
   m_scatter->setTitle(title.isEmpty() ? tr("Instability against distance")
                                       : tr("Instability against distance — %1").arg(title));
   fitAxes();
@@ -220,8 +223,7 @@ QScatterSeries* ChartsPanel::seriesForGeneration(int generation) {
       if (!on) return QToolTip::hideText();
       if (const WalkRecord* w = nearest(p.x(), p.y())) QToolTip::showText(QCursor::pos(), walkText(*w));
     });
-    connect(s, &QScatterSeries::clicked, this,
-            [this](const QPointF& p) { selectNearest(p.x(), p.y()); });
+    connect(s, &QScatterSeries::clicked, this, [this](const QPointF& p) { selectNearest(p.x(), p.y()); });
     m_generationSeries.push_back(s);
     // Only the first and the latest generations get a legend entry.
     for (std::size_t i = 0; i < m_generationSeries.size(); ++i)
@@ -272,12 +274,13 @@ void ChartsPanel::addWalks(const QVector<WalkRecord>& walks) {
   // the same figures. Then the points stay (drawing them again would cost the run walks/s) and
   // only the list takes the rows' order.
   const std::size_t first = m_walks.size() - static_cast<std::size_t>(m_provisional);
-  const bool same = m_provisional == walks.size() &&
-                    std::is_permutation(walks.begin(), walks.end(), m_walks.begin() + static_cast<std::ptrdiff_t>(first),
-                                        [](const WalkRecord& a, const WalkRecord& b) {
-                                          return a.generation == b.generation && a.index == b.index &&
-                                                 a.distance == b.distance && a.instability == b.instability;
-                                        });
+  const bool same =
+      m_provisional == walks.size() &&
+      std::is_permutation(walks.begin(), walks.end(), m_walks.begin() + static_cast<std::ptrdiff_t>(first),
+                          [](const WalkRecord& a, const WalkRecord& b) {
+                            return a.generation == b.generation && a.index == b.index &&
+                                   a.distance == b.distance && a.instability == b.instability;
+                          });
   if (same && m_provisional > 0) {
     plotProvisionalWalks();
     m_plotTimer->stop();
@@ -316,7 +319,8 @@ void ChartsPanel::setReferenceCheck(double timeStep, const WalkRecord& reference
   m_referenceSeries->append(reference.distance, reference.instability);
   m_referenceSeries->setName(tr("at dt %1 s (F %2)").arg(timeStep).arg(reference.fitness, 0, 'f', 3));
   // Both stars inside the axes, even when the reference walk went further than any walk of the run.
-  m_dAxis->setRange(std::min(m_dAxis->min(), reference.distance), std::max(m_dAxis->max(), reference.distance));
+  m_dAxis->setRange(std::min(m_dAxis->min(), reference.distance),
+                    std::max(m_dAxis->max(), reference.distance));
   m_gAxis->setRange(m_gAxis->min(), std::max(m_gAxis->max(), reference.instability));
 }
 
@@ -379,7 +383,6 @@ void ChartsPanel::fitAxes() {
   const double mx = x1 > x0 ? 0.05 * (x1 - x0) : 0.5;
   m_dAxis->setRange(x0 - mx, x1 + mx);
   m_gAxis->setRange(0.0, y1 > 0 ? 1.05 * y1 : 1.0);
-
 }
 
 QChart* ChartsPanel::createFitnessFigure() const {
@@ -395,7 +398,6 @@ QChart* ChartsPanel::createScatterFigure() const {
   if (m_champion) champion = WalkPoint{m_champion->distance, m_champion->instability, m_champion->generation};
   return createScatterChart(points, "generation", m_scatter->title(), champion);
 }
-
 
 bool ChartsPanel::showRunFolder(const QString& dir, QString* error) {
   std::vector<GenerationRow> log;
@@ -414,7 +416,8 @@ bool ChartsPanel::showRunFolder(const QString& dir, QString* error) {
   std::vector<WalkRecord> walks;
   for (const WalkRow& row : rows) walks.push_back(walkRecordOf(row));
   clear(static_cast<int>(log.size()),
-        QStringLiteral("%1 (%2)").arg(QString::fromStdString(info.config.setup.robot.name), QFileInfo(dir).fileName()));
+        QStringLiteral("%1 (%2)").arg(QString::fromStdString(info.config.setup.robot.name),
+                                      QFileInfo(dir).fileName()));
   for (const GenerationRow& row : log) addGeneration(row.stats);
   addWalks(QVector<WalkRecord>(walks.begin(), walks.end()));
   if (const std::optional<WalkRow> champion = championOf(rows)) setChampion(walkRecordOf(*champion));

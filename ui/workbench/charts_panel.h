@@ -96,8 +96,8 @@ class ChartsPanel : public QWidget {
   void showRunCharts();
 
   QSplitter* m_splitter = nullptr;
-  std::unique_ptr<BatchReport> m_batch;   // shown when set
-  QChart* m_batchFitness = nullptr;       // owned by their views while shown
+  std::unique_ptr<BatchReport> m_batch;  // shown when set
+  QChart* m_batchFitness = nullptr;      // owned by their views while shown
   QChart* m_batchChampions = nullptr;
   QChart* m_fitness = nullptr;
   QChart* m_scatter = nullptr;

@@ -18,14 +18,12 @@ void registerEvolutionTypes() {
 }
 
 EvolutionController::EvolutionController(QObject* parent)
-    : QObject(parent),
-      m_workerProgram(QCoreApplication::applicationDirPath() + "/leggen-cli") {
+    : QObject(parent), m_workerProgram(QCoreApplication::applicationDirPath() + "/leggen-cli") {
   registerEvolutionTypes();
   m_worker = new EvolutionWorker;
   m_worker->moveToThread(&m_thread);
   connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
-  connect(this, &EvolutionController::runRequested, m_worker, &EvolutionWorker::run,
-          Qt::QueuedConnection);
+  connect(this, &EvolutionController::runRequested, m_worker, &EvolutionWorker::run, Qt::QueuedConnection);
   connect(this, &EvolutionController::batchRequested, m_worker, &EvolutionWorker::runBatch,
           Qt::QueuedConnection);
   connect(m_worker, &EvolutionWorker::batchRunStarted, this, &EvolutionController::batchRunStarted);
@@ -38,12 +36,10 @@ EvolutionController::EvolutionController(QObject* parent)
   connect(m_worker, &EvolutionWorker::started, this, &EvolutionController::started);
   connect(m_worker, &EvolutionWorker::walkDone, this, &EvolutionController::walkDone);
   connect(m_worker, &EvolutionWorker::walksRecorded, this, &EvolutionController::walksRecorded);
-  connect(m_worker, &EvolutionWorker::generationFinished, this,
-          &EvolutionController::generationFinished);
+  connect(m_worker, &EvolutionWorker::generationFinished, this, &EvolutionController::generationFinished);
   connect(m_worker, &EvolutionWorker::referenceCheckStarted, this,
           &EvolutionController::referenceCheckStarted);
-  connect(m_worker, &EvolutionWorker::championChecked, this,
-          &EvolutionController::championChecked);
+  connect(m_worker, &EvolutionWorker::championChecked, this, &EvolutionController::championChecked);
   connect(m_worker, &EvolutionWorker::paused, this, [this] {
     if (m_state == State::Running) setState(State::Paused);
   });

@@ -55,13 +55,12 @@ class EvolutionController : public QObject {
   void walkDone(int generation, int done, int total, qint64 evaluationsUsed,
                 const leggen::ui::WalkRecord& walk);
   void walksRecorded(const QVector<leggen::ui::WalkRecord>& walks);
-  void generationFinished(const leggen::GenerationStats& stats,
-                          const leggen::ui::WalkRecord& champion);
+  void generationFinished(const leggen::GenerationStats& stats, const leggen::ui::WalkRecord& champion);
   void referenceCheckStarted();
   void championChecked(double timeStep, const leggen::ui::WalkRecord& reference);
   void ended(const leggen::ui::RunStatus& status);
   void failed(const QString& message);
-  void runRequested(const leggen::ui::RunRequest& request);  // to the worker (queued)
+  void runRequested(const leggen::ui::RunRequest& request);      // to the worker (queued)
   void batchRequested(const leggen::ui::BatchRequest& request);  // to the worker (queued)
   /// A batch's run `index` of `runs` begins (or is skipped: already finished).
   void batchRunStarted(int index, int runs, const QString& label, qint64 seed, const QString& dir,

@@ -20,9 +20,9 @@
 #include <cmath>
 #include <memory>
 
-#include "workbench/form_panel.h"
 #include "leggen/common/error.h"
 #include "leggen/robot/param_catalog.h"
+#include "workbench/form_panel.h"
 
 namespace leggen::ui {
 namespace {
@@ -60,7 +60,8 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
     auto* spin = new QDoubleSpinBox;
     spin->setObjectName(key);
     const double tick = std::pow(10.0, -decimals);  // an open bound is kept out by one display step
-    spin->setRange(spinBound(info.min, info.minOpen ? tick : 0.0), spinBound(info.max, info.maxOpen ? -tick : 0.0));
+    spin->setRange(spinBound(info.min, info.minOpen ? tick : 0.0),
+                   spinBound(info.max, info.maxOpen ? -tick : 0.0));
     spin->setDecimals(decimals);
     spin->setSingleStep(step);
     if (!info.unit.empty()) spin->setSuffix(" " + QString::fromStdString(info.unit));
@@ -116,7 +117,8 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
     m_params.optimizer.kind = i == 0 ? OptimizerKind::Ga : OptimizerKind::CmaEs;
     changed();
   });
-  m_refreshers.push_back([this, kind] { kind->setCurrentIndex(m_params.optimizer.kind == OptimizerKind::Ga ? 0 : 1); });
+  m_refreshers.push_back(
+      [this, kind] { kind->setCurrentIndex(m_params.optimizer.kind == OptimizerKind::Ga ? 0 : 1); });
   m_editors.push_back(kind);
   form->addRow(tr("Kind"), kind);
   auto& ga = m_params.optimizer.ga;
@@ -136,11 +138,11 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   m_refreshers.push_back([this, elitism] { elitism->setChecked(m_params.optimizer.ga.elitism); });
   m_editors.push_back(elitism);
   form->addRow(tr("Elitism"), elitism);
-  auto* scaling = twoWay("ga.scaling",
-                         {tr("shift (remedy: worst score becomes 0)"),
-                          tr("faithful (GAlib: uniform selection if any F < 0)")},
-                         [&ga] { return ga.scaling == ScalingMode::Shift; },
-                         [&ga](bool first) { ga.scaling = first ? ScalingMode::Shift : ScalingMode::Faithful; });
+  auto* scaling = twoWay(
+      "ga.scaling",
+      {tr("shift (remedy: worst score becomes 0)"), tr("faithful (GAlib: uniform selection if any F < 0)")},
+      [&ga] { return ga.scaling == ScalingMode::Shift; },
+      [&ga](bool first) { ga.scaling = first ? ScalingMode::Shift : ScalingMode::Faithful; });
   form->addRow(tr("Scaling"), scaling);
   m_gaEditors = {crossover, mutation, elitism, scaling};
   auto& cma = m_params.optimizer.cmaes;
@@ -177,20 +179,20 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Pattern"), m_patternBox);
   auto& gait = m_params.gait;
   form->addRow(tr("States per cycle"), integer("gait.states", [&gait]() -> int& { return gait.states; }));
-  form->addRow(tr("Speed k min"), dbl("gait.velocity_min", 2, 0.05,
-                                      [&gait]() -> double& { return gait.velocityMin; }));
-  form->addRow(tr("Speed k max"), dbl("gait.velocity_max", 2, 0.05,
-                                      [&gait]() -> double& { return gait.velocityMax; }));
-  auto* rule = twoWay("gait.speed_rule",
-                      {tr("paper (eq. 1: V = k × way, k in 1/s)"),
-                       tr("servo fraction (k × max speed for the longest way)")},
-                      [&gait] { return gait.speedRule == SpeedRule::Paper; },
-                      [&gait](bool first) { gait.speedRule = first ? SpeedRule::Paper : SpeedRule::ServoFraction; });
+  form->addRow(tr("Speed k min"),
+               dbl("gait.velocity_min", 2, 0.05, [&gait]() -> double& { return gait.velocityMin; }));
+  form->addRow(tr("Speed k max"),
+               dbl("gait.velocity_max", 2, 0.05, [&gait]() -> double& { return gait.velocityMax; }));
+  auto* rule = twoWay(
+      "gait.speed_rule",
+      {tr("paper (eq. 1: V = k × way, k in 1/s)"), tr("servo fraction (k × max speed for the longest way)")},
+      [&gait] { return gait.speedRule == SpeedRule::Paper; },
+      [&gait](bool first) { gait.speedRule = first ? SpeedRule::Paper : SpeedRule::ServoFraction; });
   form->addRow(tr("Speed rule"), rule);
-  auto* bounds = twoWay("gait.ellipse_layout",
-                        {tr("paper (the leg's whole reach)"), tr("assisted (reachable paths only)")},
-                        [&gait] { return gait.ellipseLayout == EllipseLayout::Paper; },
-                        [&gait](bool first) { gait.ellipseLayout = first ? EllipseLayout::Paper : EllipseLayout::Assisted; });
+  auto* bounds = twoWay(
+      "gait.ellipse_layout", {tr("paper (the leg's whole reach)"), tr("assisted (reachable paths only)")},
+      [&gait] { return gait.ellipseLayout == EllipseLayout::Paper; },
+      [&gait](bool first) { gait.ellipseLayout = first ? EllipseLayout::Paper : EllipseLayout::Assisted; });
   form->addRow(tr("Ellipse bounds"), bounds);
 
   // Simulation.
@@ -198,17 +200,19 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   auto& walk = m_params.walk;
   auto& physics = m_params.physics;
   form->addRow(tr("Walk time"), dbl("walk.time", 1, 5.0, [&walk]() -> double& { return walk.time; }));
-  form->addRow(tr("Time step"), dbl("physics.time_step", 4, 0.001,
-                                    [&physics]() -> double& { return physics.timeStep; }));
+  form->addRow(tr("Time step"),
+               dbl("physics.time_step", 4, 0.001, [&physics]() -> double& { return physics.timeStep; }));
   form->addRow(tr("Control period"), dbl("physics.control_period", 4, 0.005,
                                          [&physics]() -> double& { return physics.controlPeriod; }));
   form->addRow(tr("Friction"),
-               twoWay("physics.friction_directions",
-                      {tr("along the slip (the same in every direction)"), tr("ODE's fixed directions")},
-                      [&physics] { return physics.frictionDirections == FrictionDirections::Slip; },
-                      [&physics](bool first) {
-                        physics.frictionDirections = first ? FrictionDirections::Slip : FrictionDirections::Fixed;
-                      }));
+               twoWay(
+                   "physics.friction_directions",
+                   {tr("along the slip (the same in every direction)"), tr("ODE's fixed directions")},
+                   [&physics] { return physics.frictionDirections == FrictionDirections::Slip; },
+                   [&physics](bool first) {
+                     physics.frictionDirections =
+                         first ? FrictionDirections::Slip : FrictionDirections::Fixed;
+                   }));
   auto& verify = m_params.verify;
   auto* check = dbl("verify.time_step", 4, 0.0005, [&verify]() -> double& { return verify.timeStep; });
   check->setSpecialValueText(tr("off"));
@@ -279,8 +283,10 @@ void EvolutionPanel::setLocked(bool locked) {
   if (locked == m_locked) return;
   m_locked = locked;
   for (QWidget* w : m_editors) w->setEnabled(!locked);
-  if (locked) m_problems->setText(tr("Running: the settings are locked until the run ends."));
-  else changed();
+  if (locked)
+    m_problems->setText(tr("Running: the settings are locked until the run ends."));
+  else
+    changed();
 }
 
 void EvolutionPanel::refresh() {
@@ -319,9 +325,9 @@ void EvolutionPanel::updatePatternChoices() {
 void EvolutionPanel::changed() {
   updatePatternChoices();
   const QStringList p = problems();
-  m_problems->setText(p.isEmpty() ? tr("<span style='color:#2e7d32'>✔ Ready: press Start (F5).</span>")
-                                  : "<span style='color:#b00020'>✖ " + p.join("<br>").toHtmlEscaped() +
-                                        "</span>");
+  m_problems->setText(p.isEmpty()
+                          ? tr("<span style='color:#2e7d32'>✔ Ready: press Start (F5).</span>")
+                          : "<span style='color:#b00020'>✖ " + p.join("<br>").toHtmlEscaped() + "</span>");
   emit settingsChanged();
 }
 

@@ -8,19 +8,19 @@
 
 #include <cstdint>
 
-#include "leggen/run/evolution_run.h"
 #include "leggen/ga/optimizer.h"
+#include "leggen/run/evolution_run.h"
 
 namespace leggen::ui {
 
 /// One walk of a run, as recorded in individuals.csv.
 struct WalkRecord {
   int generation = 0;
-  int index = 0;            ///< index in the generation's population
-  double fitness = 0.0;     ///< F
-  double distance = 0.0;    ///< D, m
-  double instability = 0.0; ///< G, rad/s
-  double contacts = 0.0;    ///< B, endpoints on the ground on average
+  int index = 0;             ///< index in the generation's population
+  double fitness = 0.0;      ///< F
+  double distance = 0.0;     ///< D, m
+  double instability = 0.0;  ///< G, rad/s
+  double contacts = 0.0;     ///< B, endpoints on the ground on average
 };
 
 /// The record of walk `index` of `generation` that gave `walk` (−1, −1: not from a generation).
@@ -34,10 +34,10 @@ inline WalkRecord walkRecordOf(const WalkRow& row) {
 /// What the GUI asks the worker to do: a new run in `dir`, or (resume) the run already in `dir`.
 struct RunRequest {
   bool resume = false;
-  RunConfig config;          ///< ignored when resuming (the folder's config.json is used)
+  RunConfig config;  ///< ignored when resuming (the folder's config.json is used)
   QString dir;
-  int workers = 1;           ///< walk worker processes
-  QString workerProgram;     ///< path of leggen-cli, started as `leggen-cli worker`
+  int workers = 1;        ///< walk worker processes
+  QString workerProgram;  ///< path of leggen-cli, started as `leggen-cli worker`
 };
 
 /// What the GUI asks the worker to do for a batch: run (or continue) the experiment set `setFile`
@@ -60,11 +60,11 @@ struct BatchStatus {
 /// Where a run stands, sent when it starts and when it ends.
 struct RunStatus {
   QString dir;
-  int nextGeneration = 0;          ///< generation the next step walks
+  int nextGeneration = 0;  ///< generation the next step walks
   std::int64_t evaluationsUsed = 0;
   std::int64_t evaluationBudget = 0;
-  int generationSize = 0;          ///< individuals per generation
-  bool finished = false;           ///< the optimizer reached its limit
+  int generationSize = 0;  ///< individuals per generation
+  bool finished = false;   ///< the optimizer reached its limit
 };
 
 /// Registers the payload types (idempotent; call before connecting queued signals).

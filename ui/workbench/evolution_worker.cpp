@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "leggen/run/batch.h"
 #include "leggen/common/error.h"
+#include "leggen/run/batch.h"
 #include "leggen/run/experiment_set.h"
 
 namespace leggen::ui {
@@ -61,13 +61,10 @@ struct EvolutionWorker::RunReporter {
       QVector<WalkRecord> rows;
       for (const WalkRow& row : g.walks) rows.push_back(walkRecordOf(row));
       emit worker->walksRecorded(rows);
-      emit worker->generationFinished(g.stats, walkRecordOf(g.champion.generation,
-                                                            static_cast<int>(g.champion.index),
-                                                            g.champion.walk));
+      emit worker->generationFinished(
+          g.stats, walkRecordOf(g.champion.generation, static_cast<int>(g.champion.index), g.champion.walk));
     };
-    p.onReferenceCheckStart = [this](const std::vector<double>&) {
-      emit worker->referenceCheckStarted();
-    };
+    p.onReferenceCheckStart = [this](const std::vector<double>&) { emit worker->referenceCheckStarted(); };
     p.onReferenceCheck = [this](const ReferenceCheck& check) {
       const ReferenceWalk& r = check.reference();
       emit worker->championChecked(r.timeStep, walkRecordOf(-1, -1, r.result));
@@ -147,7 +144,8 @@ void EvolutionWorker::run(const RunRequest& request) {
       emit ended(statusOf(*run));
       return;
     }
-    auto evaluator = std::make_unique<StoppablePool>(this, run->config().setup, request.workerProgram, request.workers);
+    auto evaluator =
+        std::make_unique<StoppablePool>(this, run->config().setup, request.workerProgram, request.workers);
     RunReporter reporter(this, request.dir, static_cast<std::int64_t>(run->evaluationsUsed()));
     const RunProgress progress = reporter.progress();
     try {
@@ -200,9 +198,13 @@ void EvolutionWorker::runBatch(const BatchRequest& request) {
     };
     // onRunStart replaces progress.run before each run starts; runBatch reads it afterwards.
     try {
-      status.failed = leggen::runBatch(set, plan, dir, [&](const WalkSetup& setup) {
-        return std::unique_ptr<Evaluator>(new StoppablePool(this, setup, request.workerProgram, request.workers));
-      }, progress);
+      status.failed = leggen::runBatch(
+          set, plan, dir,
+          [&](const WalkSetup& setup) {
+            return std::unique_ptr<Evaluator>(
+                new StoppablePool(this, setup, request.workerProgram, request.workers));
+          },
+          progress);
     } catch (const StopRequested&) {
       status.stopped = true;
     }

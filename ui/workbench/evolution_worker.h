@@ -8,8 +8,8 @@
 #include <condition_variable>
 #include <mutex>
 
-#include "workbench/evolution_types.h"
 #include "leggen/run/evaluator.h"
+#include "workbench/evolution_types.h"
 
 namespace leggen::ui {
 
@@ -45,8 +45,7 @@ class EvolutionWorker : public QObject {
                 const leggen::ui::WalkRecord& walk);
   /// After each generation, its walks as recorded in individuals.csv, then its statistics.
   void walksRecorded(const QVector<leggen::ui::WalkRecord>& walks);
-  void generationFinished(const leggen::GenerationStats& stats,
-                          const leggen::ui::WalkRecord& champion);
+  void generationFinished(const leggen::GenerationStats& stats, const leggen::ui::WalkRecord& champion);
   /// The finished run's champion is being walked at the reference steps; then its walk of median
   /// distance at `timeStep` (s).
   void referenceCheckStarted();

@@ -20,6 +20,17 @@
 
 #include <cmath>
 
+#include "charts/chart_export.h"
+#include "leggen/common/error.h"
+#include "leggen/common/version.h"
+#include "leggen/replay/gait_export.h"
+#include "leggen/replay/replay_source.h"
+#include "leggen/run/batch_report.h"
+#include "leggen/run/champion_file.h"
+#include "viewport/replay_bar.h"
+#include "viewport/video_export.h"
+#include "viewport/viewport_panel.h"
+#include "viewport/viewport_widget.h"
 #include "workbench/charts_panel.h"
 #include "workbench/evolution_panel.h"
 #include "workbench/robot_panel.h"
@@ -27,17 +38,6 @@
 #include "workbench/run_status_bar.h"
 #include "workbench/runs_panel.h"
 #include "workbench/video_dialog.h"
-#include "leggen/run/batch_report.h"
-#include "leggen/run/champion_file.h"
-#include "charts/chart_export.h"
-#include "leggen/common/error.h"
-#include "leggen/common/version.h"
-#include "viewport/replay_bar.h"
-#include "leggen/replay/gait_export.h"
-#include "leggen/replay/replay_source.h"
-#include "viewport/video_export.h"
-#include "viewport/viewport_panel.h"
-#include "viewport/viewport_widget.h"
 
 namespace leggen::ui {
 namespace {
@@ -79,9 +79,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   // Where runs go: the repository's runs/ folder next to robots/, else the user's data folder.
   const QString robots = robotsDirectory();
-  m_runsDir = !robots.isEmpty()
-                  ? QDir(robots).absoluteFilePath("../runs")
-                  : QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/runs";
+  m_runsDir = !robots.isEmpty() ? QDir(robots).absoluteFilePath("../runs")
+                                : QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/runs";
   m_runsDir = QDir::cleanPath(m_runsDir);
 
   connect(&m_document, &RobotDocument::changed, this, [this] {
@@ -149,9 +148,10 @@ void MainWindow::createDocks() {
     // soon as its generation is recorded.
     if (m_chartsPanel->isProvisional(generation, index)) {
       m_pendingReplay = {generation, index};
-      m_lastMessage = tr("Generation %1 is still being walked: its individual %2 replays when the generation is recorded")
-                          .arg(generation)
-                          .arg(index);
+      m_lastMessage =
+          tr("Generation %1 is still being walked: its individual %2 replays when the generation is recorded")
+              .arg(generation)
+              .arg(index);
       statusBar()->showMessage(m_lastMessage);
       return;
     }
@@ -169,7 +169,8 @@ void MainWindow::createActions() {
     if (!maybeSaveRobot()) return;
     QSettings settings;
     const QString start = settings.value("paths/robots", robotsDirectory()).toString();
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open robot"), start, tr("Robot files (*.json)"));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open robot"), start, tr("Robot files (*.json)"));
     if (!path.isEmpty()) openRobot(path);
   });
   m_saveRobot = new QAction(s->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save robot"), this);
@@ -200,24 +201,30 @@ void MainWindow::createActions() {
   m_pause->setShortcut(Qt::Key_F6);
   m_pause->setToolTip(tr("Pause after the walks in progress; press again to resume (F6)"));
   connect(m_pause, &QAction::toggled, this, [this](bool on) {
-    if (on) m_controller.pause();
-    else m_controller.resume();
+    if (on)
+      m_controller.pause();
+    else
+      m_controller.resume();
   });
   m_stop = new QAction(s->standardIcon(QStyle::SP_MediaStop), tr("S&top"), this);
   m_stop->setObjectName("stopAction");
   // Not Esc: one Esc meant for a menu or a dialog must not end a run.
   m_stop->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F5));
-  m_stop->setToolTip(tr("Stop: the run folder keeps every finished generation and can be resumed (Shift+F5)"));
+  m_stop->setToolTip(
+      tr("Stop: the run folder keeps every finished generation and can be resumed (Shift+F5)"));
   connect(m_stop, &QAction::triggered, &m_controller, &EvolutionController::stop);
   m_runBatch = new QAction(tr("Run &batch…"), this);
   m_runBatch->setObjectName("runBatchAction");
-  m_runBatch->setToolTip(tr("Run every experiment × seed of an experiment-set file (as leggen-cli batch); "
-                            "choosing a batch folder that already exists continues it"));
+  m_runBatch->setToolTip(
+      tr("Run every experiment × seed of an experiment-set file (as leggen-cli batch); "
+         "choosing a batch folder that already exists continues it"));
   connect(m_runBatch, &QAction::triggered, this, [this] {
-    const QString set = QFileDialog::getOpenFileName(this, tr("Experiment set"), QDir(m_runsDir).filePath("../experiments"),
-                                                     tr("Experiment sets (*.json)"));
+    const QString set =
+        QFileDialog::getOpenFileName(this, tr("Experiment set"), QDir(m_runsDir).filePath("../experiments"),
+                                     tr("Experiment sets (*.json)"));
     if (set.isEmpty()) return;
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Batch folder (new or to continue)"), m_runsDir);
+    const QString dir =
+        QFileDialog::getExistingDirectory(this, tr("Batch folder (new or to continue)"), m_runsDir);
     if (!dir.isEmpty()) startBatch(set, dir);
   });
   m_evolutionPanel->setRunActions({m_start, m_pause, m_stop});
@@ -234,16 +241,22 @@ void MainWindow::createMenus() {
   QMenu* exportMenu = file->addMenu(tr("&Export chart"));
   exportMenu->addAction(tr("&Fitness per generation…"), this, [this] { exportChart(true); });
   exportMenu->addAction(tr("&Instability against distance…"), this, [this] { exportChart(false); });
-  file->addAction(tr("Export &best gait…"), this, [this] {
-    QSettings settings;
-    const QString base = settings.value("paths/gaits", m_chartsDir.isEmpty() ? QDir::homePath() : m_chartsDir).toString();
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export best gait (genome JSON; the trajectory CSV goes beside it)"),
-                                                      base + "/best_gait.json", tr("Genome files (*.json)"));
-    if (path.isEmpty()) return;
-    settings.setValue("paths/gaits", QFileInfo(path).absolutePath());
-    exportBestGait(path);
-  })->setObjectName("exportBestGaitAction");
-  file->addAction(tr("Export &video…"), this, &MainWindow::exportVideoInteractively)->setObjectName("exportVideoAction");
+  file->addAction(tr("Export &best gait…"), this,
+                  [this] {
+                    QSettings settings;
+                    const QString base =
+                        settings.value("paths/gaits", m_chartsDir.isEmpty() ? QDir::homePath() : m_chartsDir)
+                            .toString();
+                    const QString path = QFileDialog::getSaveFileName(
+                        this, tr("Export best gait (genome JSON; the trajectory CSV goes beside it)"),
+                        base + "/best_gait.json", tr("Genome files (*.json)"));
+                    if (path.isEmpty()) return;
+                    settings.setValue("paths/gaits", QFileInfo(path).absolutePath());
+                    exportBestGait(path);
+                  })
+      ->setObjectName("exportBestGaitAction");
+  file->addAction(tr("Export &video…"), this, &MainWindow::exportVideoInteractively)
+      ->setObjectName("exportVideoAction");
   file->addSeparator();
   file->addAction(m_quit);
 
@@ -356,18 +369,20 @@ void MainWindow::connectController() {
     m_pendingReplay.reset();
     m_runsPanel->addRun(s.dir);
     m_runStatus->runEnded(s.evaluationsUsed, s.evaluationBudget);  // the walks the folder holds
-    m_lastMessage = s.finished ? (m_referenceNote.isEmpty() ? tr("Run finished: %1").arg(s.dir)
-                                                            : tr("Run finished: %1; %2").arg(s.dir, m_referenceNote))
-                               : tr("Run stopped before generation %1; resume it from the Runs panel: %2")
-                                     .arg(s.nextGeneration)
-                                     .arg(s.dir);
+    m_lastMessage = s.finished
+                        ? (m_referenceNote.isEmpty() ? tr("Run finished: %1").arg(s.dir)
+                                                     : tr("Run finished: %1; %2").arg(s.dir, m_referenceNote))
+                        : tr("Run stopped before generation %1; resume it from the Runs panel: %2")
+                              .arg(s.nextGeneration)
+                              .arg(s.dir);
     statusBar()->showMessage(m_lastMessage);
     addRecentRun(s.dir);
   });
   // Batches: each run gets fresh charts; at the end the batch's figures and its entry in Runs.
   connect(&m_controller, &EvolutionController::batchRunStarted, this,
           [this](int index, int runs, const QString& label, qint64 seed, const QString& dir, bool finished) {
-            const QString what = tr("Batch run %1 of %2: %3 seed %4").arg(index + 1).arg(runs).arg(label).arg(seed);
+            const QString what =
+                tr("Batch run %1 of %2: %3 seed %4").arg(index + 1).arg(runs).arg(label).arg(seed);
             statusBar()->showMessage(finished ? what + tr(" (finished before, skipped)") : what);
             if (finished) return;
             m_runDir = m_chartsDir = dir;
@@ -380,8 +395,9 @@ void MainWindow::connectController() {
     m_runStatus->batchEnded();
     m_runsPanel->addRun(s.dir);
     showBatch(s.dir);
-    m_lastMessage = s.stopped ? tr("Batch stopped; start it again on the same folder to continue: %1").arg(s.dir)
-                              : tr("Batch finished: %1 (%2 runs, %3 failed)").arg(s.dir).arg(s.runs).arg(s.failed);
+    m_lastMessage = s.stopped
+                        ? tr("Batch stopped; start it again on the same folder to continue: %1").arg(s.dir)
+                        : tr("Batch finished: %1 (%2 runs, %3 failed)").arg(s.dir).arg(s.runs).arg(s.failed);
     statusBar()->showMessage(m_lastMessage);
     addRecentRun(s.dir);
   });
@@ -421,7 +437,8 @@ bool MainWindow::startRun() {
                                 QString::fromStdString(m_document.spec().name))
                            .arg(config.seed);
   QString dir = QDir(m_runsDir).absoluteFilePath(name);
-  for (int n = 2; QFileInfo::exists(dir); ++n) dir = QDir(m_runsDir).absoluteFilePath(name + "-" + QString::number(n));
+  for (int n = 2; QFileInfo::exists(dir); ++n)
+    dir = QDir(m_runsDir).absoluteFilePath(name + "-" + QString::number(n));
   const auto& opt = config.setup.params.optimizer;
   const int population = generationSize(config.setup);
   const int generations = static_cast<int>(std::max<std::int64_t>(1, evaluationBudget(opt) / population));
@@ -444,8 +461,9 @@ void MainWindow::updateActions() {
   const bool busy = m_controller.busy();
   const bool canStart = !busy && m_document.problems().empty() && m_evolutionPanel->problems().isEmpty();
   m_start->setEnabled(!busy);  // (pressing it with invalid settings says why)
-  m_start->setToolTip(canStart ? tr("Start evolving a gait (F5)")
-                               : tr("Start (F5): fix the problems shown in the Robot and Evolution panels first"));
+  m_start->setToolTip(canStart
+                          ? tr("Start evolving a gait (F5)")
+                          : tr("Start (F5): fix the problems shown in the Robot and Evolution panels first"));
   m_pause->setEnabled(busy && m_controller.state() != EvolutionController::State::Stopping);
   m_stop->setEnabled(busy && m_controller.state() != EvolutionController::State::Stopping);
   m_openRobot->setEnabled(!busy);
@@ -493,7 +511,8 @@ void MainWindow::loadPreset(const QString& name) {
 bool MainWindow::maybeSaveRobot() {
   if (!m_document.isModified() || !m_askOnClose) return true;
   const auto answer = QMessageBox::question(
-      this, tr("Unsaved robot"), tr("The robot %1 has unsaved changes. Save them?").arg(m_document.displayName()),
+      this, tr("Unsaved robot"),
+      tr("The robot %1 has unsaved changes. Save them?").arg(m_document.displayName()),
       QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
   if (answer == QMessageBox::Save) return saveRobot();
   return answer == QMessageBox::Discard;
@@ -514,7 +533,8 @@ bool MainWindow::saveRobotAs() {
   QSettings settings;
   const QString start = settings.value("paths/robots", QDir::homePath()).toString() + "/" +
                         QString::fromStdString(m_document.spec().name).toLower() + ".json";
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save robot as"), start, tr("Robot files (*.json)"));
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Save robot as"), start, tr("Robot files (*.json)"));
   if (path.isEmpty()) return false;
   QString error;
   if (!m_document.save(path, &error)) {
@@ -527,7 +547,8 @@ bool MainWindow::saveRobotAs() {
 
 void MainWindow::exportChart(bool fitness) {
   QSettings settings;
-  const QString base = settings.value("paths/charts", m_runDir.isEmpty() ? QDir::homePath() : m_runDir).toString();
+  const QString base =
+      settings.value("paths/charts", m_runDir.isEmpty() ? QDir::homePath() : m_runDir).toString();
   const QString suggested = base + (fitness ? "/fitness.png" : "/scatter.png");
   const QString path = QFileDialog::getSaveFileName(this, tr("Export chart"), suggested,
                                                     tr("PNG image (*.png);;SVG drawing (*.svg)"));
@@ -535,8 +556,9 @@ void MainWindow::exportChart(bool fitness) {
   settings.setValue("paths/charts", QFileInfo(path).absolutePath());
   const bool svg = path.endsWith(".svg", Qt::CaseInsensitive);
   try {
-    leggen::ui::exportChart(fitness ? m_chartsPanel->createFitnessFigure() : m_chartsPanel->createScatterFigure(),
-                            defaultFigureSize(), svg ? QString() : path, svg ? path : QString());
+    leggen::ui::exportChart(
+        fitness ? m_chartsPanel->createFitnessFigure() : m_chartsPanel->createScatterFigure(),
+        defaultFigureSize(), svg ? QString() : path, svg ? path : QString());
     statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
   } catch (const std::exception& e) {
     showError(tr("Cannot export chart"), QString::fromUtf8(e.what()));
@@ -555,9 +577,12 @@ void MainWindow::addRecentRobot(const QString& path) {
 void MainWindow::rebuildRecentMenu() {
   m_recentMenu->clear();
   for (const QString& path : m_recentRobots)
-    m_recentMenu->addAction(QDir::toNativeSeparators(path), this, [this, path] {
-      if (maybeSaveRobot()) openRobot(path);
-    })->setToolTip(path);
+    m_recentMenu
+        ->addAction(QDir::toNativeSeparators(path), this,
+                    [this, path] {
+                      if (maybeSaveRobot()) openRobot(path);
+                    })
+        ->setToolTip(path);
   m_recentMenu->setEnabled(!m_recentRobots.isEmpty());
 }
 
@@ -697,12 +722,15 @@ bool MainWindow::replayIndividual(int generation, int index) {
 }
 
 bool MainWindow::exportBestGait(const QString& genomePath) {
-  const QString csvPath = QFileInfo(genomePath).dir().filePath(QFileInfo(genomePath).completeBaseName() + ".csv");
+  const QString csvPath =
+      QFileInfo(genomePath).dir().filePath(QFileInfo(genomePath).completeBaseName() + ".csv");
   try {
     if (m_chartsDir.isEmpty()) throw InputError("no run yet: start one (F5) or open a run folder");
     const ReplayRequest best = championReplay(QDir(m_chartsDir).filePath(run_files::kChampion).toStdString());
     const GaitExport written = exportGait(best, {genomePath.toStdString(), csvPath.toStdString()});
-    m_lastMessage = tr("Exported the best gait: %1 and %2 (%3 rows)").arg(genomePath, csvPath).arg(written.trajectoryRows);
+    m_lastMessage = tr("Exported the best gait: %1 and %2 (%3 rows)")
+                        .arg(genomePath, csvPath)
+                        .arg(written.trajectoryRows);
     statusBar()->showMessage(m_lastMessage, 8000);
     return true;
   } catch (const std::exception& e) {
@@ -714,10 +742,13 @@ bool MainWindow::exportBestGait(const QString& genomePath) {
 bool MainWindow::exportVideo(const VideoSettings& settings) {
   const auto recording = m_viewportPanel->recording();
   if (!recording) {
-    showError(tr("Cannot export video"), tr("Nothing is being replayed: replay the champion or pick a walk in the scatter first."));
+    showError(tr("Cannot export video"),
+              tr("Nothing is being replayed: replay the champion or pick a walk in the scatter first."));
     return false;
   }
-  const QString label = m_viewportPanel->replayRequest() ? QString::fromStdString(m_viewportPanel->replayRequest()->label) : QString();
+  const QString label = m_viewportPanel->replayRequest()
+                            ? QString::fromStdString(m_viewportPanel->replayRequest()->label)
+                            : QString();
   QProgressDialog progress(tr("Rendering video frames…"), tr("Cancel"), 0, 1, this);
   progress.setWindowModality(Qt::WindowModal);
   progress.setMinimumDuration(300);
@@ -727,7 +758,9 @@ bool MainWindow::exportVideo(const VideoSettings& settings) {
       progress.setValue(done);
       return !progress.wasCanceled();
     });
-    m_lastMessage = tr("Exported %1 frames to %2%3").arg(r.frames).arg(r.written, r.note.isEmpty() ? QString() : " (" + r.note + ")");
+    m_lastMessage = tr("Exported %1 frames to %2%3")
+                        .arg(r.frames)
+                        .arg(r.written, r.note.isEmpty() ? QString() : " (" + r.note + ")");
     statusBar()->showMessage(m_lastMessage, 10000);
     return true;
   } catch (const std::exception& e) {
@@ -738,11 +771,13 @@ bool MainWindow::exportVideo(const VideoSettings& settings) {
 
 void MainWindow::exportVideoInteractively() {
   if (!m_viewportPanel->recording()) {
-    showError(tr("Cannot export video"), tr("Nothing is being replayed: replay the champion or pick a walk in the scatter first."));
+    showError(tr("Cannot export video"),
+              tr("Nothing is being replayed: replay the champion or pick a walk in the scatter first."));
     return;
   }
   QSettings settings;
-  const QString base = settings.value("paths/videos", m_chartsDir.isEmpty() ? QDir::homePath() : m_chartsDir).toString();
+  const QString base =
+      settings.value("paths/videos", m_chartsDir.isEmpty() ? QDir::homePath() : m_chartsDir).toString();
   QString problem;
   std::optional<VideoSettings> video = askForVideo(this, base, &problem);
   if (!problem.isEmpty()) showError(tr("Cannot export video"), problem);

@@ -136,7 +136,7 @@ class MainWindow : public QMainWindow {
   int m_followedIndex = -1;
   std::optional<std::pair<int, int>> m_pendingReplay;  // (generation, index) clicked before it was recorded
   QString m_lastMessage;
-  QString m_referenceNote;  // the finished run's reference check, for the status bar
+  QString m_referenceNote;      // the finished run's reference check, for the status bar
   int m_runGenerationSize = 0;  // individuals per generation of the run going
   QStringList m_recentRobots;
   bool m_askOnClose = true;

@@ -15,8 +15,7 @@ bool sameSpec(const RobotSpec& a, const RobotSpec& b) { return robotToJsonText(a
 
 class SpecCommand : public QUndoCommand {
  public:
-  SpecCommand(RobotDocument* doc, RobotSpec before, RobotSpec after, const QString& text,
-              QString mergeKey)
+  SpecCommand(RobotDocument* doc, RobotSpec before, RobotSpec after, const QString& text, QString mergeKey)
       : QUndoCommand(text),
         m_doc(doc),
         m_before(std::move(before)),
@@ -42,8 +41,7 @@ class SpecCommand : public QUndoCommand {
 }  // namespace
 
 RobotDocument::RobotDocument(QObject* parent) : QObject(parent) {
-  connect(&m_undo, &QUndoStack::cleanChanged, this,
-          [this](bool clean) { emit modifiedChanged(!clean); });
+  connect(&m_undo, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
 }
 
 QString RobotDocument::displayName() const {

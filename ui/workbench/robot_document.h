@@ -38,8 +38,7 @@ class RobotDocument : public QObject {
 
   /// Applies `change` to a copy of the spec as one undoable command named `text`. Consecutive
   /// edits with the same non-empty `mergeKey` (one field being typed into) merge into one.
-  void edit(const QString& text, const std::function<void(RobotSpec&)>& change,
-            const QString& mergeKey = {});
+  void edit(const QString& text, const std::function<void(RobotSpec&)>& change, const QString& mergeKey = {});
   /// Replaces the whole spec (a preset) as one undoable command.
   void replaceSpec(const RobotSpec& spec, const QString& text);
   /// Loads a robot file. On failure returns false, sets `error` (file, field, problem) and

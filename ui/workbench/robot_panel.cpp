@@ -2,11 +2,10 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QKeyEvent>
-#include <QLineEdit>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -36,7 +35,8 @@ class UndoKeysToDocument : public QObject {
     if (event->type() == QEvent::ShortcutOverride) {
       const auto* key = static_cast<QKeyEvent*>(event);
       const QKeyCombination pressed = key->keyCombination();
-      for (const QKeyCombination undoKey : {Qt::CTRL | Qt::Key_Z, Qt::CTRL | Qt::SHIFT | Qt::Key_Z, Qt::CTRL | Qt::Key_Y})
+      for (const QKeyCombination undoKey :
+           {Qt::CTRL | Qt::Key_Z, Qt::CTRL | Qt::SHIFT | Qt::Key_Z, Qt::CTRL | Qt::Key_Y})
         if (pressed == undoKey) {
           event->ignore();  // not taken by the field: the window's Undo/Redo shortcut fires
           return true;
@@ -58,8 +58,7 @@ constexpr int kMaxPairs = 4;  // legs.count is at most 8
 std::vector<double> spreadPairs(int pairs, double length) {
   std::vector<double> x;
   const double reach = 0.39 * length;  // TetraL3J: 0.175 m of 0.45 m
-  for (int p = 0; p < pairs; ++p)
-    x.push_back(pairs == 1 ? 0.0 : reach - 2.0 * reach * p / (pairs - 1));
+  for (int p = 0; p < pairs; ++p) x.push_back(pairs == 1 ? 0.0 : reach - 2.0 * reach * p / (pairs - 1));
   return x;
 }
 
@@ -70,8 +69,7 @@ bool pathMatches(const QString& problemPath, const QString& rowPath) {
 
 }  // namespace
 
-RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
-    : QWidget(parent), m_document(document) {
+RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(parent), m_document(document) {
   auto* content = new QWidget;
   auto* layout = new QVBoxLayout(content);
   layout->setContentsMargins(6, 6, 6, 6);
@@ -84,12 +82,13 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
   m_presets->setCurrentText(defaultRobotPreset());
   m_presets->setToolTip(tr("The four robots of the paper; empty when the robot is none of them"));
   m_presets->setPlaceholderText(tr("(a robot of its own)"));
-  for (const QString& name : robotPresetNames()) m_presetTexts.emplace_back(name, robotToJsonText(robotPreset(name)));
+  for (const QString& name : robotPresetNames())
+    m_presetTexts.emplace_back(name, robotToJsonText(robotPreset(name)));
   auto* apply = new QPushButton(tr("Load preset"));
   apply->setObjectName("loadPreset");
-  connect(m_presets, &QComboBox::currentIndexChanged, apply, [apply](int index) { apply->setEnabled(index >= 0); });
-  connect(apply, &QPushButton::clicked, this,
-          [this] { emit presetRequested(m_presets->currentText()); });
+  connect(m_presets, &QComboBox::currentIndexChanged, apply,
+          [apply](int index) { apply->setEnabled(index >= 0); });
+  connect(apply, &QPushButton::clicked, this, [this] { emit presetRequested(m_presets->currentText()); });
   presetRow->addWidget(new QLabel(tr("Preset")));
   presetRow->addWidget(m_presets, 1);
   presetRow->addWidget(apply);
@@ -106,7 +105,8 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
   m_name = new QLineEdit;
   m_name->setObjectName("name");
   connect(m_name, &QLineEdit::textEdited, this, [this](const QString& text) {
-    m_document->edit(tr("Rename robot"), [&](RobotSpec& s) { s.name = text.toStdString(); }, "name");
+    m_document->edit(
+        tr("Rename robot"), [&](RobotSpec& s) { s.name = text.toStdString(); }, "name");
   });
   m_refreshers.push_back([this] { m_name->setText(QString::fromStdString(m_document->spec().name)); });
   addRow(form, tr("Name"), "name", {m_name}, {}, tr("Shown in titles and run folders"));
@@ -121,32 +121,37 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
   m_legCount->setSingleStep(2);
   leaveUndoKeysToTheDocument(m_legCount);
   connect(m_legCount, &QSpinBox::valueChanged, this, [this](int count) {
-    m_document->edit(tr("Change leg count"), [count](RobotSpec& s) {
-      s.legs.count = count;
-      // Keep one hip position per pair: spread the pairs evenly along the body.
-      if (count % 2 == 0 && static_cast<int>(s.legs.attachX.size()) != count / 2)
-        s.legs.attachX = spreadPairs(count / 2, s.body.size[0]);
-    }, "legs.count");
+    m_document->edit(
+        tr("Change leg count"),
+        [count](RobotSpec& s) {
+          s.legs.count = count;
+          // Keep one hip position per pair: spread the pairs evenly along the body.
+          if (count % 2 == 0 && static_cast<int>(s.legs.attachX.size()) != count / 2)
+            s.legs.attachX = spreadPairs(count / 2, s.body.size[0]);
+        },
+        "legs.count");
   });
   m_refreshers.push_back([this] { m_legCount->setValue(m_document->spec().legs.count); });
   addRow(form, tr("Count"), "legs.count", {m_legCount}, {}, tr("Even, 2 to 8 (pairs front to back)"));
   std::vector<QWidget*> attach;
   for (int p = 0; p < kMaxPairs; ++p) {
-    auto* spin = doubleEditor(QString("legs.attach_x[%1]").arg(p), tr("Hip x of pair %1").arg(p),
-                              [p](RobotSpec& s) -> double& {
-                                if (static_cast<int>(s.legs.attachX.size()) <= p)
-                                  s.legs.attachX.resize(static_cast<std::size_t>(p) + 1, 0.0);
-                                return s.legs.attachX[static_cast<std::size_t>(p)];
-                              },
-                              -5.0, 5.0, 3, 0.005);
+    auto* spin = doubleEditor(
+        QString("legs.attach_x[%1]").arg(p), tr("Hip x of pair %1").arg(p),
+        [p](RobotSpec& s) -> double& {
+          if (static_cast<int>(s.legs.attachX.size()) <= p)
+            s.legs.attachX.resize(static_cast<std::size_t>(p) + 1, 0.0);
+          return s.legs.attachX[static_cast<std::size_t>(p)];
+        },
+        -5.0, 5.0, 3, 0.005);
     m_attachX.push_back(spin);
     attach.push_back(spin);
   }
   addRow(form, tr("Hip x per pair"), "legs.attach_x", attach, "m",
          tr("Hip position of each pair along the body (front first), within the body's length"));
   addRow(form, tr("Hip height"), "legs.attach_y",
-         {doubleEditor("legs.attach_y", tr("Hip height"),
-                       [](RobotSpec& s) -> double& { return s.legs.attachY; }, -5.0, 5.0, 3, 0.005)},
+         {doubleEditor(
+             "legs.attach_y", tr("Hip height"), [](RobotSpec& s) -> double& { return s.legs.attachY; }, -5.0,
+             5.0, 3, 0.005)},
          "m", tr("Hip height relative to the body centre, within the body's height"));
 
   // Segments.
@@ -154,21 +159,18 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
   addSizeRow(form, tr("Thigh size"), "legs.thigh.size",
              [](RobotSpec& s) -> Vec3& { return s.legs.thigh.size; });
   addMassRow(form, "legs.thigh.mass", [](RobotSpec& s) -> double& { return s.legs.thigh.mass; });
-  addSizeRow(form, tr("Shin size"), "legs.shin.size",
-             [](RobotSpec& s) -> Vec3& { return s.legs.shin.size; });
+  addSizeRow(form, tr("Shin size"), "legs.shin.size", [](RobotSpec& s) -> Vec3& { return s.legs.shin.size; });
   addMassRow(form, "legs.shin.mass", [](RobotSpec& s) -> double& { return s.legs.shin.mass; });
   m_pawMode = new QComboBox;
   m_pawMode->setObjectName("legs.paw_mode");
   m_pawMode->addItem(tr("parallel (3 joints: paw held parallel to the ground)"));
   m_pawMode->addItem(tr("none (2 joints: the shin's end is the foot)"));
   connect(m_pawMode, &QComboBox::currentIndexChanged, this, [this](int i) {
-    m_document->edit(tr("Change paw mode"), [i](RobotSpec& s) {
-      s.legs.pawMode = i == 0 ? PawMode::Parallel : PawMode::None;
-    });
+    m_document->edit(tr("Change paw mode"),
+                     [i](RobotSpec& s) { s.legs.pawMode = i == 0 ? PawMode::Parallel : PawMode::None; });
   });
-  m_refreshers.push_back([this] {
-    m_pawMode->setCurrentIndex(m_document->spec().legs.pawMode == PawMode::Parallel ? 0 : 1);
-  });
+  m_refreshers.push_back(
+      [this] { m_pawMode->setCurrentIndex(m_document->spec().legs.pawMode == PawMode::Parallel ? 0 : 1); });
   addRow(form, tr("Paw"), "legs.paw_mode", {m_pawMode}, {}, {});
   const std::size_t before = m_rows.size();
   addSizeRow(form, tr("Paw size"), "legs.paw.size", [](RobotSpec& s) -> Vec3& { return s.legs.paw.size; });
@@ -189,17 +191,20 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
   // Motors and materials.
   layout->addWidget(formGroup(tr("Motors"), &form));
   addRow(form, tr("Max torque"), "motors.max_torque",
-         {doubleEditor("motors.max_torque", tr("Max torque"),
-                       [](RobotSpec& s) -> double& { return s.motors.maxTorque; }, 0.0, 1000.0, 2, 0.5)},
+         {doubleEditor(
+             "motors.max_torque", tr("Max torque"),
+             [](RobotSpec& s) -> double& { return s.motors.maxTorque; }, 0.0, 1000.0, 2, 0.5)},
          "N·m", tr("The angular motor's maximum force, > 0"));
   addRow(form, tr("Max speed"), "motors.max_speed",
-         {doubleEditor("motors.max_speed", tr("Max speed"),
-                       [](RobotSpec& s) -> double& { return s.motors.maxSpeed; }, 0.0, 100.0, 2, 0.5)},
+         {doubleEditor(
+             "motors.max_speed", tr("Max speed"), [](RobotSpec& s) -> double& { return s.motors.maxSpeed; },
+             0.0, 100.0, 2, 0.5)},
          "rad/s", tr("The fastest a joint may be driven, > 0"));
   layout->addWidget(formGroup(tr("Materials"), &form));
   addRow(form, tr("Friction μ"), "materials.friction",
-         {doubleEditor("materials.friction", tr("Friction"),
-                       [](RobotSpec& s) -> double& { return s.materials.friction; }, 0.0, 10.0, 2, 0.05)},
+         {doubleEditor(
+             "materials.friction", tr("Friction"),
+             [](RobotSpec& s) -> double& { return s.materials.friction; }, 0.0, 10.0, 2, 0.05)},
          {}, tr("Coulomb friction between robot and ground, >= 0"));
   layout->addStretch(1);
   placeInScrollArea(this, content, 10);
@@ -210,8 +215,8 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent)
 
 // Quantities that must be > 0 still take 0 in their box: the robot's check then names the
 // problem at the field (a box that refused 0 would silently put the old value back).
-QDoubleSpinBox* RobotPanel::doubleEditor(const QString& key, const QString& label, DoubleRef ref,
-                                         double lo, double hi, int decimals, double step) {
+QDoubleSpinBox* RobotPanel::doubleEditor(const QString& key, const QString& label, DoubleRef ref, double lo,
+                                         double hi, int decimals, double step) {
   auto* spin = new QDoubleSpinBox;
   spin->setObjectName(key);
   spin->setRange(lo, hi);
@@ -220,7 +225,8 @@ QDoubleSpinBox* RobotPanel::doubleEditor(const QString& key, const QString& labe
   spin->setAccelerated(true);
   leaveUndoKeysToTheDocument(spin);
   connect(spin, &QDoubleSpinBox::valueChanged, this, [this, ref, key, label](double v) {
-    m_document->edit(tr("Change %1").arg(label.toLower()), [&](RobotSpec& s) { ref(s) = v; }, key);
+    m_document->edit(
+        tr("Change %1").arg(label.toLower()), [&](RobotSpec& s) { ref(s) = v; }, key);
   });
   m_refreshers.push_back([this, spin, ref] {
     RobotSpec copy = m_document->spec();
@@ -262,29 +268,27 @@ void RobotPanel::addSizeRow(QFormLayout* form, const QString& label, const QStri
   std::vector<QWidget*> editors;
   const char* axes[] = {"x", "y", "z"};
   for (std::size_t i = 0; i < 3; ++i) {
-    auto* spin = doubleEditor(QString("%1[%2]").arg(path).arg(i), label + " " + axes[i],
-                              [ref, i](RobotSpec& s) -> double& { return ref(s)[i]; }, 0.0, 10.0, 3,
-                              0.005);
+    auto* spin = doubleEditor(
+        QString("%1[%2]").arg(path).arg(i), label + " " + axes[i],
+        [ref, i](RobotSpec& s) -> double& { return ref(s)[i]; }, 0.0, 10.0, 3, 0.005);
     spin->setToolTip(tr("Full extent along %1 (x forward, y up, z lateral), > 0").arg(axes[i]));
     editors.push_back(spin);
   }
   addRow(form, label, path, editors, "m", {});
 }
 
-void RobotPanel::addMassRow(QFormLayout* form, const QString& path,
-                            std::function<double&(RobotSpec&)> ref) {
-  addRow(form, tr("Mass"), path, {doubleEditor(path, path, std::move(ref), 0.0, 1000.0, 3, 0.05)},
-         "kg", tr("> 0"));
+void RobotPanel::addMassRow(QFormLayout* form, const QString& path, std::function<double&(RobotSpec&)> ref) {
+  addRow(form, tr("Mass"), path, {doubleEditor(path, path, std::move(ref), 0.0, 1000.0, 3, 0.05)}, "kg",
+         tr("> 0"));
 }
 
 void RobotPanel::addLimitsRow(QFormLayout* form, const QString& label, const QString& path,
                               std::function<std::array<double, 2>&(RobotSpec&)> ref) {
   std::vector<QWidget*> editors;
   for (std::size_t i = 0; i < 2; ++i) {
-    auto* spin = doubleEditor(QString("%1[%2]").arg(path).arg(i),
-                              label + (i == 0 ? " minimum" : " maximum"),
-                              [ref, i](RobotSpec& s) -> double& { return ref(s)[i]; }, -180.0, 180.0,
-                              1, 5.0);
+    auto* spin = doubleEditor(
+        QString("%1[%2]").arg(path).arg(i), label + (i == 0 ? " minimum" : " maximum"),
+        [ref, i](RobotSpec& s) -> double& { return ref(s)[i]; }, -180.0, 180.0, 1, 5.0);
     spin->setPrefix(i == 0 ? tr("min ") : tr("max "));
     spin->setToolTip(tr("Within [-180, 180]°; min <= max, and the range includes 0"));
     editors.push_back(spin);
@@ -341,8 +345,9 @@ void RobotPanel::showProblems() {
   if (m_problems.empty()) {
     m_summary->setText(tr("<span style='color:#2e7d32'>✔ The robot is valid.</span>"));
   } else {
-    QString text = tr("<span style='color:#b00020'>✖ %n problem(s): fix the marked fields to start a run.</span>",
-                      nullptr, static_cast<int>(m_problems.size()));
+    QString text =
+        tr("<span style='color:#b00020'>✖ %n problem(s): fix the marked fields to start a run.</span>",
+           nullptr, static_cast<int>(m_problems.size()));
     if (!unplaced.isEmpty()) text += "<br>" + unplaced.join("<br>").toHtmlEscaped();
     m_summary->setText(text);
   }

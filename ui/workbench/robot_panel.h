@@ -46,10 +46,10 @@ class RobotPanel : public QWidget {
   void showProblems();
   /// Shows the preset the document is, exactly, or none (a robot of its own).
   void followDocument();
-  QDoubleSpinBox* doubleEditor(const QString& key, const QString& label, DoubleRef ref, double lo,
-                               double hi, int decimals, double step);
-  void addRow(QFormLayout* form, const QString& label, const QString& path,
-              std::vector<QWidget*> editors, const QString& unit, const QString& tip);
+  QDoubleSpinBox* doubleEditor(const QString& key, const QString& label, DoubleRef ref, double lo, double hi,
+                               int decimals, double step);
+  void addRow(QFormLayout* form, const QString& label, const QString& path, std::vector<QWidget*> editors,
+              const QString& unit, const QString& tip);
   void addSizeRow(QFormLayout* form, const QString& label, const QString& path,
                   std::function<Vec3&(RobotSpec&)> ref);
   void addMassRow(QFormLayout* form, const QString& path, std::function<double&(RobotSpec&)> ref);

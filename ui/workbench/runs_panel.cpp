@@ -11,8 +11,8 @@
 #include <QTreeWidgetItemIterator>
 #include <QVBoxLayout>
 
-#include "leggen/run/batch_report.h"
 #include "leggen/ga/optimizer_settings.h"
+#include "leggen/run/batch_report.h"
 #include "leggen/run/run_folder.h"
 
 namespace leggen::ui {
@@ -93,7 +93,9 @@ RunsPanel::RunsPanel(QWidget* parent) : QWidget(parent) {
   updateButtons();
 }
 
-bool RunsPanel::isBatchFolder(const QString& dir) { return QFileInfo(QDir(dir).filePath("batch.json")).isFile(); }
+bool RunsPanel::isBatchFolder(const QString& dir) {
+  return QFileInfo(QDir(dir).filePath("batch.json")).isFile();
+}
 
 QTreeWidgetItem* RunsPanel::topLevelItem(const QString& dir) const {
   for (int i = 0; i < m_list->topLevelItemCount(); ++i)
@@ -133,8 +135,7 @@ bool RunsPanel::describeBatch(QTreeWidgetItem* item, const QString& dir, QString
       const std::optional<RunFolderInfo> info = runFolderInfo(runDir);
       if (!info) continue;
       auto* child = new QTreeWidgetItem(item);
-      describeRun(child, *info, runDir,
-                  tr("%1 seed %2").arg(QString::fromStdString(e.label)).arg(r.seed));
+      describeRun(child, *info, runDir, tr("%1 seed %2").arg(QString::fromStdString(e.label)).arg(r.seed));
     }
   return true;
 }

@@ -36,11 +36,12 @@ int VideoDialog::fps() const { return m_fps->value(); }
 
 std::optional<VideoSettings> askForVideo(QWidget* parent, const QString& folder, QString* error) {
   const bool haveFfmpeg = !findFfmpeg().isEmpty();
-  const QString filter = haveFfmpeg ? QObject::tr("MP4 video (*.mp4);;WebM video (*.webm);;PNG frames (a new folder) (*)")
-                                    : QObject::tr("PNG frames (a new folder) (*)");
-  const QString path =
-      QFileDialog::getSaveFileName(parent, QObject::tr("Export video"), folder + (haveFfmpeg ? "/replay.mp4" : "/replay_frames"),
-                                   filter, nullptr, QFileDialog::DontConfirmOverwrite);
+  const QString filter =
+      haveFfmpeg ? QObject::tr("MP4 video (*.mp4);;WebM video (*.webm);;PNG frames (a new folder) (*)")
+                 : QObject::tr("PNG frames (a new folder) (*)");
+  const QString path = QFileDialog::getSaveFileName(parent, QObject::tr("Export video"),
+                                                    folder + (haveFfmpeg ? "/replay.mp4" : "/replay_frames"),
+                                                    filter, nullptr, QFileDialog::DontConfirmOverwrite);
   if (path.isEmpty()) return std::nullopt;
   VideoDialog dialog(haveFfmpeg, parent);
   if (dialog.exec() != QDialog::Accepted) return std::nullopt;

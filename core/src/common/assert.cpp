@@ -6,10 +6,8 @@
 namespace leggen {
 namespace {
 
-[[noreturn]] void abortHandler(const char* condition, const char* message, const char* file,
-                               int line) {
-  std::fprintf(stderr, "%s:%d: internal error: %s (check failed: %s)\n", file, line, message,
-               condition);
+[[noreturn]] void abortHandler(const char* condition, const char* message, const char* file, int line) {
+  std::fprintf(stderr, "%s:%d: internal error: %s (check failed: %s)\n", file, line, message, condition);
   std::abort();
 }
 

@@ -66,8 +66,7 @@ double Rng::gaussian() {
   }
 }
 
-std::uint64_t Rng::deriveSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b,
-                              std::uint64_t c) {
+std::uint64_t Rng::deriveSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
   std::uint64_t x = seed;
   std::uint64_t h = splitMix64(x);
   for (std::uint64_t part : {a, b, c}) {

@@ -20,8 +20,8 @@ class Sha256 {
   void compress(const std::uint8_t* block);
   std::array<std::uint32_t, 8> m_state;
   std::array<std::uint8_t, 64> m_block{};
-  std::size_t m_used = 0;       // bytes in m_block
-  std::uint64_t m_length = 0;   // bytes added in all
+  std::size_t m_used = 0;      // bytes in m_block
+  std::uint64_t m_length = 0;  // bytes added in all
 };
 
 /// SHA-256 of `bytes` as hex.

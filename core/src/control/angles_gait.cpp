@@ -21,21 +21,17 @@ GenomeLayout anglesGenomeLayout(const RobotModel& model, const GaitParams& gait)
   for (int s = 0; s < learned; ++s) {
     const std::string state = "s" + std::to_string(s);
     for (const LegModel& leg : model.legs()) {
-      layout.push_back({state + "." + leg.name + ".hip", model.hipLimits().lo,
-                        model.hipLimits().hi, "rad",
-                        "hip angle of leg " + leg.name + " at the end of state " +
-                            std::to_string(s) + " (mirrored in state " +
-                            std::to_string(s + learned) + " by leg " +
+      layout.push_back({state + "." + leg.name + ".hip", model.hipLimits().lo, model.hipLimits().hi, "rad",
+                        "hip angle of leg " + leg.name + " at the end of state " + std::to_string(s) +
+                            " (mirrored in state " + std::to_string(s + learned) + " by leg " +
                             model.legs()[leg.mirror].name + ")"});
-      layout.push_back({state + "." + leg.name + ".knee", model.kneeLimits().lo,
-                        model.kneeLimits().hi, "rad",
-                        "knee angle of leg " + leg.name + " at the end of state " +
-                            std::to_string(s)});
+      layout.push_back({state + "." + leg.name + ".knee", model.kneeLimits().lo, model.kneeLimits().hi, "rad",
+                        "knee angle of leg " + leg.name + " at the end of state " + std::to_string(s)});
     }
     layout.push_back({state + ".k", gait.velocityMin, gait.velocityMax,
                       gait.speedRule == SpeedRule::Paper ? "1/s" : "",
-                      "speed of states " + std::to_string(s) + " and " +
-                          std::to_string(s + learned) + ": " + speedConstantMeaning(gait)});
+                      "speed of states " + std::to_string(s) + " and " + std::to_string(s + learned) + ": " +
+                          speedConstantMeaning(gait)});
   }
   return layout;
 }
@@ -65,9 +61,12 @@ AnglesTable expandAnglesGenome(const RobotModel& model, const GaitParams& gait,
 
 JointStateMachine::JointStateMachine(AnglesTable table, double maxSpeed, double controlPeriod,
                                      const GaitParams& gait)
-    : m_table(std::move(table)), m_maxSpeed(maxSpeed), m_period(controlPeriod),
+    : m_table(std::move(table)),
+      m_maxSpeed(maxSpeed),
+      m_period(controlPeriod),
       m_tolerance(gait.arrivalToleranceDeg * std::numbers::pi / 180.0),
-      m_timeLimit(gait.stateTimeLimit), m_rule(gait.speedRule) {
+      m_timeLimit(gait.stateTimeLimit),
+      m_rule(gait.speedRule) {
   const std::size_t joints = m_table.targets.empty() ? 0 : m_table.targets[0].size();
   m_speed.assign(joints, 0.0);
   m_arrived.assign(joints, 0);
@@ -98,8 +97,7 @@ void JointStateMachine::enterState(int state, double t, std::span<const double> 
   }
 }
 
-void JointStateMachine::control(double t, std::span<const double> angles,
-                                std::span<double> velocities) {
+void JointStateMachine::control(double t, std::span<const double> angles, std::span<double> velocities) {
   const int states = static_cast<int>(m_table.targets.size());
   if (m_state < 0) enterState(0, t, angles);
   // Pass to the next state when every joint has arrived, or when the state's time is up; at most
@@ -110,8 +108,7 @@ void JointStateMachine::control(double t, std::span<const double> angles,
     if (std::abs(target[i] - angles[i]) <= m_tolerance) m_arrived[i] = 1;
     allArrived = allArrived && m_arrived[i];
   }
-  if (allArrived || t - m_stateStart >= m_timeLimit - 1e-9)
-    enterState((m_state + 1) % states, t, angles);
+  if (allArrived || t - m_stateStart >= m_timeLimit - 1e-9) enterState((m_state + 1) % states, t, angles);
   // Drive every joint toward its target at its synchronised speed; arrived joints are held there
   // by the same servo, so the state's k alone sets how briskly the whole robot moves.
   const std::vector<double>& goal = m_table.targets[m_state];

@@ -40,8 +40,7 @@ AnglesTable expandAnglesGenome(const RobotModel& model, const GaitParams& gait,
 /// Shared by Angles (targets from the genome) and Locus (targets from inverse kinematics).
 class JointStateMachine final : public GaitController {
  public:
-  JointStateMachine(AnglesTable table, double maxSpeed, double controlPeriod,
-                    const GaitParams& gait);
+  JointStateMachine(AnglesTable table, double maxSpeed, double controlPeriod, const GaitParams& gait);
   void control(double t, std::span<const double> angles, std::span<double> velocities) override;
 
   int state() const { return m_state; }
@@ -54,7 +53,7 @@ class JointStateMachine final : public GaitController {
   SpeedRule m_rule;
   int m_state = -1;
   double m_stateStart = 0.0;
-  std::vector<double> m_speed;    // |V_ij| of the current state, rad/s
+  std::vector<double> m_speed;  // |V_ij| of the current state, rad/s
   std::vector<char> m_arrived;
 };
 

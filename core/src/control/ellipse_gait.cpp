@@ -107,8 +107,8 @@ GenomeLayout ellipseGenomeLayout(const RobotModel& model, EllipseLayout bounds) 
     if (leg.side != Side::Left) continue;  // one set of genes per pair
     const std::string pair = pairName(leg);
     const std::string legs = "legs " + leg.name + " and " + model.legs()[leg.mirror].name;
-    layout.push_back({pair + ".cx", b.cx.lo, b.cx.hi, "m",
-                      "ellipse centre x (forward of the hip) of " + legs});
+    layout.push_back(
+        {pair + ".cx", b.cx.lo, b.cx.hi, "m", "ellipse centre x (forward of the hip) of " + legs});
     layout.push_back({pair + ".cy", b.cy.lo, b.cy.hi, "m",
                       "ellipse centre y (below the hip): the ground line of the stance, " + legs});
     layout.push_back({pair + ".width", b.width.lo, b.width.hi, "m",
@@ -138,10 +138,13 @@ EllipseTable expandEllipseGenome(const RobotModel& model, GaitPattern pattern,
   return table;
 }
 
-EllipseController::EllipseController(EllipseTable table, const PlanarLegGeometry& geometry,
-                                     double maxSpeed, double controlPeriod, bool feedForward)
-    : m_table(std::move(table)), m_geometry(geometry), m_maxSpeed(maxSpeed),
-      m_period(controlPeriod), m_feedForward(feedForward),
+EllipseController::EllipseController(EllipseTable table, const PlanarLegGeometry& geometry, double maxSpeed,
+                                     double controlPeriod, bool feedForward)
+    : m_table(std::move(table)),
+      m_geometry(geometry),
+      m_maxSpeed(maxSpeed),
+      m_period(controlPeriod),
+      m_feedForward(feedForward),
       m_solved(m_table.paths.size(), ikStartPose(geometry)) {}
 
 Eigen::Vector2d EllipseController::target(int leg, double t) const {
@@ -158,8 +161,7 @@ void EllipseController::solveAll(double t) {
   m_solvedTime = t;
 }
 
-void EllipseController::control(double t, std::span<const double> angles,
-                                std::span<double> velocities) {
+void EllipseController::control(double t, std::span<const double> angles, std::span<double> velocities) {
   // q*(t): normally solved by the previous call (for its t + Δ); solved afresh on the first call
   // or when the calls do not come one control period apart.
   if (!m_started || std::abs(t - m_solvedTime) > 1e-9 * std::max(1.0, std::abs(t))) solveAll(t);
@@ -174,9 +176,9 @@ void EllipseController::control(double t, std::span<const double> angles,
     const double current[2] = {now.hip, now.knee};
     for (int j = 0; j < 2; ++j) {
       const double q = angles[2 * l + j];
-      double v = m_feedForward ? (goal[j] - current[j]) / m_period +
-                                     servoVelocity(current[j] - q, m_maxSpeed, m_period)
-                               : servoVelocity(goal[j] - q, m_maxSpeed, m_period);
+      double v = m_feedForward
+                     ? (goal[j] - current[j]) / m_period + servoVelocity(current[j] - q, m_maxSpeed, m_period)
+                     : servoVelocity(goal[j] - q, m_maxSpeed, m_period);
       v = std::clamp(v, -m_maxSpeed, m_maxSpeed);
       // A non-finite encoder reading (never from a sane walk) must not become a command.
       velocities[2 * l + j] = std::isfinite(v) ? v : 0.0;

@@ -76,7 +76,7 @@ struct EllipseTable {
   double stance = 0.5;             ///< β
 };
 EllipseTable expandEllipseGenome(const RobotModel& model, GaitPattern pattern,
-                                std::span<const double> genome);
+                                 std::span<const double> genome);
 
 /// The Ellipse controller; see the file comment. Never allocates, throws or writes NaN in
 /// control(). Copyable state only (plain vectors), but owned by one walk at a time.

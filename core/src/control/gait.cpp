@@ -18,9 +18,7 @@ std::string toString(GaitMethod method) {
   return "?";
 }
 
-std::string toString(GaitPattern pattern) {
-  return pattern == GaitPattern::Trot ? "trot" : "walk";
-}
+std::string toString(GaitPattern pattern) { return pattern == GaitPattern::Trot ? "trot" : "walk"; }
 
 GaitMethod parseGaitMethod(const std::string& text, const std::string& what) {
   for (GaitMethod m : {GaitMethod::Angles, GaitMethod::Locus, GaitMethod::Ellipse})
@@ -90,8 +88,8 @@ std::unique_ptr<GaitController> makeGaitController(GaitMethod method, GaitPatter
   const double period = params.physics.controlPeriod;
   switch (method) {
     case GaitMethod::Angles:
-      return std::make_unique<JointStateMachine>(expandAnglesGenome(model, params.gait, genome),
-                                                 maxSpeed, period, params.gait);
+      return std::make_unique<JointStateMachine>(expandAnglesGenome(model, params.gait, genome), maxSpeed,
+                                                 period, params.gait);
     case GaitMethod::Locus: return makeLocusController(model, params, genome);
     case GaitMethod::Ellipse:
       return std::make_unique<EllipseController>(expandEllipseGenome(model, pattern, genome),

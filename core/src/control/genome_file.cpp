@@ -49,9 +49,7 @@ GenomeFile genomeFromJson(const io::Json& json, const std::string& source) {
 
 }  // namespace
 
-GenomeFile readGenomeFile(const std::string& path) {
-  return genomeFromJson(io::readJsonFile(path), path);
-}
+GenomeFile readGenomeFile(const std::string& path) { return genomeFromJson(io::readJsonFile(path), path); }
 
 std::vector<double> genesInLayout(const GenomeFile& file, const GenomeLayout& layout,
                                   const std::string& source) {
@@ -68,8 +66,8 @@ std::vector<double> genesInLayout(const GenomeFile& file, const GenomeLayout& la
     }
     if (!(it->second >= g.lo && it->second <= g.hi))
       problems.push_back({source, "genes." + g.name,
-                          "must be " + io::describeRule(io::within(g.lo, g.hi, g.unit.c_str())) +
-                              ", got " + io::formatNumber(it->second)});
+                          "must be " + io::describeRule(io::within(g.lo, g.hi, g.unit.c_str())) + ", got " +
+                              io::formatNumber(it->second)});
     genes.push_back(it->second);
     byName.erase(it);
   }

@@ -19,15 +19,14 @@ GenomeLayout locusGenomeLayout(const RobotModel& model, const GaitParams& gait) 
       const std::string where = " of the endpoint of leg " + leg.name + " at the end of state " +
                                 std::to_string(s) + ", relative to the hip";
       layout.push_back({state + "." + leg.name + ".x", reach.p_HMin.x(), reach.p_HMax.x(), "m",
-                        "target x (forward)" + where + " (mirrored in state " + mirrored +
-                            " by leg " + model.legs()[leg.mirror].name + ")"});
-      layout.push_back({state + "." + leg.name + ".y", reach.p_HMin.y(), reach.p_HMax.y(), "m",
-                        "target y (up)" + where});
+                        "target x (forward)" + where + " (mirrored in state " + mirrored + " by leg " +
+                            model.legs()[leg.mirror].name + ")"});
+      layout.push_back(
+          {state + "." + leg.name + ".y", reach.p_HMin.y(), reach.p_HMax.y(), "m", "target y (up)" + where});
     }
-    layout.push_back({state + ".k", gait.velocityMin, gait.velocityMax,
-                      gait.speedRule == SpeedRule::Paper ? "1/s" : "",
-                      "speed of states " + std::to_string(s) + " and " + mirrored + ": " +
-                          speedConstantMeaning(gait)});
+    layout.push_back(
+        {state + ".k", gait.velocityMin, gait.velocityMax, gait.speedRule == SpeedRule::Paper ? "1/s" : "",
+         "speed of states " + std::to_string(s) + " and " + mirrored + ": " + speedConstantMeaning(gait)});
   }
   return layout;
 }
@@ -76,8 +75,7 @@ AnglesTable solveLocusTable(const RobotModel& model, const LocusTable& table,
 std::unique_ptr<GaitController> makeLocusController(const RobotModel& model, const Params& params,
                                                     std::span<const double> genome) {
   const LocusTable targets = expandLocusGenome(model, params.gait, genome);
-  return std::make_unique<JointStateMachine>(solveLocusTable(model, targets),
-                                             model.spec().motors.maxSpeed,
+  return std::make_unique<JointStateMachine>(solveLocusTable(model, targets), model.spec().motors.maxSpeed,
                                              params.physics.controlPeriod, params.gait);
 }
 

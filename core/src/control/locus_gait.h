@@ -40,8 +40,7 @@ struct LocusTable {
 
 GenomeLayout locusGenomeLayout(const RobotModel& model, const GaitParams& gait);
 /// Expands a genome (checked by the caller) into the table, mirroring the learned half.
-LocusTable expandLocusGenome(const RobotModel& model, const GaitParams& gait,
-                             std::span<const double> genome);
+LocusTable expandLocusGenome(const RobotModel& model, const GaitParams& gait, std::span<const double> genome);
 
 /// The joint angles (hip, knee per leg, rad) of every state, by inverse kinematics as described
 /// above, with the same k. `residuals`, if given, receives per state and leg the distance (m)

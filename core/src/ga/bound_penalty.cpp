@@ -31,15 +31,12 @@ double cmaPercentile(std::vector<double> values, double p) {
   return lo + (hi - lo) * (p - available(i)) / (available(i + 1) - available(i));
 }
 
-BoundPenalty::BoundPenalty(std::size_t n)
-    : m_weights(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n))) {}
+BoundPenalty::BoundPenalty(std::size_t n) : m_weights(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n))) {}
 
 std::vector<double> BoundPenalty::penalise(const std::vector<double>& raw, const Eigen::MatrixXd& x,
-                                           const Eigen::MatrixXd& xValid,
-                                           const Eigen::VectorXd& mean,
-                                           const Eigen::VectorXd& meanOld,
-                                           const Eigen::MatrixXd& covariance, double sigma,
-                                           double muEff, int generation) {
+                                           const Eigen::MatrixXd& xValid, const Eigen::VectorXd& mean,
+                                           const Eigen::VectorXd& meanOld, const Eigen::MatrixXd& covariance,
+                                           double sigma, double muEff, int generation) {
   const std::size_t lambda = raw.size();
   LEG_DEMAND(static_cast<std::size_t>(x.cols()) == lambda && x.rows() == m_weights.size(),
              "BoundPenalty: sample matrix does not match");
@@ -59,8 +56,7 @@ void BoundPenalty::recordDelta(const std::vector<double>& raw, const Eigen::Matr
                                double sigma, std::size_t lambda) {
   const auto n = static_cast<double>(m_weights.size());
   const double meanDiagC = covariance.diagonal().mean();
-  double delta =
-      (cmaPercentile(raw, 75.0) - cmaPercentile(raw, 25.0)) / n / meanDiagC / (sigma * sigma);
+  double delta = (cmaPercentile(raw, 75.0) - cmaPercentile(raw, 25.0)) / n / meanDiagC / (sigma * sigma);
   // Catch non-sensible values as cmaes.m does.
   if (!std::isfinite(delta)) {
     delta = *std::max_element(m_deltaHistory.begin(), m_deltaHistory.end());
@@ -107,8 +103,8 @@ void BoundPenalty::adaptWeights(const Eigen::VectorXd& mean, const Eigen::Vector
   }
 }
 
-void BoundPenalty::restore(Eigen::VectorXd weights, std::vector<double> deltaHistory,
-                           bool validDeltaSeen, bool initialPhase) {
+void BoundPenalty::restore(Eigen::VectorXd weights, std::vector<double> deltaHistory, bool validDeltaSeen,
+                           bool initialPhase) {
   LEG_DEMAND(weights.size() == m_weights.size(), "BoundPenalty::restore: wrong dimension");
   LEG_DEMAND(!deltaHistory.empty(), "BoundPenalty::restore: empty history");
   m_weights = std::move(weights);

@@ -129,8 +129,8 @@ void CmaEs::closeGeneration() {
   raw.reserve(population().size());
   for (const Individual& ind : population()) raw.push_back(-ind.fitness);
   const Eigen::MatrixXd xValid = m_x.cwiseMax(0.0).cwiseMin(1.0);
-  const std::vector<double> selection = m_penalty.penalise(
-      raw, m_x, xValid, m_mean, m_meanOld, m_C, m_sigma, m_params.muEff, generation() + 1);
+  const std::vector<double> selection =
+      m_penalty.penalise(raw, m_x, xValid, m_mean, m_meanOld, m_C, m_sigma, m_params.muEff, generation() + 1);
   const std::vector<int> order = rankSamples(selection);
   checkFlatFitness(raw, selection);
   updateDistribution(order, selection);
@@ -138,8 +138,8 @@ void CmaEs::closeGeneration() {
 
 void CmaEs::checkFlatFitness(const std::vector<double>& raw, const std::vector<double>& selection) {
   // Record this generation's best raw value in a history of 10 + ceil(30 n / lambda) values.
-  const auto length = static_cast<std::size_t>(
-      10 + std::ceil(30.0 * m_params.n / static_cast<double>(m_params.lambda)));
+  const auto length =
+      static_cast<std::size_t>(10 + std::ceil(30.0 * m_params.n / static_cast<double>(m_params.lambda)));
   if (m_bestHistory.size() >= length) m_bestHistory.erase(m_bestHistory.begin());
   m_bestHistory.push_back(*std::min_element(raw.begin(), raw.end()));
   const int updates = generation() + 1;
@@ -157,8 +157,7 @@ std::vector<int> CmaEs::rankSamples(const std::vector<double>& selection) const 
   return order;
 }
 
-void CmaEs::updateDistribution(const std::vector<int>& order,
-                               const std::vector<double>& selection) {
+void CmaEs::updateDistribution(const std::vector<int>& order, const std::vector<double>& selection) {
   const CmaEsParameters& p = m_params;
   const auto n = static_cast<Eigen::Index>(geneCount());
 
@@ -175,8 +174,7 @@ void CmaEs::updateDistribution(const std::vector<int>& order,
   m_mean = xMean;
 
   // Evolution paths; C^-1/2 <y>_w = B zMean.
-  m_pSigma = (1.0 - p.cSigma) * m_pSigma +
-             std::sqrt(p.cSigma * (2.0 - p.cSigma) * p.muEff) * (m_B * zMean);
+  m_pSigma = (1.0 - p.cSigma) * m_pSigma + std::sqrt(p.cSigma * (2.0 - p.cSigma) * p.muEff) * (m_B * zMean);
   const double updates = generation() + 1;  // this is update number g + 1
   const double norm = m_pSigma.norm() / std::sqrt(1.0 - std::pow(1.0 - p.cSigma, 2.0 * updates));
   const bool hSigma = norm / p.chiN < 1.4 + 2.0 / (n + 1.0);
@@ -199,8 +197,7 @@ void CmaEs::updateDistribution(const std::vector<int>& order,
   if (m_sigma * maxAxisStd > kMaxAxisStd) m_sigma = kMaxAxisStd / maxAxisStd;
 }
 
-void CmaEs::updateCovariance(const std::vector<int>& order, const Eigen::VectorXd& meanOld,
-                             bool hSigma) {
+void CmaEs::updateCovariance(const std::vector<int>& order, const Eigen::VectorXd& meanOld, bool hSigma) {
   const CmaEsParameters& p = m_params;
   // Rank-mu term: sum w_i y_i y_i^T with y_i = (x_i:lambda - m_old) / sigma.
   const auto n = static_cast<Eigen::Index>(geneCount());

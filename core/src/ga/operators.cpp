@@ -13,10 +13,8 @@ namespace leggen {
 
 std::string_view scalingModeName(ScalingMode mode) {
   switch (mode) {
-    case ScalingMode::Faithful:
-      return "faithful";
-    case ScalingMode::Shift:
-      return "shift";
+    case ScalingMode::Faithful: return "faithful";
+    case ScalingMode::Shift: return "shift";
   }
   return "shift";
 }
@@ -57,8 +55,7 @@ std::vector<double> scaleFitness(std::span<const double> raw, ScalingMode mode, 
   double sum = 0.0;
   for (double f : raw) sum += f + shift;
   const double mean = sum / static_cast<double>(raw.size());
-  const LinearScaling s =
-      linearScalingCoefficients(rawMin + shift, *maxIt + shift, mean, multiplier);
+  const LinearScaling s = linearScalingCoefficients(rawMin + shift, *maxIt + shift, mean, multiplier);
   std::vector<double> scaled;
   scaled.reserve(raw.size());
   for (double f : raw) scaled.push_back(std::max(0.0, s.a * (f + shift) + s.b));

@@ -30,8 +30,7 @@ GenerationStats computeGenerationStats(const std::vector<Individual>& population
   s.mean = sum / n;
   // Sample variance around the mean, in a second pass (no cancellation).
   double squares = 0.0;
-  for (const Individual& ind : population)
-    squares += (ind.fitness - s.mean) * (ind.fitness - s.mean);
+  for (const Individual& ind : population) squares += (ind.fitness - s.mean) * (ind.fitness - s.mean);
   s.stddev = population.size() > 1 ? std::sqrt(squares / (n - 1.0)) : 0.0;
   s.best = std::max(bestSoFar, s.max);
   return s;
@@ -121,8 +120,7 @@ void Optimizer::loadState(const nlohmann::json& state) {
   }
   const Json& bounds = stateField(state, "bounds", "");
   if (!bounds.is_array() || bounds.size() != m_bounds.size()) {
-    stateError("/bounds",
-               "must hold the " + std::to_string(m_bounds.size()) + " ranges of this run");
+    stateError("/bounds", "must hold the " + std::to_string(m_bounds.size()) + " ranges of this run");
   }
   for (std::size_t i = 0; i < m_bounds.size(); ++i) {
     const std::string path = "/bounds/" + std::to_string(i);

@@ -27,10 +27,8 @@ void checkAtLeast(std::vector<InputProblem>& problems, const char* field, std::i
 
 std::string_view optimizerKindName(OptimizerKind kind) {
   switch (kind) {
-    case OptimizerKind::Ga:
-      return "ga";
-    case OptimizerKind::CmaEs:
-      return "cmaes";
+    case OptimizerKind::Ga: return "ga";
+    case OptimizerKind::CmaEs: return "cmaes";
   }
   return "ga";
 }
@@ -50,8 +48,8 @@ void validateSettings(const OptimizerSettings& settings) {
   checkProbability(problems, "ga.mutation", ga.mutation);
   const CmaEsSettings& cmaes = settings.cmaes;
   if (cmaes.population != 0 && cmaes.population < 2) {
-    problems.push_back({"", "cmaes.population",
-                        "must be 0 (default) or >= 2, got " + std::to_string(cmaes.population)});
+    problems.push_back(
+        {"", "cmaes.population", "must be 0 (default) or >= 2, got " + std::to_string(cmaes.population)});
   }
   if (!(cmaes.sigma0 > 0.0 && cmaes.sigma0 <= 0.5)) {
     problems.push_back({"", "cmaes.sigma0", "must be within (0, 0.5], got " + numberText(cmaes.sigma0)});
@@ -71,15 +69,13 @@ int populationSize(const OptimizerSettings& settings, std::size_t genes) {
   return cmaEsDefaultParameters(static_cast<int>(genes), settings.cmaes.population).lambda;
 }
 
-std::unique_ptr<Optimizer> makeOptimizer(const OptimizerSettings& settings,
-                                         std::vector<GeneBounds> bounds, std::uint64_t seed) {
+std::unique_ptr<Optimizer> makeOptimizer(const OptimizerSettings& settings, std::vector<GeneBounds> bounds,
+                                         std::uint64_t seed) {
   validateSettings(settings);
   validateBounds(bounds);
   switch (settings.kind) {
-    case OptimizerKind::Ga:
-      return std::make_unique<SimpleGa>(std::move(bounds), settings, seed);
-    case OptimizerKind::CmaEs:
-      return std::make_unique<CmaEs>(std::move(bounds), settings, seed);
+    case OptimizerKind::Ga: return std::make_unique<SimpleGa>(std::move(bounds), settings, seed);
+    case OptimizerKind::CmaEs: return std::make_unique<CmaEs>(std::move(bounds), settings, seed);
   }
   return nullptr;
 }

@@ -7,11 +7,8 @@ namespace leggen {
 
 using detail::Json;
 
-SimpleGa::SimpleGa(std::vector<GeneBounds> bounds, const OptimizerSettings& settings,
-                   std::uint64_t seed)
-    : Optimizer(std::move(bounds), seed),
-      m_settings(settings.ga),
-      m_budget(evaluationBudget(settings)) {
+SimpleGa::SimpleGa(std::vector<GeneBounds> bounds, const OptimizerSettings& settings, std::uint64_t seed)
+    : Optimizer(std::move(bounds), seed), m_settings(settings.ga), m_budget(evaluationBudget(settings)) {
   LEG_DEMAND(m_settings.population >= 1, "SimpleGa needs a population of at least 1");
   setPopulation(randomPopulation());
 }
@@ -123,13 +120,11 @@ void SimpleGa::loadOwnState(const nlohmann::json& own, const std::vector<Individ
     }
   }
   if (population.size() != static_cast<std::size_t>(m_settings.population)) {
-    stateError("/population",
-               "must hold " + std::to_string(m_settings.population) + " individuals");
+    stateError("/population", "must hold " + std::to_string(m_settings.population) + " individuals");
   }
   const Json& previous = stateField(own, "previousBest", path);
   std::optional<Individual> previousBest;
-  if (!previous.is_null())
-    previousBest = readIndividual(previous, path + "/previousBest", geneCount());
+  if (!previous.is_null()) previousBest = readIndividual(previous, path + "/previousBest", geneCount());
   m_previousBest = std::move(previousBest);
 }
 

@@ -28,8 +28,7 @@ double readFinite(const Json& value, const std::string& path) {
 std::int64_t readInteger(const Json& value, const std::string& path, std::int64_t min) {
   if (!value.is_number_integer()) stateError(path, "must be an integer");
   if (value.is_number_unsigned() &&
-      value.get<std::uint64_t>() >
-          static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
+      value.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
     stateError(path, "is too large");
   }
   const std::int64_t x = value.get<std::int64_t>();
@@ -55,8 +54,7 @@ std::string readString(const Json& value, const std::string& path) {
 std::vector<double> readNumbers(const Json& value, const std::string& path, std::size_t size) {
   if (!value.is_array()) stateError(path, "must be an array");
   if (size != std::string::npos && value.size() != size) {
-    stateError(
-        path, "must hold " + std::to_string(size) + " values, got " + std::to_string(value.size()));
+    stateError(path, "must hold " + std::to_string(size) + " values, got " + std::to_string(value.size()));
   }
   std::vector<double> numbers;
   numbers.reserve(value.size());
@@ -87,8 +85,7 @@ Json writeRngState(const Rng::State& state) {
 Rng::State readRngState(const Json& value, const std::string& path) {
   if (!value.is_array() || value.size() != 4) stateError(path, "must be an array of 4 words");
   Rng::State state{};
-  for (std::size_t i = 0; i < 4; ++i)
-    state[i] = readUnsigned(value[i], path + "/" + std::to_string(i));
+  for (std::size_t i = 0; i < 4; ++i) state[i] = readUnsigned(value[i], path + "/" + std::to_string(i));
   if (state[0] == 0 && state[1] == 0 && state[2] == 0 && state[3] == 0) {
     stateError(path, "must not be all zero (xoshiro256** would be stuck)");
   }
@@ -111,8 +108,7 @@ Individual readIndividual(const Json& value, const std::string& path, std::size_
   return individual;
 }
 
-std::vector<Individual> readIndividuals(const Json& value, const std::string& path,
-                                        std::size_t geneCount) {
+std::vector<Individual> readIndividuals(const Json& value, const std::string& path, std::size_t geneCount) {
   if (!value.is_array() || value.empty()) stateError(path, "must be a non-empty array");
   std::vector<Individual> individuals;
   individuals.reserve(value.size());
@@ -139,15 +135,13 @@ Json writeMatrix(const Eigen::MatrixXd& m) {
   return columns;
 }
 
-Eigen::MatrixXd readMatrix(const Json& value, const std::string& path, std::size_t rows,
-                           std::size_t cols) {
+Eigen::MatrixXd readMatrix(const Json& value, const std::string& path, std::size_t rows, std::size_t cols) {
   if (!value.is_array() || value.size() != cols) {
     stateError(path, "must be an array of " + std::to_string(cols) + " columns");
   }
   Eigen::MatrixXd m(rows, cols);
   for (std::size_t j = 0; j < cols; ++j) {
-    m.col(static_cast<Eigen::Index>(j)) =
-        readVector(value[j], path + "/" + std::to_string(j), rows);
+    m.col(static_cast<Eigen::Index>(j)) = readVector(value[j], path + "/" + std::to_string(j), rows);
   }
   return m;
 }

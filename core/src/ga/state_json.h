@@ -12,8 +12,8 @@
 #include <string_view>
 #include <vector>
 
-#include "leggen/ga/genome.h"
 #include "leggen/common/rng.h"
+#include "leggen/ga/genome.h"
 
 namespace leggen::detail {
 
@@ -45,14 +45,12 @@ Rng::State readRngState(const Json& value, const std::string& path);
 
 Json writeIndividual(const Individual& individual);
 Individual readIndividual(const Json& value, const std::string& path, std::size_t geneCount);
-std::vector<Individual> readIndividuals(const Json& value, const std::string& path,
-                                        std::size_t geneCount);
+std::vector<Individual> readIndividuals(const Json& value, const std::string& path, std::size_t geneCount);
 
 Json writeVector(const Eigen::VectorXd& v);
 Eigen::VectorXd readVector(const Json& value, const std::string& path, std::size_t size);
 /// Matrices are stored column by column as an array of columns.
 Json writeMatrix(const Eigen::MatrixXd& m);
-Eigen::MatrixXd readMatrix(const Json& value, const std::string& path, std::size_t rows,
-                           std::size_t cols);
+Eigen::MatrixXd readMatrix(const Json& value, const std::string& path, std::size_t rows, std::size_t cols);
 
 }  // namespace leggen::detail

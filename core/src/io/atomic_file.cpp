@@ -45,7 +45,7 @@ void writeFileAtomically(const std::string& path, const std::string& contents) {
   }
 }
 
-}  // namespace leggen::io
+}  // namespace leggen
 
 namespace leggen {
 

@@ -51,11 +51,14 @@ bool inRange(double v, const Rule& r) {
 
 JsonReader::JsonReader(const Json& object, std::string file, std::string path,
                        std::vector<InputProblem>& problems)
-    : m_object(object), m_file(std::move(file)), m_path(std::move(path)),
-      m_problems(problems), m_isObject(object.is_object()) {
+    : m_object(object),
+      m_file(std::move(file)),
+      m_path(std::move(path)),
+      m_problems(problems),
+      m_isObject(object.is_object()) {
   if (!m_isObject)
-    m_problems.push_back({m_file, m_path.empty() ? "(top level)" : m_path,
-                          "must be an object, got " + typeName(object)});
+    m_problems.push_back(
+        {m_file, m_path.empty() ? "(top level)" : m_path, "must be an object, got " + typeName(object)});
 }
 
 std::string JsonReader::pathOf(const std::string& key) const {
@@ -82,8 +85,7 @@ bool JsonReader::has(const char* key) {
   return m_isObject && m_object.contains(key);
 }
 
-bool JsonReader::readNumber(const Json& j, const std::string& path, double& out,
-                            const Rule& rule) {
+bool JsonReader::readNumber(const Json& j, const std::string& path, double& out, const Rule& rule) {
   auto report = [&](const std::string& what) {
     m_problems.push_back({m_file, path, what});
     return false;
@@ -91,8 +93,7 @@ bool JsonReader::readNumber(const Json& j, const std::string& path, double& out,
   if (!j.is_number()) return report("must be a number, got " + typeName(j));
   const double v = j.get<double>();
   if (!std::isfinite(v)) return report("must be a finite number, got " + formatNumber(v));
-  if (!inRange(v, rule))
-    return report("must be " + describeRule(rule) + ", got " + formatNumber(v));
+  if (!inRange(v, rule)) return report("must be " + describeRule(rule) + ", got " + formatNumber(v));
   out = v;
   return true;
 }
@@ -109,7 +110,8 @@ void JsonReader::field(const char* key, int& value, Need need, const Rule& rule,
   if (v != std::floor(v)) return problem(key, "must be a whole number, got " + formatNumber(v));
   if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
     return problem(key, "must be a whole number within [" + formatNumber(std::numeric_limits<int>::min()) +
-                            ", " + formatNumber(std::numeric_limits<int>::max()) + "], got " + formatNumber(v));
+                            ", " + formatNumber(std::numeric_limits<int>::max()) + "], got " +
+                            formatNumber(v));
   value = static_cast<int>(v);
 }
 
@@ -143,8 +145,7 @@ void JsonReader::finish() {
   std::string allowed;
   for (const std::string& k : m_known) allowed += (allowed.empty() ? "" : ", ") + k;
   for (const auto& item : m_object.items())
-    if (!m_known.count(item.key()))
-      problem(item.key(), "unknown field (allowed here: " + allowed + ")");
+    if (!m_known.count(item.key())) problem(item.key(), "unknown field (allowed here: " + allowed + ")");
 }
 
 namespace {
@@ -193,8 +194,8 @@ Json parseJson(const std::string& text, const std::string& file) {
     // Syntax errors, and numbers too large for a double ("number overflow parsing '1e999'").
     std::string what = e.what();
     // Drop nlohmann's "[json.exception.parse_error.101] " prefix: it means nothing to a user.
-    if (const auto close = what.find("] "); what.rfind("[json.exception", 0) == 0 &&
-                                            close != std::string::npos)
+    if (const auto close = what.find("] ");
+        what.rfind("[json.exception", 0) == 0 && close != std::string::npos)
       what = what.substr(close + 2);
     throw InputError(std::vector<InputProblem>{{file, "", "not valid JSON: " + what}});
   }

@@ -48,8 +48,7 @@ class JsonReader {
  public:
   /// Reads fields of `object` found at `path` (empty for the root) in `file`; problems are added
   /// to `problems`. An object that is not a JSON object is reported once and read as empty.
-  JsonReader(const Json& object, std::string file, std::string path,
-             std::vector<InputProblem>& problems);
+  JsonReader(const Json& object, std::string file, std::string path, std::vector<InputProblem>& problems);
 
   // `help` (one sentence on what the field means) is for the parameter catalog; readers and
   // writers pass it by.
@@ -63,8 +62,8 @@ class JsonReader {
 
   /// A string chosen from `options` (name, value) pairs.
   template <class E>
-  void choice(const char* key, E& value, Need need,
-              std::initializer_list<std::pair<const char*, E>> options, const char* help = nullptr);
+  void choice(const char* key, E& value, Need need, std::initializer_list<std::pair<const char*, E>> options,
+              const char* help = nullptr);
 
   /// A nested object read with visit(reader, value).
   template <class T>
@@ -102,15 +101,13 @@ class JsonWriter {
              const char* = nullptr) {
     m_out[key] = value;
   }
-  void field(const char* key, const std::string& value, Need = Need::Required) {
-    m_out[key] = value;
-  }
+  void field(const char* key, const std::string& value, Need = Need::Required) { m_out[key] = value; }
   void field(const char* key, const bool& value, Need = Need::Required, const char* = nullptr) {
     m_out[key] = value;
   }
   template <class E>
-  void choice(const char* key, const E& value, Need,
-              std::initializer_list<std::pair<const char*, E>> options, const char* = nullptr) {
+  void choice(const char* key, const E& value, Need, std::initializer_list<std::pair<const char*, E>> options,
+              const char* = nullptr) {
     for (const auto& [name, option] : options)
       if (option == value) m_out[key] = name;
   }

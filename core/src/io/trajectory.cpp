@@ -8,12 +8,11 @@ namespace leggen {
 
 TrajectoryRecorder::TrajectoryRecorder(const RobotModel& model, double rateHz)
     : m_interval(rateHz > 0.0 ? 1.0 / rateHz : 0.0) {
-  m_columns = {"time_s",  "body_x_m", "body_y_m", "body_z_m",     "body_qw",      "body_qx",
+  m_columns = {"time_s",  "body_x_m", "body_y_m",     "body_z_m",     "body_qw",     "body_qx",
                "body_qy", "body_qz",  "gyro_x_rad_s", "gyro_y_rad_s", "gyro_z_rad_s"};
   const char* joints[] = {"hip", "knee", "ankle"};
   for (const LegModel& leg : model.legs())
-    for (int j = 0; j < model.jointsPerLeg(); ++j)
-      m_columns.push_back(leg.name + "." + joints[j] + "_rad");
+    for (int j = 0; j < model.jointsPerLeg(); ++j) m_columns.push_back(leg.name + "." + joints[j] + "_rad");
   for (const LegModel& leg : model.legs())
     for (const char* c : {".foot_x_m", ".foot_y_m", ".foot_z_m", ".contact"})
       m_columns.push_back(leg.name + c);
@@ -24,9 +23,8 @@ void TrajectoryRecorder::record(const WalkSample& s) {
     if (s.time + 1e-9 < m_nextTime) return;
     while (m_nextTime <= s.time + 1e-9) m_nextTime += m_interval;
   }
-  std::vector<double> row{s.time,      s.p_WBody[0], s.p_WBody[1], s.p_WBody[2],
-                          s.q_WBody[0], s.q_WBody[1], s.q_WBody[2], s.q_WBody[3],
-                          s.gyro[0],    s.gyro[1],    s.gyro[2]};
+  std::vector<double> row{s.time,       s.p_WBody[0], s.p_WBody[1], s.p_WBody[2], s.q_WBody[0], s.q_WBody[1],
+                          s.q_WBody[2], s.q_WBody[3], s.gyro[0],    s.gyro[1],    s.gyro[2]};
   row.insert(row.end(), s.joints.begin(), s.joints.end());
   for (std::size_t l = 0; l < s.touching.size(); ++l) {
     row.insert(row.end(), s.p_WEndpoint[l].begin(), s.p_WEndpoint[l].end());

@@ -22,11 +22,11 @@ constexpr double kLimitSlack = 1e-9;
 
 // One range of s = hip + knee on which p = offset + l1 u(hip) + link u(s + phase).
 struct Region {
-  double sLo = -kInf;  // rad
-  double sHi = kInf;   // rad
+  double sLo = -kInf;                                // rad
+  double sHi = kInf;                                 // rad
   Eigen::Vector2d offset = Eigen::Vector2d::Zero();  // o_k, m
-  double link = 0.0;   // L_k, m
-  double phase = 0.0;  // δ_k, rad
+  double link = 0.0;                                 // L_k, m
+  double phase = 0.0;                                // δ_k, rad
 };
 
 struct Regions {
@@ -80,8 +80,7 @@ double wrapPositive(double x) {
 
 class Search {
  public:
-  Search(const PlanarLegGeometry& geometry, const PoseObjective& objective, double hintHip,
-         double hintKnee)
+  Search(const PlanarLegGeometry& geometry, const PoseObjective& objective, double hintHip, double hintKnee)
       : m_geometry(geometry), m_objective(objective), m_hintHip(hintHip), m_hintKnee(hintKnee) {}
 
   const ExtremePose& best() const { return m_best; }
@@ -128,8 +127,8 @@ class Search {
     if (!(std::abs(cosBend) <= 1.0)) return;  // out of reach (or overflow): not an exact hit
     for (const double sign : {1.0, -1.0}) {
       const double bend = sign * std::acos(cosBend);  // relative angle of the effective link
-      const double hip = angleFromDown(target) -
-                         std::atan2(link * std::sin(bend), l1 + link * std::cos(bend));
+      const double hip =
+          angleFromDown(target) - std::atan2(link * std::sin(bend), l1 + link * std::cos(bend));
       considerWithinLimits(hip, bend - region.phase);
     }
   }
@@ -138,10 +137,8 @@ class Search {
   double objectiveValue(const Eigen::Vector2d& p) const {
     switch (m_objective.kind) {
       case PoseObjective::Kind::NearestTo:
-      case PoseObjective::Kind::FarthestFrom:
-        return length(p - m_objective.point);
-      case PoseObjective::Kind::FarthestAlong:
-        return m_objective.point.dot(p);
+      case PoseObjective::Kind::FarthestFrom: return length(p - m_objective.point);
+      case PoseObjective::Kind::FarthestAlong: return m_objective.point.dot(p);
     }
     return 0.0;
   }
@@ -149,12 +146,9 @@ class Search {
   // The direction from the centre of a circle towards its best point for the objective.
   Eigen::Vector2d preferredDirection(const Eigen::Vector2d& centre) const {
     switch (m_objective.kind) {
-      case PoseObjective::Kind::NearestTo:
-        return m_objective.point - centre;
-      case PoseObjective::Kind::FarthestFrom:
-        return centre - m_objective.point;
-      case PoseObjective::Kind::FarthestAlong:
-        return m_objective.point;
+      case PoseObjective::Kind::NearestTo: return m_objective.point - centre;
+      case PoseObjective::Kind::FarthestFrom: return centre - m_objective.point;
+      case PoseObjective::Kind::FarthestAlong: return m_objective.point;
     }
     return Eigen::Vector2d::Zero();
   }
@@ -189,8 +183,7 @@ class Search {
 };
 
 // Hip held at `hip`, knee free: in each region an arc about o_k + l1 u(hip) of radius L_k.
-void searchHipFixed(Search& search, const PlanarLegGeometry& geometry, const Regions& regions,
-                    double hip) {
+void searchHipFixed(Search& search, const PlanarLegGeometry& geometry, const Regions& regions, double hip) {
   const JointLimits& knee = geometry.kneeLimits;
   for (int k = 0; k < regions.count; ++k) {
     const Region& region = regions.items[k];
@@ -203,8 +196,8 @@ void searchHipFixed(Search& search, const PlanarLegGeometry& geometry, const Reg
 
 // Knee held at `knee`, hip free, within region k: an arc about o_k, since
 // p = o_k + R(hip) [(0, −l1) + L_k u(knee + δ_k)].
-void searchKneeFixedInRegion(Search& search, const PlanarLegGeometry& geometry,
-                             const Region& region, double knee) {
+void searchKneeFixedInRegion(Search& search, const PlanarLegGeometry& geometry, const Region& region,
+                             double knee) {
   const JointLimits& hip = geometry.hipLimits;
   const Eigen::Vector2d arm =
       Eigen::Vector2d(0.0, -geometry.thighLength) + region.link * down(knee + region.phase);
@@ -225,8 +218,8 @@ void searchShinFixed(Search& search, const PlanarLegGeometry& geometry, double s
 
 }  // namespace
 
-ExtremePose findExtremePose(const PlanarLegGeometry& geometry, const PoseObjective& objective,
-                            double hintHip, double hintKnee) {
+ExtremePose findExtremePose(const PlanarLegGeometry& geometry, const PoseObjective& objective, double hintHip,
+                            double hintKnee) {
   const Regions regions = makeRegions(geometry);
   const JointLimits& hip = geometry.hipLimits;
   const JointLimits& knee = geometry.kneeLimits;

@@ -36,8 +36,8 @@ struct PoseObjective {
 
 /// The best pose found and its objective value.
 struct ExtremePose {
-  double hip = 0.0;   ///< rad
-  double knee = 0.0;  ///< rad
+  double hip = 0.0;                                   ///< rad
+  double knee = 0.0;                                  ///< rad
   Eigen::Vector2d p_HFoot = Eigen::Vector2d::Zero();  ///< m
   /// |p_HFoot − point| (m) for the distance objectives, point · p_HFoot for FarthestAlong.
   double value = 0.0;
@@ -46,7 +46,7 @@ struct ExtremePose {
 /// The global optimum of `objective` over hip and knee within their limits (ankle by direct
 /// kinematics). Among optima equal within 1e-12 m the one nearest (hintHip, hintKnee) in joint
 /// space wins. Preconditions: a valid geometry and a finite objective point.
-ExtremePose findExtremePose(const PlanarLegGeometry& geometry, const PoseObjective& objective,
-                            double hintHip, double hintKnee);
+ExtremePose findExtremePose(const PlanarLegGeometry& geometry, const PoseObjective& objective, double hintHip,
+                            double hintKnee);
 
 }  // namespace leggen::kin

@@ -50,8 +50,8 @@ IkResult solveLegIk(const PlanarLegGeometry& geometry, const Eigen::Vector2d& p_
   // Stage 1: Powell's dog-leg from the warm start (pointless beyond the outer reach).
   double residual = kin::length(p_HFoot - p_HTarget);
   if (kin::length(p_HTarget) <= outerReach(geometry) + tolerance) {
-    const kin::PowellResult powell = kin::solvePowellDogleg(geometry, p_HTarget, hip, knee,
-                                                            tolerance, options.maxIterations);
+    const kin::PowellResult powell =
+        kin::solvePowellDogleg(geometry, p_HTarget, hip, knee, tolerance, options.maxIterations);
     hip = powell.hip;
     knee = powell.knee;
     p_HFoot = powell.p_HFoot;

@@ -12,9 +12,9 @@ namespace leggen::kin {
 
 namespace {
 
-constexpr double kInitialRadius = 1.0;                   // rad, first trust-region radius
-constexpr double kMaxRadius = 2.0 * std::numbers::pi;    // rad
-constexpr double kMinRadius = 1e-13;                     // rad: below this, no progress
+constexpr double kInitialRadius = 1.0;                 // rad, first trust-region radius
+constexpr double kMaxRadius = 2.0 * std::numbers::pi;  // rad
+constexpr double kMinRadius = 1e-13;                   // rad: below this, no progress
 // |det J| / |J|²_F (about 1 / condition number) below which the Newton step is not used.
 constexpr double kSingular = 1e-12;
 // Iterations in a row without a 10 % decrease of |F| before giving up (MINPACK's nslow idea).
@@ -53,8 +53,8 @@ Eigen::Vector2d doglegStep(const Eigen::Matrix2d& J, const Eigen::Vector2d& F, d
 
 }  // namespace
 
-PowellResult solvePowellDogleg(const PlanarLegGeometry& geometry, const Eigen::Vector2d& target,
-                               double hip0, double knee0, double tolerance, int maxIterations) {
+PowellResult solvePowellDogleg(const PlanarLegGeometry& geometry, const Eigen::Vector2d& target, double hip0,
+                               double knee0, double tolerance, int maxIterations) {
   const JointLimits& hipLimits = geometry.hipLimits;
   const JointLimits& kneeLimits = geometry.kneeLimits;
   const auto project = [&](const Eigen::Vector2d& q) {

@@ -23,17 +23,17 @@
 namespace leggen::kin {
 
 struct PowellResult {
-  double hip = 0.0;   ///< rad, within the limits
-  double knee = 0.0;  ///< rad, within the limits
+  double hip = 0.0;                                   ///< rad, within the limits
+  double knee = 0.0;                                  ///< rad, within the limits
   Eigen::Vector2d p_HFoot = Eigen::Vector2d::Zero();  ///< m
-  double residual = 0.0;  ///< |p_HFoot − target|, m
-  int iterations = 0;     ///< trust-region iterations taken (accepted or not)
+  double residual = 0.0;                              ///< |p_HFoot − target|, m
+  int iterations = 0;                                 ///< trust-region iterations taken (accepted or not)
 };
 
 /// Runs Powell's dog-leg from (hip0, knee0) (clamped into the limits) until the residual is
 /// <= tolerance (m), no progress is made, or maxIterations iterations have run. Preconditions: a
 /// valid geometry, finite target, hip0, knee0. No allocation; never returns NaN for finite input.
-PowellResult solvePowellDogleg(const PlanarLegGeometry& geometry, const Eigen::Vector2d& target,
-                               double hip0, double knee0, double tolerance, int maxIterations);
+PowellResult solvePowellDogleg(const PlanarLegGeometry& geometry, const Eigen::Vector2d& target, double hip0,
+                               double knee0, double tolerance, int maxIterations);
 
 }  // namespace leggen::kin

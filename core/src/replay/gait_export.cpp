@@ -1,9 +1,9 @@
 #include "leggen/replay/gait_export.h"
 
-#include "leggen/io/atomic_file.h"
 #include "leggen/control/genome_file.h"
-#include "leggen/robot/robot_model.h"
+#include "leggen/io/atomic_file.h"
 #include "leggen/io/trajectory.h"
+#include "leggen/robot/robot_model.h"
 
 namespace leggen {
 
@@ -15,10 +15,10 @@ GaitExport exportGait(const ReplayRequest& request, const GaitExportPaths& paths
   if (!paths.trajectory.empty()) onSample = [&](const WalkSample& s) { trajectory.record(s); };
   GaitExport out{recordReplay(request, onSample), 0};
   if (!paths.genome.empty())
-    writeFileAtomically(paths.genome,
-                        genomeToJsonText(model.name(), setup.method, setup.pattern,
-                                         genomeLayout(setup.method, setup.pattern, model, setup.params),
-                                         request.genes));
+    writeFileAtomically(
+        paths.genome,
+        genomeToJsonText(model.name(), setup.method, setup.pattern,
+                         genomeLayout(setup.method, setup.pattern, model, setup.params), request.genes));
   if (!paths.trajectory.empty()) {
     trajectory.save(paths.trajectory);
     out.trajectoryRows = trajectory.rows();

@@ -16,7 +16,7 @@ std::size_t ReplayRecording::frameAt(double t) const {
 }
 
 std::vector<std::vector<std::array<double, 3>>> ReplayRecording::trailsBefore(std::size_t frame,
-                                                                           double seconds) const {
+                                                                              double seconds) const {
   std::vector<std::vector<std::array<double, 3>>> trails;
   if (frame >= frames.size()) return trails;
   const std::size_t first = frameAt(frames[frame].time - seconds);
@@ -63,8 +63,8 @@ ReplayRecording recordReplay(const ReplayRequest& request,
     f.figures.distance = s.p_WBody[0] - startX;
     f.figures.instability = sensors.instability();
     f.figures.contacts = sensors.meanContacts();
-    f.figures.fitness = gaitFitness(f.figures.distance, f.figures.instability, f.figures.contacts,
-                                    model.legCount());
+    f.figures.fitness =
+        gaitFitness(f.figures.distance, f.figures.instability, f.figures.contacts, model.legCount());
     rec.frames.push_back(std::move(f));
     if (onSample) onSample(s);
   };

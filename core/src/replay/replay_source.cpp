@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "leggen/run/champion_file.h"
 #include "leggen/common/error.h"
+#include "leggen/run/champion_file.h"
 #include "leggen/run/run_folder.h"
 
 namespace leggen {

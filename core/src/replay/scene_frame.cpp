@@ -32,8 +32,8 @@ SceneFrame restFrame(const RobotModel& model) {
   return f;
 }
 
-int pickPart(const std::vector<RobotPart>& parts, const std::vector<PartPose>& poses,
-             const V3& origin, const V3& direction, double* hitDistance) {
+int pickPart(const std::vector<RobotPart>& parts, const std::vector<PartPose>& poses, const V3& origin,
+             const V3& direction, double* hitDistance) {
   int best = -1;
   double bestT = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < parts.size() && i < poses.size(); ++i) {

@@ -11,7 +11,8 @@ namespace {
 // An archive that records each field it is shown, with the value it holds (the default).
 class CatalogBuilder {
  public:
-  CatalogBuilder(std::vector<ParamInfo>& out, std::string section) : m_out(out), m_section(std::move(section)) {}
+  CatalogBuilder(std::vector<ParamInfo>& out, std::string section)
+      : m_out(out), m_section(std::move(section)) {}
 
   void field(const char* key, double& value, io::Need, const io::Rule& rule, const char* help = nullptr) {
     add(key, ParamInfo::Kind::Number, value, io::Json(value).dump(), &rule, help);
@@ -101,8 +102,10 @@ std::vector<std::string> similarParams(const std::string& key) {
   std::vector<std::pair<std::size_t, std::string>> ranked;
   for (const ParamInfo& info : paramCatalog()) {
     const std::size_t d = editDistance(key, info.key);
-    if (d <= kMaxEdits) ranked.emplace_back(d, info.key);
-    else if (nameOf(info.key) == nameOf(key)) ranked.emplace_back(kMaxEdits + 1, info.key);
+    if (d <= kMaxEdits)
+      ranked.emplace_back(d, info.key);
+    else if (nameOf(info.key) == nameOf(key))
+      ranked.emplace_back(kMaxEdits + 1, info.key);
   }
   std::stable_sort(ranked.begin(), ranked.end(),
                    [](const auto& x, const auto& y) { return x.first < y.first; });
@@ -130,8 +133,7 @@ const ParamInfo& paramInfo(const std::string& key) {
 
 std::string describeValues(const ParamInfo& info) {
   switch (info.kind) {
-    case ParamInfo::Kind::Flag:
-      return "true or false";
+    case ParamInfo::Kind::Flag: return "true or false";
     case ParamInfo::Kind::Choice: {
       std::string names;
       for (std::size_t i = 0; i < info.choices.size(); ++i)
@@ -139,10 +141,10 @@ std::string describeValues(const ParamInfo& info) {
       return names;
     }
     case ParamInfo::Kind::Number:
-    case ParamInfo::Kind::Integer:
-      break;
+    case ParamInfo::Kind::Integer: break;
   }
-  const std::string rule = io::describeRule(io::Rule{info.min, info.max, info.minOpen, info.maxOpen, info.unit.c_str()});
+  const std::string rule =
+      io::describeRule(io::Rule{info.min, info.max, info.minOpen, info.maxOpen, info.unit.c_str()});
   return info.kind == ParamInfo::Kind::Integer ? "a whole number " + rule : rule;
 }
 

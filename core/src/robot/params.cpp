@@ -1,11 +1,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "leggen/io/atomic_file.h"
 #include "io/json_archive.h"
 #include "leggen/common/error.h"
-#include "leggen/robot/params.h"
+#include "leggen/io/atomic_file.h"
 #include "leggen/robot/param_catalog.h"
+#include "leggen/robot/params.h"
 #include "robot/params_visit.h"
 
 namespace leggen {
@@ -30,7 +30,9 @@ Params firstSchemaDefaults() {
 
 void checkParams(const Params& p, const std::string& source) {
   std::vector<InputProblem> problems;
-  auto report = [&](const char* field, const std::string& what) { problems.push_back({source, field, what}); };
+  auto report = [&](const char* field, const std::string& what) {
+    problems.push_back({source, field, what});
+  };
   try {
     validateSettings(p.optimizer);
   } catch (const InputError& e) {
@@ -40,8 +42,8 @@ void checkParams(const Params& p, const std::string& source) {
     }
   }
   if (p.gait.states % 2 != 0)
-    report("gait.states", "must be even (half the states are learned, half mirrored), got " +
-                              std::to_string(p.gait.states));
+    report("gait.states",
+           "must be even (half the states are learned, half mirrored), got " + std::to_string(p.gait.states));
   if (p.gait.velocityMin > p.gait.velocityMax)
     report("gait.velocity_min", "must be <= gait.velocity_max (" + io::formatNumber(p.gait.velocityMax) +
                                     "), got " + io::formatNumber(p.gait.velocityMin));
@@ -61,9 +63,9 @@ void checkParams(const Params& p, const std::string& source) {
       break;
     }
   }
-  const double finest =
-      p.verify.timeStep > 0.0 ? std::min(p.physics.timeStep, p.verify.timeStep / (1 << (p.verify.steps - 1)))
-                              : p.physics.timeStep;
+  const double finest = p.verify.timeStep > 0.0
+                            ? std::min(p.physics.timeStep, p.verify.timeStep / (1 << (p.verify.steps - 1)))
+                            : p.physics.timeStep;
   if (p.walk.time / finest > kMaxWalkSteps)
     report("walk.time", "a walk may take at most " + io::formatNumber(kMaxWalkSteps) + " physics steps; " +
                             io::formatNumber(p.walk.time) + " s at " + io::formatNumber(finest) +
@@ -127,10 +129,11 @@ void applyOverride(Params& params, const std::string& assignment) {
   if (!findParam(section + "." + key)) {
     const std::vector<std::string> similar = similarParams(section + "." + key);
     std::string hint;
-    for (std::size_t i = 0; i < similar.size() && i < 3; ++i) hint += (i ? " or " : "; did you mean ") + similar[i];
+    for (std::size_t i = 0; i < similar.size() && i < 3; ++i)
+      hint += (i ? " or " : "; did you mean ") + similar[i];
     throw InputError(std::vector<InputProblem>{
-        {source, section + "." + key, "unknown parameter" + (hint.empty() ? "" : hint + "?") +
-                                          " (leggen-cli params lists every one)"}});
+        {source, section + "." + key,
+         "unknown parameter" + (hint.empty() ? "" : hint + "?") + " (leggen-cli params lists every one)"}});
   }
   try {
     // A value that is not JSON (a bare word) is taken as a string: walk.time=5, physics.stepper=step.
@@ -145,10 +148,9 @@ void applyOverride(Params& params, const std::string& assignment) {
     readInto(params, patch, source);
   } catch (const io::Json::exception& e) {
     // A number beyond a double's range, text that is not UTF-8: no value a parameter can take.
-    throw InputError("--set " + section + "." + key + ": not a value any parameter takes (" +
-                     (dynamic_cast<const io::Json::out_of_range*>(&e) ? "a number out of range"
-                                                                       : "not UTF-8 text") +
-                     ")");
+    throw InputError(
+        "--set " + section + "." + key + ": not a value any parameter takes (" +
+        (dynamic_cast<const io::Json::out_of_range*>(&e) ? "a number out of range" : "not UTF-8 text") + ")");
   }
 }
 

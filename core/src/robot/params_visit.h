@@ -22,26 +22,27 @@ using params_detail::kOpt;
 template <class A>
 void visit(A& a, GaSettings& s) {
   a.field("crossover", s.crossover, kOpt, io::within(0.0, 1.0, ""),
-           "Probability that a pair of parents is recombined by uniform crossover");
-  a.field("mutation", s.mutation, kOpt, io::within(0.0, 1.0, ""),
-           "GAlib's mutation probability: a per-gene coin when p × genes < 1, else ⌈p × genes⌉ Gaussian steps");
-  a.field("population", s.population, kOpt, io::within(1, 100000, ""),
-           "Individuals per generation");
+          "Probability that a pair of parents is recombined by uniform crossover");
+  a.field(
+      "mutation", s.mutation, kOpt, io::within(0.0, 1.0, ""),
+      "GAlib's mutation probability: a per-gene coin when p × genes < 1, else ⌈p × genes⌉ Gaussian steps");
+  a.field("population", s.population, kOpt, io::within(1, 100000, ""), "Individuals per generation");
   a.field("generations", s.generations, kOpt, io::within(0, 1000000, ""),
-           "Generations bred after the initial one: a run has generations + 1 populations");
-  a.choice("scaling", s.scaling, kOpt,
-           {{"shift", ScalingMode::Shift}, {"faithful", ScalingMode::Faithful}},
-           "Fitness scaling before roulette selection: GAlib's as it is (faithful), or after shifting the scores so the worst is zero (shift)");
+          "Generations bred after the initial one: a run has generations + 1 populations");
+  a.choice("scaling", s.scaling, kOpt, {{"shift", ScalingMode::Shift}, {"faithful", ScalingMode::Faithful}},
+           "Fitness scaling before roulette selection: GAlib's as it is (faithful), or after shifting the "
+           "scores so the worst is zero (shift)");
   a.field("elitism", s.elitism, kOpt,
-           "The previous generation's best replaces the new generation's worst when it is better than the new best");
+          "The previous generation's best replaces the new generation's worst when it is better than the new "
+          "best");
 }
 
 template <class A>
 void visit(A& a, CmaEsSettings& s) {
   a.field("population", s.population, kOpt, io::within(0, 100000, ""),
-           "λ, the walks per generation; 0 means the default 4 + ⌊3 ln n⌋ for n genes");
+          "λ, the walks per generation; 0 means the default 4 + ⌊3 ln n⌋ for n genes");
   a.field("sigma0", s.sigma0, kOpt, io::Rule{0.0, 0.5, true, false, ""},
-           "Initial step size as a fraction of each gene's range");
+          "Initial step size as a fraction of each gene's range");
 }
 
 // The optimizer's kind and budget live in their own section; its settings in "ga" and "cmaes".
@@ -55,43 +56,44 @@ void visit(A& a, OptimizerChoice& c) {
            "The paper's simple GA, or bounded CMA-ES");
   double budget = static_cast<double>(c.s.maxEvaluations);
   a.field("max_evaluations", budget, kOpt, io::within(0, 1e12, ""),
-           "Walks a run may use; 0 means the GA's nominal budget, population × (generations + 1)");
+          "Walks a run may use; 0 means the GA's nominal budget, population × (generations + 1)");
   c.s.maxEvaluations = static_cast<std::int64_t>(budget);
 }
 
 template <class A>
 void visit(A& a, GaitParams& s) {
   a.field("states", s.states, kOpt, io::within(2, 64, ""),
-           "States per gait cycle, even: the first half is learned, the second half mirrored");
+          "States per gait cycle, even: the first half is learned, the second half mirrored");
   a.field("velocity_min", s.velocityMin, kOpt, io::within(0.0, 1.0, ""),
-           "Lower bound of each state's speed constant k (Angles and Locus)");
+          "Lower bound of each state's speed constant k (Angles and Locus)");
   a.field("velocity_max", s.velocityMax, kOpt, io::within(0.0, 1.0, ""),
-           "Upper bound of each state's speed constant k (Angles and Locus)");
+          "Upper bound of each state's speed constant k (Angles and Locus)");
   a.choice("speed_rule", s.speedRule, kOpt,
            {{"paper", SpeedRule::Paper}, {"servo_fraction", SpeedRule::ServoFraction}},
-           "How k sets the joints' speeds: the paper's eq. 1, V = k × way with k in 1/s (paper), or k × the motors' maximum speed for the longest way (servo_fraction)");
+           "How k sets the joints' speeds: the paper's eq. 1, V = k × way with k in 1/s (paper), or k × the "
+           "motors' maximum speed for the longest way (servo_fraction)");
   a.choice("ellipse_layout", s.ellipseLayout, kOpt,
            {{"paper", EllipseLayout::Paper}, {"assisted", EllipseLayout::Assisted}},
-           "Bounds of the Ellipse genome: the leg's whole reach (paper), or a region of reachable paths only (assisted)");
+           "Bounds of the Ellipse genome: the leg's whole reach (paper), or a region of reachable paths only "
+           "(assisted)");
   a.field("state_time_limit", s.stateTimeLimit, kOpt, io::positive("s"),
-           "A state passes to the next after this long even if some joint has not arrived");
+          "A state passes to the next after this long even if some joint has not arrived");
   a.field("arrival_tolerance_deg", s.arrivalToleranceDeg, kOpt, io::Rule{0.0, 90.0, true, false, "deg"},
-           "A joint this close to its target has arrived");
+          "A joint this close to its target has arrived");
 }
 
 template <class A>
 void visit(A& a, WalkParams& s) {
-  a.field("time", s.time, kOpt, io::Rule{0.0, kMaxWalkTime, true, false, "s"},
-           "Simulated time of a walk");
+  a.field("time", s.time, kOpt, io::Rule{0.0, kMaxWalkTime, true, false, "s"}, "Simulated time of a walk");
   a.field("fall_time", s.fallTime, kOpt, io::positive("s"),
-           "Every endpoint off the ground for longer than this ends the walk");
+          "Every endpoint off the ground for longer than this ends the walk");
   // Bounded so that a generation's mean and deviation stay finite (an F is of order 1 to 10).
   a.field("failure_fitness", s.failureFitness, kOpt, io::within(-1e6, 1e6, ""),
-           "F of a walk whose physics blew up");
+          "F of a walk whose physics blew up");
   a.field("max_linear_speed", s.maxLinearSpeed, kOpt, io::positive("m/s"),
-           "A body faster than this means the physics blew up");
+          "A body faster than this means the physics blew up");
   a.field("max_angular_speed", s.maxAngularSpeed, kOpt, io::positive("rad/s"),
-           "A body spinning faster than this means the physics blew up");
+          "A body spinning faster than this means the physics blew up");
 }
 
 template <class A>
@@ -99,23 +101,20 @@ void visit(A& a, PhysicsParams& s) {
   a.choice("stepper", s.stepper, kOpt, {{"step", Stepper::Step}, {"quickstep", Stepper::QuickStep}},
            "dWorldStep (exact, draws no random numbers) or dWorldQuickStep (iterative)");
   a.field("quickstep_iterations", s.quickStepIterations, kOpt, io::within(1, 10000, ""),
-           "Iterations of dWorldQuickStep (quickstep only)");
-  a.field("time_step", s.timeStep, kOpt, io::Rule{0.0, 0.1, true, false, "s"},
-           "The physics step");
+          "Iterations of dWorldQuickStep (quickstep only)");
+  a.field("time_step", s.timeStep, kOpt, io::Rule{0.0, 0.1, true, false, "s"}, "The physics step");
   a.field("control_period", s.controlPeriod, kOpt, io::Rule{0.0, 1.0, true, false, "s"},
-           "The controller's and sensors' period, a whole multiple of the time step");
-  a.field("gravity", s.gravity, kOpt, io::atLeast(0.0, "m/s²"),
-           "Gravity, along −y");
+          "The controller's and sensors' period, a whole multiple of the time step");
+  a.field("gravity", s.gravity, kOpt, io::atLeast(0.0, "m/s²"), "Gravity, along −y");
   a.field("contact_stiffness", s.contactStiffness, kOpt, io::positive("N/m"),
-           "Ground contacts as a spring: its stiffness (converted to ERP/CFM for the time step)");
+          "Ground contacts as a spring: its stiffness (converted to ERP/CFM for the time step)");
   a.field("contact_damping", s.contactDamping, kOpt, io::atLeast(0.0, "N·s/m"),
-           "Ground contacts as a spring: its damping");
+          "Ground contacts as a spring: its damping");
   a.field("joint_stiffness", s.jointStiffness, kOpt, io::positive("N/m"),
-           "The world's joint error correction as a spring: its stiffness");
+          "The world's joint error correction as a spring: its stiffness");
   a.field("joint_damping", s.jointDamping, kOpt, io::atLeast(0.0, "N·s/m"),
-           "The world's joint error correction as a spring: its damping");
-  a.field("max_contacts", s.maxContacts, kOpt, io::within(1, 8, ""),
-           "Contact points per part–ground pair");
+          "The world's joint error correction as a spring: its damping");
+  a.field("max_contacts", s.maxContacts, kOpt, io::within(1, 8, ""), "Contact points per part–ground pair");
   a.choice("friction_directions", s.frictionDirections, kOpt,
            {{"slip", FrictionDirections::Slip}, {"fixed", FrictionDirections::Fixed}},
            "Friction along the slip, the same in every direction (slip), or ODE's fixed directions (fixed)");
@@ -124,27 +123,28 @@ void visit(A& a, PhysicsParams& s) {
 template <class A>
 void visit(A& a, NoiseParams& s) {
   a.field("friction", s.friction, kOpt, io::within(0.0, 0.9, ""),
-           "Each walk's friction coefficient × U[1 − f, 1 + f] (0: off)");
+          "Each walk's friction coefficient × U[1 − f, 1 + f] (0: off)");
   a.field("contact_softness", s.contactSoftness, kOpt, io::within(0.0, 0.9, ""),
-           "Each walk's contact stiffness and damping, each × U[1 − s, 1 + s] (0: off)");
+          "Each walk's contact stiffness and damping, each × U[1 − s, 1 + s] (0: off)");
   a.field("time_step_subdivisions", s.timeStepSubdivisions, kOpt, io::within(0, 16, ""),
-           "Each walk's step is control_period / (n0 + U{0 … k}) (0: off)");
+          "Each walk's step is control_period / (n0 + U{0 … k}) (0: off)");
   a.field("seed", s.seed, kOpt, io::within(0, 2147483647, ""),
-           "Mixed into every walk's draw of the noise envelope");
+          "Mixed into every walk's draw of the noise envelope");
 }
 
 template <class A>
 void visit(A& a, VerifyParams& s) {
   a.field("time_step", s.timeStep, kOpt, io::within(0.0, 0.1, "s"),
-           "The coarsest reference step of the champion's check (0: no check); it is walked again at this step, its half, ...");
-  a.field("steps", s.steps, kOpt, io::within(1, 8, ""),
-           "How many reference steps, each half the one before");
+          "The coarsest reference step of the champion's check (0: no check); it is walked again at this "
+          "step, its half, ...");
+  a.field("steps", s.steps, kOpt, io::within(1, 8, ""), "How many reference steps, each half the one before");
 }
 
 template <class A>
 void visit(A& a, SensorParams& s) {
   a.choice("gyroscope", s.gyroscope, kOpt, {{"body", GyroFrame::Body}, {"world", GyroFrame::World}},
-           "The gyroscope reads the body's angular velocity in the body's own frame (body) or in the world frame (world)");
+           "The gyroscope reads the body's angular velocity in the body's own frame (body) or in the world "
+           "frame (world)");
 }
 
 template <class A>

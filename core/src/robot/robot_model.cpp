@@ -3,9 +3,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "leggen/io/atomic_file.h"
 #include "io/json_archive.h"
 #include "leggen/common/error.h"
+#include "leggen/io/atomic_file.h"
 #include "robot/robot_visit.h"
 
 namespace leggen {
@@ -34,11 +34,13 @@ void checkJoint(const JointSpec& j, const std::string& path, const std::string& 
   const auto [lo, hi] = j.limitsDeg;
   const std::string field = path + ".limits_deg";
   if (lo > hi)
-    problems.push_back({source, field, "min must be <= max, got [" + io::formatNumber(lo) + ", " +
-                                           io::formatNumber(hi) + "]"});
+    problems.push_back(
+        {source, field,
+         "min must be <= max, got [" + io::formatNumber(lo) + ", " + io::formatNumber(hi) + "]"});
   else if (lo > 0.0 || hi < 0.0)
-    problems.push_back({source, field, "must include 0 (the rest pose, leg straight down), got [" +
-                                           io::formatNumber(lo) + ", " + io::formatNumber(hi) + "]"});
+    problems.push_back({source, field,
+                        "must include 0 (the rest pose, leg straight down), got [" + io::formatNumber(lo) +
+                            ", " + io::formatNumber(hi) + "]"});
 }
 
 std::vector<InputProblem> checkSpec(const RobotSpec& spec, const std::string& source) {
@@ -141,9 +143,7 @@ RobotSpec specFromJson(const io::Json& json, const std::string& source) {
 
 }  // namespace
 
-RobotSpec readRobotSpec(const std::string& path) {
-  return specFromJson(io::readJsonFile(path), path);
-}
+RobotSpec readRobotSpec(const std::string& path) { return specFromJson(io::readJsonFile(path), path); }
 
 RobotModel loadRobot(const std::string& path) { return buildRobotModel(readRobotSpec(path), path); }
 

@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "leggen/io/atomic_file.h"
 #include "leggen/common/error.h"
+#include "leggen/io/atomic_file.h"
 #include "leggen/run/folder_lock.h"
 
 namespace leggen {

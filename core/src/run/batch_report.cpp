@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "io/json_archive.h"
-#include "leggen/run/champion_file.h"
 #include "leggen/common/error.h"
+#include "leggen/run/champion_file.h"
 #include "leggen/run/reference_check.h"
 #include "leggen/run/run_folder.h"
 #include "leggen/stats/descriptive.h"
@@ -77,8 +77,9 @@ BatchReport readBatchReport(const std::string& dir) {
         const WalkResult& f = champion.figures;
         std::vector<GenerationStats> log;
         for (const GenerationRow& row : readGenerationLog(runDir.string())) log.push_back(row.stats);
-        RunRecord r{seed, runDir.string(), readRunFolderInfo(runDir.string()).finished,
-                    f.fitness, f.distance, f.instability, f.contacts, std::move(log)};
+        RunRecord r{seed,       runDir.string(), readRunFolderInfo(runDir.string()).finished,
+                    f.fitness,  f.distance,      f.instability,
+                    f.contacts, std::move(log)};
         if (champion.reference) {
           const ReferenceWalk& ref = champion.reference->reference();
           r.checked = true;
@@ -156,8 +157,8 @@ std::string summaryCsv(const BatchReport& report) {
       "checked,Fref_mean,Fref_sd,Dref_mean,Dref_sd,gap_median,gap_max\n";
   for (const ExperimentRecord& e : report.experiments) {
     csv += e.label + "," + e.robot + "," + e.method + "," + e.pattern + "," + std::to_string(e.runs.size());
-    for (double RunRecord::*f : {&RunRecord::fitness, &RunRecord::distance, &RunRecord::instability,
-                                 &RunRecord::contacts}) {
+    for (double RunRecord::*f :
+         {&RunRecord::fitness, &RunRecord::distance, &RunRecord::instability, &RunRecord::contacts}) {
       const std::vector<double> v = e.values(f);
       csv += "," + (v.empty() ? std::string() : format("%.17g", mean(v)));
       csv += "," + (v.empty() ? std::string() : format("%.17g", sampleStdDev(v)));
@@ -185,13 +186,14 @@ std::string summaryMarkdown(const BatchReport& report, const std::vector<Compari
     std::string runs = std::to_string(e.runs.size());
     if (static_cast<int>(e.runs.size()) < e.plannedRuns) runs += " of " + std::to_string(e.plannedRuns);
     md += "| " + e.label + " | " + e.robot + " | " + e.method + " | " + e.pattern + " | " + runs + " | " +
-          meanSd(e.values(&RunRecord::fitness)) + " | " + meanSd(e.values(&RunRecord::distance)) +
-          " | " + meanSd(e.values(&RunRecord::instability)) + " | " +
-          meanSd(e.values(&RunRecord::contacts), "%.2f") + " |\n";
+          meanSd(e.values(&RunRecord::fitness)) + " | " + meanSd(e.values(&RunRecord::distance)) + " | " +
+          meanSd(e.values(&RunRecord::instability)) + " | " + meanSd(e.values(&RunRecord::contacts), "%.2f") +
+          " |\n";
   }
   if (hasReferenceChecks(report)) {
-    md += "\n## At the reference steps\n\nEach champion walked again at finer time steps (the walk "
-          "of median distance; docs/physics.md), beside its evolved figures; gap = |D_ref / D − 1|.\n\n";
+    md +=
+        "\n## At the reference steps\n\nEach champion walked again at finer time steps (the walk "
+        "of median distance; docs/physics.md), beside its evolved figures; gap = |D_ref / D − 1|.\n\n";
     md += "| Exp | Checked | F | F_ref | D (m) | D_ref (m) | gap median | gap max |\n";
     md += "|---|---|---|---|---|---|---|---|\n";
     for (const ExperimentRecord& e : report.experiments) {
@@ -202,22 +204,23 @@ std::string summaryMarkdown(const BatchReport& report, const std::vector<Compari
             meanSd(e.checkedValues(&RunRecord::referenceFitness)) + " | " +
             meanSd(e.checkedValues(&RunRecord::distance)) + " | " +
             meanSd(e.checkedValues(&RunRecord::referenceDistance)) + " | " +
-            format("%.1f %%", 100.0 * median(gaps)) + " | " +
-            format("%.1f %%", 100.0 * maximum(gaps)) + " |\n";
+            format("%.1f %%", 100.0 * median(gaps)) + " | " + format("%.1f %%", 100.0 * maximum(gaps)) +
+            " |\n";
     }
   }
-  md += "\n## Comparisons of F\n\nTwo-sided Mann–Whitney U test (exact p without ties and up to 50 "
-        "runs per side, otherwise the normal approximation with tie and continuity corrections); "
-        "p adjusted by Holm's method within each family. Effect sizes: A = P(F of the first > F of "
-        "the second) + ½ P(tie), and the rank-biserial correlation r = 2A − 1.\n";
+  md +=
+      "\n## Comparisons of F\n\nTwo-sided Mann–Whitney U test (exact p without ties and up to 50 "
+      "runs per side, otherwise the normal approximation with tie and continuity corrections); "
+      "p adjusted by Holm's method within each family. Effect sizes: A = P(F of the first > F of "
+      "the second) + ½ P(tie), and the rank-biserial correlation r = 2A − 1.\n";
   for (const ComparisonFamily& f : families) {
     md += "\n### " + f.name + "\n\n| first | second | n | U | p | p (Holm) | A | r | larger median |\n";
     md += "|---|---|---|---|---|---|---|---|---|\n";
     for (const PairwiseComparison& c : f.comparisons) {
       md += "| " + c.name1 + " | " + c.name2 + " | " + std::to_string(c.test.n1) + "+" +
             std::to_string(c.test.n2) + " | " + format("%g", c.test.u) + " | " + formatP(c.test.p) +
-            (c.test.method == MannWhitneyMethod::Exact ? " (exact)" : "") + " | " +
-            formatP(c.pAdjusted) + " | " + format("%.2f", c.test.probabilityOfSuperiority) + " | " +
+            (c.test.method == MannWhitneyMethod::Exact ? " (exact)" : "") + " | " + formatP(c.pAdjusted) +
+            " | " + format("%.2f", c.test.probabilityOfSuperiority) + " | " +
             format("%+.2f", c.test.rankBiserial) + " | " + std::string(largerGroupName(c)) + " |\n";
     }
   }

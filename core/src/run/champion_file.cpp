@@ -3,9 +3,9 @@
 #include <algorithm>
 
 #include "io/json_archive.h"
-#include "leggen/io/atomic_file.h"
 #include "leggen/common/error.h"
 #include "leggen/control/genome_file.h"
+#include "leggen/io/atomic_file.h"
 #include "run/worker_protocol.h"
 
 namespace leggen {
@@ -32,8 +32,7 @@ std::string championToJsonText(const ChampionFile& c, const GenomeLayout& layout
   if (c.reference) {
     io::Json walks = io::Json::array();
     for (const ReferenceWalk& w : c.reference->walks)
-      walks.push_back({{"time_step", w.timeStep},
-                       {"figures", io::Json::parse(run::encodeResult(w.result))}});
+      walks.push_back({{"time_step", w.timeStep}, {"figures", io::Json::parse(run::encodeResult(w.result))}});
     const ReferenceWalk& median = c.reference->reference();
     j["reference"] = {{"time_step", median.timeStep},
                       {"figures", io::Json::parse(run::encodeResult(median.result))},
@@ -73,8 +72,7 @@ ChampionFile readChampionFile(const std::string& path) {
       const io::Json& r = j.at("reference");
       ReferenceCheck check;
       for (const io::Json& w : r.at("walks"))
-        check.walks.push_back(
-            {w.at("time_step").get<double>(), run::decodeResult(w.at("figures").dump())});
+        check.walks.push_back({w.at("time_step").get<double>(), run::decodeResult(w.at("figures").dump())});
       const double medianStep = r.at("time_step").get<double>();
       const auto median = std::find_if(check.walks.begin(), check.walks.end(),
                                        [&](const ReferenceWalk& w) { return w.timeStep == medianStep; });

@@ -7,10 +7,10 @@
 #include <thread>
 
 #include "common/sha256.h"
-#include "leggen/io/atomic_file.h"
-#include "leggen/run/champion_file.h"
 #include "leggen/common/assert.h"
 #include "leggen/common/error.h"
+#include "leggen/io/atomic_file.h"
+#include "leggen/run/champion_file.h"
 
 namespace leggen {
 namespace {
@@ -196,8 +196,7 @@ GenerationStats EvolutionRun::step(Evaluator& evaluator, const RunProgress& prog
   return stats;
 }
 
-void EvolutionRun::run(Evaluator& evaluator, const RunProgress& progress,
-                       const std::atomic<bool>* stop) {
+void EvolutionRun::run(Evaluator& evaluator, const RunProgress& progress, const std::atomic<bool>* stop) {
   while (!m_finished && !(stop && stop->load())) step(evaluator, progress);
   if (m_finished) checkChampion(progress);
 }

@@ -64,7 +64,8 @@ ExperimentSet loadExperimentSet(const std::string& path) {
         seeds.get<std::uint64_t>() <= kMaxSeeds) {
       for (std::uint64_t s = 1; s <= seeds.get<std::uint64_t>(); ++s) set.seeds.push_back(s);
     } else if (seeds.is_number_unsigned() && seeds.get<std::uint64_t>() > kMaxSeeds) {
-      reader.problem("seeds", "at most " + std::to_string(kMaxSeeds) + " seeds (runs per experiment), got " + seeds.dump());
+      reader.problem("seeds", "at most " + std::to_string(kMaxSeeds) + " seeds (runs per experiment), got " +
+                                  seeds.dump());
     } else if (seeds.is_array() && !seeds.empty() && seeds.size() <= kMaxSeeds) {
       std::set<std::uint64_t> seen;
       for (const Json& s : seeds)
@@ -84,8 +85,10 @@ ExperimentSet loadExperimentSet(const std::string& path) {
     reader.problem("seeds", "missing required field");
   }
   if (reader.has("params")) {
-    if (j.at("params").is_string()) set.params = resolve(base, j.at("params").get<std::string>());
-    else reader.problem("params", "must be the path of a parameter file");
+    if (j.at("params").is_string())
+      set.params = resolve(base, j.at("params").get<std::string>());
+    else
+      reader.problem("params", "must be the path of a parameter file");
   }
   if (reader.has("set")) set.overrides = readOverrides(j.at("set"), path, "set", problems);
   if (!reader.has("experiments") || !j.at("experiments").is_array() || j.at("experiments").empty()) {
@@ -106,7 +109,8 @@ ExperimentSet loadExperimentSet(const std::string& path) {
       const bool hasLabel = e.has("label");
       e.finish();
       if (hasLabel && !usableLabel(spec.label))
-        e.problem("label", "must be letters, digits, '-', '_' or '.' (it names a folder), got \"" + spec.label + "\"");
+        e.problem("label",
+                  "must be letters, digits, '-', '_' or '.' (it names a folder), got \"" + spec.label + "\"");
       if (!labels.insert(spec.label).second) e.problem("label", "\"" + spec.label + "\" is used twice");
       spec.robot = robot.empty() ? "" : resolve(base, robot);
       try {
@@ -141,8 +145,11 @@ std::string experimentSetToJsonText(const ExperimentSet& set) {
   j["set"] = overrides(set.overrides);
   Json list = Json::array();
   for (const ExperimentSpec& e : set.experiments)
-    list.push_back({{"label", e.label}, {"robot", e.robot}, {"method", toString(e.method)},
-                    {"pattern", toString(e.pattern)}, {"set", overrides(e.overrides)}});
+    list.push_back({{"label", e.label},
+                    {"robot", e.robot},
+                    {"method", toString(e.method)},
+                    {"pattern", toString(e.pattern)},
+                    {"set", overrides(e.overrides)}});
   j["experiments"] = std::move(list);
   return io::dumpJson(j);
 }

@@ -13,8 +13,8 @@
 #include <sstream>
 
 #include "io/json_archive.h"
-#include "leggen/io/atomic_file.h"
 #include "leggen/common/error.h"
+#include "leggen/io/atomic_file.h"
 
 namespace leggen {
 namespace {

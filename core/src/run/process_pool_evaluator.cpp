@@ -10,9 +10,9 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "io/json_archive.h"
 #include "leggen/common/error.h"
 #include "leggen/run/evaluator.h"
-#include "io/json_archive.h"
 #include "run/worker_protocol.h"
 
 namespace leggen {
@@ -68,9 +68,10 @@ std::string describeExit(pid_t pid) {
 
 }  // namespace
 
-ProcessPoolEvaluator::ProcessPoolEvaluator(const WalkSetup& setup,
-                                           std::vector<std::string> command, int workers)
-    : m_setupLine(run::encodeSetup(setup)), m_command(std::move(command)),
+ProcessPoolEvaluator::ProcessPoolEvaluator(const WalkSetup& setup, std::vector<std::string> command,
+                                           int workers)
+    : m_setupLine(run::encodeSetup(setup)),
+      m_command(std::move(command)),
       m_failureFitness(setup.params.walk.failureFitness) {
   if (workers < 1) throw InputError("--workers: must be >= 1, got " + std::to_string(workers));
   // A worker that dies must not kill us when we write to its pipe.
@@ -148,8 +149,8 @@ std::vector<pid_t> ProcessPoolEvaluator::workerPids() const {
   return pids;
 }
 
-std::vector<WalkResult> ProcessPoolEvaluator::evaluate(
-    const std::vector<std::vector<double>>& genomes, const WalkProgress& progress) {
+std::vector<WalkResult> ProcessPoolEvaluator::evaluate(const std::vector<std::vector<double>>& genomes,
+                                                       const WalkProgress& progress) {
   const std::size_t total = genomes.size();
   std::vector<WalkResult> results(total);
   std::vector<long> job(m_workers.size(), -1);  // genome each worker is walking, or −1
@@ -161,9 +162,8 @@ std::vector<WalkResult> ProcessPoolEvaluator::evaluate(
     const std::string why = describeExit(m_workers[w].pid);
     m_workers[w].pid = -1;
     stop(m_workers[w]);
-    results[i] = run::crashedWalk("the walk worker died (" + why + ") while walking genome " +
-                                      std::to_string(i),
-                                  m_failureFitness);
+    results[i] = run::crashedWalk(
+        "the walk worker died (" + why + ") while walking genome " + std::to_string(i), m_failureFitness);
     job[w] = -1;
     ++done;
     if (progress) progress(static_cast<std::size_t>(i), results[i], done, total);
@@ -210,8 +210,8 @@ std::vector<WalkResult> ProcessPoolEvaluator::evaluate(
       try {
         results[job[w]] = run::decodeResult(line);
       } catch (const std::exception& e) {
-        results[job[w]] = run::crashedWalk(std::string("the walk worker answered nonsense: ") + e.what(),
-                                           m_failureFitness);
+        results[job[w]] =
+            run::crashedWalk(std::string("the walk worker answered nonsense: ") + e.what(), m_failureFitness);
       }
       const std::size_t finished = static_cast<std::size_t>(job[w]);
       job[w] = -1;

@@ -41,8 +41,8 @@ ReferenceCheck checkAtReference(const WalkSetup& setup, std::span<const double> 
     for (std::size_t k; (k = next.fetch_add(1)) < timeSteps.size();) {
       const std::size_t i = timeSteps.size() - 1 - k;
       try {
-        check.walks[i].result = runWalk(model, referenceParams(setup.params, timeSteps[i]),
-                                        setup.method, setup.pattern, genes);
+        check.walks[i].result =
+            runWalk(model, referenceParams(setup.params, timeSteps[i]), setup.method, setup.pattern, genes);
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -73,8 +73,7 @@ bool sameTimeSteps(const ReferenceCheck& check, const std::vector<double>& timeS
 }
 
 double referenceGap(double distance, double referenceDistance) {
-  if (distance == 0.0)
-    return referenceDistance == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+  if (distance == 0.0) return referenceDistance == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
   return std::abs(referenceDistance / distance - 1.0);
 }
 

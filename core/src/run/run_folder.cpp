@@ -9,8 +9,8 @@
 
 #include "io/json_archive.h"
 #include "leggen/common/error.h"
-#include "leggen/ga/optimizer_settings.h"
 #include "leggen/common/version.h"
+#include "leggen/ga/optimizer_settings.h"
 #include "run/worker_protocol.h"
 
 namespace leggen {
@@ -23,12 +23,11 @@ constexpr const char* kRunSchema = "leggen.run/1";
 constexpr const char* kCheckpointSchema = "leggen.checkpoint/1";
 
 // The fixed columns of the two logs; individuals.csv's genes follow its fixed columns.
-constexpr std::array<const char*, 8> kWalkColumns = {
-    "generation", "index", "fitness", "distance", "instability", "contacts", "fell", "outcome"};
+constexpr std::array<const char*, 8> kWalkColumns = {"generation",  "index",    "fitness", "distance",
+                                                     "instability", "contacts", "fell",    "outcome"};
 constexpr std::array<const char*, 11> kGenerationColumns = {
-    "generation",     "evaluations", "best_fitness",   "mean_fitness",
-    "min_fitness",    "max_fitness", "std_fitness",    "best_distance",
-    "best_instability", "best_contacts", "elapsed_s"};
+    "generation",  "evaluations",   "best_fitness",     "mean_fitness",  "min_fitness", "max_fitness",
+    "std_fitness", "best_distance", "best_instability", "best_contacts", "elapsed_s"};
 
 std::string filePath(const std::string& dir, const char* file) { return (fs::path(dir) / file).string(); }
 
@@ -78,7 +77,8 @@ WalkOutcome outcomeCell(std::string_view cell, const std::string& where) {
 
 void expectCells(const std::vector<std::string_view>& cells, std::size_t count, const std::string& where) {
   if (cells.size() != count)
-    throw InputError(where + ": " + std::to_string(cells.size()) + " columns, expected " + std::to_string(count));
+    throw InputError(where + ": " + std::to_string(cells.size()) + " columns, expected " +
+                     std::to_string(count));
 }
 
 // Calls `onLine(line, lineNumber)` for every whole line of `file` from byte `offset` on, and
@@ -171,8 +171,8 @@ std::string generationLogHeader() { return headerLine(kGenerationColumns) + "\n"
 std::string formatGenerationRow(const GenerationRow& row) {
   const GenerationStats& s = row.stats;
   std::string line = std::to_string(s.generation) + "," + std::to_string(s.evaluations);
-  for (double v : {s.best, s.mean, s.min, s.max, s.stddev, row.champion.distance,
-                   row.champion.instability, row.champion.contacts, row.elapsedSeconds}) {
+  for (double v : {s.best, s.mean, s.min, s.max, s.stddev, row.champion.distance, row.champion.instability,
+                   row.champion.contacts, row.elapsedSeconds}) {
     line += ',';
     appendNumber(line, v);
   }
@@ -186,8 +186,15 @@ GenerationRow parseGenerationRow(std::string_view line, const std::string& where
   GenerationStats& s = row.stats;
   s.generation = cellValue<int>(cells[0], where, kGenerationColumns[0]);
   s.evaluations = cellValue<std::size_t>(cells[1], where, kGenerationColumns[1]);
-  double* const numbers[] = {&s.best, &s.mean, &s.min, &s.max, &s.stddev, &row.champion.distance,
-                             &row.champion.instability, &row.champion.contacts, &row.elapsedSeconds};
+  double* const numbers[] = {&s.best,
+                             &s.mean,
+                             &s.min,
+                             &s.max,
+                             &s.stddev,
+                             &row.champion.distance,
+                             &row.champion.instability,
+                             &row.champion.contacts,
+                             &row.elapsedSeconds};
   for (std::size_t i = 0; i < std::size(numbers); ++i)
     *numbers[i] = cellValue<double>(cells[2 + i], where, kGenerationColumns[2 + i]);
   return row;

@@ -59,8 +59,7 @@ WalkResult decodeResult(const std::string& line) {
     throw std::runtime_error("not a walk result: " + line.substr(0, 200));
   WalkResult r;
   const std::string outcome = j.at("outcome").get<std::string>();
-  for (WalkOutcome o : {WalkOutcome::Completed, WalkOutcome::Fell, WalkOutcome::BlewUp,
-                        WalkOutcome::Crashed})
+  for (WalkOutcome o : {WalkOutcome::Completed, WalkOutcome::Fell, WalkOutcome::BlewUp, WalkOutcome::Crashed})
     if (outcome == toString(o)) r.outcome = o;
   r.reason = j.at("reason").get<std::string>();
   r.distance = j.at("distance").get<double>();

@@ -20,8 +20,8 @@ double processCpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-double timeBareOdeWalk(const RobotModel& model, const Params& params,
-                       const std::vector<double>& commands, long steps) {
+double timeBareOdeWalk(const RobotModel& model, const Params& params, const std::vector<double>& commands,
+                       long steps) {
   const PhysicsParams& ph = params.physics;
   const long stepsPerControl = std::lround(ph.controlPeriod / ph.timeStep);
   const int iterations = ph.stepper == Stepper::QuickStep ? ph.quickStepIterations : 0;
@@ -31,8 +31,8 @@ double timeBareOdeWalk(const RobotModel& model, const Params& params,
     sim::OdeWorld world(ph.gravity, ph.jointStiffness, ph.jointDamping, ph.timeStep);
     const dSurfaceParameters surface = sim::groundSurface(
         model.spec().materials.friction, ph.contactStiffness, ph.contactDamping, ph.timeStep);
-    const sim::RobotBodies robot = sim::buildRobotBodies(
-        world, model, {0.0, sim::startHeight(model), 0.0}, {1, 0, 0, 0, 1, 0, 0, 0, 1});
+    const sim::RobotBodies robot =
+        sim::buildRobotBodies(world, model, {0.0, sim::startHeight(model), 0.0}, {1, 0, 0, 0, 1, 0, 0, 0, 1});
     std::vector<dJointID> joints;
     for (const sim::LegBodies& leg : robot.legs) {
       joints.push_back(leg.hip);

@@ -49,8 +49,7 @@ void prepareThreadForOde() {
   ensureOdeInitialised();
   thread_local bool prepared = false;
   if (!prepared) {
-    LEG_DEMAND(dAllocateODEDataForThread(dAllocateMaskAll) != 0,
-               "dAllocateODEDataForThread failed");
+    LEG_DEMAND(dAllocateODEDataForThread(dAllocateMaskAll) != 0, "dAllocateODEDataForThread failed");
     prepared = true;
   }
 }

@@ -101,8 +101,7 @@ void OdeWorld::alignFriction(dContact& contact, dBodyID body, const GroundContac
     // a sideways load turns the slip instead of meeting a second bound.
     contact.surface.mode |= dContactFDir1 | dContactMu2;
     contact.surface.mu2 = 0.0;
-  } else if (record.hasFriction &&
-             tangentDirection(record.friction.data(), g.normal, 0.0, direction)) {
+  } else if (record.hasFriction && tangentDirection(record.friction.data(), g.normal, 0.0, direction)) {
     // Sticking: the pyramid turned to the friction the part needed in the step before, so a load
     // in any direction meets the same bound μN once it grows beyond it.
     contact.surface.mode |= dContactFDir1;
@@ -125,8 +124,7 @@ void OdeWorld::recordFriction() {
       for (int k = 0; k < 3; ++k) total[k] += record.feedback[i].f1[k];
     double direction[3];
     record.hasFriction =
-        record.count > 0 &&
-        tangentDirection(total, record.normal.data(), kMinFrictionForce, direction);
+        record.count > 0 && tangentDirection(total, record.normal.data(), kMinFrictionForce, direction);
     if (record.hasFriction) record.friction = {direction[0], direction[1], direction[2]};
     record.count = 0;
   }

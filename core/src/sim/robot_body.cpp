@@ -38,8 +38,8 @@ dBodyID makeBox(OdeWorld& world, const Placement& at, const V3& p_BCentre, const
   return b;
 }
 
-dJointID makeHinge(OdeWorld& world, const Placement& at, dBodyID parent, dBodyID child,
-                   const V3& p_BAnchor, const JointLimits& limits, double maxTorque) {
+dJointID makeHinge(OdeWorld& world, const Placement& at, dBodyID parent, dBodyID child, const V3& p_BAnchor,
+                   const JointLimits& limits, double maxTorque) {
   dJointID j = dJointCreateHinge(world.id(), nullptr);
   // Attached (child, parent): ODE measures the angle of the first body relative to the second,
   // so a positive angle is the child turning counter-clockwise about +z: the foot swings forward.
@@ -58,8 +58,7 @@ dJointID makeHinge(OdeWorld& world, const Placement& at, dBodyID parent, dBodyID
 
 }  // namespace
 
-RobotBodies buildRobotBodies(OdeWorld& world, const RobotModel& model, const V3& p_WB,
-                             const M3& R_WB) {
+RobotBodies buildRobotBodies(OdeWorld& world, const RobotModel& model, const V3& p_WB, const M3& R_WB) {
   const RobotSpec& spec = model.spec();
   const LegsSpec& legs = spec.legs;
   const Placement at{p_WB, R_WB};

@@ -13,35 +13,32 @@
 namespace leggen::sim {
 
 struct LegBodies {
-  dBodyID thigh, shin, paw;  ///< paw is null without a paw
-  dJointID hip, knee, ankle; ///< ankle is null without a paw
-  dGeomID foot;              ///< the endpoint's geom (paw, or shin without a paw)
-  double footHalfHeight;     ///< half the endpoint box's y size, m
+  dBodyID thigh, shin, paw;   ///< paw is null without a paw
+  dJointID hip, knee, ankle;  ///< ankle is null without a paw
+  dGeomID foot;               ///< the endpoint's geom (paw, or shin without a paw)
+  double footHalfHeight;      ///< half the endpoint box's y size, m
 };
 
 /// The robot's ODE objects. Owned by the OdeWorld it was built in (destroyed with it).
 struct RobotBodies {
   dBodyID body;
   std::vector<LegBodies> legs;
-  std::vector<dBodyID> all;             ///< every body, the trunk first
-  std::vector<dGeomID> geoms;           ///< every geom (collided with the ground)
-  std::vector<int> geomLeg;             ///< per geom: leg whose endpoint it is, or −1
+  std::vector<dBodyID> all;    ///< every body, the trunk first
+  std::vector<dGeomID> geoms;  ///< every geom (collided with the ground)
+  std::vector<int> geomLeg;    ///< per geom: leg whose endpoint it is, or −1
 };
 
 /// Builds `model` at its rest pose (every joint at 0, legs straight down) with the body centre at
 /// p_WB and orientation R_WB (row-major 3×3). Hinges turn about the body's z axis; a positive
 /// angle swings the distal part forward (counter-clockwise about +z). Motors: maximum torque from
 /// the model, zero target velocity.
-RobotBodies buildRobotBodies(OdeWorld& world, const RobotModel& model,
-                             const std::array<double, 3>& p_WB,
+RobotBodies buildRobotBodies(OdeWorld& world, const RobotModel& model, const std::array<double, 3>& p_WB,
                              const std::array<double, 9>& R_WB);
 
 /// Gap between the feet and the ground at the start of a walk, m.
 constexpr double kStartClearance = 0.001;
 /// Body-centre height at the start of a walk on its feet (rest pose, kStartClearance up), m.
-inline double startHeight(const RobotModel& model) {
-  return model.standingHeight() + kStartClearance;
-}
+inline double startHeight(const RobotModel& model) { return model.standingHeight() + kStartClearance; }
 
 /// Every body's pose, in RobotBodies::all order (= robotParts order).
 std::vector<PartPose> partPoses(const RobotBodies& robot);

@@ -20,8 +20,8 @@ std::vector<RobotPart> robotParts(const RobotModel& model) {
 std::vector<PartPose> restPose(const RobotModel& model) {
   // Built by the walk's own code, so the picture and the walk's start can never disagree.
   sim::OdeWorld world(9.81, 1.0, 0.0, 0.01);
-  const sim::RobotBodies robot = sim::buildRobotBodies(
-      world, model, {0.0, sim::startHeight(model), 0.0}, {1, 0, 0, 0, 1, 0, 0, 0, 1});
+  const sim::RobotBodies robot =
+      sim::buildRobotBodies(world, model, {0.0, sim::startHeight(model), 0.0}, {1, 0, 0, 0, 1, 0, 0, 0, 1});
   return sim::partPoses(robot);
 }
 

@@ -67,15 +67,17 @@ std::array<double, 3> readGyro(dBodyID body, GyroFrame frame) {
 class Walk {
  public:
   Walk(const RobotModel& model, const Params& params, const WalkOptions& options)
-      : m_model(model), m_params(params), m_options(options),
+      : m_model(model),
+        m_params(params),
+        m_options(options),
         m_world(params.physics.gravity, params.physics.jointStiffness, params.physics.jointDamping,
                 params.physics.timeStep),
         m_surface(sim::groundSurface(model.spec().materials.friction * options.frictionScale,
-                                     params.physics.contactStiffness,
-                                     params.physics.contactDamping, params.physics.timeStep)) {
+                                     params.physics.contactStiffness, params.physics.contactDamping,
+                                     params.physics.timeStep)) {
     const double height = options.upsideDown ? model.spec().body.size[1] / 2.0 + sim::kStartClearance
-                          : sim::startHeight(model) +
-                                (options.holdBodyInAir ? WalkOptions::kHoldHeight : 0.0);
+                                             : sim::startHeight(model) +
+                                                   (options.holdBodyInAir ? WalkOptions::kHoldHeight : 0.0);
     const std::array<double, 9> identity{1, 0, 0, 0, 1, 0, 0, 0, 1};
     const std::array<double, 9> flippedAboutX{1, 0, 0, 0, -1, 0, 0, 0, -1};
     m_robot = sim::buildRobotBodies(m_world, model, {0.0, height, 0.0},
@@ -139,7 +141,8 @@ void Walk::control(GaitController& controller, double t) {
     const double hip = limit(m_velocities[2 * l]), knee = limit(m_velocities[2 * l + 1]);
     dJointSetHingeParam(leg.hip, dParamVel, hip);
     dJointSetHingeParam(leg.knee, dParamVel, knee);
-    if (m_options.recordCommands) m_options.recordCommands->insert(m_options.recordCommands->end(), {hip, knee});
+    if (m_options.recordCommands)
+      m_options.recordCommands->insert(m_options.recordCommands->end(), {hip, knee});
     if (leg.ankle) {
       // Direct kinematics keeps the paw parallel to the ground: ankle = −(hip + knee).
       const double target = m_model.ankleLimits().clamp(-(m_driven[2 * l] + m_driven[2 * l + 1]));
@@ -205,7 +208,8 @@ WalkResult Walk::run(GaitController& controller) {
     std::string reason;
     if (!physicsSane(m_robot, walk, reason)) {
       result.outcome = WalkOutcome::BlewUp;
-      result.reason = "physics blew up at t = " + io::formatNumber(std::round(t * 1e6) / 1e6) + " s: " + reason;
+      result.reason =
+          "physics blew up at t = " + io::formatNumber(std::round(t * 1e6) / 1e6) + " s: " + reason;
       break;
     }
     // Sensors, once per control period.
@@ -218,7 +222,8 @@ WalkResult Walk::run(GaitController& controller) {
     airborne = touching == 0 ? airborne + dt : 0.0;
     if (airborne > walk.fallTime + 1e-9 && !m_options.holdBodyInAir) {
       result.outcome = WalkOutcome::Fell;
-      result.reason = "every endpoint was off the ground for more than " + io::formatNumber(walk.fallTime) + " s";
+      result.reason =
+          "every endpoint was off the ground for more than " + io::formatNumber(walk.fallTime) + " s";
       break;
     }
   }
@@ -231,8 +236,7 @@ WalkResult Walk::run(GaitController& controller) {
   result.distance = dBodyGetPosition(m_robot.body)[0] - startX;
   result.instability = sensors.instability();
   result.contacts = sensors.meanContacts();
-  result.fitness = gaitFitness(result.distance, result.instability, result.contacts,
-                               m_model.legCount());
+  result.fitness = gaitFitness(result.distance, result.instability, result.contacts, m_model.legCount());
   return result;
 }
 
@@ -244,11 +248,9 @@ WalkResult runWalk(const RobotModel& model, const Params& params, GaitController
   return walk.run(controller);
 }
 
-WalkResult runWalk(const RobotModel& model, const Params& params, GaitMethod method,
-                   GaitPattern pattern, std::span<const double> genome,
-                   const WalkOptions& options) {
-  std::unique_ptr<GaitController> controller =
-      makeGaitController(method, pattern, model, params, genome);
+WalkResult runWalk(const RobotModel& model, const Params& params, GaitMethod method, GaitPattern pattern,
+                   std::span<const double> genome, const WalkOptions& options) {
+  std::unique_ptr<GaitController> controller = makeGaitController(method, pattern, model, params, genome);
   if (!noiseEnabled(params.noise)) return runWalk(model, params, *controller, options);
   const WalkPerturbation perturbation = drawPerturbation(params, genome);
   WalkOptions varied = options;

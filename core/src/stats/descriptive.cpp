@@ -58,9 +58,7 @@ double maximum(std::span<const double> values) {
   return *std::max_element(values.begin(), values.end());
 }
 
-double quantile(std::span<const double> values, double p) {
-  return sortedQuantile(sortedCopy(values), p);
-}
+double quantile(std::span<const double> values, double p) { return sortedQuantile(sortedCopy(values), p); }
 
 double median(std::span<const double> values) { return quantile(values, 0.5); }
 

@@ -8,8 +8,7 @@
 namespace leggen {
 
 std::vector<double> holmAdjust(std::span<const double> pValues) {
-  LEG_DEMAND(std::all_of(pValues.begin(), pValues.end(),
-                         [](double p) { return p >= 0.0 && p <= 1.0; }),
+  LEG_DEMAND(std::all_of(pValues.begin(), pValues.end(), [](double p) { return p >= 0.0 && p <= 1.0; }),
              "Holm's correction needs p-values in [0, 1]");
   const std::size_t m = pValues.size();
 

@@ -61,8 +61,7 @@ std::vector<double> mannWhitneyNullCounts(std::size_t n1, std::size_t n2) {
 
 double mannWhitneyExactPValue(double u, std::size_t n1, std::size_t n2) {
   const double pairs = static_cast<double>(n1) * static_cast<double>(n2);
-  LEG_DEMAND(u >= 0.0 && u <= pairs && u == std::floor(u),
-             "an exact U is an integer in [0, n1 n2]");
+  LEG_DEMAND(u >= 0.0 && u <= pairs && u == std::floor(u), "an exact U is an integer in [0, n1 n2]");
   const std::vector<double> counts = mannWhitneyNullCounts(n1, n2);
 
   // Smaller tail P(U <= min(u, n1 n2 - u)), doubled (the distribution is symmetric).
@@ -72,8 +71,7 @@ double mannWhitneyExactPValue(double u, std::size_t n1, std::size_t n2) {
   return std::min(1.0, 2.0 * tail / total);
 }
 
-MannWhitneyResult mannWhitneyTest(std::span<const double> sample1,
-                                  std::span<const double> sample2,
+MannWhitneyResult mannWhitneyTest(std::span<const double> sample1, std::span<const double> sample2,
                                   const MannWhitneyOptions& options) {
   LEG_DEMAND(!sample1.empty() && !sample2.empty(), "the U test needs two non-empty samples");
   MannWhitneyResult r;

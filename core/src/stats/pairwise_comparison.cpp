@@ -8,9 +8,8 @@
 
 namespace leggen {
 
-PairwiseComparison compareGroups(std::string name1, std::span<const double> sample1,
-                                 std::string name2, std::span<const double> sample2,
-                                 const MannWhitneyOptions& options) {
+PairwiseComparison compareGroups(std::string name1, std::span<const double> sample1, std::string name2,
+                                 std::span<const double> sample2, const MannWhitneyOptions& options) {
   PairwiseComparison c;
   c.test = mannWhitneyTest(sample1, sample2, options);  // checks the preconditions first
   c.name1 = std::move(name1);
@@ -33,12 +32,9 @@ void adjustHolm(std::span<PairwiseComparison> family) {
 
 std::string_view largerGroupName(const PairwiseComparison& comparison) {
   switch (comparison.largerByMedian) {
-    case LargerGroup::First:
-      return comparison.name1;
-    case LargerGroup::Second:
-      return comparison.name2;
-    case LargerGroup::Neither:
-      break;
+    case LargerGroup::First: return comparison.name1;
+    case LargerGroup::Second: return comparison.name2;
+    case LargerGroup::Neither: break;
   }
   return {};
 }

@@ -1,7 +1,7 @@
 #include "control/angles_gait.h"
 
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
@@ -141,20 +141,17 @@ TEST(AnglesGaitTest, BadGenomesAreRejected) {
   const RobotModel tetra = robot("tetra_l3j");
   const Params params = defaultParams();
   std::vector<double> genome(17, 0.0);
-  EXPECT_THAT(testing::inputErrorOf([&] {
-                makeGaitController(GaitMethod::Angles, GaitPattern::Trot, tetra, params, genome);
-              }),
+  EXPECT_THAT(testing::inputErrorOf(
+                  [&] { makeGaitController(GaitMethod::Angles, GaitPattern::Trot, tetra, params, genome); }),
               HasSubstr("genome: must have 18 genes, got 17"));
   genome.assign(18, 0.0);
   genome[0] = 2.0;  // hip beyond 45°
-  EXPECT_THAT(testing::inputErrorOf([&] {
-                makeGaitController(GaitMethod::Angles, GaitPattern::Trot, tetra, params, genome);
-              }),
+  EXPECT_THAT(testing::inputErrorOf(
+                  [&] { makeGaitController(GaitMethod::Angles, GaitPattern::Trot, tetra, params, genome); }),
               HasSubstr("genome: s0.FL.hip: must be within [-0.785398"));
-  EXPECT_THAT(testing::inputErrorOf([&] {
-                genomeLayout(GaitMethod::Angles, GaitPattern::Walk, tetra, params);
-              }),
-              HasSubstr("takes no phase pattern: it runs as trot"));
+  EXPECT_THAT(
+      testing::inputErrorOf([&] { genomeLayout(GaitMethod::Angles, GaitPattern::Walk, tetra, params); }),
+      HasSubstr("takes no phase pattern: it runs as trot"));
 }
 
 }  // namespace

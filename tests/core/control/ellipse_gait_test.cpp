@@ -1,7 +1,7 @@
 #include "control/ellipse_gait.h"
 
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -23,9 +23,7 @@ using ::testing::HasSubstr;
 
 constexpr double kPi = std::numbers::pi;
 
-RobotModel robot(const std::string& name) {
-  return loadRobot(testing::repoPath("robots/" + name + ".json"));
-}
+RobotModel robot(const std::string& name) { return loadRobot(testing::repoPath("robots/" + name + ".json")); }
 
 // 4 genes per pair of legs + period + stance: hexapods 3 × 4 + 2 = 14, quadrupeds 2 × 4 + 2 = 10,
 // the same for both patterns.
@@ -34,12 +32,11 @@ TEST(EllipseGaitTest, LayoutSizeAndNames) {
   const RobotModel hexa = robot("hexa_l3j");
   const GenomeLayout layout = genomeLayout(GaitMethod::Ellipse, GaitPattern::Trot, hexa, params);
   ASSERT_EQ(layout.size(), 14u);
-  const char* names[] = {"F.cx", "F.cy", "F.width", "F.height", "M.cx", "M.cy", "M.width",
-                         "M.height", "B.cx", "B.cy", "B.width", "B.height", "period", "stance"};
+  const char* names[] = {"F.cx",     "F.cy", "F.width", "F.height", "M.cx",     "M.cy",   "M.width",
+                         "M.height", "B.cx", "B.cy",    "B.width",  "B.height", "period", "stance"};
   for (std::size_t i = 0; i < layout.size(); ++i) EXPECT_EQ(layout[i].name, names[i]);
   EXPECT_EQ(genomeLayout(GaitMethod::Ellipse, GaitPattern::Walk, hexa, params).size(), 14u);
-  const GenomeLayout tetra =
-      genomeLayout(GaitMethod::Ellipse, GaitPattern::Walk, robot("tetra_l2j"), params);
+  const GenomeLayout tetra = genomeLayout(GaitMethod::Ellipse, GaitPattern::Walk, robot("tetra_l2j"), params);
   ASSERT_EQ(tetra.size(), 10u);
   EXPECT_EQ(tetra[4].name, "B.cx");
   EXPECT_EQ(tetra[8].name, "period");
@@ -63,8 +60,7 @@ TEST(EllipseGaitTest, PaperLayoutSpansTheLegsWholeReach) {
   ASSERT_EQ(params.gait.ellipseLayout, EllipseLayout::Paper);
   const double back = -(0.15 * std::sin(kPi / 4) + 0.15);
   const double front = 0.15 * std::sin(kPi / 4) + 0.15 * std::sin(kPi / 3);
-  const GenomeLayout hexa =
-      genomeLayout(GaitMethod::Ellipse, GaitPattern::Trot, robot("hexa_l3j"), params);
+  const GenomeLayout hexa = genomeLayout(GaitMethod::Ellipse, GaitPattern::Trot, robot("hexa_l3j"), params);
   for (int pair = 0; pair < 3; ++pair) {
     expectBounds(hexa[4 * pair + 0], back, front, "m");
     expectBounds(hexa[4 * pair + 1], -0.35, -0.05, "m");
@@ -73,8 +69,7 @@ TEST(EllipseGaitTest, PaperLayoutSpansTheLegsWholeReach) {
   }
   expectBounds(hexa[12], 0.5, 5.0, "s");
   expectBounds(hexa[13], 0.05, 0.95, "");
-  const GenomeLayout tetra =
-      genomeLayout(GaitMethod::Ellipse, GaitPattern::Walk, robot("tetra_l2j"), params);
+  const GenomeLayout tetra = genomeLayout(GaitMethod::Ellipse, GaitPattern::Walk, robot("tetra_l2j"), params);
   expectBounds(tetra[0], back, front, "m");
   expectBounds(tetra[1], -0.30, 0.0, "m");  // no paw
 }
@@ -86,8 +81,7 @@ TEST(EllipseGaitTest, PaperLayoutSpansTheLegsWholeReach) {
 TEST(EllipseGaitTest, AssistedLayoutKeepsThePathsReachable) {
   Params params = defaultParams();
   params.gait.ellipseLayout = EllipseLayout::Assisted;
-  const GenomeLayout layout =
-      genomeLayout(GaitMethod::Ellipse, GaitPattern::Trot, robot("hexa_l3j"), params);
+  const GenomeLayout layout = genomeLayout(GaitMethod::Ellipse, GaitPattern::Trot, robot("hexa_l3j"), params);
   // Exact to the nanometre (bounds are rounded to it).
   for (int pair = 0; pair < 3; ++pair) {
     EXPECT_EQ(layout[4 * pair + 0].lo, -0.03);
@@ -101,8 +95,7 @@ TEST(EllipseGaitTest, AssistedLayoutKeepsThePathsReachable) {
   }
   expectBounds(layout[12], 0.5, 3.0, "s");
   expectBounds(layout[13], 0.5, 0.9, "");
-  const GenomeLayout tetra =
-      genomeLayout(GaitMethod::Ellipse, GaitPattern::Walk, robot("tetra_l2j"), params);
+  const GenomeLayout tetra = genomeLayout(GaitMethod::Ellipse, GaitPattern::Walk, robot("tetra_l2j"), params);
   EXPECT_EQ(tetra[1].lo, -0.285);  // no paw
   EXPECT_EQ(tetra[1].hi, -0.255);
 }
@@ -140,10 +133,10 @@ TEST(EllipseGaitTest, PathPointsByHand) {
     EXPECT_NEAR(p.x(), x, 1e-15) << "phase " << phase;
     EXPECT_NEAR(p.y(), y, 1e-15) << "phase " << phase;
   };
-  expectPoint(0.0, 0.06, -0.27);   // stance starts at the front, cx + w/2
-  expectPoint(0.3, 0.01, -0.27);   // halfway through the stance: the centre, on the ground line
+  expectPoint(0.0, 0.06, -0.27);     // stance starts at the front, cx + w/2
+  expectPoint(0.3, 0.01, -0.27);     // halfway through the stance: the centre, on the ground line
   expectPoint(0.45, -0.015, -0.27);  // s = 0.75
-  expectPoint(0.6, -0.04, -0.27);  // stance ends at the back, cx − w/2; the swing starts there
+  expectPoint(0.6, -0.04, -0.27);    // stance ends at the back, cx − w/2; the swing starts there
   // Swing, σ = (φ − 0.6) / 0.4: σ = 1/4 → angle π/4; σ = 1/2 → the top, (cx, cy + h).
   expectPoint(0.7, 0.01 - 0.05 * std::cos(kPi / 4), -0.27 + 0.03 * std::sin(kPi / 4));
   expectPoint(0.8, 0.01, -0.24);
@@ -155,8 +148,7 @@ TEST(EllipseGaitTest, PathPointsByHand) {
 }
 
 // The path written out again from the documentation, for the comparison below.
-Eigen::Vector2d closedFormPath(const EllipsePath& p, double stance, double t, double period,
-                               double offset) {
+Eigen::Vector2d closedFormPath(const EllipsePath& p, double stance, double t, double period, double offset) {
   double phase = t / period - offset;
   phase -= std::floor(phase);
   if (phase < stance) return {p.cx + p.width / 2 - p.width * phase / stance, p.cy};
@@ -165,7 +157,7 @@ Eigen::Vector2d closedFormPath(const EllipsePath& p, double stance, double t, do
 }
 
 struct Tracking {
-  double worst = 0.0, mean = 0.0;  // m, |foot − path| after the first cycle
+  double worst = 0.0, mean = 0.0;   // m, |foot − path| after the first cycle
   double worstStanceOffLine = 0.0;  // m, |y − cy| during stance
   long stanceSamples = 0;
   double maxResidual = 0.0;  // m, the controller's IK residual
@@ -192,8 +184,7 @@ Tracking trackInTheAir(const RobotModel& m, GaitPattern pattern, const std::vect
       const EllipsePath& path = table.paths[l];
       const Eigen::Vector2d p_HFoot(s.p_WEndpoint[l][0] - s.p_WBody[0] - m.legs()[l].p_BHip[0],
                                     s.p_WEndpoint[l][1] - s.p_WBody[1] - m.legs()[l].p_BHip[1]);
-      const Eigen::Vector2d p_HPath =
-          closedFormPath(path, table.stance, s.time, period, offsets[l]);
+      const Eigen::Vector2d p_HPath = closedFormPath(path, table.stance, s.time, period, offsets[l]);
       const double error = (p_HFoot - p_HPath).norm();
       out.worst = std::max(out.worst, error);
       out.mean += error;
@@ -221,8 +212,7 @@ std::vector<double> reachableGenome(const RobotModel& m) {
   const double l = 0.30, paw = m.pawHeight();
   std::vector<double> genome;
   for (int pair = 0; pair < m.legCount() / 2; ++pair) {
-    genome.insert(genome.end(), {(pair % 2 == 0 ? 0.05 : -0.05) * l, -paw - 0.9 * l, 0.4 * l,
-                                 0.1 * l});
+    genome.insert(genome.end(), {(pair % 2 == 0 ? 0.05 : -0.05) * l, -paw - 0.9 * l, 0.4 * l, 0.1 * l});
   }
   genome.insert(genome.end(), {1.5, 0.6});
   return genome;
@@ -257,10 +247,12 @@ TEST(EllipseGaitTest, EndpointTracesItsEllipseWithTheBodyHeldInTheAir) {
     // Without the feed-forward term the servo lags behind the moving target.
     const Tracking without = trackInTheAir(m, c.pattern, reachableGenome(m), c.offsets, false);
     EXPECT_LT(with.mean, without.mean) << c.robot;
-    std::printf("[ figures  ] %s %s: Ellipse tracking error, feed-forward: worst %.5f m, mean "
-                "%.5f m, stance off the ground line <= %.5f m; servo only: worst %.5f m, mean "
-                "%.5f m\n", c.robot, toString(c.pattern).c_str(), with.worst, with.mean,
-                with.worstStanceOffLine, without.worst, without.mean);
+    std::printf(
+        "[ figures  ] %s %s: Ellipse tracking error, feed-forward: worst %.5f m, mean "
+        "%.5f m, stance off the ground line <= %.5f m; servo only: worst %.5f m, mean "
+        "%.5f m\n",
+        c.robot, toString(c.pattern).c_str(), with.worst, with.mean, with.worstStanceOffLine, without.worst,
+        without.mean);
   }
 }
 
@@ -271,8 +263,7 @@ TEST(EllipseGaitTest, CommandsStayFiniteAndWithinTheMotorSpeed) {
   Rng rng(5);
   const std::vector<double> genome =
       randomGenome(genomeLayout(GaitMethod::Ellipse, GaitPattern::Walk, m, defaultParams()), rng);
-  EllipseController c(expandEllipseGenome(m, GaitPattern::Walk, genome), makeLegGeometry(m), 6.0,
-                      0.01);
+  EllipseController c(expandEllipseGenome(m, GaitPattern::Walk, genome), makeLegGeometry(m), 6.0, 0.01);
   std::vector<double> q(8, 0.0), v(8, 0.0);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double times[] = {0.0, 0.01, 0.02, 1e6, 3.0, 3.01};
@@ -290,12 +281,10 @@ TEST(EllipseGaitTest, BadGenomesAreRejected) {
   const RobotModel tetra = robot("tetra_l2j");
   const Params params = defaultParams();
   std::vector<double> genome = {0.0, -0.27, 0.1, 0.02, 0.0, -0.27, 0.1, 0.02, 1.0, 0.7};
-  EXPECT_NO_THROW(
-      makeGaitController(GaitMethod::Ellipse, GaitPattern::Walk, tetra, params, genome));
+  EXPECT_NO_THROW(makeGaitController(GaitMethod::Ellipse, GaitPattern::Walk, tetra, params, genome));
   genome[9] = 0.97;
-  EXPECT_THAT(testing::inputErrorOf([&] {
-                makeGaitController(GaitMethod::Ellipse, GaitPattern::Walk, tetra, params, genome);
-              }),
+  EXPECT_THAT(testing::inputErrorOf(
+                  [&] { makeGaitController(GaitMethod::Ellipse, GaitPattern::Walk, tetra, params, genome); }),
               HasSubstr("genome: stance: must be within [0.05, 0.95], got 0.97"));
 }
 
@@ -320,9 +309,9 @@ TEST_P(EllipseRandomGenomeTest, TenSeedsWalkWithoutBlowingUp) {
 }
 
 TEST_P(EllipseRandomGenomeTest, TenSeedsOfThePaperLayoutStopCleanly) {
-  const int blownUp = testing::expectRandomGenomesWalkSafely(
-      robot(GetParam().robot), defaultParams(), GaitMethod::Ellipse, GetParam().pattern, 10,
-      testing::BlowUps::StoppedCleanly);
+  const int blownUp =
+      testing::expectRandomGenomesWalkSafely(robot(GetParam().robot), defaultParams(), GaitMethod::Ellipse,
+                                             GetParam().pattern, 10, testing::BlowUps::StoppedCleanly);
   EXPECT_LE(blownUp, 1);
 }
 
@@ -332,8 +321,7 @@ INSTANTIATE_TEST_SUITE_P(PaperCombinations, EllipseRandomGenomeTest,
                                            Combination{"tetra_l3j", GaitPattern::Walk},
                                            Combination{"tetra_l2j", GaitPattern::Walk}),
                          [](const ::testing::TestParamInfo<Combination>& info) {
-                           return std::string(info.param.robot) + "_" +
-                                  toString(info.param.pattern);
+                           return std::string(info.param.robot) + "_" + toString(info.param.pattern);
                          });
 
 TEST(EllipseGaitTest, SameGenomeTwiceIsBitIdentical) {

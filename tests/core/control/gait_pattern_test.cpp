@@ -1,7 +1,7 @@
 #include "control/gait_pattern.h"
 
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,8 +21,7 @@ TEST(GaitPatternTest, TrotMovesDiagonalPairsTogetherHalfACycleApart) {
   // FL with BR, FR with BL.
   EXPECT_EQ(gaitPhaseOffsets(GaitPattern::Trot, 4), (std::vector<double>{0.0, 0.5, 0.5, 0.0}));
   // The tripod: FL, MR, BL against FR, ML, BR.
-  EXPECT_EQ(gaitPhaseOffsets(GaitPattern::Trot, 6),
-            (std::vector<double>{0.0, 0.5, 0.5, 0.0, 0.0, 0.5}));
+  EXPECT_EQ(gaitPhaseOffsets(GaitPattern::Trot, 6), (std::vector<double>{0.0, 0.5, 0.5, 0.0, 0.0, 0.5}));
 }
 
 TEST(GaitPatternTest, WalkIsAFourBeatLateralSequenceOnFourLegs) {
@@ -101,8 +100,10 @@ TEST(GaitPatternTest, WalkStartsOneSwingAtATime) {
     const auto first = std::find(order.begin(), order.end(), legs - 2);
     ASSERT_TRUE(first != order.end());
     std::vector<int> cycle(first, first + legs);
-    if (legs == 4) EXPECT_EQ(cycle, (std::vector<int>{2, 0, 3, 1}));  // BL FL BR FR
-    else EXPECT_EQ(cycle, (std::vector<int>{4, 2, 0, 5, 3, 1}));      // BL ML FL BR MR FR
+    if (legs == 4)
+      EXPECT_EQ(cycle, (std::vector<int>{2, 0, 3, 1}));  // BL FL BR FR
+    else
+      EXPECT_EQ(cycle, (std::vector<int>{4, 2, 0, 5, 3, 1}));  // BL ML FL BR MR FR
   }
 }
 
@@ -128,10 +129,9 @@ TEST(GaitPatternTest, OnlyEllipseCombinesWithWalk) {
   EXPECT_FALSE(gaitCombinationAllowed(GaitMethod::Locus, GaitPattern::Walk, &why));
   EXPECT_THAT(why, HasSubstr("takes no phase pattern: it runs as trot"));
   const RobotModel m = loadRobot(testing::repoPath("robots/tetra_l2j.json"));
-  EXPECT_THAT(testing::inputErrorOf([&] {
-                genomeLayout(GaitMethod::Locus, GaitPattern::Walk, m, defaultParams());
-              }),
-              HasSubstr("method locus with pattern walk: not possible"));
+  EXPECT_THAT(
+      testing::inputErrorOf([&] { genomeLayout(GaitMethod::Locus, GaitPattern::Walk, m, defaultParams()); }),
+      HasSubstr("method locus with pattern walk: not possible"));
   EXPECT_EQ(genomeLayout(GaitMethod::Ellipse, GaitPattern::Walk, m, defaultParams()).size(), 10u);
 }
 

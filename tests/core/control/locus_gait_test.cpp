@@ -1,7 +1,7 @@
 #include "control/locus_gait.h"
 
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
@@ -23,9 +23,7 @@ using ::testing::HasSubstr;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-RobotModel robot(const std::string& name) {
-  return loadRobot(testing::repoPath("robots/" + name + ".json"));
-}
+RobotModel robot(const std::string& name) { return loadRobot(testing::repoPath("robots/" + name + ".json")); }
 
 // Endpoint of a paper leg (thigh and shin 0.15 m, paw 0.05 m kept level) written out from the leg's geometry
 // 2.1: u(θ) = (sin θ, −cos θ), p = 0.15 u(hip) + 0.15 u(hip + knee) − (0, paw). m, hip frame.
@@ -42,12 +40,9 @@ std::array<double, 2> paperFoot(double hip, double knee, double paw) {
 //   0.15 cos 45° − 0.15 cos 45° = 0 below the hip's height).
 TEST(LocusGaitTest, LayoutSizeNamesAndBounds) {
   const Params params = defaultParams();
-  const GenomeLayout hexa =
-      genomeLayout(GaitMethod::Locus, GaitPattern::Trot, robot("hexa_l3j"), params);
+  const GenomeLayout hexa = genomeLayout(GaitMethod::Locus, GaitPattern::Trot, robot("hexa_l3j"), params);
   ASSERT_EQ(hexa.size(), 26u);
-  EXPECT_EQ(
-      genomeLayout(GaitMethod::Locus, GaitPattern::Trot, robot("tetra_l2j"), params).size(),
-      18u);
+  EXPECT_EQ(genomeLayout(GaitMethod::Locus, GaitPattern::Trot, robot("tetra_l2j"), params).size(), 18u);
   EXPECT_EQ(hexa[0].name, "s0.FL.x");
   EXPECT_EQ(hexa[1].name, "s0.FL.y");
   EXPECT_EQ(hexa[2].name, "s0.FR.x");
@@ -200,8 +195,7 @@ TEST(LocusGaitTest, TargetsAreReachedWithTheBodyHeldInTheAir) {
       genome.push_back(0.6);  // k
     }
     const LocusTable targets = expandLocusGenome(m, params.gait, genome);
-    StateEndRecorder recorder(JointStateMachine(solveLocusTable(m, targets),
-                                                m.spec().motors.maxSpeed,
+    StateEndRecorder recorder(JointStateMachine(solveLocusTable(m, targets), m.spec().motors.maxSpeed,
                                                 params.physics.controlPeriod, params.gait));
     WalkOptions options;
     options.holdBodyInAir = true;
@@ -234,9 +228,10 @@ TEST(LocusGaitTest, TargetsAreReachedWithTheBodyHeldInTheAir) {
             << name << ": state " << end.state << " leg " << l << " at t = " << end.time;
       }
     }
-    std::printf("[ figures  ] %s: Locus endpoint error at state ends, worst %.4f m over %zu "
-                "state ends (worst ankle lag %.3f rad)\n", name, worst, recorder.ends.size(),
-                worstLag);
+    std::printf(
+        "[ figures  ] %s: Locus endpoint error at state ends, worst %.4f m over %zu "
+        "state ends (worst ankle lag %.3f rad)\n",
+        name, worst, recorder.ends.size(), worstLag);
   }
 }
 
@@ -247,9 +242,8 @@ TEST(LocusGaitTest, BadGenomesAreRejected) {
   genome[8] = genome[17] = 0.5;
   EXPECT_NO_THROW(makeGaitController(GaitMethod::Locus, GaitPattern::Trot, tetra, params, genome));
   genome[1] = 0.1;  // above the hip: out of the reach box
-  EXPECT_THAT(testing::inputErrorOf([&] {
-                makeGaitController(GaitMethod::Locus, GaitPattern::Trot, tetra, params, genome);
-              }),
+  EXPECT_THAT(testing::inputErrorOf(
+                  [&] { makeGaitController(GaitMethod::Locus, GaitPattern::Trot, tetra, params, genome); }),
               HasSubstr("genome: s0.FL.y: must be within [-0.3, 0] m, got 0.1"));
 }
 
@@ -262,8 +256,7 @@ TEST_P(LocusRandomGenomeTest, TenSeedsWalkWithoutBlowingUp) {
                                          GaitPattern::Trot, 10);
 }
 
-INSTANTIATE_TEST_SUITE_P(PaperRobots, LocusRandomGenomeTest,
-                         ::testing::ValuesIn(testing::kPaperRobots));
+INSTANTIATE_TEST_SUITE_P(PaperRobots, LocusRandomGenomeTest, ::testing::ValuesIn(testing::kPaperRobots));
 
 TEST(LocusGaitTest, SameGenomeTwiceIsBitIdentical) {
   const RobotModel m = robot("hexa_l2j");

@@ -70,8 +70,7 @@ TEST(CmaEsTest, DefaultParametersForTenDimensions) {
   const CmaEsParameters p = cmaEsDefaultParameters(10);
   EXPECT_EQ(p.lambda, 10);
   EXPECT_EQ(p.mu, 5);
-  const std::vector<double> w{0.456272646903, 0.270753097002, 0.162231117159, 0.0852335471,
-                              0.025509591836};
+  const std::vector<double> w{0.456272646903, 0.270753097002, 0.162231117159, 0.0852335471, 0.025509591836};
   ASSERT_EQ(p.weights.size(), 5u);
   for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(p.weights[i], w[i], 1e-11) << i;
   constexpr double kTol = 1e-13;

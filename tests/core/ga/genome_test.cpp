@@ -36,11 +36,8 @@ TEST(GenomeTest, NoGenesIsAnError) {
 }
 
 TEST(GenomeTest, BestTiesGoToFirstWorstTiesToLast) {
-  const std::vector<Individual> pop{{{0.0}, 3.0, true},
-                                    {{1.0}, 5.0, true},
-                                    {{2.0}, 1.0, true},
-                                    {{3.0}, 5.0, true},
-                                    {{4.0}, 1.0, true}};
+  const std::vector<Individual> pop{
+      {{0.0}, 3.0, true}, {{1.0}, 5.0, true}, {{2.0}, 1.0, true}, {{3.0}, 5.0, true}, {{4.0}, 1.0, true}};
   EXPECT_EQ(indexOfBest(pop), 1u);
   EXPECT_EQ(indexOfWorst(pop), 4u);
 }

@@ -109,8 +109,7 @@ TEST(RouletteWheelTest, FrequenciesProportionalToWeights) {
     chiSquare += (counts[i] - expected) * (counts[i] - expected) / expected;
     EXPECT_NEAR(wheel.probability(i), weights[i] / 10.0, kTight);
   }
-  EXPECT_LT(chiSquare, 16.27) << counts[0] << " " << counts[1] << " " << counts[2] << " "
-                              << counts[3];
+  EXPECT_LT(chiSquare, 16.27) << counts[0] << " " << counts[1] << " " << counts[2] << " " << counts[3];
 }
 
 // All-equal weights (the faithful mode's all-zero fitness included) give uniform selection.

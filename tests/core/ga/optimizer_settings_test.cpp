@@ -54,12 +54,12 @@ TEST(OptimizerSettingsTest, EveryProblemIsReported) {
   s.cmaes.population = 1;
   s.cmaes.sigma0 = 0.7;
   s.maxEvaluations = -5;
-  EXPECT_EQ(problemsOf(s),
-            (Problems{"ga.population: must be >= 1, got 0", "ga.generations: must be >= 0, got -1",
-                      "ga.crossover: must be within [0, 1], got -0.1",
-                      "cmaes.population: must be 0 (default) or >= 2, got 1",
-                      "cmaes.sigma0: must be within (0, 0.5], got 0.7",
-                      "maxEvaluations: must be >= 0, got -5"}));
+  EXPECT_EQ(
+      problemsOf(s),
+      (Problems{"ga.population: must be >= 1, got 0", "ga.generations: must be >= 0, got -1",
+                "ga.crossover: must be within [0, 1], got -0.1",
+                "cmaes.population: must be 0 (default) or >= 2, got 1",
+                "cmaes.sigma0: must be within (0, 0.5], got 0.7", "maxEvaluations: must be >= 0, got -5"}));
 }
 
 TEST(OptimizerSettingsTest, NanIsRejected) {

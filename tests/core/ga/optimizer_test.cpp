@@ -29,8 +29,7 @@ TEST(GenerationStatsTest, BestSoFarCarriesOver) {
   EXPECT_EQ(s.best, 4.0);
   EXPECT_EQ(s.max, -1.0);
   EXPECT_EQ(s.stddev, 0.0);  // one individual
-  const GenerationStats t =
-      computeGenerationStats(pop, 0, 1, -std::numeric_limits<double>::infinity());
+  const GenerationStats t = computeGenerationStats(pop, 0, 1, -std::numeric_limits<double>::infinity());
   EXPECT_EQ(t.best, -1.0);
 }
 

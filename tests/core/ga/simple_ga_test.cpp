@@ -231,8 +231,7 @@ TEST(SimpleGaTest, DoneWhenTheBudgetCannotHoldAGeneration) {
   OptimizerSettings s = gaSettings();
   s.maxEvaluations = 120;
   SimpleGa ga = makeGa(s, 26, 9);
-  const std::vector<GenerationStats> log =
-      runToEnd(ga, negatedSphere(std::vector<double>(26, 0.0)));
+  const std::vector<GenerationStats> log = runToEnd(ga, negatedSphere(std::vector<double>(26, 0.0)));
   EXPECT_LE(log.back().evaluations, 120u);
   EXPECT_GT(log.back().evaluations + 50, 120u);
 }
@@ -303,16 +302,14 @@ TEST(SimpleGaTest, LoadStateRejectsOtherRuns) {
   OptimizerSettings s = gaSettings();
   s.ga.mutation = 0.1;
   SimpleGa other = makeGa(s, 3, 12);
-  EXPECT_EQ(loadError(other, state),
-            "optimizer state: /ga/mutation: differs from this run's setting 0.1");
+  EXPECT_EQ(loadError(other, state), "optimizer state: /ga/mutation: differs from this run's setting 0.1");
 
   SimpleGa wider = makeGa(gaSettings(), 3, 12, {-6.0, 6.0});
   EXPECT_EQ(loadError(wider, state), "optimizer state: /bounds/0: differs from this run's range");
 
   nlohmann::json outside = state;
   outside["population"][4]["genes"][1] = 7.0;
-  EXPECT_EQ(loadError(ga, outside),
-            "optimizer state: /population/4/genes/1: is outside this run's bounds");
+  EXPECT_EQ(loadError(ga, outside), "optimizer state: /population/4/genes/1: is outside this run's bounds");
 
   nlohmann::json missing = state;
   missing.erase("rng");

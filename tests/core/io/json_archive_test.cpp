@@ -28,14 +28,14 @@ static void PrintTo(const InputProblem& p, std::ostream* out) {
 
 namespace {
 
-using ::testing::ElementsAre;
-using ::testing::HasSubstr;
-using ::testing::IsEmpty;
-using ::testing::Not;
 using io::Json;
 using io::JsonReader;
 using io::Need;
 using io::Rule;
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+using ::testing::IsEmpty;
+using ::testing::Not;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const char* const kFile = "robots/x.json";
@@ -105,7 +105,8 @@ TEST(DescribeRuleTest, EveryFormOfRule) {
 TEST(InputProblemTest, TextLeavesOutTheEmptyParts) {
   EXPECT_EQ((InputProblem{"robots/x.json", "legs.thigh.size[1]", "must be > 0 m, got -0.12"}).text(),
             "robots/x.json: legs.thigh.size[1]: must be > 0 m, got -0.12");
-  EXPECT_EQ((InputProblem{"", "walk.time", "must be > 0 s, got 0"}).text(), "walk.time: must be > 0 s, got 0");
+  EXPECT_EQ((InputProblem{"", "walk.time", "must be > 0 s, got 0"}).text(),
+            "walk.time: must be > 0 s, got 0");
   EXPECT_EQ((InputProblem{"p.json", "", "not valid JSON"}).text(), "p.json: not valid JSON");
   EXPECT_EQ((InputProblem{"", "", "no robot given"}).text(), "no robot given");
 }
@@ -191,8 +192,8 @@ TEST(JsonReaderTest, AnUnknownKeyIsReportedWithTheAllowedKeys) {
   EXPECT_FALSE(reader.has("legs"));
   EXPECT_TRUE(problems.empty());  // unknown keys wait for finish()
   reader.finish();
-  EXPECT_THAT(problems,
-              ElementsAre(InputProblem{kFile, "colour", "unknown field (allowed here: legs, length, mass, size)"}));
+  EXPECT_THAT(problems, ElementsAre(InputProblem{kFile, "colour",
+                                                 "unknown field (allowed here: legs, length, mass, size)"}));
   EXPECT_EQ(size, 2.0);
   EXPECT_EQ(mass, 1.0);
 }
@@ -441,10 +442,12 @@ std::vector<InputProblem> readRobot(const std::string& text, Robot& robot) {
 
 TEST(JsonReaderTest, NestedObjectsNameTheirFieldsByPath) {
   Robot robot;
-  EXPECT_THAT(readRobot(R"({"name": "x", "legs": {"count": 4, "thigh": {"size": [0.1, -0.12, 0.3]}}})", robot),
-              ElementsAre(InputProblem{kFile, "legs.thigh.size[1]", "must be > 0 m, got -0.12"}));
-  EXPECT_THAT(readRobot(R"({"name": "x", "legs": {"count": 4, "thigh": {"size": [1, 1, 1], "mas": 2}}})", robot),
-              ElementsAre(InputProblem{kFile, "legs.thigh.mas", "unknown field (allowed here: mass, size)"}));
+  EXPECT_THAT(
+      readRobot(R"({"name": "x", "legs": {"count": 4, "thigh": {"size": [0.1, -0.12, 0.3]}}})", robot),
+      ElementsAre(InputProblem{kFile, "legs.thigh.size[1]", "must be > 0 m, got -0.12"}));
+  EXPECT_THAT(
+      readRobot(R"({"name": "x", "legs": {"count": 4, "thigh": {"size": [1, 1, 1], "mas": 2}}})", robot),
+      ElementsAre(InputProblem{kFile, "legs.thigh.mas", "unknown field (allowed here: mass, size)"}));
   EXPECT_THAT(readRobot(R"({"name": "x", "legs": {"count": 4}})", robot),
               ElementsAre(InputProblem{kFile, "legs.thigh", "missing required field"}));
   // The path of a reader given one, and problems reported at its keys.
@@ -484,13 +487,14 @@ TEST(JsonReaderTest, EveryProblemIsReported) {
   const auto problems = readRobot(
       R"({"name": 5, "legs": {"count": 9, "thigh": {"size": [0, 1, -1], "mass": 2.5, "x": 1}, "y": 2}, "z": 3})",
       robot);
-  EXPECT_THAT(problems, ElementsAre(InputProblem{kFile, "name", "must be a string, got a number"},
-                                    InputProblem{kFile, "legs.thigh.size[0]", "must be > 0 m, got 0"},
-                                    InputProblem{kFile, "legs.thigh.size[2]", "must be > 0 m, got -1"},
-                                    InputProblem{kFile, "legs.thigh.x", "unknown field (allowed here: mass, size)"},
-                                    InputProblem{kFile, "legs.count", "must be within [1, 8], got 9"},
-                                    InputProblem{kFile, "legs.y", "unknown field (allowed here: count, thigh)"},
-                                    InputProblem{kFile, "z", "unknown field (allowed here: legs, name)"}));
+  EXPECT_THAT(problems,
+              ElementsAre(InputProblem{kFile, "name", "must be a string, got a number"},
+                          InputProblem{kFile, "legs.thigh.size[0]", "must be > 0 m, got 0"},
+                          InputProblem{kFile, "legs.thigh.size[2]", "must be > 0 m, got -1"},
+                          InputProblem{kFile, "legs.thigh.x", "unknown field (allowed here: mass, size)"},
+                          InputProblem{kFile, "legs.count", "must be within [1, 8], got 9"},
+                          InputProblem{kFile, "legs.y", "unknown field (allowed here: count, thigh)"},
+                          InputProblem{kFile, "z", "unknown field (allowed here: legs, name)"}));
   EXPECT_EQ(robot.legs.thigh.mass, 2.5);
   EXPECT_EQ(robot.legs.thigh.size, (std::array<double, 3>{0.1, 0.1, 0.1}));
   EXPECT_EQ(robot.legs.count, 4);
@@ -635,7 +639,8 @@ TEST(ParseJsonTest, ErrorsNameTheFileAndThePlaceWithoutTheLibrarysPrefix) {
   EXPECT_EQ(three.rfind("p.json: not valid JSON: parse error at line 3, column 1: ", 0), 0u) << three;
   EXPECT_THAT(three, Not(HasSubstr("[json.exception")));
   // A number beyond a double is not JSON we can read either.
-  const std::string huge = testing::inputErrorOf([] { io::parseJson(R"({"walk": {"time": 1e999}})", "p.json"); });
+  const std::string huge =
+      testing::inputErrorOf([] { io::parseJson(R"({"walk": {"time": 1e999}})", "p.json"); });
   EXPECT_EQ(huge, "p.json: not valid JSON: number overflow parsing '1e999'");
   const std::string empty = testing::inputErrorOf([] { io::parseJson("", "empty.json"); });
   EXPECT_EQ(empty.rfind("empty.json: not valid JSON: parse error at line 1, column 1: ", 0), 0u) << empty;

@@ -53,8 +53,7 @@ inline PlanarLegGeometry dogLeg2J() {
   return twoJointLeg(0.15, 0.15, limitsDeg(-45, 45), limitsDeg(-90, 15));
 }
 inline PlanarLegGeometry dogLeg3J() {
-  return threeJointLeg(0.15, 0.15, 0.05, limitsDeg(-45, 45), limitsDeg(-90, 15),
-                       limitsDeg(-60, 135));
+  return threeJointLeg(0.15, 0.15, 0.05, limitsDeg(-45, 45), limitsDeg(-90, 15), limitsDeg(-60, 135));
 }
 
 // A varied set: unequal links, wide and narrow limits, a knee that bends only one way, a leg
@@ -84,9 +83,7 @@ inline Eigen::Vector2d referenceFoot(const PlanarLegGeometry& g, double q1, doub
   return {x, y};
 }
 
-inline bool withinLimits(const JointLimits& limits, double q) {
-  return q >= limits.lo && q <= limits.hi;
-}
+inline bool withinLimits(const JointLimits& limits, double q) { return q >= limits.lo && q <= limits.hi; }
 
 // Best of an n × n grid of (hip, knee) over the limits (ends included), and how much better than
 // the grid the true optimum can possibly be. Any pose is within half a step (Δ1/2, Δ2/2) of a
@@ -116,8 +113,7 @@ BruteForce bruteForce(const PlanarLegGeometry& g, int n, Cost cost) {
   return result;
 }
 
-inline BruteForce bruteForceClosest(const PlanarLegGeometry& g, const Eigen::Vector2d& target,
-                                    int n) {
+inline BruteForce bruteForceClosest(const PlanarLegGeometry& g, const Eigen::Vector2d& target, int n) {
   return bruteForce(g, n, [&](const Eigen::Vector2d& p) { return (p - target).norm(); });
 }
 
@@ -126,8 +122,7 @@ inline BruteForce bruteForceClosest(const PlanarLegGeometry& g, const Eigen::Vec
 struct TwoLinkSolution {
   double q1, q2;
 };
-inline std::vector<TwoLinkSolution> closedFormTwoLink(double l1, double l2,
-                                                      const Eigen::Vector2d& target) {
+inline std::vector<TwoLinkSolution> closedFormTwoLink(double l1, double l2, const Eigen::Vector2d& target) {
   const double d2 = target.squaredNorm();
   const double c2 = (d2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
   if (std::abs(c2) > 1.0) return {};
@@ -136,8 +131,8 @@ inline std::vector<TwoLinkSolution> closedFormTwoLink(double l1, double l2,
     const double q2 = sign * std::acos(c2);
     // The target's angle from straight down, minus the angle of the foot seen from the hip in
     // the thigh's frame.
-    const double q1 = std::atan2(target.x(), -target.y()) -
-                      std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
+    const double q1 =
+        std::atan2(target.x(), -target.y()) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
     solutions.push_back({q1, q2});
   }
   return solutions;

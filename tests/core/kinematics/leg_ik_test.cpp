@@ -29,10 +29,8 @@ std::string scientific(double value) {
 }
 
 // Every result must be a pose within the limits with a consistent endpoint and residual.
-void expectConsistent(const PlanarLegGeometry& g, const Eigen::Vector2d& target,
-                      const IkResult& r) {
-  ASSERT_TRUE(std::isfinite(r.angles.hip) && std::isfinite(r.angles.knee) &&
-              std::isfinite(r.angles.ankle));
+void expectConsistent(const PlanarLegGeometry& g, const Eigen::Vector2d& target, const IkResult& r) {
+  ASSERT_TRUE(std::isfinite(r.angles.hip) && std::isfinite(r.angles.knee) && std::isfinite(r.angles.ankle));
   EXPECT_TRUE(test::withinLimits(g.hipLimits, r.angles.hip)) << r.angles.hip;
   EXPECT_TRUE(test::withinLimits(g.kneeLimits, r.angles.knee)) << r.angles.knee;
   EXPECT_EQ(r.angles.ankle, computeLevelPawAnkle(g, r.angles.hip, r.angles.knee));
@@ -52,8 +50,7 @@ void checkReachableGrid(const PlanarLegGeometry& g, const LegAngles& warmStart, 
   const double inset = 1e-3;  // rad
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
-      const double q1 =
-          g.hipLimits.lo + inset + i * (g.hipLimits.hi - g.hipLimits.lo - 2 * inset) / (n - 1);
+      const double q1 = g.hipLimits.lo + inset + i * (g.hipLimits.hi - g.hipLimits.lo - 2 * inset) / (n - 1);
       const double q2 =
           g.kneeLimits.lo + inset + j * (g.kneeLimits.hi - g.kneeLimits.lo - 2 * inset) / (n - 1);
       const Eigen::Vector2d target = test::referenceFoot(g, q1, q2);
@@ -65,8 +62,7 @@ void checkReachableGrid(const PlanarLegGeometry& g, const LegAngles& warmStart, 
 
       // The closed-form branches within the limits; the IK must match one of them.
       double best = kInf;
-      for (const test::TwoLinkSolution& s :
-           test::closedFormTwoLink(g.thighLength, g.shinLength, target)) {
+      for (const test::TwoLinkSolution& s : test::closedFormTwoLink(g.thighLength, g.shinLength, target)) {
         const double s1 = q1 + test::angleDiff(s.q1, q1);  // the 2π-representative near q1
         const double s2 = q2 + test::angleDiff(s.q2, q2);
         if (!test::withinLimits(g.hipLimits, s1) || !test::withinLimits(g.kneeLimits, s2)) continue;
@@ -81,8 +77,7 @@ void checkReachableGrid(const PlanarLegGeometry& g, const LegAngles& warmStart, 
 
 // Knee bends only one way (−150°…−5°): one closed-form branch within the limits.
 TEST(LegIkTest, ReachableGridMatchesClosedFormOneBranch) {
-  const PlanarLegGeometry g =
-      test::twoJointLeg(0.20, 0.12, limitsDeg(-100, 60), limitsDeg(-150, -5));
+  const PlanarLegGeometry g = test::twoJointLeg(0.20, 0.12, limitsDeg(-100, 60), limitsDeg(-150, -5));
   double maxError = 0.0, maxAngleError = 0.0;
   checkReachableGrid(g, {0.0, -0.5, 0.0}, &maxError, &maxAngleError);
   checkReachableGrid(g, {1.0, -2.5, 0.0}, &maxError, &maxAngleError);
@@ -114,10 +109,11 @@ TEST(LegIkTest, WarmStartKeepsItsKneeBranch) {
 TEST(LegIkTest, FarWarmStartStillConverges) {
   Rng rng(7);
   for (const PlanarLegGeometry& g : test::variedLegs()) {
-    const std::vector<LegAngles> starts = {
-        {g.hipLimits.lo, g.kneeLimits.lo, 0.0}, {g.hipLimits.lo, g.kneeLimits.hi, 0.0},
-        {g.hipLimits.hi, g.kneeLimits.lo, 0.0}, {g.hipLimits.hi, g.kneeLimits.hi, 0.0},
-        {10.0, -10.0, 0.0}};
+    const std::vector<LegAngles> starts = {{g.hipLimits.lo, g.kneeLimits.lo, 0.0},
+                                           {g.hipLimits.lo, g.kneeLimits.hi, 0.0},
+                                           {g.hipLimits.hi, g.kneeLimits.lo, 0.0},
+                                           {g.hipLimits.hi, g.kneeLimits.hi, 0.0},
+                                           {10.0, -10.0, 0.0}};
     for (int t = 0; t < 40; ++t) {
       const double q1 = rng.uniform(g.hipLimits.lo, g.hipLimits.hi);
       const double q2 = rng.uniform(g.kneeLimits.lo, g.kneeLimits.hi);
@@ -136,7 +132,7 @@ TEST(LegIkTest, FarWarmStartStillConverges) {
 // does it in a few iterations, and the pose moves continuously.
 TEST(LegIkTest, TrackingIsPowellOnlyAndContinuous) {
   for (const PlanarLegGeometry& g : {test::dogLeg2J(), test::dogLeg3J()}) {
-    const double standing = g.paw ? -0.32 : -0.27;  // m, ellipse centre height
+    const double standing = g.paw ? -0.32 : -0.27;                // m, ellipse centre height
     LegAngles pose = solveLegIk(g, {0.05, standing}, {}).angles;  // the path's start
     int maxIterations = 0;
     double maxJump = 0.0;
@@ -147,8 +143,7 @@ TEST(LegIkTest, TrackingIsPowellOnlyAndContinuous) {
       ASSERT_TRUE(r.reached()) << "step " << step;
       EXPECT_FALSE(r.usedClosestPoseSearch);
       maxIterations = std::max(maxIterations, r.iterations);
-      maxJump = std::max({maxJump, std::abs(r.angles.hip - pose.hip),
-                          std::abs(r.angles.knee - pose.knee)});
+      maxJump = std::max({maxJump, std::abs(r.angles.hip - pose.hip), std::abs(r.angles.knee - pose.knee)});
       pose = r.angles;
     }
     EXPECT_LE(maxIterations, 5);
@@ -173,8 +168,8 @@ TEST(LegIkTest, ThreeJointLegKeepsPawLevelAndAccountsForPawHeight) {
       const PlanarLegPose pose = computeLegPose(g, r.angles);
       EXPECT_LT((pose.p_HAnkle - (target + Eigen::Vector2d(0.0, h))).norm(), KinTol::kIkPosition);
       // Closed form on the ankle point: the branch with the knee bent backwards (q2 < 0).
-      const auto solutions = test::closedFormTwoLink(g.thighLength, g.shinLength,
-                                                     target + Eigen::Vector2d(0.0, h));
+      const auto solutions =
+          test::closedFormTwoLink(g.thighLength, g.shinLength, target + Eigen::Vector2d(0.0, h));
       ASSERT_EQ(solutions.size(), 2u);
       EXPECT_NEAR(r.angles.hip, solutions[1].q1, KinTol::kIkAngle);
       EXPECT_NEAR(r.angles.knee, solutions[1].q2, KinTol::kIkAngle);
@@ -185,8 +180,8 @@ TEST(LegIkTest, ThreeJointLegKeepsPawLevelAndAccountsForPawHeight) {
 // Targets that need the ankle at a limit (paw tilted) are still reached, with the ankle at it.
 TEST(LegIkTest, ThreeJointLegReachesWithClampedAnkle) {
   // Ankle ±25°: −(q1 + q2) is outside it for most poses.
-  const PlanarLegGeometry g = test::threeJointLeg(0.18, 0.14, 0.06, limitsDeg(-70, 30),
-                                                  limitsDeg(-20, 120), limitsDeg(-25, 25));
+  const PlanarLegGeometry g =
+      test::threeJointLeg(0.18, 0.14, 0.06, limitsDeg(-70, 30), limitsDeg(-20, 120), limitsDeg(-25, 25));
   int clamped = 0;
   for (double q1 = -65 * kDeg; q1 <= 25 * kDeg; q1 += 9 * kDeg) {
     for (double q2 = -15 * kDeg; q2 <= 115 * kDeg; q2 += 9 * kDeg) {
@@ -257,9 +252,9 @@ TEST(LegIkTest, ClosestPoseMatchesBruteForce) {
   const int n = 241;
   double worstGap = 0.0;  // m, IK residual − brute-force best (negative: IK better)
   for (const PlanarLegGeometry& g : test::variedLegs()) {
-    std::vector<Eigen::Vector2d> targets = {{0.0, 0.0},  {0.0, 0.6},   {0.0, -0.9},
-                                            {0.8, 0.1},  {-0.8, 0.1},  {0.05, -0.05},
-                                            {0.3, 0.0},  {-0.3, -0.05}, {0.0, -0.02}};
+    std::vector<Eigen::Vector2d> targets = {{0.0, 0.0}, {0.0, 0.6},    {0.0, -0.9},
+                                            {0.8, 0.1}, {-0.8, 0.1},   {0.05, -0.05},
+                                            {0.3, 0.0}, {-0.3, -0.05}, {0.0, -0.02}};
     for (int i = 0; i < 40; ++i) {
       targets.emplace_back(rng.uniform(-0.5, 0.5), rng.uniform(-0.6, 0.4));
     }
@@ -316,8 +311,8 @@ TEST(LegIkTest, NonFiniteTargetReturnsWarmStart) {
 TEST(LegIkTest, NonFiniteWarmStartStillSolves) {
   const PlanarLegGeometry g = test::dogLeg2J();
   const Eigen::Vector2d target = test::referenceFoot(g, 0.3, -1.1);
-  for (const LegAngles& start : {LegAngles{kNaN, kNaN, kNaN}, LegAngles{kInf, -kInf, 0.0},
-                                 LegAngles{-1e300, 1e300, 0.0}}) {
+  for (const LegAngles& start :
+       {LegAngles{kNaN, kNaN, kNaN}, LegAngles{kInf, -kInf, 0.0}, LegAngles{-1e300, 1e300, 0.0}}) {
     const IkResult r = solveLegIk(g, target, start);
     expectConsistent(g, target, r);
     EXPECT_TRUE(r.reached());
@@ -347,8 +342,8 @@ TEST(LegIkTest, ExtremeFiniteTargetsNeverGiveNaN) {
       const double scale = target.cwiseAbs().maxCoeff();
       if (scale < 1e3) continue;
       const Eigen::Vector2d direction = (target / scale).normalized();
-      const test::BruteForce brute = test::bruteForce(
-          g, 101, [&](const Eigen::Vector2d& p) { return -p.dot(direction); });
+      const test::BruteForce brute =
+          test::bruteForce(g, 101, [&](const Eigen::Vector2d& p) { return -p.dot(direction); });
       EXPECT_LE(-r.p_HFoot.dot(direction), brute.best + 1e-9) << target.transpose();
     }
   }

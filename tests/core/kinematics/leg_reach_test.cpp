@@ -49,12 +49,18 @@ TEST(LegReachTest, MatchesBruteForce) {
       EXPECT_GE(brute.best, exact - 1e-12) << what;
       EXPECT_LE(brute.best, exact + brute.gridResolution) << what;
     };
-    check(reach.minRadius, [](const Eigen::Vector2d& p) { return p.norm(); }, "min radius");
-    check(-reach.maxRadius, [](const Eigen::Vector2d& p) { return -p.norm(); }, "max radius");
-    check(reach.p_HMin.x(), [](const Eigen::Vector2d& p) { return p.x(); }, "min x");
-    check(-reach.p_HMax.x(), [](const Eigen::Vector2d& p) { return -p.x(); }, "max x");
-    check(reach.p_HMin.y(), [](const Eigen::Vector2d& p) { return p.y(); }, "min y");
-    check(-reach.p_HMax.y(), [](const Eigen::Vector2d& p) { return -p.y(); }, "max y");
+    check(
+        reach.minRadius, [](const Eigen::Vector2d& p) { return p.norm(); }, "min radius");
+    check(
+        -reach.maxRadius, [](const Eigen::Vector2d& p) { return -p.norm(); }, "max radius");
+    check(
+        reach.p_HMin.x(), [](const Eigen::Vector2d& p) { return p.x(); }, "min x");
+    check(
+        -reach.p_HMax.x(), [](const Eigen::Vector2d& p) { return -p.x(); }, "max x");
+    check(
+        reach.p_HMin.y(), [](const Eigen::Vector2d& p) { return p.y(); }, "min y");
+    check(
+        -reach.p_HMax.y(), [](const Eigen::Vector2d& p) { return -p.y(); }, "max y");
     EXPECT_LE(reach.minRadius, reach.maxRadius);
     EXPECT_LE(reach.p_HMin.x(), reach.p_HMax.x());
     EXPECT_LE(reach.p_HMin.y(), reach.p_HMax.y());
@@ -64,8 +70,7 @@ TEST(LegReachTest, MatchesBruteForce) {
 // Full-turn joints with equal links: the whole disc of radius l1 + l2 is reachable, the hip
 // included.
 TEST(LegReachTest, FullTurnEqualLinksReachEverything) {
-  const PlanarLegGeometry g = test::twoJointLeg(0.2, 0.2, {-test::kPi, test::kPi},
-                                                {-test::kPi, test::kPi});
+  const PlanarLegGeometry g = test::twoJointLeg(0.2, 0.2, {-test::kPi, test::kPi}, {-test::kPi, test::kPi});
   const LegReach reach = computeLegReach(g);
   EXPECT_NEAR(reach.minRadius, 0.0, 1e-15);
   EXPECT_NEAR(reach.maxRadius, 0.4, 1e-15);

@@ -67,8 +67,7 @@ TEST(PlanarLegTest, LevelPawHangsStraightBelowAnkle) {
   const PlanarLegPose pose = computeLegPose(g, angles);
   expectNear(pose.p_HAnkle, 0.05, -0.2598076211353316, KinTol::kHandComputed);
   expectNear(pose.p_HFoot, 0.05, -0.2998076211353316, KinTol::kHandComputed);
-  expectNear(computeFootPosition(g, 30 * kDeg, -60 * kDeg), 0.05, -0.2998076211353316,
-             KinTol::kHandComputed);
+  expectNear(computeFootPosition(g, 30 * kDeg, -60 * kDeg), 0.05, -0.2998076211353316, KinTol::kHandComputed);
 }
 
 // Ankle limits −60°…20°: the level-paw ankle (30°) is clamped to 20°, so the paw is at
@@ -81,8 +80,8 @@ TEST(PlanarLegTest, ClampedAnkleTiltsPaw) {
   EXPECT_NEAR(computeLevelPawAnkle(g, 30 * kDeg, -60 * kDeg), 20 * kDeg, 1e-15);
   const PlanarLegPose pose = computeLegPose(g, makeLegAngles(g, 30 * kDeg, -60 * kDeg));
   expectNear(pose.p_HFoot, 0.04305407289332279, -0.29919993125581995, KinTol::kHandComputed);
-  expectNear(computeFootPosition(g, 30 * kDeg, -60 * kDeg), 0.04305407289332279,
-             -0.29919993125581995, KinTol::kHandComputed);
+  expectNear(computeFootPosition(g, 30 * kDeg, -60 * kDeg), 0.04305407289332279, -0.29919993125581995,
+             KinTol::kHandComputed);
 }
 
 TEST(PlanarLegTest, LevelPawAnkleClampsToBothLimitsAndIsZeroWithoutPaw) {
@@ -120,11 +119,9 @@ TEST(PlanarLegTest, JacobianMatchesFiniteDifferences) {
         }
         const Eigen::Matrix2d J = computeFootJacobian(g, a, b);
         const Eigen::Vector2d dHip =
-            (test::referenceFoot(g, a + step, b) - test::referenceFoot(g, a - step, b)) /
-            (2 * step);
+            (test::referenceFoot(g, a + step, b) - test::referenceFoot(g, a - step, b)) / (2 * step);
         const Eigen::Vector2d dKnee =
-            (test::referenceFoot(g, a, b + step) - test::referenceFoot(g, a, b - step)) /
-            (2 * step);
+            (test::referenceFoot(g, a, b + step) - test::referenceFoot(g, a, b - step)) / (2 * step);
         EXPECT_LT((J.col(0) - dHip).norm(), 1e-8) << "hip " << a << " knee " << b;
         EXPECT_LT((J.col(1) - dKnee).norm(), 1e-8) << "hip " << a << " knee " << b;
       }
@@ -138,8 +135,7 @@ TEST(PlanarLegTest, ClampToLimitsClampsAndReplacesNonFinite) {
   EXPECT_DOUBLE_EQ(clamped.hip, 45 * kDeg);
   EXPECT_DOUBLE_EQ(clamped.knee, -90 * kDeg);
   EXPECT_DOUBLE_EQ(clamped.ankle, 135 * kDeg);
-  const LegAngles fromNaN =
-      clampToLimits(g, {kNaN, std::numeric_limits<double>::infinity(), kNaN});
+  const LegAngles fromNaN = clampToLimits(g, {kNaN, std::numeric_limits<double>::infinity(), kNaN});
   EXPECT_EQ(fromNaN.hip, 0.0);
   EXPECT_EQ(fromNaN.knee, 0.0);
   EXPECT_EQ(fromNaN.ankle, 0.0);

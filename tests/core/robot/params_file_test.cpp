@@ -1,5 +1,5 @@
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include "leggen/robot/params.h"
 #include "test_support.h"
@@ -39,11 +39,13 @@ TEST(ParamsFileTest, BadValuesAreLocated) {
               HasSubstr("p.json: gait.stats: unknown field"));
   EXPECT_THAT(inputErrorOf([] { parseParams(R"({"gait": {"states": 3}})", "p.json"); }),
               HasSubstr("p.json: gait.states: must be even"));
-  EXPECT_THAT(inputErrorOf([] { parseParams(R"({"gait": {"velocity_min": 0.8, "velocity_max": 0.5}})", "p.json"); }),
-              HasSubstr("gait.velocity_min: must be <= gait.velocity_max"));
   EXPECT_THAT(
-      inputErrorOf([] { parseParams(R"({"physics": {"time_step": 0.01, "control_period": 0.015}})", "p.json"); }),
-      HasSubstr("physics.control_period: must be a whole multiple of physics.time_step"));
+      inputErrorOf([] { parseParams(R"({"gait": {"velocity_min": 0.8, "velocity_max": 0.5}})", "p.json"); }),
+      HasSubstr("gait.velocity_min: must be <= gait.velocity_max"));
+  EXPECT_THAT(inputErrorOf([] {
+                parseParams(R"({"physics": {"time_step": 0.01, "control_period": 0.015}})", "p.json");
+              }),
+              HasSubstr("physics.control_period: must be a whole multiple of physics.time_step"));
   EXPECT_THAT(inputErrorOf([] { parseParams(R"({"physics": {"stepper": "fast"}})", "p.json"); }),
               HasSubstr("physics.stepper: must be one of step, quickstep; got \"fast\""));
   EXPECT_THAT(inputErrorOf([] { parseParams(R"({"schema": "leggen.robot/1"})", "p.json"); }),
@@ -56,7 +58,9 @@ TEST(ParamsFileTest, BadValuesAreLocated) {
   // 0.1 s; at the default 0.01 s, 1e8 steps are 1e6 s, beyond the day).
   EXPECT_THAT(inputErrorOf([] { parseParams(R"({"walk": {"time": 1e17}})", "p.json"); }),
               HasSubstr("walk.time: must be within (0, 86400] s, got 1e+17"));
-  EXPECT_THAT(inputErrorOf([] { parseParams(R"({"physics": {"time_step": 1e-9, "control_period": 0.01}})", "p.json"); }),
+  EXPECT_THAT(inputErrorOf([] {
+                parseParams(R"({"physics": {"time_step": 1e-9, "control_period": 0.01}})", "p.json");
+              }),
               HasSubstr("walk.time: a walk may take at most 1e+08 physics steps; 60 s at 1e-09 s per step"));
   // The reference check's finest step counts too: 40 000 s at 0.0005 s are 8e7 steps, 50 000 s 1e8.
   EXPECT_NO_THROW(parseParams(R"({"walk": {"time": 40000}})", "p.json"));
@@ -84,8 +88,8 @@ TEST(ParamsFileTest, FirstSchemaFilesKeepTheirDefaults) {
   EXPECT_EQ(first.physics.frictionDirections, FrictionDirections::Fixed);
   EXPECT_EQ(first.verify.timeStep, 0.0);
   EXPECT_EQ(first.walk.time, 5.0);
-  const Params said = parseParams(
-      R"({"schema": "leggen.params/1", "gait": {"speed_rule": "paper"}})", "p.json");
+  const Params said =
+      parseParams(R"({"schema": "leggen.params/1", "gait": {"speed_rule": "paper"}})", "p.json");
   EXPECT_EQ(said.gait.speedRule, SpeedRule::Paper);
   EXPECT_EQ(said.gait.ellipseLayout, EllipseLayout::Assisted);
   // What a file of the first schema was written with reads back as it was.

@@ -1,5 +1,5 @@
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
@@ -144,7 +144,8 @@ TEST(RobotFileTest, NonFiniteNumberIsRejected) {
 TEST(RobotFileTest, MinAboveMaxIsRejected) {
   Json r = paperRobotJson("tetra_l3j");
   r["legs"]["knee"]["limits_deg"] = {20, -30};
-  EXPECT_THAT(errorFor(r), HasSubstr("robots/x.json: legs.knee.limits_deg: min must be <= max, got [20, -30]"));
+  EXPECT_THAT(errorFor(r),
+              HasSubstr("robots/x.json: legs.knee.limits_deg: min must be <= max, got [20, -30]"));
 }
 
 TEST(RobotFileTest, ImpossibleLegCountsAreRejected) {

@@ -9,8 +9,8 @@
 //   3 + 3 (20 arrangements):  u = 0, 1, 2, 3: 1, 1, 2, 3
 //   5 + 3 (56 arrangements):  u = 0, 1, 2, 3, 4, 5: 1, 1, 2, 3, 4, 5
 //   5 + 5 (252 arrangements): u = 0: 1
-#include "leggen/run/batch_report.h"
 #include "leggen/common/error.h"
+#include "leggen/run/batch_report.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -239,7 +239,8 @@ TEST(BatchComparisonsTest, NamedPairsAreAFamilyOfTheirOwn) {
   EXPECT_NEAR(families[0].comparisons[0].pAdjusted, 1.0 / 42.0, kTight);
   EXPECT_NEAR(families[1].comparisons[0].pAdjusted, 1.0 / 28.0, kTight);
   // A pair named twice is compared twice (Holm counts it twice: 1/28 x 2 = 1/14 for both).
-  const std::vector<ComparisonFamily> twice = compareExperiments(sixExperiments(), {{"TA", "HE"}, {"TA", "HE"}});
+  const std::vector<ComparisonFamily> twice =
+      compareExperiments(sixExperiments(), {{"TA", "HE"}, {"TA", "HE"}});
   ASSERT_EQ(twice.back().comparisons.size(), 2u);
   EXPECT_NEAR(twice.back().comparisons[0].pAdjusted, 1.0 / 14.0, kTight);
   EXPECT_NEAR(twice.back().comparisons[1].pAdjusted, 1.0 / 14.0, kTight);
@@ -247,14 +248,22 @@ TEST(BatchComparisonsTest, NamedPairsAreAFamilyOfTheirOwn) {
 
 TEST(BatchComparisonsTest, ANamedLabelMustBeAnExperimentWithTwoRuns) {
   const BatchReport report = sixExperiments();
-  EXPECT_EQ(testing::inputErrorOf([&] { compareExperiments(report, {{"HA", "XX"}}); }),
+  EXPECT_EQ(testing::inputErrorOf([&] {
+              compareExperiments(report, {{"HA", "XX"}});
+            }),
             "--compare HA:XX: XX is not an experiment of this batch with at least 2 finished runs");
-  EXPECT_EQ(testing::inputErrorOf([&] { compareExperiments(report, {{"XX", "YY"}}); }),
+  EXPECT_EQ(testing::inputErrorOf([&] {
+              compareExperiments(report, {{"XX", "YY"}});
+            }),
             "--compare XX:YY: XX is not an experiment of this batch with at least 2 finished runs");
   // TE has one run, TL none: both are left out, named or not.
-  EXPECT_EQ(testing::inputErrorOf([&] { compareExperiments(report, {{"TE", "HA"}}); }),
+  EXPECT_EQ(testing::inputErrorOf([&] {
+              compareExperiments(report, {{"TE", "HA"}});
+            }),
             "--compare TE:HA: TE is not an experiment of this batch with at least 2 finished runs");
-  EXPECT_EQ(testing::inputErrorOf([&] { compareExperiments(report, {{"HA", "HE"}, {"HA", "TL"}}); }),
+  EXPECT_EQ(testing::inputErrorOf([&] {
+              compareExperiments(report, {{"HA", "HE"}, {"HA", "TL"}});
+            }),
             "--compare HA:TL: TL is not an experiment of this batch with at least 2 finished runs");
 }
 
@@ -262,10 +271,12 @@ TEST(BatchComparisonsTest, NothingToCompare) {
   BatchReport report;
   EXPECT_THAT(compareExperiments(report, {}), IsEmpty());
   // One experiment per robot and method: no two share either.
-  report.experiments = {experiment("a", "HexaL3J", "angles", {1, 2}), experiment("b", "TetraL3J", "ellipse", {3, 4})};
+  report.experiments = {experiment("a", "HexaL3J", "angles", {1, 2}),
+                        experiment("b", "TetraL3J", "ellipse", {3, 4})};
   EXPECT_THAT(compareExperiments(report, {}), IsEmpty());
   // Two of one robot, but one of them with a single run.
-  report.experiments = {experiment("a", "HexaL3J", "angles", {1, 2}), experiment("b", "HexaL3J", "ellipse", {3})};
+  report.experiments = {experiment("a", "HexaL3J", "angles", {1, 2}),
+                        experiment("b", "HexaL3J", "ellipse", {3})};
   EXPECT_THAT(compareExperiments(report, {}), IsEmpty());
 }
 
@@ -275,23 +286,30 @@ TEST(BatchComparisonsTest, TheMarkdownTablesPrintTheComparisons) {
   const BatchReport report = sixExperiments();
   const std::string md = summaryMarkdown(report, compareExperiments(report, {{"HL", "HA"}}));
   EXPECT_THAT(md, HasSubstr("# Batch batches/six\n"));
-  EXPECT_THAT(md, HasSubstr("\n### methods within HexaL3J\n\n| first | second | n | U | p | p (Holm) | A | r | larger median |\n"
+  EXPECT_THAT(md, HasSubstr("\n### methods within HexaL3J\n\n| first | second | n | U | p | p (Holm) | A | r "
+                            "| larger median |\n"
                             "|---|---|---|---|---|---|---|---|---|\n"
                             "| HA | HE | 5+5 | 0 | 0.0079 (exact) | 0.0238 | 0.00 | -1.00 | HE |\n"
                             "| HA | HL | 5+3 | 3 | 0.2500 (exact) | 0.5000 | 0.20 | -0.60 | HL |\n"
                             "| HE | HL | 5+3 | 5 | 0.5714 (exact) | 0.5714 | 0.33 | -0.33 | HL |\n"));
-  EXPECT_THAT(md, HasSubstr("\n### robots within angles\n\n| first | second | n | U | p | p (Holm) | A | r | larger median |\n"
-                            "|---|---|---|---|---|---|---|---|---|\n"
-                            "| HA | TA | 5+3 | 0 | 0.0357 (exact) | 0.0357 | 1.00 | +1.00 | HA |\n"));
-  EXPECT_THAT(md, HasSubstr("\n### chosen pairs\n\n| first | second | n | U | p | p (Holm) | A | r | larger median |\n"
-                            "|---|---|---|---|---|---|---|---|---|\n"
-                            "| HL | HA | 3+5 | 3 | 0.2500 (exact) | 0.2500 | 0.80 | +0.60 | HL |\n"));
+  EXPECT_THAT(
+      md,
+      HasSubstr(
+          "\n### robots within angles\n\n| first | second | n | U | p | p (Holm) | A | r | larger median |\n"
+          "|---|---|---|---|---|---|---|---|---|\n"
+          "| HA | TA | 5+3 | 0 | 0.0357 (exact) | 0.0357 | 1.00 | +1.00 | HA |\n"));
+  EXPECT_THAT(
+      md,
+      HasSubstr("\n### chosen pairs\n\n| first | second | n | U | p | p (Holm) | A | r | larger median |\n"
+                "|---|---|---|---|---|---|---|---|---|\n"
+                "| HL | HA | 3+5 | 3 | 0.2500 (exact) | 0.2500 | 0.80 | +0.60 | HL |\n"));
   // Runs short of the plan are shown as "n of planned"; an experiment without runs has no figures.
   BatchReport partial = sixExperiments();
   partial.experiments[3].plannedRuns = 5;
   partial.experiments[5].plannedRuns = 5;
   const std::string short_ = summaryMarkdown(partial, {});
-  EXPECT_THAT(short_, HasSubstr("| TA | TetraL3J | angles | trot | 3 of 5 | -2.000 ± 1.000 | 2.000 ± 1.000 | 1.000 ± 0.000 | 2.00 ± 0.00 |\n"));
+  EXPECT_THAT(short_, HasSubstr("| TA | TetraL3J | angles | trot | 3 of 5 | -2.000 ± 1.000 | 2.000 ± 1.000 | "
+                                "1.000 ± 0.000 | 2.00 ± 0.00 |\n"));
   EXPECT_THAT(short_, HasSubstr("| TL | TetraL3J | locus | trot | 0 of 5 | – | – | – | – |\n"));
   // 10 + 10 completely separated: p = 2 / C(20, 10) = 2 / 184756, about 1.1e-5.
   BatchReport far;
@@ -299,7 +317,8 @@ TEST(BatchComparisonsTest, TheMarkdownTablesPrintTheComparisons) {
                      experiment("hi", "R", "ellipse", {11, 12, 13, 14, 15, 16, 17, 18, 19, 20})};
   const std::vector<ComparisonFamily> farFamilies = compareExperiments(far, {});
   EXPECT_NEAR(farFamilies[0].comparisons[0].test.p, 2.0 / 184756.0, kTight);
-  EXPECT_THAT(summaryMarkdown(far, farFamilies), HasSubstr("| lo | hi | 10+10 | 0 | < 0.0001 (exact) | < 0.0001 | 0.00 | -1.00 | hi |\n"));
+  EXPECT_THAT(summaryMarkdown(far, farFamilies),
+              HasSubstr("| lo | hi | 10+10 | 0 | < 0.0001 (exact) | < 0.0001 | 0.00 | -1.00 | hi |\n"));
 }
 
 }  // namespace

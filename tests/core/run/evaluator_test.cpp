@@ -56,8 +56,8 @@ TEST(EvaluatorTest, WorkerProcessesGiveBitIdenticalResults) {
   std::size_t reported = 0;
   std::vector<WalkResult> seen(batch.size());
   std::vector<int> times(batch.size(), 0);
-  const auto byThree = three.evaluate(
-      batch, [&](std::size_t index, const WalkResult& r, std::size_t done, std::size_t total) {
+  const auto byThree =
+      three.evaluate(batch, [&](std::size_t index, const WalkResult& r, std::size_t done, std::size_t total) {
         EXPECT_EQ(total, 7u);
         EXPECT_EQ(done, reported + 1);
         reported = done;
@@ -115,8 +115,9 @@ TEST(EvaluatorTest, InterruptCallsTheHandlerWithoutWaitingForAWalk) {
       throw Abandon{};
     });
     pool.interrupt();  // before evaluate(): the first wait sees it
-    EXPECT_THROW(pool.evaluate(batch, [&](std::size_t, const WalkResult&, std::size_t, std::size_t) { ++walks; }),
-                 Abandon);
+    EXPECT_THROW(
+        pool.evaluate(batch, [&](std::size_t, const WalkResult&, std::size_t, std::size_t) { ++walks; }),
+        Abandon);
     EXPECT_EQ(walksAtInterrupt, 0u);
     EXPECT_EQ(walks, 0u);
   }  // destroying the pool ends the abandoned walks
@@ -125,9 +126,10 @@ TEST(EvaluatorTest, InterruptCallsTheHandlerWithoutWaitingForAWalk) {
   ProcessPoolEvaluator pool(setup, kWorker, 2);
   int handled = 0;
   pool.setInterruptHandler([&] { ++handled; });
-  const auto results = pool.evaluate(batch, [&](std::size_t, const WalkResult&, std::size_t done, std::size_t) {
-    if (done == 1) std::thread([&] { pool.interrupt(); }).join();  // 3 walks still to come
-  });
+  const auto results =
+      pool.evaluate(batch, [&](std::size_t, const WalkResult&, std::size_t done, std::size_t) {
+        if (done == 1) std::thread([&] { pool.interrupt(); }).join();  // 3 walks still to come
+      });
   expectSameResults(results, expected);
   EXPECT_EQ(handled, 1);
 }

@@ -1,7 +1,7 @@
 #include "leggen/run/evolution_run.h"
 
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -29,7 +29,9 @@ using testing::freshDir;
 using testing::readFile;
 
 // A tiny run: 6 individuals, 4 generations after the first, 2 s walks.
-RunConfig tinyConfig(std::uint64_t seed = 3) { return testing::tinyRunConfig("robots/tetra_l2j.json", 6, 4, seed); }
+RunConfig tinyConfig(std::uint64_t seed = 3) {
+  return testing::tinyRunConfig("robots/tetra_l2j.json", 6, 4, seed);
+}
 
 std::vector<std::vector<std::string>> readCsv(const std::string& path) { return testing::readCsvCells(path); }
 
@@ -124,8 +126,8 @@ TEST(EvolutionRunTest, TinyRunWritesEveryFileAndBestNeverDecreases) {
   const ChampionFile champion = readChampionFile(dir + "/champion.json");
   EXPECT_EQ(champion.figures.fitness, log.back().best);
   const RobotModel model = buildRobotModel(champion.setup.robot, champion.setup.robotSource);
-  const WalkResult again = runWalk(model, champion.setup.params, champion.setup.method,
-                                   champion.setup.pattern, champion.genes);
+  const WalkResult again =
+      runWalk(model, champion.setup.params, champion.setup.method, champion.setup.pattern, champion.genes);
   EXPECT_EQ(again.fitness, champion.figures.fitness);
   EXPECT_EQ(again.distance, champion.figures.distance);
   EXPECT_EQ(again.instability, champion.figures.instability);
@@ -186,7 +188,8 @@ TEST(EvolutionRunTest, KilledProcessResumesToTheSameResult) {
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    ::execl("/bin/sh", "sh", "-c", (std::string("exec ") + LEG_CLI_PATH + args + killed + " > /dev/null 2>&1").c_str(), nullptr);
+    ::execl("/bin/sh", "sh", "-c",
+            (std::string("exec ") + LEG_CLI_PATH + args + killed + " > /dev/null 2>&1").c_str(), nullptr);
     ::_exit(127);
   }
   // Kill it once a few generations are on disk.
@@ -198,7 +201,8 @@ TEST(EvolutionRunTest, KilledProcessResumesToTheSameResult) {
   int status = 0;
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it could be killed";
-  const testing::ShellRun resume = testing::runInShell(std::string(LEG_CLI_PATH) + " resume " + killed + " --workers 1");
+  const testing::ShellRun resume =
+      testing::runInShell(std::string(LEG_CLI_PATH) + " resume " + killed + " --workers 1");
   ASSERT_EQ(resume.status, 0) << resume.output;
   expectSameRun(whole, killed);
 }
@@ -210,7 +214,8 @@ TEST(EvolutionRunTest, BadFoldersAreReported) {
   EXPECT_NE(testing::inputErrorOf([&] { EvolutionRun::create(dir, config); }).find("already holds a run"),
             std::string::npos);
   const std::string absent = freshDir("run_empty", FreshDir::Absent);
-  EXPECT_NE(testing::inputErrorOf([&] { EvolutionRun::open(absent); }).find("holds no run"), std::string::npos);
+  EXPECT_NE(testing::inputErrorOf([&] { EvolutionRun::open(absent); }).find("holds no run"),
+            std::string::npos);
   // A CSV shorter than its checkpoint says is damage, not something to paper over.
   fs::resize_file(dir + "/individuals.csv", 10);
   EXPECT_NE(testing::inputErrorOf([&] { EvolutionRun::open(dir); }).find("damaged"), std::string::npos);
@@ -223,7 +228,9 @@ std::string copyOf(const std::string& source, const std::string& name) {
   return dir;
 }
 
-void writeText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
 
 // The checkpoint vouches for config.json and the logs (SHA-256 of each, as far as it saw them)
 // and its generation must agree with generations.csv: any other change is named as damage, and
@@ -268,8 +275,9 @@ TEST(EvolutionRunTest, ATamperedFolderIsNamedAsDamaged) {
       ASSERT_NE(at, std::string::npos);
       text.replace(at, 10, "\"seed\": 14");
       writeText(dir + "/config.json", text);
-      EXPECT_EQ(damage(dir), dir + ": the run folder is damaged: config.json is not the one its "
-                                   "checkpoint vouches for (edited?)");
+      EXPECT_EQ(damage(dir), dir +
+                                 ": the run folder is damaged: config.json is not the one its "
+                                 "checkpoint vouches for (edited?)");
     }
     // One digit of a recorded walk edited (the same length).
     {
@@ -280,7 +288,8 @@ TEST(EvolutionRunTest, ATamperedFolderIsNamedAsDamaged) {
       text[digit] = text[digit] == '9' ? '8' : static_cast<char>(text[digit] + 1);
       writeText(dir + "/individuals.csv", text);
       const std::string before = readFile(dir + "/individuals.csv");
-      EXPECT_THAT(damage(dir), ::testing::StartsWith(dir + ": the run folder is damaged: individuals.csv: its first "));
+      EXPECT_THAT(damage(dir),
+                  ::testing::StartsWith(dir + ": the run folder is damaged: individuals.csv: its first "));
       EXPECT_EQ(readFile(dir + "/individuals.csv"), before);  // nothing cut or rewritten
     }
   }

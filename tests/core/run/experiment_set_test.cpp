@@ -1,7 +1,7 @@
 #include "leggen/run/experiment_set.h"
 
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <chrono>
 #include <fstream>
@@ -24,15 +24,19 @@ std::string setFile(const std::string& name, const std::string& seeds, const std
 
 TEST(ExperimentSetTest, AnEmptyLabelIsRefused) {
   const std::string path = setFile("empty_label", "1", "");
-  EXPECT_THAT(testing::inputErrorOf([&] { loadExperimentSet(path); }),
-              HasSubstr(path + ": experiments[0].label: must be letters, digits, '-', '_' or '.' (it names a folder), got \"\""));
+  EXPECT_THAT(
+      testing::inputErrorOf([&] { loadExperimentSet(path); }),
+      HasSubstr(
+          path +
+          ": experiments[0].label: must be letters, digits, '-', '_' or '.' (it names a folder), got \"\""));
 }
 
 TEST(ExperimentSetTest, ASeedListedTwiceIsRefused) {
   const std::string path = setFile("twice", "[1, 2, 1]", "a");
   EXPECT_THAT(testing::inputErrorOf([&] { loadExperimentSet(path); }),
               HasSubstr(path + ": seeds: 1 is listed twice (each seed is one run)"));
-  EXPECT_EQ(loadExperimentSet(setFile("distinct", "[3, 1, 2]", "a")).seeds, (std::vector<std::uint64_t>{3, 1, 2}));
+  EXPECT_EQ(loadExperimentSet(setFile("distinct", "[3, 1, 2]", "a")).seeds,
+            (std::vector<std::uint64_t>{3, 1, 2}));
 }
 
 // A count of a trillion seeds is refused at once, without building the list.

@@ -1,7 +1,7 @@
 #include "leggen/run/folder_lock.h"
 
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,9 +18,9 @@ namespace leggen {
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
 using testing::FreshDir;
 using testing::freshDir;
+using ::testing::HasSubstr;
 
 std::string hostName() {
   char name[256] = {};
@@ -88,12 +88,14 @@ TEST(FolderLockTest, ARunHoldsItsFolder) {
   const RunConfig config = testing::tinyRunConfig("robots/tetra_l2j.json", 4, 1, 2);
   std::unique_ptr<EvolutionRun> first = EvolutionRun::create(dir, config);
   const std::uintmax_t before = fs::file_size(fs::path(dir) / run_files::kCheckpoint);
-  EXPECT_THAT(testing::inputErrorOf([&] { EvolutionRun::create(dir, config); }), HasSubstr("in use by process"));
+  EXPECT_THAT(testing::inputErrorOf([&] { EvolutionRun::create(dir, config); }),
+              HasSubstr("in use by process"));
   EXPECT_THAT(testing::inputErrorOf([&] { EvolutionRun::open(dir); }), HasSubstr("in use by process"));
   EXPECT_EQ(fs::file_size(fs::path(dir) / run_files::kCheckpoint), before);
   first.reset();
   EXPECT_FALSE(fs::exists(fs::path(dir) / kFolderLockNote));
-  EXPECT_THAT(testing::inputErrorOf([&] { EvolutionRun::create(dir, config); }), HasSubstr("already holds a run"));
+  EXPECT_THAT(testing::inputErrorOf([&] { EvolutionRun::create(dir, config); }),
+              HasSubstr("already holds a run"));
   EXPECT_NE(EvolutionRun::open(dir), nullptr);
 }
 

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <limits>
 
+#include "leggen/control/genome_file.h"
 #include "leggen/run/champion_file.h"
 #include "leggen/run/evolution_run.h"
-#include "leggen/control/genome_file.h"
 #include "leggen/sim/walk.h"
 #include "test_support.h"
 #include "tiny_run.h"

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "leggen/run/evolution_run.h"
 #include "leggen/run/evaluator.h"
+#include "leggen/run/evolution_run.h"
 #include "test_support.h"
 #include "tiny_run.h"
 
@@ -103,8 +103,7 @@ TEST(RunFolderTest, TheWalkLogIsReadAsItGrowsOneWholeLineAtATime) {
   EXPECT_EQ(reader.rowsRead(), 2u);
   // A damaged whole line is named by its line number (header 1, rows 2 and 3, this one 4).
   appendText(file, "3,8,zz,1,1,1,0,completed,1,2,3\n");
-  EXPECT_EQ(testing::inputErrorOf([&] { reader.readNew(); }),
-            file + ": line 4: fitness: not a number: 'zz'");
+  EXPECT_EQ(testing::inputErrorOf([&] { reader.readNew(); }), file + ": line 4: fitness: not a number: 'zz'");
 }
 
 TEST(RunFolderTest, ALogWithTheWrongHeaderIsRefused) {

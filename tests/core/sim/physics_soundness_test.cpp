@@ -41,8 +41,7 @@ double slideOnSlope(double slopeDeg, double seconds) {
   const dVector3 start = {dBodyGetPosition(box)[0], dBodyGetPosition(box)[1], 0};
   const int steps = static_cast<int>(std::lround(seconds / ph.timeStep));
   for (int i = 0; i < steps; ++i) {
-    world.collideWithGround(geom, surface, ph.maxContacts,
-                            ph.frictionDirections == FrictionDirections::Slip);
+    world.collideWithGround(geom, surface, ph.maxContacts, ph.frictionDirections == FrictionDirections::Slip);
     world.step(ph.timeStep, 0);
   }
   const dReal* p = dBodyGetPosition(box);
@@ -57,8 +56,7 @@ double slideOnSlope(double slopeDeg, double seconds) {
 struct Push {
   double along, across;
 };
-Push pushBox(double angleDeg, double forceInWeights, FrictionDirections directions,
-             double seconds = 1.0) {
+Push pushBox(double angleDeg, double forceInWeights, FrictionDirections directions, double seconds = 1.0) {
   const PhysicsParams& ph = defaultParams().physics;
   sim::OdeWorld world(ph.gravity, ph.jointStiffness, ph.jointDamping, ph.timeStep);
   dBodyID box = dBodyCreate(world.id());

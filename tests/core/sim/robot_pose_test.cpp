@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "leggen/control/genome_file.h"
 #include "leggen/common/rng.h"
+#include "leggen/control/genome_file.h"
 #include "leggen/sim/walk.h"
 #include "test_support.h"
 

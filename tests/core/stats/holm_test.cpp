@@ -44,8 +44,7 @@ TEST(HolmTest, MonotoneInTheRawOrder) {
 // Equal raw values get equal adjusted values: 0.01 x 3 = 0.03 and max(0.03, 0.01 x 2) = 0.03.
 TEST(HolmTest, TiedPValues) {
   EXPECT_THAT(holmAdjust(std::vector<double>{0.2, 0.01, 0.01}),
-              ElementsAre(DoubleNear(0.2, kTight), DoubleNear(0.03, kTight),
-                          DoubleNear(0.03, kTight)));
+              ElementsAre(DoubleNear(0.2, kTight), DoubleNear(0.03, kTight), DoubleNear(0.03, kTight)));
 }
 
 TEST(HolmTest, FamiliesOfOneAndNone) {

@@ -30,8 +30,7 @@ constexpr double kPrinted = 5e-5;  // values quoted to four decimals in the lite
 TEST(MannWhitneyNullTest, SmallTables) {
   EXPECT_THAT(mannWhitneyNullCounts(3, 3), ElementsAre(1, 1, 2, 3, 3, 3, 3, 2, 1, 1));
   EXPECT_THAT(mannWhitneyNullCounts(3, 4), ElementsAre(1, 1, 2, 3, 4, 4, 5, 4, 4, 3, 2, 1, 1));
-  EXPECT_THAT(mannWhitneyNullCounts(4, 4),
-              ElementsAre(1, 1, 2, 3, 5, 5, 7, 7, 8, 7, 7, 5, 5, 3, 2, 1, 1));
+  EXPECT_THAT(mannWhitneyNullCounts(4, 4), ElementsAre(1, 1, 2, 3, 5, 5, 7, 7, 8, 7, 7, 5, 5, 3, 2, 1, 1));
   EXPECT_THAT(mannWhitneyNullCounts(1, 1), ElementsAre(1, 1));
 }
 
@@ -45,8 +44,10 @@ std::vector<double> enumerateNullCounts(int n1, int n2) {
     int u = 0;
     int belowFromSample2 = 0;
     for (int rank = 0; rank < n; ++rank) {
-      if (mask & (1u << rank)) u += belowFromSample2;
-      else ++belowFromSample2;
+      if (mask & (1u << rank))
+        u += belowFromSample2;
+      else
+        ++belowFromSample2;
     }
     counts[static_cast<std::size_t>(u)] += 1.0;
   }
@@ -108,8 +109,7 @@ TEST(MannWhitneyNullTest, CriticalValuesOfThePublishedTables) {
 // Complete separation. 3 + 3: one arrangement of C(6, 3) = 20 gives U = 0, so P(U <= 0) = 1/20
 // and the two-sided p is 0.1. 5 + 5: 2 / C(10, 5) = 2/252 = 0.00794.
 TEST(MannWhitneyTest, CompleteSeparation) {
-  const MannWhitneyResult small =
-      mannWhitneyTest(std::vector<double>{1, 2, 3}, std::vector<double>{4, 5, 6});
+  const MannWhitneyResult small = mannWhitneyTest(std::vector<double>{1, 2, 3}, std::vector<double>{4, 5, 6});
   EXPECT_EQ(small.u1, 0.0);
   EXPECT_EQ(small.u2, 9.0);
   EXPECT_EQ(small.u, 0.0);
@@ -236,8 +236,7 @@ TEST(MannWhitneyTest, TiesUseTheTieCorrectedNormalApproximation) {
 }
 
 TEST(MannWhitneyTest, EverythingTiedGivesPOne) {
-  const MannWhitneyResult r =
-      mannWhitneyTest(std::vector<double>{2, 2}, std::vector<double>{2, 2, 2});
+  const MannWhitneyResult r = mannWhitneyTest(std::vector<double>{2, 2}, std::vector<double>{2, 2, 2});
   EXPECT_EQ(r.method, MannWhitneyMethod::Normal);
   EXPECT_EQ(r.u1, 3.0);
   EXPECT_EQ(r.z, 0.0);

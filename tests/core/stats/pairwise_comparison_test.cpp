@@ -49,12 +49,11 @@ TEST(PairwiseComparisonTest, EqualMediansNameNoGroup) {
 // Siegel example (p = 0.4); Holm over the family, in the family's order.
 TEST(PairwiseComparisonTest, HolmOverAFamily) {
   std::vector<PairwiseComparison> family;
+  family.push_back(compareGroups("a", std::vector<double>{1, 2, 3}, "b", std::vector<double>{4, 5, 6}));
   family.push_back(
-      compareGroups("a", std::vector<double>{1, 2, 3}, "b", std::vector<double>{4, 5, 6}));
-  family.push_back(compareGroups("c", std::vector<double>{1, 2, 3, 4, 5}, "d",
-                                 std::vector<double>{6, 7, 8, 9, 10}));
-  family.push_back(compareGroups("E", std::vector<double>{9, 11, 15}, "C",
-                                 std::vector<double>{6, 8, 10, 13}));
+      compareGroups("c", std::vector<double>{1, 2, 3, 4, 5}, "d", std::vector<double>{6, 7, 8, 9, 10}));
+  family.push_back(
+      compareGroups("E", std::vector<double>{9, 11, 15}, "C", std::vector<double>{6, 8, 10, 13}));
   adjustHolm(family);
 
   // By hand: sorted 2/252 x 3 = 0.0238..., 0.1 x 2 = 0.2, 0.4 x 1 -> max(0.2, 0.4) = 0.4.

@@ -23,8 +23,7 @@ class ThrowOnDemandFailure {
   ThrowOnDemandFailure& operator=(const ThrowOnDemandFailure&) = delete;
 
  private:
-  [[noreturn]] static void throwDemandFailed(const char* condition, const char* message,
-                                             const char*, int) {
+  [[noreturn]] static void throwDemandFailed(const char* condition, const char* message, const char*, int) {
     throw DemandFailed(std::string(message) + " (" + condition + ")");
   }
   AssertHandler m_previous;

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "viewport/camera.h"
 #include "leggen/replay/scene_frame.h"
+#include "viewport/camera.h"
 
 namespace leggen::ui {
 namespace {
@@ -68,7 +68,8 @@ TEST(OrbitCameraTest, ProjectionAgreesWithTheMatricesOpenGlUses) {
   c.setView(37.0f, 22.0f, 1.7f);
   const QSize vp(640, 480);
   const QMatrix4x4 mvp = c.projectionMatrix(640.0f / 480.0f) * c.viewMatrix();
-  for (const QVector3D& w : {QVector3D(0, 0, 0), QVector3D(0.5f, 0.1f, 0.2f), QVector3D(-0.4f, 0.3f, -0.6f)}) {
+  for (const QVector3D& w :
+       {QVector3D(0, 0, 0), QVector3D(0.5f, 0.1f, 0.2f), QVector3D(-0.4f, 0.3f, -0.6f)}) {
     const QVector3D ndc = mvp.map(w);  // perspective divide included
     const QPointF p = c.project(w, vp);
     EXPECT_NEAR(p.x(), 0.5 * 640 * (1 + ndc.x()), 1e-2);
@@ -130,7 +131,8 @@ TEST(PickPartTest, HitsTheNearestBoxItsRayCrosses) {
   EXPECT_EQ(pickPart(parts, poses, {0.6, 0, 5}, {0, 0, -1}), -1);
   // ...but hits the far one turned 45° about y (its half diagonal is 0.707 m).
   const double s = std::sqrt(0.5);
-  const std::vector<PartPose> turned{{{0, 0, 0}, {1, 0, 0, 0}}, {{0, 0, -3}, {std::cos(M_PI / 8), 0, std::sin(M_PI / 8), 0}}};
+  const std::vector<PartPose> turned{{{0, 0, 0}, {1, 0, 0, 0}},
+                                     {{0, 0, -3}, {std::cos(M_PI / 8), 0, std::sin(M_PI / 8), 0}}};
   EXPECT_EQ(pickPart(parts, turned, {0.6, 0, 5}, {0, 0, -1}, &t), 1);
   // Seen from above it is a diamond |x| + |z + 3| = √0.5: at x = 0.6 the ray enters at
   // z = −3 + (√0.5 − 0.6).

@@ -3,25 +3,25 @@
 // individuals from a run folder; the viewport panel without OpenGL; video settings checks.
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QLabel>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
-#include <QFile>
-#include <QTemporaryDir>
 
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include "leggen/replay/replay_source.h"
 #include "leggen/run/evolution_run.h"
 #include "test_support.h"
 #include "tiny_run.h"
 #include "viewport/readout.h"
 #include "viewport/replay_bar.h"
 #include "viewport/replay_player.h"
-#include "leggen/replay/replay_source.h"
 #include "viewport/video_export.h"
 #include "viewport/viewport_panel.h"
 
@@ -142,7 +142,8 @@ TEST(ReplayRecordingTest, TrailsHoldTheRecentEndpointsOfEachLeg) {
 
 // A tiny run folder (tests/tiny_run.h).
 std::string tinyRun() {
-  static const std::string dir = testing::makeTinyRunFolder(::testing::TempDir() + "/leggen_viewport_run", 11);
+  static const std::string dir =
+      testing::makeTinyRunFolder(::testing::TempDir() + "/leggen_viewport_run", 11);
   return dir;
 }
 

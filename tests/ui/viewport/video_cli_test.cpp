@@ -6,8 +6,8 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <sys/wait.h>
 
@@ -40,7 +40,7 @@ TEST(VideoCliTest, WithoutFfmpegWritesTheRequestedNumberOfPngFrames) {
   const std::string out = tmp.filePath("walk.mp4").toStdString();
   // LEGGEN_FFMPEG= (empty): as if ffmpeg were not installed. 0 to 1 s at 12 frames/s: 13 frames.
   const CliRun r = headless("LEGGEN_FFMPEG= " + kCli + " replay " + kTrot + " --video " + out +
-                         " --size 160x120 --fps 12 --end 1");
+                            " --size 160x120 --fps 12 --end 1");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("The figures equal the recorded ones exactly."));
   EXPECT_THAT(r.output, HasSubstr("13 frames"));
@@ -54,26 +54,32 @@ TEST(VideoCliTest, WithoutFfmpegWritesTheRequestedNumberOfPngFrames) {
 
 TEST(VideoCliTest, WithFfmpegWritesAnMp4ThatFfprobeAccepts) {
   if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed";
-  if (QStandardPaths::findExecutable("ffmpeg").isEmpty() || QStandardPaths::findExecutable("ffprobe").isEmpty())
+  if (QStandardPaths::findExecutable("ffmpeg").isEmpty() ||
+      QStandardPaths::findExecutable("ffprobe").isEmpty())
     GTEST_SKIP() << "ffmpeg is not installed";
   QTemporaryDir tmp;
   const std::string out = tmp.filePath("walk.mp4").toStdString();
-  const CliRun r = headless(kCli + " replay " + kTrot + " --video " + out + " --size 320x240 --fps 10 --start 5 --end 7");
+  const CliRun r =
+      headless(kCli + " replay " + kTrot + " --video " + out + " --size 320x240 --fps 10 --start 5 --end 7");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("21 frames"));
   EXPECT_FALSE(QFile::exists(QString::fromStdString(out + ".part")));
-  const CliRun probe = headless("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                             "stream=codec_name,width,height,nb_read_frames -of csv=p=0 " + out);
+  const CliRun probe = headless(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=codec_name,width,height,nb_read_frames -of csv=p=0 " +
+      out);
   ASSERT_EQ(probe.status, 0) << probe.output;
   EXPECT_EQ(probe.output, "h264,320,240,21\n");
 }
 
 TEST(VideoCliTest, BadSizeOrUnwritableOutputExitsWithTwoAndSaysWhy) {
   QTemporaryDir tmp;
-  CliRun r = headless(kCli + " replay " + kTrot + " --video " + tmp.filePath("a.mp4").toStdString() + " --size big");
+  CliRun r =
+      headless(kCli + " replay " + kTrot + " --video " + tmp.filePath("a.mp4").toStdString() + " --size big");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.output, HasSubstr("--size: must be WIDTHxHEIGHT in pixels, e.g. 1280x720, got 'big'"));
-  r = headless(kCli + " replay " + kTrot + " --video " + tmp.filePath("a.mp4").toStdString() + " --size 321x240");
+  r = headless(kCli + " replay " + kTrot + " --video " + tmp.filePath("a.mp4").toStdString() +
+               " --size 321x240");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.output, HasSubstr("must be even"));
   r = headless(kCli + " replay " + kTrot + " --video /no/such/folder/a.mp4");

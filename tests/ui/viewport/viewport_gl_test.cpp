@@ -9,39 +9,39 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
-#include <QScreen>
-#include <QSettings>
-#include <QSignalSpy>
-#include <QStandardPaths>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLFunctions>
+#include <QScreen>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 
-#include "workbench/charts_panel.h"
-#include "workbench/evolution_panel.h"
-#include "workbench/main_window.h"
-#include "viewport/replay_bar.h"
-#include "leggen/run/evolution_run.h"
-#include "leggen/run/champion_file.h"
 #include "leggen/control/genome_file.h"
+#include "leggen/replay/replay_source.h"
+#include "leggen/run/champion_file.h"
+#include "leggen/run/evolution_run.h"
 #include "test_support.h"
 #include "tiny_run.h"
 #include "viewport/offscreen_renderer.h"
-#include "leggen/replay/replay_source.h"
+#include "viewport/replay_bar.h"
 #include "viewport/scene_renderer.h"
 #include "viewport/video_export.h"
 #include "viewport/viewport_panel.h"
 #include "viewport/viewport_widget.h"
+#include "workbench/charts_panel.h"
+#include "workbench/evolution_panel.h"
+#include "workbench/main_window.h"
 
 namespace leggen::ui {
 namespace {
@@ -52,9 +52,7 @@ const std::string kTrot = testing::repoPath("docs/results/tetra_l3j_angles_seed1
 
 // The body's orange, whatever its shading: the light scales all three channels alike, so the
 // ratios stay (236, 140, 50); the ground (r < g), sky (r < b) and legs (blue) fail this.
-bool isBodyColour(QRgb c) {
-  return qRed(c) > 60 && qRed(c) > 1.3 * qGreen(c) && qGreen(c) > 1.5 * qBlue(c);
-}
+bool isBodyColour(QRgb c) { return qRed(c) > 60 && qRed(c) > 1.3 * qGreen(c) && qGreen(c) > 1.5 * qBlue(c); }
 
 // The lit ground (196, 202, 190) or its grid lines: greener than red, and light.
 bool isGroundColour(QRgb c) { return qGreen(c) > qRed(c) && qGreen(c) > 100; }
@@ -106,7 +104,7 @@ TEST(ViewportGlTest, BodyPixelsAppearWhereTheCameraProjectsTheBodyAndMoveWithIt)
   ASSERT_EQ(image.size(), QSize(480, 360));
   const QPointF p1 = w.camera().project(body, image.size());
   EXPECT_EQ(bodyPixelsAround(image, p1), 25) << "at " << p1.x() << ", " << p1.y();
-  EXPECT_EQ(bodyPixelsAround(image, {10, 10}), 0);  // the sky
+  EXPECT_EQ(bodyPixelsAround(image, {10, 10}), 0);    // the sky
   EXPECT_EQ(bodyPixelsAround(image, {240, 350}), 0);  // the ground in front
 
   // Move the target 0.35 m forward (+x): the body moves left on screen, by what the model says.
@@ -183,7 +181,8 @@ TEST(ViewportGlTest, AReadoutWiderThanTheViewStaysInsideIt) {
   const qreal dpr = w.glWindow()->devicePixelRatio();
   const int right = static_cast<int>(bare.width() - 4 * dpr), y = static_cast<int>(16 * dpr);
   EXPECT_EQ(withHud.pixel(right, y), bare.pixel(right, y));
-  EXPECT_NE(withHud.pixel(static_cast<int>(12 * dpr), y), bare.pixel(static_cast<int>(12 * dpr), y));  // the box is there
+  EXPECT_NE(withHud.pixel(static_cast<int>(12 * dpr), y),
+            bare.pixel(static_cast<int>(12 * dpr), y));  // the box is there
 }
 
 // The overlay blends each pixel of its region once, where rectangles overlap too, with the
@@ -303,7 +302,8 @@ TEST(ViewportGlTest, TheWindowPreviewsTheDesignReplaysRunsAndExports) {
   ASSERT_TRUE(window.exportBestGait(tmp.filePath("best.json"))) << window.lastMessage().toStdString();
   const GenomeFile genome = readGenomeFile(tmp.filePath("best.json").toStdString());
   ASSERT_EQ(genome.genes.size(), champion.genes.size());
-  for (std::size_t i = 0; i < champion.genes.size(); ++i) EXPECT_EQ(genome.genes[i].second, champion.genes[i]);
+  for (std::size_t i = 0; i < champion.genes.size(); ++i)
+    EXPECT_EQ(genome.genes[i].second, champion.genes[i]);
   std::ifstream csv(tmp.filePath("best.csv").toStdString());
   int lines = 0;
   for (std::string line; std::getline(csv, line);) ++lines;
@@ -432,10 +432,12 @@ TEST(ViewportGlTest, FrameRateDuringALiveRun) {
     QElapsedTimer idle;
     idle.start();
     QTest::qWait(4000);  // time on purpose: the frames painted in 4 s are the measurement
-    std::printf("[ frame rate     ] viewport %.1f frames/s replaying with no run going (%dx%d pixels, %s, %d samples)\n",
-                static_cast<double>(panel->viewport()->framesPainted() - before) / (idle.elapsed() / 1000.0),
-                panel->viewport()->width(), panel->viewport()->height(),
-                qPrintable(ViewportWidget::openGlRenderer()), panel->viewport()->format().samples());
+    std::printf(
+        "[ frame rate     ] viewport %.1f frames/s replaying with no run going (%dx%d pixels, %s, %d "
+        "samples)\n",
+        static_cast<double>(panel->viewport()->framesPainted() - before) / (idle.elapsed() / 1000.0),
+        panel->viewport()->width(), panel->viewport()->height(), qPrintable(ViewportWidget::openGlRenderer()),
+        panel->viewport()->format().samples());
   }
   Params params = defaultParams();
   params.optimizer.ga.population = 20;
@@ -464,13 +466,14 @@ TEST(ViewportGlTest, FrameRateDuringALiveRun) {
   const qint64 before = viewport->framesPainted();
   // Up to 90 s from the start: a run still going then is measured that far (and stopped below).
   static_cast<void>(QTest::qWaitFor([&] { return !window.controller()->busy(); },
-                                     static_cast<int>(std::max<qint64>(0, 90000 - runClock.elapsed()))));
+                                    static_cast<int>(std::max<qint64>(0, 90000 - runClock.elapsed()))));
   const double seconds = clock.elapsed() / 1000.0;
   const double fps = static_cast<double>(viewport->framesPainted() - before) / seconds;
   const int walks = window.chartsPanel()->scatterPointCount();
-  std::printf("[ frame rate     ] viewport %.1f frames/s over %.1f s of a live run (%d champion replays "
-              "followed); the run: %d walks in %.1f s, %.2f walks/s\n",
-              fps, seconds, replays, walks, runClock.elapsed() / 1000.0, walks / (runClock.elapsed() / 1000.0));
+  std::printf(
+      "[ frame rate     ] viewport %.1f frames/s over %.1f s of a live run (%d champion replays "
+      "followed); the run: %d walks in %.1f s, %.2f walks/s\n",
+      fps, seconds, replays, walks, runClock.elapsed() / 1000.0, walks / (runClock.elapsed() / 1000.0));
   window.controller()->stopAndWait();
 }
 

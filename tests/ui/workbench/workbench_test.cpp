@@ -8,41 +8,49 @@
 #include <unistd.h>
 
 #include <QApplication>
-#include <map>
 #include <QCheckBox>
 #include <QComboBox>
-#include <QStandardItemModel>
 #include <QDir>
 #include <QDockWidget>
-#include <QStatusBar>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
-#include <QMessageBox>
 #include <QLabel>
+#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QStandardItemModel>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 #include <QTreeWidget>
 #include <QtCharts/QBoxPlotSeries>
 #include <QtCharts/QChart>
+#include <map>
 
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <optional>
 
-#include "leggen/run/champion_file.h"
 #include <iterator>
 #include <sstream>
+#include "leggen/run/champion_file.h"
 
+#include "leggen/robot/param_catalog.h"
+#include "leggen/robot/robot_model.h"
+#include "leggen/run/batch_report.h"
+#include "leggen/run/evolution_run.h"
+#include "shell_run.h"
+#include "test_support.h"
+#include "viewport/replay_bar.h"
+#include "viewport/viewport_panel.h"
 #include "workbench/charts_panel.h"
 #include "workbench/evolution_controller.h"
 #include "workbench/evolution_panel.h"
@@ -50,14 +58,6 @@
 #include "workbench/robot_panel.h"
 #include "workbench/robot_presets.h"
 #include "workbench/runs_panel.h"
-#include "leggen/run/batch_report.h"
-#include "leggen/run/evolution_run.h"
-#include "leggen/robot/param_catalog.h"
-#include "leggen/robot/robot_model.h"
-#include "viewport/viewport_panel.h"
-#include "viewport/replay_bar.h"
-#include "shell_run.h"
-#include "test_support.h"
 
 namespace leggen::ui {
 namespace {
@@ -158,8 +158,9 @@ TEST_F(WorkbenchTest, ShortcutsAreUniqueAndUndoWorksFromAField) {
   for (QAction* action : m_window->findChildren<QAction*>())
     for (const QKeySequence& key : action->shortcuts()) {
       const QString text = key.toString();
-      EXPECT_EQ(owner.count(text), 0u) << text.toStdString() << " is bound to both "
-                                       << owner[text].toStdString() << " and " << action->text().toStdString();
+      EXPECT_EQ(owner.count(text), 0u)
+          << text.toStdString() << " is bound to both " << owner[text].toStdString() << " and "
+          << action->text().toStdString();
       owner[text] = action->text();
     }
   EXPECT_EQ(owner.count("Esc"), 0u);
@@ -191,7 +192,8 @@ TEST_F(WorkbenchTest, AnInvalidValueIsShownAtItsFieldAndBlocksStart) {
   EXPECT_TRUE(error.contains("must include 0")) << error.toStdString();
   EXPECT_FALSE(m_window->startRun());
   EXPECT_FALSE(m_window->controller()->busy());
-  EXPECT_TRUE(m_window->lastMessage().contains("legs.hip.limits_deg")) << m_window->lastMessage().toStdString();
+  EXPECT_TRUE(m_window->lastMessage().contains("legs.hip.limits_deg"))
+      << m_window->lastMessage().toStdString();
   // The status bar says why, not only that it cannot.
   EXPECT_THAT(m_window->statusBar()->currentMessage().toStdString(),
               ::testing::HasSubstr("The run cannot start: • robot: legs.hip.limits_deg: must include 0"));
@@ -212,7 +214,8 @@ TEST_F(WorkbenchTest, AZeroMassIsKeptAndNamedAtItsField) {
   mass->setValue(0.0);
   EXPECT_EQ(mass->value(), 0.0);
   EXPECT_EQ(m_window->document()->spec().body.mass, 0.0);
-  EXPECT_THAT(m_window->robotPanel()->errorAt("body.mass").toStdString(), ::testing::HasSubstr("must be > 0 kg"));
+  EXPECT_THAT(m_window->robotPanel()->errorAt("body.mass").toStdString(),
+              ::testing::HasSubstr("must be > 0 kg"));
   EXPECT_FALSE(m_window->startRun());
 }
 
@@ -345,9 +348,8 @@ TEST_F(WorkbenchTest, ATinyRunFillsTheChartsAndWritesTheSameFolderAsEvolutionRun
   QSignalSpy checked(m_window->controller(), &EvolutionController::championChecked);
   // Walks the charts hold when each walk is reported (the window's own handler has run by then).
   std::vector<int> walksAtWalk;
-  QObject::connect(m_window->controller(), &EvolutionController::walkDone, m_window.get(), [&] {
-    walksAtWalk.push_back(static_cast<int>(m_window->chartsPanel()->walks().size()));
-  });
+  QObject::connect(m_window->controller(), &EvolutionController::walkDone, m_window.get(),
+                   [&] { walksAtWalk.push_back(static_cast<int>(m_window->chartsPanel()->walks().size())); });
   QElapsedTimer clock;
   timer.start();
   clock.start();
@@ -461,16 +463,20 @@ QString writeTinySet(const QTemporaryDir& tmp, int generations) {
   std::ofstream out(set.toStdString());
   const std::string robot = testing::repoPath("robots/tetra_l2j.json");
   out << R"({"schema": "leggen.experiments/1", "name": "tiny", "seeds": 2,
-    "set": {"ga.population": 4, "ga.generations": )" << generations << R"(, "walk.time": 1},
+    "set": {"ga.population": 4, "ga.generations": )"
+      << generations << R"(, "walk.time": 1},
     "experiments": [
-      {"label": "A", "robot": ")" << robot << R"(", "method": "angles"},
-      {"label": "B", "robot": ")" << robot << R"(", "method": "locus"}]})";
+      {"label": "A", "robot": ")"
+      << robot << R"(", "method": "angles"},
+      {"label": "B", "robot": ")"
+      << robot << R"(", "method": "locus"}]})";
   return set;
 }
 
 void runCliBatch(const QString& set, const QString& dir) {
-  const testing::ShellRun batch = testing::runInShell(std::string(LEG_CLI_PATH) + " batch " + set.toStdString() +
-                                                      " --out " + dir.toStdString() + " --workers 2 --no-report");
+  const testing::ShellRun batch =
+      testing::runInShell(std::string(LEG_CLI_PATH) + " batch " + set.toStdString() + " --out " +
+                          dir.toStdString() + " --workers 2 --no-report");
   ASSERT_EQ(batch.status, 0) << batch.output;
 }
 
@@ -768,8 +774,9 @@ TEST_F(WorkbenchTest, StopAbandonsTheWalksInProgressAtOnce) {
   m_window->controller()->stop();
   ASSERT_TRUE(ended.wait(30000));
   const qint64 ms = clock.elapsed();
-  std::printf("[ stop latency   ] %lld ms from stop() to the run's end (walks of an hour; %d of 6 had ended)\n",
-              static_cast<long long>(ms), static_cast<int>(walkDone.count()));
+  std::printf(
+      "[ stop latency   ] %lld ms from stop() to the run's end (walks of an hour; %d of 6 had ended)\n",
+      static_cast<long long>(ms), static_cast<int>(walkDone.count()));
   EXPECT_LT(ms, 3000) << "waited for a walk of an hour to end?";
   const RunStatus stopped = ended.at(0).at(0).value<RunStatus>();
   EXPECT_FALSE(stopped.finished);

@@ -7,19 +7,17 @@
 namespace leggen {
 
 /// Called when a check fails. Must not return normally (it may throw or abort).
-using AssertHandler = void (*)(const char* condition, const char* message, const char* file,
-                               int line);
+using AssertHandler = void (*)(const char* condition, const char* message, const char* file, int line);
 
 /// Replaces the handler; returns the previous one. Not thread-safe: call at start-up.
 AssertHandler setAssertHandler(AssertHandler handler);
 
-[[noreturn]] void assertionFailed(const char* condition, const char* message, const char* file,
-                                  int line);
+[[noreturn]] void assertionFailed(const char* condition, const char* message, const char* file, int line);
 
 }  // namespace leggen
 
-#define LEG_DEMAND(cond, msg)                                          \
-  do {                                                                 \
+#define LEG_DEMAND(cond, msg)                                               \
+  do {                                                                      \
     if (!(cond)) ::leggen::assertionFailed(#cond, msg, __FILE__, __LINE__); \
   } while (false)
 

@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "leggen/control/gait.h"
 #include "leggen/common/rng.h"
+#include "leggen/control/gait.h"
 
 namespace leggen {
 

@@ -14,8 +14,8 @@
 #include <string_view>
 #include <vector>
 
-#include "leggen/ga/genome.h"
 #include "leggen/common/rng.h"
+#include "leggen/ga/genome.h"
 
 namespace leggen {
 

@@ -27,8 +27,8 @@
 #include <string_view>
 #include <vector>
 
-#include "leggen/ga/genome.h"
 #include "leggen/common/rng.h"
+#include "leggen/ga/genome.h"
 
 namespace leggen {
 
@@ -40,7 +40,7 @@ struct GenerationStats {
   double mean = 0.0;            ///< mean fitness of this generation
   double min = 0.0;             ///< lowest fitness of this generation
   double max = 0.0;             ///< highest fitness of this generation
-  double stddev = 0.0;  ///< sample standard deviation (n - 1) of this generation; 0 if n = 1
+  double stddev = 0.0;          ///< sample standard deviation (n - 1) of this generation; 0 if n = 1
 
   friend bool operator==(const GenerationStats&, const GenerationStats&) = default;
 };
@@ -125,8 +125,7 @@ class Optimizer {
   virtual nlohmann::json saveOwnState() const = 0;
   /// Parses and validates the optimizer's own state (throwing InputError before changing
   /// anything), then commits it. `population` is the already-parsed population of the state.
-  virtual void loadOwnState(const nlohmann::json& own,
-                            const std::vector<Individual>& population) = 0;
+  virtual void loadOwnState(const nlohmann::json& own, const std::vector<Individual>& population) = 0;
 
   /// Sets the current generation (used by constructors and breed() results); closes it at once
   /// if nothing in it needs a score.

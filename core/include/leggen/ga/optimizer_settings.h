@@ -32,7 +32,7 @@ struct GaSettings {
   double crossover = 0.6;  ///< probability p_c that a selected pair is recombined, [0, 1]
   double mutation = 0.05;  ///< GAlib mutation probability p_m (see MutationPlan), [0, 1]
   ScalingMode scaling = ScalingMode::Shift;  ///< negative-score treatment of the scaling
-  bool elitism = true;  ///< keep the previous best if the new generation is worse
+  bool elitism = true;                       ///< keep the previous best if the new generation is worse
 
   friend bool operator==(const GaSettings&, const GaSettings&) = default;
 };
@@ -71,7 +71,7 @@ int populationSize(const OptimizerSettings& settings, std::size_t genes);
 
 /// Builds the optimizer the settings describe, with its initial population ready to be scored.
 /// @throws InputError from validateSettings() or validateBounds().
-std::unique_ptr<Optimizer> makeOptimizer(const OptimizerSettings& settings,
-                                         std::vector<GeneBounds> bounds, std::uint64_t seed);
+std::unique_ptr<Optimizer> makeOptimizer(const OptimizerSettings& settings, std::vector<GeneBounds> bounds,
+                                         std::uint64_t seed);
 
 }  // namespace leggen

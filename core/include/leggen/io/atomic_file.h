@@ -10,7 +10,7 @@ namespace leggen {
 /// InputError naming the path and the reason is thrown.
 void writeFileAtomically(const std::string& path, const std::string& contents);
 
-}  // namespace leggen::io
+}  // namespace leggen
 
 namespace leggen {
 

@@ -36,10 +36,10 @@ struct PawGeometry {
 
 /// The shape of one planar leg. Plain data; isValidGeometry() states what a usable one is.
 struct PlanarLegGeometry {
-  double thighLength = 0.0;  ///< l1: hip → knee, m, > 0
-  double shinLength = 0.0;   ///< l2: knee → ankle (3-joint) or knee → foot tip (2-joint), m, > 0
-  JointLimits hipLimits;     ///< q1, rad
-  JointLimits kneeLimits;    ///< q2, rad
+  double thighLength = 0.0;        ///< l1: hip → knee, m, > 0
+  double shinLength = 0.0;         ///< l2: knee → ankle (3-joint) or knee → foot tip (2-joint), m, > 0
+  JointLimits hipLimits;           ///< q1, rad
+  JointLimits kneeLimits;          ///< q2, rad
   std::optional<PawGeometry> paw;  ///< engaged for 3-joint legs (hip, knee, ankle)
 
   /// 3 with a paw (hip, knee, ankle), 2 without.

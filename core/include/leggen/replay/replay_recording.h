@@ -8,18 +8,18 @@
 #include <string>
 #include <vector>
 
-#include "leggen/run/evaluator.h"
 #include "leggen/replay/scene_frame.h"
+#include "leggen/run/evaluator.h"
 
 namespace leggen {
 
 /// What to replay: everything a walk needs, and (if known) the figures it was recorded with.
 struct ReplayRequest {
   WalkSetup setup;
-  std::vector<double> genes;          ///< in genome-layout order
-  std::optional<WalkResult> recorded; ///< figures from the run (champion.json, individuals.csv)
-  std::string label;                  ///< e.g. "champion (generation 60, individual 42)"
-  int generation = -1;                ///< where it came from, if from a run (−1: unknown)
+  std::vector<double> genes;           ///< in genome-layout order
+  std::optional<WalkResult> recorded;  ///< figures from the run (champion.json, individuals.csv)
+  std::string label;                   ///< e.g. "champion (generation 60, individual 42)"
+  int generation = -1;                 ///< where it came from, if from a run (−1: unknown)
   int index = -1;
 };
 

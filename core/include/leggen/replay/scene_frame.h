@@ -22,10 +22,10 @@ struct RunningFigures {
 };
 
 struct SceneFrame {
-  double time = 0.0;                                 ///< s since the walk started
-  std::vector<PartPose> parts;                       ///< in robotParts() order
-  std::vector<std::array<double, 3>> p_WEndpoint;    ///< per leg, m
-  std::vector<int> touching;                         ///< per leg: 1 when on the ground
+  double time = 0.0;                               ///< s since the walk started
+  std::vector<PartPose> parts;                     ///< in robotParts() order
+  std::vector<std::array<double, 3>> p_WEndpoint;  ///< per leg, m
+  std::vector<int> touching;                       ///< per leg: 1 when on the ground
   RunningFigures figures;
 };
 

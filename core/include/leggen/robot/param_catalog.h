@@ -12,7 +12,7 @@ namespace leggen {
 struct ParamInfo {
   enum class Kind { Number, Integer, Flag, Choice };
 
-  std::string key;   ///< "ga.population", as in the file and in --set
+  std::string key;  ///< "ga.population", as in the file and in --set
   Kind kind = Kind::Number;
   double min = 0.0;  ///< the allowed range (Number, Integer); ±infinity when open-ended
   double max = 0.0;

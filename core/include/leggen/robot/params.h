@@ -32,20 +32,20 @@ enum class EllipseLayout {
 
 /// Settings shared by the gait controllers.
 struct GaitParams {
-  int states = 4;              ///< states per cycle, even; half are learned, half mirrored
-  double velocityMin = 0.0;    ///< lower bound of a state's speed constant k
-  double velocityMax = 1.0;    ///< upper bound of k (1/s under SpeedRule::Paper)
+  int states = 4;            ///< states per cycle, even; half are learned, half mirrored
+  double velocityMin = 0.0;  ///< lower bound of a state's speed constant k
+  double velocityMax = 1.0;  ///< upper bound of k (1/s under SpeedRule::Paper)
   SpeedRule speedRule = SpeedRule::Paper;
   EllipseLayout ellipseLayout = EllipseLayout::Paper;
-  double stateTimeLimit = 2.0; ///< s; a state advances anyway after this long
+  double stateTimeLimit = 2.0;       ///< s; a state advances anyway after this long
   double arrivalToleranceDeg = 2.0;  ///< a joint within this of its target has arrived, degrees
 };
 
 struct WalkParams {
-  double time = 60.0;            ///< s of simulated time
-  double fallTime = 1.0;         ///< s with every endpoint off the ground that ends the walk
-  double failureFitness = -1.0;  ///< F given to a walk whose physics blew up
-  double maxLinearSpeed = 50.0;  ///< m/s; a body faster than this has blown up
+  double time = 60.0;              ///< s of simulated time
+  double fallTime = 1.0;           ///< s with every endpoint off the ground that ends the walk
+  double failureFitness = -1.0;    ///< F given to a walk whose physics blew up
+  double maxLinearSpeed = 50.0;    ///< m/s; a body faster than this has blown up
   double maxAngularSpeed = 500.0;  ///< rad/s; likewise
 };
 
@@ -71,7 +71,7 @@ struct PhysicsParams {
   double contactDamping = 8.0e4;    ///< N·s/m
   double jointStiffness = 2.0e6;    ///< world ERP/CFM as a spring–damper, likewise
   double jointDamping = 8.0e4;
-  int maxContacts = 4;              ///< contact points per part–ground pair, 1..8
+  int maxContacts = 4;  ///< contact points per part–ground pair, 1..8
   FrictionDirections frictionDirections = FrictionDirections::Slip;
 };
 

@@ -19,8 +19,8 @@ struct LegModel {
   std::string name;  ///< e.g. "FL" (front left), "MR" (middle right), "BL"
   int pair;          ///< 0 = front
   Side side;
-  int mirror;        ///< index of the leg of the same pair on the other side
-  Vec3 p_BHip;       ///< hip position in the body frame, m
+  int mirror;   ///< index of the leg of the same pair on the other side
+  Vec3 p_BHip;  ///< hip position in the body frame, m
 };
 
 class RobotModel {

@@ -32,16 +32,16 @@ struct JointSpec {
 enum class PawMode { Parallel, None };
 
 struct LegsSpec {
-  int count = 4;                          ///< even, 2..8; pairs are numbered front to back
+  int count = 4;                               ///< even, 2..8; pairs are numbered front to back
   std::vector<double> attachX{0.175, -0.175};  ///< hip x of each pair in the body frame, m
-  double attachY = 0.0;                   ///< hip height relative to the body centre, m
+  double attachY = 0.0;                        ///< hip height relative to the body centre, m
   BoxSpec thigh;
   BoxSpec shin;
   PawMode pawMode = PawMode::Parallel;
-  BoxSpec paw{{0.08, 0.05, 0.09}, 0.2};   ///< used only when pawMode is Parallel
+  BoxSpec paw{{0.08, 0.05, 0.09}, 0.2};  ///< used only when pawMode is Parallel
   JointSpec hip{{-45.0, 45.0}};
   JointSpec knee{{-90.0, 15.0}};
-  JointSpec ankle{{-60.0, 135.0}};        ///< used only when pawMode is Parallel
+  JointSpec ankle{{-60.0, 135.0}};  ///< used only when pawMode is Parallel
 };
 
 struct MotorSpec {

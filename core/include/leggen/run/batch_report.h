@@ -68,5 +68,4 @@ std::string summaryCsv(const BatchReport& report);
 /// summary.md: the results table and the comparisons.
 std::string summaryMarkdown(const BatchReport& report, const std::vector<ComparisonFamily>& families);
 
-
 }  // namespace leggen

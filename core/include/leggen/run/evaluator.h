@@ -33,8 +33,8 @@ struct WalkSetup {
 
 /// Called after each walk of a batch finishes (in any order): the genome's index in the batch,
 /// its result, and the number of walks finished so far.
-using WalkProgress = std::function<void(std::size_t index, const WalkResult& result,
-                                        std::size_t done, std::size_t total)>;
+using WalkProgress =
+    std::function<void(std::size_t index, const WalkResult& result, std::size_t done, std::size_t total)>;
 
 class Evaluator {
  public:

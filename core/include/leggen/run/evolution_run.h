@@ -24,9 +24,9 @@
 #include <string>
 #include <vector>
 
+#include "leggen/ga/optimizer.h"
 #include "leggen/run/evaluator.h"
 #include "leggen/run/folder_lock.h"
-#include "leggen/ga/optimizer.h"
 #include "leggen/run/reference_check.h"
 #include "leggen/run/run_folder.h"
 
@@ -36,9 +36,9 @@ namespace leggen {
 /// the failure fitness if the walk's was not finite).
 struct WalkDone {
   int generation;
-  std::size_t index;         ///< in the generation's population
+  std::size_t index;  ///< in the generation's population
   const WalkResult& walk;
-  std::size_t done, total;   ///< walks of this generation finished so far, and to walk
+  std::size_t done, total;  ///< walks of this generation finished so far, and to walk
 };
 
 /// A generation that has been recorded: its statistics, the champion so far, and its rows of
@@ -94,8 +94,7 @@ class EvolutionRun {
 
   /// Steps until finished, or until `stop` becomes true (checked between generations); once
   /// finished, checks the champion (checkChampion).
-  void run(Evaluator& evaluator, const RunProgress& progress = {},
-           const std::atomic<bool>* stop = nullptr);
+  void run(Evaluator& evaluator, const RunProgress& progress = {}, const std::atomic<bool>* stop = nullptr);
 
   /// Walks the finished run's champion at the reference steps of its parameters (verify) and
   /// records the check in champion.json. Does nothing when the parameters ask for no check or

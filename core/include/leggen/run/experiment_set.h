@@ -18,8 +18,8 @@
 namespace leggen {
 
 struct ExperimentSpec {
-  std::string label;   ///< names the experiment's folder and its rows in the report
-  std::string robot;   ///< robot file, resolved against the set's folder
+  std::string label;  ///< names the experiment's folder and its rows in the report
+  std::string robot;  ///< robot file, resolved against the set's folder
   GaitMethod method = GaitMethod::Angles;
   GaitPattern pattern = GaitPattern::Trot;
   std::vector<std::string> overrides;  ///< "section.key=value", applied after the shared ones
@@ -29,7 +29,7 @@ struct ExperimentSet {
   std::string source;  ///< the file it came from
   std::string name;
   std::vector<std::uint64_t> seeds;
-  std::string params;  ///< parameter file, resolved; empty = the built-in defaults
+  std::string params;                  ///< parameter file, resolved; empty = the built-in defaults
   std::vector<std::string> overrides;  ///< shared "section.key=value"
   std::vector<ExperimentSpec> experiments;
 };

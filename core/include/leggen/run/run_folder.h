@@ -14,8 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "leggen/run/evaluator.h"
 #include "leggen/ga/optimizer.h"
+#include "leggen/run/evaluator.h"
 
 namespace leggen {
 

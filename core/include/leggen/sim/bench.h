@@ -20,8 +20,8 @@ double processCpuSeconds();
 /// control period, collides each part with the ground, steps and empties the contacts. No
 /// controller, no sensors, no checks: it moves exactly as the recorded walk did, at the physics
 /// cost that walk cannot go below.
-double timeBareOdeWalk(const RobotModel& model, const Params& params,
-                       const std::vector<double>& commands, long steps);
+double timeBareOdeWalk(const RobotModel& model, const Params& params, const std::vector<double>& commands,
+                       long steps);
 
 /// Inverse-kinematics solves per second (one core) of the model's leg, warm-started, tracking a
 /// half-ellipse endpoint path as the Ellipse gait does at 100 Hz. `solves` solves are timed.

@@ -16,8 +16,8 @@ enum class PartKind { Body, Thigh, Shin, Paw };
 struct RobotPart {
   std::string name;  ///< "body", or the leg's name and the part, e.g. "FL thigh"
   PartKind kind;
-  int leg;           ///< −1 for the body
-  Vec3 size;         ///< full box extents x, y, z in the part's own frame, m
+  int leg;    ///< −1 for the body
+  Vec3 size;  ///< full box extents x, y, z in the part's own frame, m
 };
 
 /// Where a part is: its box centre and orientation in the world frame.

@@ -42,14 +42,14 @@ struct WalkResult {
 /// What a walk shows after each control period (replay, trajectories, tests). Spans point into
 /// the walk's own buffers and are valid only during the callback.
 struct WalkSample {
-  double time;                       ///< s
-  std::array<double, 3> p_WBody;     ///< body centre, m
-  std::array<double, 4> q_WBody;     ///< body orientation quaternion (w, x, y, z)
-  std::array<double, 3> gyro;        ///< gyroscope reading, rad/s
-  std::span<const double> joints;    ///< every joint angle, rad, leg-major (hip, knee[, ankle])
-  std::span<const int> touching;     ///< per leg: 1 if its endpoint touches the ground
+  double time;                     ///< s
+  std::array<double, 3> p_WBody;   ///< body centre, m
+  std::array<double, 4> q_WBody;   ///< body orientation quaternion (w, x, y, z)
+  std::array<double, 3> gyro;      ///< gyroscope reading, rad/s
+  std::span<const double> joints;  ///< every joint angle, rad, leg-major (hip, knee[, ankle])
+  std::span<const int> touching;   ///< per leg: 1 if its endpoint touches the ground
   std::span<const std::array<double, 3>> p_WEndpoint;  ///< per leg: endpoint centre, m
-  std::span<const PartPose> parts;   ///< every part's pose, in robotParts() order
+  std::span<const PartPose> parts;                     ///< every part's pose, in robotParts() order
 };
 
 struct WalkOptions {
@@ -78,8 +78,7 @@ WalkResult runWalk(const RobotModel& model, const Params& params, GaitController
 /// makeGaitController + runWalk, under the noise envelope's variations for this genome when
 /// params.noise asks for them (leggen/sim/noise_envelope.h). @throws InputError on a bad genome or
 /// method.
-WalkResult runWalk(const RobotModel& model, const Params& params, GaitMethod method,
-                   GaitPattern pattern, std::span<const double> genome,
-                   const WalkOptions& options = {});
+WalkResult runWalk(const RobotModel& model, const Params& params, GaitMethod method, GaitPattern pattern,
+                   std::span<const double> genome, const WalkOptions& options = {});
 
 }  // namespace leggen

@@ -83,8 +83,7 @@ struct MannWhitneyResult {
 /// Two-sided Mann-Whitney U test of sample1 against sample2.
 /// Preconditions: both samples non-empty, all values finite; with MannWhitneyMethod::Exact, no
 /// ties. Swapping the samples swaps u1/u2, negates z and r, maps A to 1 - A and keeps p.
-MannWhitneyResult mannWhitneyTest(std::span<const double> sample1,
-                                  std::span<const double> sample2,
+MannWhitneyResult mannWhitneyTest(std::span<const double> sample1, std::span<const double> sample2,
                                   const MannWhitneyOptions& options = {});
 
 /// The exact null distribution of U for sizes n1 and n2 without ties: element u (0..n1 n2) is

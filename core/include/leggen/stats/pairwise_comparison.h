@@ -29,9 +29,8 @@ struct PairwiseComparison {
 
 /// Compares two groups with the two-sided Mann-Whitney U test (options as mannWhitneyTest).
 /// Preconditions: both samples non-empty and finite (as mannWhitneyTest).
-PairwiseComparison compareGroups(std::string name1, std::span<const double> sample1,
-                                 std::string name2, std::span<const double> sample2,
-                                 const MannWhitneyOptions& options = {});
+PairwiseComparison compareGroups(std::string name1, std::span<const double> sample1, std::string name2,
+                                 std::span<const double> sample2, const MannWhitneyOptions& options = {});
 
 /// Sets pAdjusted of every comparison of the family to the Holm adjustment (holmAdjust) of their
 /// test.p values. An empty family is left alone.
