@@ -3,5 +3,8 @@ leg_add_test(sim_test SOURCES fitness_test.cpp walk_test.cpp physics_soundness_t
              LIBS PkgConfig::ODE)
 # The determinism test runs leggen-cli in separate processes.
 add_dependencies(sim_test leggen-cli)
-# Its own binary: it replaces malloc to count allocations.
-leg_add_test(allocation_test SOURCES allocation_test.cpp)
+# Its own binary: it replaces malloc to count allocations. Not under the sanitizers, whose
+# allocator it would replace.
+if(NOT LEG_SANITIZE)
+  leg_add_test(allocation_test SOURCES allocation_test.cpp)
+endif()
