@@ -216,7 +216,9 @@ TEST(CliTest, ValidateReportsEachKindOfFile) {
   EXPECT_THAT(r.output, HasSubstr("valid parameter file"));
   r = cli("validate " + repoPath("tests/data/bad_robot.json"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_THAT(r.output, HasSubstr("tests/data/bad_robot.json: legs.thigh.size[1]: must be > 0 m, got -0.12"));
+  EXPECT_THAT(
+      r.output,
+      HasSubstr("tests/data/bad_robot.json: legs.thigh.size[1]: must be within [0.001, 10] m, got -0.12"));
   EXPECT_THAT(r.output, HasSubstr("tests/data/bad_robot.json: legs.femur_lenght: unknown field"));
   // The list on line 3 is cut short by the "}" that opens line 4.
   r = cli("validate " + repoPath("tests/data/not_json.json"));
@@ -257,6 +259,24 @@ TEST(CliTest, SavedGenomeReplaysExactlyAndTrajectoryIsWritten) {
   int rows = 0;
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, 500);  // 5 s at the 0.01 s control period
+  std::filesystem::remove_all(dir);
+}
+
+// A robot far beyond a real one (a body of 1e300 kg) is refused at its field, exit 2; one within
+// every range that ODE's solver fails on walks to a blown-up end with ODE's message, exit 1
+// (a walk that blew up), instead of the process dying inside ODE.
+TEST(CliTest, SimulateRefusesAbsurdRobotsAndSurvivesOdeFailures) {
+  const std::string dir = testing::freshDir("cli_absurd_robot", testing::FreshDir::Empty);
+  auto robot = nlohmann::ordered_json::parse(testing::readFile(repoPath("robots/tetra_l3j.json")));
+  robot["body"]["mass"] = 1e300;
+  std::ofstream(dir + "/heavy.json") << robot.dump(2);
+  CliRun r = cli("simulate --robot " + dir + "/heavy.json --random-genome --seed 7");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("heavy.json: body.mass: must be within [0.001, 10000] kg, got 1e+300"));
+  r = cli("simulate --robot " + repoPath("tests/data/mass_ratio_robot.json") +
+          " --random-genome --seed 3 --walk-time 1 --json");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("physics blew up at t = 0 s: ODE error 1: assertion"));
   std::filesystem::remove_all(dir);
 }
 

@@ -193,19 +193,19 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
   addRow(form, tr("Max torque"), "motors.max_torque",
          {doubleEditor(
              "motors.max_torque", tr("Max torque"),
-             [](RobotSpec& s) -> double& { return s.motors.maxTorque; }, 0.0, 1000.0, 2, 0.5)},
-         "N·m", tr("The angular motor's maximum force, > 0"));
+             [](RobotSpec& s) -> double& { return s.motors.maxTorque; }, 0.0, 100000.0, 3, 0.5)},
+         "N·m", tr("The angular motor's maximum force, within [0.001, 100000]"));
   addRow(form, tr("Max speed"), "motors.max_speed",
          {doubleEditor(
              "motors.max_speed", tr("Max speed"), [](RobotSpec& s) -> double& { return s.motors.maxSpeed; },
-             0.0, 100.0, 2, 0.5)},
-         "rad/s", tr("The fastest a joint may be driven, > 0"));
+             0.0, 1000.0, 3, 0.5)},
+         "rad/s", tr("The fastest a joint may be driven, within [0.001, 1000]"));
   layout->addWidget(formGroup(tr("Materials"), &form));
   addRow(form, tr("Friction μ"), "materials.friction",
          {doubleEditor(
              "materials.friction", tr("Friction"),
              [](RobotSpec& s) -> double& { return s.materials.friction; }, 0.0, 10.0, 2, 0.05)},
-         {}, tr("Coulomb friction between robot and ground, >= 0"));
+         {}, tr("Coulomb friction between robot and ground, within [0, 10]"));
   layout->addStretch(1);
   placeInScrollArea(this, content, 10);
 
@@ -271,15 +271,16 @@ void RobotPanel::addSizeRow(QFormLayout* form, const QString& label, const QStri
     auto* spin = doubleEditor(
         QString("%1[%2]").arg(path).arg(i), label + " " + axes[i],
         [ref, i](RobotSpec& s) -> double& { return ref(s)[i]; }, 0.0, 10.0, 3, 0.005);
-    spin->setToolTip(tr("Full extent along %1 (x forward, y up, z lateral), > 0").arg(axes[i]));
+    spin->setToolTip(
+        tr("Full extent along %1 (x forward, y up, z lateral), within [0.001, 10]").arg(axes[i]));
     editors.push_back(spin);
   }
   addRow(form, label, path, editors, "m", {});
 }
 
 void RobotPanel::addMassRow(QFormLayout* form, const QString& path, std::function<double&(RobotSpec&)> ref) {
-  addRow(form, tr("Mass"), path, {doubleEditor(path, path, std::move(ref), 0.0, 1000.0, 3, 0.05)}, "kg",
-         tr("> 0"));
+  addRow(form, tr("Mass"), path, {doubleEditor(path, path, std::move(ref), 0.0, 10000.0, 3, 0.05)}, "kg",
+         tr("Within [0.001, 10000]"));
 }
 
 void RobotPanel::addLimitsRow(QFormLayout* form, const QString& label, const QString& path,

@@ -38,7 +38,8 @@ inline Rule within(double lo, double hi, const char* unit) { return Rule{lo, hi,
 
 enum class Need { Required, Optional };
 
-/// Formats a number for messages: shortest form that reads back the same.
+/// Formats a number for messages with the fewest digits that read back the same: plain decimals
+/// for magnitudes from 0.0001 up to 1e7 (0.0005, 100000), the shorter form beyond (1e-07, 1e+12).
 std::string formatNumber(double value);
 
 /// Describes `rule` as "> 0 m", "within [0, 1]" and so on.

@@ -14,10 +14,13 @@ namespace params_detail {
 constexpr io::Need kOpt = io::Need::Optional;
 // A day of simulated time: beyond it a walk would not end in any useful time.
 constexpr double kMaxWalkTime = 86400.0;
+// Physical settings span what a real walk could meet; beyond these ODE's arithmetic breaks down.
+inline io::Rule upTo(double hi, const char* unit) { return io::Rule{0.0, hi, true, false, unit}; }
 }  // namespace params_detail
 
 using params_detail::kMaxWalkTime;
 using params_detail::kOpt;
+using params_detail::upTo;
 
 template <class A>
 void visit(A& a, GaSettings& s) {
@@ -76,7 +79,7 @@ void visit(A& a, GaitParams& s) {
            {{"paper", EllipseLayout::Paper}, {"assisted", EllipseLayout::Assisted}},
            "Bounds of the Ellipse genome: the leg's whole reach (paper), or a region of reachable paths only "
            "(assisted)");
-  a.field("state_time_limit", s.stateTimeLimit, kOpt, io::positive("s"),
+  a.field("state_time_limit", s.stateTimeLimit, kOpt, upTo(kMaxWalkTime, "s"),
           "A state passes to the next after this long even if some joint has not arrived");
   a.field("arrival_tolerance_deg", s.arrivalToleranceDeg, kOpt, io::Rule{0.0, 90.0, true, false, "deg"},
           "A joint this close to its target has arrived");
@@ -85,14 +88,14 @@ void visit(A& a, GaitParams& s) {
 template <class A>
 void visit(A& a, WalkParams& s) {
   a.field("time", s.time, kOpt, io::Rule{0.0, kMaxWalkTime, true, false, "s"}, "Simulated time of a walk");
-  a.field("fall_time", s.fallTime, kOpt, io::positive("s"),
+  a.field("fall_time", s.fallTime, kOpt, upTo(kMaxWalkTime, "s"),
           "Every endpoint off the ground for longer than this ends the walk");
   // Bounded so that a generation's mean and deviation stay finite (an F is of order 1 to 10).
   a.field("failure_fitness", s.failureFitness, kOpt, io::within(-1e6, 1e6, ""),
           "F of a walk whose physics blew up");
-  a.field("max_linear_speed", s.maxLinearSpeed, kOpt, io::positive("m/s"),
+  a.field("max_linear_speed", s.maxLinearSpeed, kOpt, upTo(1e6, "m/s"),
           "A body faster than this means the physics blew up");
-  a.field("max_angular_speed", s.maxAngularSpeed, kOpt, io::positive("rad/s"),
+  a.field("max_angular_speed", s.maxAngularSpeed, kOpt, upTo(1e7, "rad/s"),
           "A body spinning faster than this means the physics blew up");
 }
 
@@ -105,14 +108,14 @@ void visit(A& a, PhysicsParams& s) {
   a.field("time_step", s.timeStep, kOpt, io::Rule{0.0, 0.1, true, false, "s"}, "The physics step");
   a.field("control_period", s.controlPeriod, kOpt, io::Rule{0.0, 1.0, true, false, "s"},
           "The controller's and sensors' period, a whole multiple of the time step");
-  a.field("gravity", s.gravity, kOpt, io::atLeast(0.0, "m/s²"), "Gravity, along −y");
-  a.field("contact_stiffness", s.contactStiffness, kOpt, io::positive("N/m"),
+  a.field("gravity", s.gravity, kOpt, io::within(0.0, 1000.0, "m/s²"), "Gravity, along −y");
+  a.field("contact_stiffness", s.contactStiffness, kOpt, upTo(1e12, "N/m"),
           "Ground contacts as a spring: its stiffness (converted to ERP/CFM for the time step)");
-  a.field("contact_damping", s.contactDamping, kOpt, io::atLeast(0.0, "N·s/m"),
+  a.field("contact_damping", s.contactDamping, kOpt, io::within(0.0, 1e12, "N·s/m"),
           "Ground contacts as a spring: its damping");
-  a.field("joint_stiffness", s.jointStiffness, kOpt, io::positive("N/m"),
+  a.field("joint_stiffness", s.jointStiffness, kOpt, upTo(1e12, "N/m"),
           "The world's joint error correction as a spring: its stiffness");
-  a.field("joint_damping", s.jointDamping, kOpt, io::atLeast(0.0, "N·s/m"),
+  a.field("joint_damping", s.jointDamping, kOpt, io::within(0.0, 1e12, "N·s/m"),
           "The world's joint error correction as a spring: its damping");
   a.field("max_contacts", s.maxContacts, kOpt, io::within(1, 8, ""), "Contact points per part–ground pair");
   a.choice("friction_directions", s.frictionDirections, kOpt,

@@ -8,10 +8,22 @@
 
 namespace leggen {
 
+// Every physical quantity has a range a real robot could have, from a toy to a heavy machine:
+// beyond it ODE's arithmetic breaks down (a mass of 1e300 overflows its inertia) long before a
+// walk could mean anything. docs/robot-file.md lists the ranges.
+namespace robot_ranges {
+inline io::Rule size() { return io::within(0.001, 10.0, "m"); }
+inline io::Rule mass() { return io::within(0.001, 10000.0, "kg"); }
+inline io::Rule attachment() { return io::within(-10.0, 10.0, "m"); }
+inline io::Rule torque() { return io::within(0.001, 100000.0, "N·m"); }
+inline io::Rule speed() { return io::within(0.001, 1000.0, "rad/s"); }
+inline io::Rule friction() { return io::within(0.0, 10.0, ""); }
+}  // namespace robot_ranges
+
 template <class A>
 void visit(A& a, BoxSpec& s) {
-  a.field("size", s.size, io::Need::Required, io::positive("m"));
-  a.field("mass", s.mass, io::Need::Required, io::positive("kg"));
+  a.field("size", s.size, io::Need::Required, robot_ranges::size());
+  a.field("mass", s.mass, io::Need::Required, robot_ranges::mass());
 }
 
 template <class A>
@@ -23,8 +35,8 @@ template <class A>
 void visit(A& a, LegsSpec& s) {
   constexpr bool kWriting = std::is_same_v<A, io::JsonWriter>;
   a.field("count", s.count, io::Need::Required, io::within(2, 8, ""));
-  a.field("attach_x", s.attachX, io::Need::Required, io::Rule{.unit = "m"});
-  a.field("attach_y", s.attachY, io::Need::Optional, io::Rule{.unit = "m"});
+  a.field("attach_x", s.attachX, io::Need::Required, robot_ranges::attachment());
+  a.field("attach_y", s.attachY, io::Need::Optional, robot_ranges::attachment());
   a.object("thigh", s.thigh, io::Need::Required);
   a.object("shin", s.shin, io::Need::Required);
   a.object("hip", s.hip, io::Need::Required);
@@ -43,13 +55,13 @@ void visit(A& a, LegsSpec& s) {
 
 template <class A>
 void visit(A& a, MotorSpec& s) {
-  a.field("max_torque", s.maxTorque, io::Need::Required, io::positive("N·m"));
-  a.field("max_speed", s.maxSpeed, io::Need::Required, io::positive("rad/s"));
+  a.field("max_torque", s.maxTorque, io::Need::Required, robot_ranges::torque());
+  a.field("max_speed", s.maxSpeed, io::Need::Required, robot_ranges::speed());
 }
 
 template <class A>
 void visit(A& a, MaterialSpec& s) {
-  a.field("friction", s.friction, io::Need::Required, io::atLeast(0.0, ""));
+  a.field("friction", s.friction, io::Need::Required, robot_ranges::friction());
 }
 
 template <class A>

@@ -21,9 +21,10 @@ std::string format(const char* msg, va_list ap) {
   return buffer;
 }
 
-void onOdeError(int errnum, const char* msg, va_list ap) {
-  const std::string text = "ODE error " + std::to_string(errnum) + ": " + format(msg, ap);
-  assertionFailed("ODE reported an error", text.c_str(), __FILE__, __LINE__);
+// ODE's handlers must not return (dError would exit, dDebug abort); ODE is C++, so an
+// exception unwinds through it to the walk.
+[[noreturn]] void onOdeError(int errnum, const char* msg, va_list ap) {
+  throw OdeError("ODE error " + std::to_string(errnum) + ": " + format(msg, ap));
 }
 
 void onOdeWarning(int errnum, const char* msg, va_list ap) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <mutex>
+#include <vector>
 
 #include "leggen/common/assert.h"
 #include "sim/ode_runtime.h"
@@ -33,7 +35,17 @@ OdeWorld::~OdeWorld() {
   dJointGroupDestroy(m_contacts);
   dWorldSetStepThreadingImplementation(m_world, nullptr, nullptr);
   dWorldDestroy(m_world);
-  dThreadingFreeImplementation(m_threading);
+  if (m_stepFailed) {
+    // A step that ODE broke off left jobs in the threading object's list, and freeing it then
+    // fails ODE's own check (and would end the process). It is kept, reachable, for the rest of
+    // the process: a few hundred bytes per walk that ended so, which is rare.
+    static std::mutex mutex;
+    static std::vector<dThreadingImplementationID> abandoned;
+    const std::lock_guard lock(mutex);
+    abandoned.push_back(m_threading);
+  } else {
+    dThreadingFreeImplementation(m_threading);
+  }
 }
 
 dGeomID OdeWorld::addBox(dBodyID body, const std::array<double, 3>& size) {
@@ -131,11 +143,16 @@ void OdeWorld::recordFriction() {
 }
 
 void OdeWorld::step(double h, int quickStepIterations) {
-  if (quickStepIterations > 0) {
-    dWorldSetQuickStepNumIterations(m_world, quickStepIterations);
-    dWorldQuickStep(m_world, h);
-  } else {
-    dWorldStep(m_world, h);
+  try {
+    if (quickStepIterations > 0) {
+      dWorldSetQuickStepNumIterations(m_world, quickStepIterations);
+      dWorldQuickStep(m_world, h);
+    } else {
+      dWorldStep(m_world, h);
+    }
+  } catch (const OdeError&) {
+    m_stepFailed = true;
+    throw;
   }
   recordFriction();
   dJointGroupEmpty(m_contacts);

@@ -40,7 +40,8 @@ class OdeWorld {
                         bool frictionAlongSlip);
 
   /// Steps the world by h seconds with dWorldStep or, if iterations > 0, dWorldQuickStep, then
-  /// removes this step's contact joints.
+  /// removes this step's contact joints. Throws OdeError if ODE fails inside the step; the world
+  /// may then only be destroyed.
   void step(double h, int quickStepIterations);
 
   static constexpr int kMaxContacts = 8;
@@ -65,8 +66,8 @@ class OdeWorld {
   dJointGroupID m_contacts = nullptr;
   dGeomID m_ground = nullptr;
   std::vector<dGeomID> m_geoms;
-  std::vector<GroundContacts> m_groundContacts;
-  long m_debugStep = 0;  // per geom, in m_geoms' order
+  std::vector<GroundContacts> m_groundContacts;  // per geom, in m_geoms' order
+  bool m_stepFailed = false;                     // ODE broke a step off: see ~OdeWorld
 };
 
 }  // namespace leggen::sim

@@ -3,6 +3,7 @@
 #include <ode/ode.h>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "control/servo.h"
@@ -10,6 +11,7 @@
 #include "leggen/common/assert.h"
 #include "leggen/sim/fitness.h"
 #include "leggen/sim/noise_envelope.h"
+#include "sim/ode_runtime.h"
 #include "sim/ode_world.h"
 #include "sim/robot_body.h"
 
@@ -28,6 +30,11 @@ std::string toString(WalkOutcome outcome) {
 namespace {
 
 using sim::RobotBodies;
+
+void blowUp(WalkResult& result, double t, const std::string& reason) {
+  result.outcome = WalkOutcome::BlewUp;
+  result.reason = "physics blew up at t = " + io::formatNumber(std::round(t * 1e6) / 1e6) + " s: " + reason;
+}
 
 // Body poses and speeds that are finite and below the limits; otherwise a reason.
 bool physicsSane(const RobotBodies& robot, const WalkParams& walk, std::string& reason) {
@@ -196,36 +203,38 @@ WalkResult Walk::run(GaitController& controller) {
   const double startX = dBodyGetPosition(m_robot.body)[0];
   double airborne = 0.0;  // s with every endpoint off the ground
   long step = 0;
-  while (step < steps) {
-    // Control: the controller reads the encoders and sets the motors, once per control period.
-    if (step % stepsPerControl == 0) control(controller, step * dt);
-    // Collide every part with the ground, step, drop this step's contacts.
-    const int touching = collide();
-    m_world.step(dt, iterations);
-    ++step;
-    const double t = step * dt;
-    // Monitor: a blown-up state ends the walk at once.
-    std::string reason;
-    if (!physicsSane(m_robot, walk, reason)) {
-      result.outcome = WalkOutcome::BlewUp;
-      result.reason =
-          "physics blew up at t = " + io::formatNumber(std::round(t * 1e6) / 1e6) + " s: " + reason;
-      break;
+  try {
+    while (step < steps) {
+      // Control: the controller reads the encoders and sets the motors, once per control period.
+      if (step % stepsPerControl == 0) control(controller, step * dt);
+      // Collide every part with the ground, step, drop this step's contacts.
+      const int touching = collide();
+      m_world.step(dt, iterations);
+      ++step;
+      const double t = step * dt;
+      // Monitor: a blown-up state ends the walk at once.
+      std::string reason;
+      if (!physicsSane(m_robot, walk, reason)) {
+        blowUp(result, t, reason);
+        break;
+      }
+      // Sensors, once per control period.
+      if (step % stepsPerControl == 0) {
+        const std::array<double, 3> gyro = readGyro(m_robot.body, m_params.sensors.gyroscope);
+        sensors.add(gyro, touching);
+        if (m_options.onSample) emitSample(t, gyro);
+      }
+      // Fall rule: every endpoint off the ground for more than the fall time.
+      airborne = touching == 0 ? airborne + dt : 0.0;
+      if (airborne > walk.fallTime + 1e-9 && !m_options.holdBodyInAir) {
+        result.outcome = WalkOutcome::Fell;
+        result.reason =
+            "every endpoint was off the ground for more than " + io::formatNumber(walk.fallTime) + " s";
+        break;
+      }
     }
-    // Sensors, once per control period.
-    if (step % stepsPerControl == 0) {
-      const std::array<double, 3> gyro = readGyro(m_robot.body, m_params.sensors.gyroscope);
-      sensors.add(gyro, touching);
-      if (m_options.onSample) emitSample(t, gyro);
-    }
-    // Fall rule: every endpoint off the ground for more than the fall time.
-    airborne = touching == 0 ? airborne + dt : 0.0;
-    if (airborne > walk.fallTime + 1e-9 && !m_options.holdBodyInAir) {
-      result.outcome = WalkOutcome::Fell;
-      result.reason =
-          "every endpoint was off the ground for more than " + io::formatNumber(walk.fallTime) + " s";
-      break;
-    }
+  } catch (const sim::OdeError& e) {
+    blowUp(result, step * dt, e.what());
   }
   result.simulatedTime = step * dt;
   result.samples = sensors.count();
@@ -244,8 +253,17 @@ WalkResult Walk::run(GaitController& controller) {
 
 WalkResult runWalk(const RobotModel& model, const Params& params, GaitController& controller,
                    const WalkOptions& options) {
-  Walk walk(model, params, options);
-  return walk.run(controller);
+  std::optional<Walk> walk;
+  try {
+    walk.emplace(model, params, options);
+  } catch (const sim::OdeError& e) {
+    WalkResult result;
+    result.outcome = WalkOutcome::BlewUp;
+    result.reason = std::string("the robot could not be built in the physics: ") + e.what();
+    result.fitness = params.walk.failureFitness;
+    return result;
+  }
+  return walk->run(controller);
 }
 
 WalkResult runWalk(const RobotModel& model, const Params& params, GaitMethod method, GaitPattern pattern,

@@ -44,9 +44,9 @@ enum class Gait { Trot, Walk };
 
 // ---- formatNumber ------------------------------------------------------------------------------
 
-// The shortest text that reads back as the same double: std::to_chars without a format, which
-// takes the shorter of the fixed and the scientific forms (fixed when they are as long), each with
-// the fewest digits that read back exactly.
+// The fewest digits that read back as the same double: plain decimals for magnitudes from
+// 0.0001 up to 1e7, as people write them in files and ranges; beyond, the shorter of the fixed
+// and the scientific forms (std::to_chars without a format).
 TEST(FormatNumberTest, ShortestTextThatReadsBackTheSame) {
   EXPECT_EQ(io::formatNumber(0.1), "0.1");
   EXPECT_EQ(io::formatNumber(-0.12), "-0.12");
@@ -59,10 +59,16 @@ TEST(FormatNumberTest, ShortestTextThatReadsBackTheSame) {
   EXPECT_EQ(io::formatNumber(123456.0), "123456");  // 6 against 11 ("1.23456e+05")
   EXPECT_EQ(io::formatNumber(2147483647.0), "2147483647");
   EXPECT_EQ(io::formatNumber(-2147483648.0), "-2147483648");
-  // Where the scientific form is shorter it is the one: 1e-07 (5) against 0.0000001 (9),
-  // 1e+05 (5) against 100000 (6); the exponent has at least two digits, as printf's %e.
+  // Plain within [0.0001, 1e7) even where the scientific form is shorter.
+  EXPECT_EQ(io::formatNumber(1e5), "100000");
+  EXPECT_EQ(io::formatNumber(0.0005), "0.0005");
+  EXPECT_EQ(io::formatNumber(1e-4), "0.0001");
+  EXPECT_EQ(io::formatNumber(9999999.0), "9999999");
+  // Beyond, the shorter form: 1e-07 (5) against 0.0000001 (9); the exponent has at least two
+  // digits, as printf's %e.
   EXPECT_EQ(io::formatNumber(1e-7), "1e-07");
-  EXPECT_EQ(io::formatNumber(1e5), "1e+05");
+  EXPECT_EQ(io::formatNumber(9.9e-5), "9.9e-05");
+  EXPECT_EQ(io::formatNumber(1e7), "1e+07");
   EXPECT_EQ(io::formatNumber(1e21), "1e+21");
   // 1/3 needs all 16 digits, and they read back exactly.
   EXPECT_EQ(io::formatNumber(1.0 / 3.0), "0.3333333333333333");
@@ -97,7 +103,7 @@ TEST(DescribeRuleTest, EveryFormOfRule) {
   EXPECT_EQ(io::describeRule(Rule{}), "a finite number");
   EXPECT_EQ(io::describeRule(Rule{-kInf, kInf, false, false, "m"}), "a finite number");
   // The bounds are written as formatNumber writes them.
-  EXPECT_EQ(io::describeRule(io::within(1e-7, 1e5, "s")), "within [1e-07, 1e+05] s");
+  EXPECT_EQ(io::describeRule(io::within(1e-7, 1e5, "s")), "within [1e-07, 100000] s");
 }
 
 // ---- InputProblem and InputError (leggen/common/error.h) ----------------------------------------------

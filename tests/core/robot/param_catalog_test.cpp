@@ -58,8 +58,9 @@ TEST(ParamCatalogTest, NamesKindsRangesUnitsAndDefaults) {
   EXPECT_EQ(time.max, 86400.0);
   EXPECT_EQ(time.defaultValue, 60.0);
   const ParamInfo& stiffness = paramInfo("physics.contact_stiffness");
-  EXPECT_EQ(describeValues(stiffness), "> 0 N/m");
-  EXPECT_TRUE(std::isinf(stiffness.max));
+  EXPECT_EQ(describeValues(stiffness), "within (0, 1e+12] N/m");
+  EXPECT_EQ(stiffness.max, 1e12);
+  EXPECT_TRUE(stiffness.minOpen);
   const ParamInfo& rule = paramInfo("gait.speed_rule");
   EXPECT_EQ(rule.kind, ParamInfo::Kind::Choice);
   EXPECT_THAT(rule.choices, ElementsAre("paper", "servo_fraction"));

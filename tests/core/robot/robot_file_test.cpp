@@ -88,7 +88,8 @@ TEST(RobotFileTest, SaveAndLoadRoundTrips) {
 TEST(RobotFileTest, NegativeSizeNamesFileFieldAndValue) {
   Json r = paperRobotJson("tetra_l3j");
   r["legs"]["thigh"]["size"][1] = -0.12;
-  EXPECT_THAT(errorFor(r), HasSubstr("robots/x.json: legs.thigh.size[1]: must be > 0 m, got -0.12"));
+  EXPECT_THAT(errorFor(r),
+              HasSubstr("robots/x.json: legs.thigh.size[1]: must be within [0.001, 10] m, got -0.12"));
 }
 
 // A spec made in code (the workbench's form) meets the same field rules as a file: a mass of 0
@@ -102,8 +103,9 @@ TEST(RobotFileTest, ASpecMadeInCodeMeetsTheFileRules) {
     FAIL() << "a mass of 0 was accepted";
   } catch (const InputError& e) {
     ASSERT_EQ(e.details().size(), 2u) << e.what();
-    EXPECT_EQ(e.details()[0], (InputProblem{"form", "body.mass", "must be > 0 kg, got 0"}));
-    EXPECT_EQ(e.details()[1], (InputProblem{"form", "legs.shin.size[0]", "must be > 0 m, got -0.05"}));
+    EXPECT_EQ(e.details()[0], (InputProblem{"form", "body.mass", "must be within [0.001, 10000] kg, got 0"}));
+    EXPECT_EQ(e.details()[1],
+              (InputProblem{"form", "legs.shin.size[0]", "must be within [0.001, 10] m, got -0.05"}));
   }
 }
 
@@ -117,6 +119,34 @@ TEST(RobotFileTest, MissingRequiredKeyIsRejected) {
   Json r = paperRobotJson("tetra_l3j");
   r["motors"].erase("max_torque");
   EXPECT_THAT(errorFor(r), HasSubstr("robots/x.json: motors.max_torque: missing required field"));
+}
+
+// Physical quantities have a range a real robot could have (docs/robot-file.md): a mass or a
+// size of 1e300 is valid JSON and positive, and would overflow ODE's arithmetic.
+TEST(RobotFileTest, QuantitiesBeyondARealRobotAreRejectedAtTheirField) {
+  Json r = paperRobotJson("tetra_l3j");
+  r["body"]["mass"] = 1e300;
+  r["legs"]["thigh"]["size"][1] = 1e300;
+  r["legs"]["paw"]["mass"] = 0.0005;
+  r["motors"]["max_torque"] = 1e6;
+  r["motors"]["max_speed"] = 1e4;
+  r["materials"]["friction"] = 11;
+  r["legs"]["attach_y"] = -20;
+  const std::string message = errorFor(r);
+  EXPECT_THAT(message, HasSubstr("body.mass: must be within [0.001, 10000] kg, got 1e+300"));
+  EXPECT_THAT(message, HasSubstr("legs.thigh.size[1]: must be within [0.001, 10] m, got 1e+300"));
+  EXPECT_THAT(message, HasSubstr("legs.paw.mass: must be within [0.001, 10000] kg, got 0.0005"));
+  EXPECT_THAT(message, HasSubstr("motors.max_torque: must be within [0.001, 100000] N·m, got 1000000"));
+  EXPECT_THAT(message, HasSubstr("motors.max_speed: must be within [0.001, 1000] rad/s, got 10000"));
+  EXPECT_THAT(message, HasSubstr("materials.friction: must be within [0, 10], got 11"));
+  EXPECT_THAT(message, HasSubstr("legs.attach_y: must be within [-10, 10] m, got -20"));
+  // The bounds themselves are allowed.
+  r = paperRobotJson("tetra_l3j");
+  r["body"]["mass"] = 10000;
+  r["legs"]["paw"]["mass"] = 0.001;
+  r["motors"]["max_speed"] = 1000;
+  r["materials"]["friction"] = 10;
+  EXPECT_NO_THROW(parseRobot(r.dump(), "robots/x.json"));
 }
 
 TEST(RobotFileTest, WrongTypeIsRejected) {
@@ -175,7 +205,7 @@ TEST(RobotFileTest, EveryProblemIsReportedAtOnce) {
   r["materials"]["friction"] = "high";
   r["extra"] = true;
   const std::string message = errorFor(r);
-  EXPECT_THAT(message, HasSubstr("body.mass: must be > 0 kg, got -1"));
+  EXPECT_THAT(message, HasSubstr("body.mass: must be within [0.001, 10000] kg, got -1"));
   EXPECT_THAT(message, HasSubstr("materials.friction: must be a number"));
   EXPECT_THAT(message, HasSubstr("extra: unknown field"));
 }

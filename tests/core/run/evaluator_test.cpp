@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "leggen/control/genome_file.h"
+#include "ode_message_guard.h"
 #include "test_support.h"
 
 namespace leggen {
@@ -97,6 +98,28 @@ TEST(EvaluatorTest, DeadWorkerCostsOneWalkAndIsRestarted) {
   EXPECT_NE(pool.workerPids()[0], victim);
   // The restarted worker walks normally.
   expectSameResults(pool.evaluate(batch), expected);
+}
+
+// A walk that ODE fails inside (tests/data/mass_ratio_robot.json: a 10 t paw on a 1 g shin) is
+// scored as blown up by the worker, which stays up: no walk is crashed, no worker restarted, and
+// the results are those of this process.
+TEST(EvaluatorTest, AnOdeFailureInAWorkerIsABlownUpWalkNotACrash) {
+  WalkSetup setup = tinySetup("tetra_l3j");
+  setup.robotSource = testing::repoPath("tests/data/mass_ratio_robot.json");
+  setup.robot = loadRobot(setup.robotSource).spec();
+  const auto batch = genomes(setup, 6);
+  const testing::OdeWarningsExpected warns;  // its solver warns before it fails
+  SerialEvaluator serial(setup);
+  const auto expected = serial.evaluate(batch);
+  int odeFailures = 0;
+  for (const WalkResult& r : expected) {
+    EXPECT_EQ(r.outcome, WalkOutcome::BlewUp) << r.reason;
+    if (r.reason.find("ODE error") != std::string::npos) ++odeFailures;
+  }
+  EXPECT_GT(odeFailures, 0);
+  ProcessPoolEvaluator pool(setup, kWorker, 2);
+  expectSameResults(pool.evaluate(batch), expected);
+  EXPECT_EQ(pool.restarts(), 0);
 }
 
 // interrupt() reaches a waiting evaluate() at once: its handler runs in the evaluating thread

@@ -7,10 +7,13 @@
 #include <memory>
 #include <string>
 
+#include <ode/ode.h>
 #include <nlohmann/json.hpp>
 
 #include "control/servo.h"
+#include "io/json_archive.h"
 #include "leggen/control/genome_file.h"
+#include "ode_message_guard.h"
 #include "test_support.h"
 #include "walk_checks.h"
 
@@ -138,6 +141,51 @@ TEST(WalkTest, SeparateProcessesAreBitIdentical) {
     EXPECT_EQ(j["fitness"].get<double>(), here.fitness);
     EXPECT_EQ(j["fell"].get<bool>(), here.outcome == WalkOutcome::Fell);
   }
+}
+
+// A robot within every field's range that ODE's solver cannot handle: a 10 t paw on a 1 g shin
+// (tests/data/mass_ratio_robot.json). ODE fails its own check in the first step of the genome
+// of seed 3; the walk ends as blown up with ODE's message, the failure fitness and no time
+// simulated, and the process goes on: a walk after it gives what it gave before it.
+TEST(WalkTest, AnOdeFailureEndsTheWalkAsBlownUpAndTheProcessGoesOn) {
+  const RobotModel tetra = robot("tetra_l3j");
+  Params params = defaultParams();
+  params.walk.time = 2.0;
+  const WalkResult before =
+      runWalk(tetra, params, GaitMethod::Angles, GaitPattern::Trot, seededGenome(tetra, params, 5));
+  const testing::OdeWarningsExpected warns;  // its solver warns before it fails
+  const RobotModel extreme = loadRobot(testing::repoPath("tests/data/mass_ratio_robot.json"));
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    const WalkResult r =
+        runWalk(extreme, params, GaitMethod::Angles, GaitPattern::Trot, seededGenome(extreme, params, 3));
+    EXPECT_EQ(r.outcome, WalkOutcome::BlewUp);
+    EXPECT_EQ(r.reason.rfind("physics blew up at t = 0 s: ODE error 1: assertion ", 0), 0u) << r.reason;
+    EXPECT_EQ(r.fitness, params.walk.failureFitness);
+    EXPECT_EQ(r.simulatedTime, 0.0);
+    EXPECT_EQ(r.samples, 0);
+  }
+  const WalkResult after =
+      runWalk(tetra, params, GaitMethod::Angles, GaitPattern::Trot, seededGenome(tetra, params, 5));
+  EXPECT_EQ(after.distance, before.distance);
+  EXPECT_EQ(after.fitness, before.fitness);
+}
+
+// An ODE error between steps (here raised by the sample callback after the first control
+// period) ends the walk the same way, at the time it was raised.
+TEST(WalkTest, AnOdeErrorBetweenStepsEndsTheWalkAtItsTime) {
+  const RobotModel m = robot("tetra_l3j");
+  Params params = defaultParams();
+  params.walk.time = 1.0;
+  WalkOptions options;
+  options.onSample = [](const WalkSample&) { dError(5, "raised by the test (%d)", 7); };
+  const WalkResult r =
+      runWalk(m, params, GaitMethod::Angles, GaitPattern::Trot, seededGenome(m, params, 5), options);
+  EXPECT_EQ(r.outcome, WalkOutcome::BlewUp);
+  const double t = params.physics.controlPeriod;
+  EXPECT_EQ(r.reason,
+            "physics blew up at t = " + io::formatNumber(t) + " s: ODE error 5: raised by the test (7)");
+  EXPECT_EQ(r.simulatedTime, t);
+  EXPECT_EQ(r.samples, 1);
 }
 
 class RandomGenomeTest : public ::testing::TestWithParam<const char*> {};

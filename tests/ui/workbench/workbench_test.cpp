@@ -215,7 +215,7 @@ TEST_F(WorkbenchTest, AZeroMassIsKeptAndNamedAtItsField) {
   EXPECT_EQ(mass->value(), 0.0);
   EXPECT_EQ(m_window->document()->spec().body.mass, 0.0);
   EXPECT_THAT(m_window->robotPanel()->errorAt("body.mass").toStdString(),
-              ::testing::HasSubstr("must be > 0 kg"));
+              ::testing::HasSubstr("must be within [0.001, 10000] kg"));
   EXPECT_FALSE(m_window->startRun());
 }
 
