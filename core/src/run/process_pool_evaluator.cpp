@@ -5,7 +5,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -13,6 +15,7 @@
 #include "io/json_archive.h"
 #include "leggen/common/error.h"
 #include "leggen/run/evaluator.h"
+#include "run/walk_watchdog.h"
 #include "run/worker_protocol.h"
 
 namespace leggen {
@@ -58,6 +61,10 @@ bool readLine(int fd, std::string& pending, std::string& line) {
   return true;
 }
 
+double monotonicSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 std::string describeExit(pid_t pid) {
   int status = 0;
   if (::waitpid(pid, &status, 0) != pid) return "it ended";
@@ -66,14 +73,17 @@ std::string describeExit(pid_t pid) {
   return "it ended";
 }
 
+constexpr int kWatchdogPollMs = 250;
+
 }  // namespace
 
 ProcessPoolEvaluator::ProcessPoolEvaluator(const WalkSetup& setup, std::vector<std::string> command,
-                                           int workers)
+                                           int workers, WatchdogLimits limits)
     : m_setupLine(run::encodeSetup(setup)),
       m_command(std::move(command)),
       m_failureFitness(setup.params.walk.failureFitness) {
   if (workers < 1) throw InputError("--workers: must be >= 1, got " + std::to_string(workers));
+  m_watchdogs.assign(static_cast<std::size_t>(workers), run::WalkWatchdog(setup.params.walk.time, limits));
   // A worker that dies must not kill us when we write to its pipe.
   ::signal(SIGPIPE, SIG_IGN);
   m_interruptFd = ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
@@ -136,7 +146,9 @@ void ProcessPoolEvaluator::stop(Worker& w) {
   if (w.toWorker >= 0) ::close(w.toWorker);
   if (w.fromWorker >= 0) ::close(w.fromWorker);
   if (w.pid > 0) {
-    ::kill(w.pid, SIGTERM);
+    // SIGKILL, not SIGTERM: a stopped worker would keep a SIGTERM pending and never end. A
+    // worker holds nothing worth saving.
+    ::kill(w.pid, SIGKILL);
     int status = 0;
     ::waitpid(w.pid, &status, 0);
   }
@@ -156,24 +168,32 @@ std::vector<WalkResult> ProcessPoolEvaluator::evaluate(const std::vector<std::ve
   std::vector<long> job(m_workers.size(), -1);  // genome each worker is walking, or −1
   std::size_t next = 0, done = 0;
 
-  // A worker died while walking genome `i`: score the walk as crashed, start a new worker.
-  auto workerDied = [&](std::size_t w) {
+  // A worker died (or was killed as hung) while walking genome `i`: score the walk as crashed
+  // with the reason, start a new worker.
+  auto workerEnded = [&](std::size_t w, const std::string& reason) {
     const long i = job[w];
-    const std::string why = describeExit(m_workers[w].pid);
     m_workers[w].pid = -1;
     stop(m_workers[w]);
-    results[i] = run::crashedWalk(
-        "the walk worker died (" + why + ") while walking genome " + std::to_string(i), m_failureFitness);
+    results[i] = run::crashedWalk(reason + " while walking genome " + std::to_string(i), m_failureFitness);
     job[w] = -1;
     ++done;
     if (progress) progress(static_cast<std::size_t>(i), results[i], done, total);
     start(m_workers[w]);
     ++m_restarts;
   };
+  auto workerDied = [&](std::size_t w) {
+    workerEnded(w, "the walk worker died (" + describeExit(m_workers[w].pid) + ")");
+  };
+  auto workerHung = [&](std::size_t w, const std::string& why) {
+    ::kill(m_workers[w].pid, SIGKILL);
+    describeExit(m_workers[w].pid);  // reaps it
+    workerEnded(w, why + "; it was killed");
+  };
   // Hands the next genome to an idle worker.
   auto dispatch = [&](std::size_t w) {
     while (job[w] < 0 && next < total) {
       job[w] = static_cast<long>(next++);
+      m_watchdogs[w].started(m_workers[w].pid, monotonicSeconds());
       if (!writeAll(m_workers[w].toWorker, run::encodeJob(genomes[job[w]]))) workerDied(w);
     }
   };
@@ -187,7 +207,8 @@ std::vector<WalkResult> ProcessPoolEvaluator::evaluate(const std::vector<std::ve
       fds.push_back({m_workers[w].fromWorker, POLLIN, 0});
       owner.push_back(w);
     }
-    if (::poll(fds.data(), fds.size(), -1) < 0) {
+    // Wake up now and then to look for hung workers.
+    if (::poll(fds.data(), fds.size(), kWatchdogPollMs) < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error(std::string("waiting for walk workers failed: ") + std::strerror(errno));
     }
@@ -214,10 +235,19 @@ std::vector<WalkResult> ProcessPoolEvaluator::evaluate(const std::vector<std::ve
             run::crashedWalk(std::string("the walk worker answered nonsense: ") + e.what(), m_failureFitness);
       }
       const std::size_t finished = static_cast<std::size_t>(job[w]);
+      m_watchdogs[w].finished(results[finished].simulatedTime);
       job[w] = -1;
       ++done;
       if (progress) progress(finished, results[finished], done, total);
       dispatch(w);
+    }
+    const double now = monotonicSeconds();
+    for (std::size_t w = 0; w < m_workers.size(); ++w) {
+      if (job[w] < 0) continue;
+      if (const auto why = m_watchdogs[w].check(now)) {
+        workerHung(w, *why);
+        dispatch(w);
+      }
     }
   }
   return results;

@@ -100,6 +100,49 @@ TEST(EvaluatorTest, DeadWorkerCostsOneWalkAndIsRestarted) {
   expectSameResults(pool.evaluate(batch), expected);
 }
 
+// A stopped worker (SIGSTOP) gets no CPU time: after the stall time the watchdog kills it, its
+// walk is crashed with the reason, and the other walks are as they would have been.
+TEST(EvaluatorTest, AStoppedWorkerIsKilledAfterTheStallTimeAndCostsOneWalk) {
+  const WalkSetup setup = tinySetup("tetra_l2j");
+  const auto batch = genomes(setup, 4);
+  SerialEvaluator serial(setup);
+  const auto expected = serial.evaluate(batch);
+  WatchdogLimits limits;
+  limits.stallSeconds = 1.0;
+  ProcessPoolEvaluator pool(setup, kWorker, 2, limits);
+  ASSERT_EQ(::kill(pool.workerPids()[0], SIGSTOP), 0);
+  const auto results = pool.evaluate(batch);
+  EXPECT_EQ(results[0].outcome, WalkOutcome::Crashed);
+  EXPECT_EQ(
+      results[0].reason,
+      "the walk worker got no CPU time for 1 s (stopped or blocked); it was killed while walking genome 0");
+  EXPECT_EQ(results[0].fitness, setup.params.walk.failureFitness);
+  for (std::size_t i = 1; i < batch.size(); ++i) EXPECT_EQ(results[i].fitness, expected[i].fitness) << i;
+  EXPECT_EQ(pool.restarts(), 1);
+}
+
+// A worker that loops (here a shell that answers the setup, then spins) spends CPU time without
+// answering: past its budget (0.5 + 1 × 0.1 × 3 = 0.8 CPU s) it is killed and its walk crashed.
+TEST(EvaluatorTest, ALoopingWorkerIsKilledPastItsCpuBudget) {
+  const WalkSetup setup = tinySetup("tetra_l2j");
+  const auto batch = genomes(setup, 2);
+  WatchdogLimits limits;
+  limits.floorSeconds = 0.5;
+  limits.costFactor = 1.0;
+  const std::vector<std::string> spinner = {
+      "/bin/sh", "-c", "read setup; echo '{\"ready\":true}'; read job; while :; do :; done"};
+  ProcessPoolEvaluator pool(setup, spinner, 2, limits);
+  const auto results = pool.evaluate(batch);
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    EXPECT_EQ(results[i].outcome, WalkOutcome::Crashed) << i;
+    EXPECT_EQ(results[i].reason,
+              "the walk used more than 0.8 s of CPU time, 1 × its expected cost plus 0.5 s "
+              "(hung); it was killed while walking genome " +
+                  std::to_string(i));
+  }
+  EXPECT_EQ(pool.restarts(), 2);
+}
+
 // A walk that ODE fails inside (tests/data/mass_ratio_robot.json: a 10 t paw on a 1 g shin) is
 // scored as blown up by the worker, which stays up: no walk is crashed, no worker restarted, and
 // the results are those of this process.

@@ -60,11 +60,29 @@ class SerialEvaluator final : public Evaluator {
   RobotModel m_model;
 };
 
+namespace run {
+class WalkWatchdog;  // src/run/walk_watchdog.h
+}
+
+/// When a walk worker counts as hung (ProcessPoolEvaluator kills it; the walk is crashed). By
+/// CPU time, never wall-clock time, so a loaded or niced machine never makes a walk look hung.
+struct WatchdogLimits {
+  /// A worker with no CPU time for this long (wall-clock seconds) during a walk is stalled.
+  double stallSeconds = 60.0;
+  /// A walk may take this many times its expected CPU time, plus the floor, before it is hung.
+  double costFactor = 20.0;
+  double floorSeconds = 10.0;
+  /// The expected cost: CPU seconds per simulated second, 1 ms per 10 ms physics step (7 to 18
+  /// times what the paper robots cost, docs/benchmark.md), or what the walks measured if more.
+  double assumedCostPerSimulatedSecond = 0.1;
+};
+
 class ProcessPoolEvaluator final : public Evaluator {
  public:
   /// Starts `workers` (>= 1) processes running `command` (argv, e.g. {"/path/leggen-cli",
   /// "worker"}) and sends each the setup. @throws std::runtime_error if a process cannot start.
-  ProcessPoolEvaluator(const WalkSetup& setup, std::vector<std::string> command, int workers);
+  ProcessPoolEvaluator(const WalkSetup& setup, std::vector<std::string> command, int workers,
+                       WatchdogLimits limits = {});
   ~ProcessPoolEvaluator() override;
   ProcessPoolEvaluator(const ProcessPoolEvaluator&) = delete;
   ProcessPoolEvaluator& operator=(const ProcessPoolEvaluator&) = delete;
@@ -80,7 +98,8 @@ class ProcessPoolEvaluator final : public Evaluator {
   void interrupt();
   void setInterruptHandler(std::function<void()> handler) { m_onInterrupt = std::move(handler); }
 
-  /// Process ids of the workers (for tests that kill one); restarted workers get new ids.
+  /// Process ids of the workers (for tests that kill one); restarted workers get new ids. A
+  /// worker that hangs (WatchdogLimits) is killed, its walk scored as crashed with the reason.
   std::vector<pid_t> workerPids() const;
   /// Workers restarted after dying, since the pool started.
   int restarts() const { return m_restarts; }
@@ -98,6 +117,7 @@ class ProcessPoolEvaluator final : public Evaluator {
   std::string m_setupLine;
   std::vector<std::string> m_command;
   std::vector<Worker> m_workers;
+  std::vector<run::WalkWatchdog> m_watchdogs;  // one per worker
   int m_restarts = 0;
   double m_failureFitness;
   int m_interruptFd = -1;  // an eventfd: interrupt() writes, evaluate() polls it with the workers
