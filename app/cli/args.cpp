@@ -1,6 +1,7 @@
 #include "cli/args.h"
 
 #include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstdlib>
 
@@ -29,14 +30,17 @@ double ParsedArgs::number(const std::string& name, double fallback) const {
   return v;
 }
 
-long ParsedArgs::integer(const std::string& name, long fallback) const {
+long ParsedArgs::integer(const std::string& name, long fallback, long lo, long hi) const {
   if (!has(name)) return fallback;
   const std::string text = value(name);
   char* end = nullptr;
   errno = 0;
   const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno == ERANGE)
+  if (text.empty() || *end != '\0')
     throw InputError("--" + name + ": must be a whole number, got '" + text + "'");
+  if (errno == ERANGE || v < lo || v > hi)
+    throw InputError("--" + name + ": must be a whole number within [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "], got " + text);
   return v;
 }
 

@@ -2,6 +2,7 @@
 // repeatable options, and a generated --help text. Bad flags throw InputError (exit status 2).
 #pragma once
 
+#include <climits>
 #include <map>
 #include <string>
 #include <vector>
@@ -16,7 +17,8 @@ class ParsedArgs {
   std::vector<std::string> all(const std::string& name) const;
   /// The value as a number; @throws InputError "--name: must be a number, got 'x'".
   double number(const std::string& name, double fallback) const;
-  long integer(const std::string& name, long fallback) const;
+  /// The option's whole number, or `fallback` if it is absent; outside [lo, hi] it is bad input.
+  long integer(const std::string& name, long fallback, long lo = LONG_MIN, long hi = LONG_MAX) const;
   /// Positional arguments, in order.
   const std::vector<std::string>& positional() const { return m_positional; }
 

@@ -93,8 +93,7 @@ int evolveCommand(const Args& rawArgs) {
     if (!kind) throw InputError("--optimizer: must be ga or cmaes, got '" + args.value("optimizer") + "'");
     setup.params.optimizer.kind = *kind;
   }
-  const long seed = args.integer("seed", 1);
-  if (seed < 0) throw InputError("--seed: must be >= 0, got " + args.value("seed"));
+  const long seed = args.integer("seed", 1, 0, static_cast<long>(kMaxRunSeed));
   RunConfig config{{setup.robot.spec(), setup.robotPath, setup.params, setup.method, setup.pattern},
                    static_cast<std::uint64_t>(seed)};
   const int workers = workerCountFrom(args);

@@ -68,7 +68,7 @@ int simulateCommand(const Args& rawArgs) {
     genome = genesInLayout(file, genomeLayout(setup.method, setup.pattern, setup.robot, setup.params),
                            genomeSource);
   } else {
-    const long seed = args.integer("seed", 1);
+    const long seed = args.integer("seed", 1, 0, LONG_MAX);
     genomeSource = "random (seed " + std::to_string(seed) + ")";
     Rng rng(static_cast<std::uint64_t>(seed));
     genome = randomGenome(genomeLayout(setup.method, setup.pattern, setup.robot, setup.params), rng);

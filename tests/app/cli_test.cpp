@@ -280,6 +280,19 @@ TEST(CliTest, SimulateRefusesAbsurdRobotsAndSurvivesOdeFailures) {
   std::filesystem::remove_all(dir);
 }
 
+// --seed takes what an experiment set takes, [0, 2^63 − 1], and says so beyond either end.
+TEST(CliTest, SeedsOutsideTheRunSeedRangeAreNamed) {
+  const std::string robot = repoPath("robots/tetra_l2j.json");
+  for (const char* seed : {"18446744073709551615", "-1"}) {
+    const CliRun r = cli("evolve --robot " + robot + " --out /nonexistent/x --seed " + seed);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_THAT(
+        r.output,
+        HasSubstr(std::string("--seed: must be a whole number within [0, 9223372036854775807], got ") +
+                  seed));
+  }
+}
+
 // Every method and the patterns the paper used run from the command line (docs/method.md).
 TEST(CliTest, SimulateRunsEveryMethodAndPattern) {
   const std::string robot = repoPath("robots/tetra_l3j.json");

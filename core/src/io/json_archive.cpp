@@ -4,7 +4,9 @@
 #include <charconv>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "leggen/common/error.h"
@@ -191,9 +193,53 @@ std::string dumpJson(const Json& json) {
   return out + "\n";
 }
 
+namespace {
+
+// The JSON library keeps the last of two equal keys in an object: the first value would be lost
+// without a word, so a text that names a key twice is refused. Finds the first such key, as a
+// path of object keys ("genes.s0.FL.hip").
+class DuplicateKeyFinder {
+ public:
+  bool operator()(int /*depth*/, Json::parse_event_t event, const Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start: m_objects.emplace_back(); break;
+      case Json::parse_event_t::object_end: m_objects.pop_back(); break;
+      case Json::parse_event_t::key: {
+        Level& level = m_objects.back();
+        level.key = parsed.get<std::string>();
+        if (!level.seen.insert(level.key).second && m_duplicate.empty()) m_duplicate = path();
+        break;
+      }
+      default: break;
+    }
+    return true;
+  }
+  const std::string& duplicate() const { return m_duplicate; }
+
+ private:
+  struct Level {
+    std::set<std::string> seen;
+    std::string key;  // the key being read
+  };
+  std::string path() const {
+    std::string out;
+    for (const Level& level : m_objects) out += (out.empty() ? "" : ".") + level.key;
+    return out;
+  }
+  std::vector<Level> m_objects;
+  std::string m_duplicate;
+};
+
+}  // namespace
+
 Json parseJson(const std::string& text, const std::string& file) {
   try {
-    return Json::parse(text);
+    DuplicateKeyFinder finder;
+    Json j = Json::parse(text, std::ref(finder));
+    if (!finder.duplicate().empty())
+      throw InputError(std::vector<InputProblem>{
+          {file, finder.duplicate(), "appears twice in its object (a key may be given once)"}});
+    return j;
   } catch (const Json::exception& e) {
     // Syntax errors, and numbers too large for a double ("number overflow parsing '1e999'").
     std::string what = e.what();

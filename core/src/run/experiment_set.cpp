@@ -5,6 +5,7 @@
 
 #include "io/json_archive.h"
 #include "leggen/common/error.h"
+#include "leggen/run/run_folder.h"
 
 namespace leggen {
 namespace {
@@ -69,8 +70,9 @@ ExperimentSet loadExperimentSet(const std::string& path) {
     } else if (seeds.is_array() && !seeds.empty() && seeds.size() <= kMaxSeeds) {
       std::set<std::uint64_t> seen;
       for (const Json& s : seeds)
-        if (!s.is_number_unsigned())
-          reader.problem("seeds", "every seed must be a whole number >= 0, got " + s.dump());
+        if (!s.is_number_unsigned() || s.get<std::uint64_t>() > kMaxRunSeed)
+          reader.problem("seeds", "every seed must be a whole number within [0, " +
+                                      std::to_string(kMaxRunSeed) + "], got " + s.dump());
         else if (!seen.insert(s.get<std::uint64_t>()).second)
           reader.problem("seeds", s.dump() + " is listed twice (each seed is one run)");
         else

@@ -655,6 +655,21 @@ TEST(ParseJsonTest, ErrorsNameTheFileAndThePlaceWithoutTheLibrarysPrefix) {
   EXPECT_EQ(j.dump(), R"({"b":1,"a":[true]})");
 }
 
+// A key given twice in one object would lose its first value silently: refused, naming its path
+// of object keys. Equal keys in different objects (side by side, nested, in a list) are fine.
+TEST(ParseJsonTest, AKeyGivenTwiceInOneObjectIsRefusedAtItsPath) {
+  EXPECT_EQ(testing::inputErrorOf([] { io::parseJson(R"({"a": 1, "b": 2, "a": 3})", "x.json"); }),
+            "x.json: a: appears twice in its object (a key may be given once)");
+  EXPECT_EQ(testing::inputErrorOf(
+                [] { io::parseJson(R"({"genes": {"s0.FL.hip": 1, "s0.FL.hip": 2}, "z": 0})", "g.json"); }),
+            "g.json: genes.s0.FL.hip: appears twice in its object (a key may be given once)");
+  EXPECT_EQ(
+      testing::inputErrorOf([] { io::parseJson(R"({"l": [{"a": {"b": 1, "c": 2, "b": 0}}]})", "n.json"); }),
+      "n.json: l.a.b: appears twice in its object (a key may be given once)");
+  const Json j = io::parseJson(R"({"a": {"a": 1}, "b": {"a": 2}, "l": [{"a": 1}, {"a": 2}]})", "ok.json");
+  EXPECT_EQ(j["l"][1]["a"], 2);
+}
+
 TEST(ReadJsonFileTest, AFolderAMissingFileAndABrokenFileAreNamed) {
   const std::string dir = testing::freshDir("json_archive_files", testing::FreshDir::Empty);
   std::filesystem::create_directories(dir + "/folder.json");

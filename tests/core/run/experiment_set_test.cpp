@@ -31,6 +31,17 @@ TEST(ExperimentSetTest, AnEmptyLabelIsRefused) {
           ": experiments[0].label: must be letters, digits, '-', '_' or '.' (it names a folder), got \"\""));
 }
 
+// A run's seed is at most 2^63 − 1, in an experiment set as on the command line (--seed).
+TEST(ExperimentSetTest, ASeedBeyondTheLargestRunSeedIsRefused) {
+  const std::string path = setFile("huge_seed", "[1, 18446744073709551615]", "a");
+  EXPECT_THAT(
+      testing::inputErrorOf([&] { loadExperimentSet(path); }),
+      HasSubstr(path + ": seeds: every seed must be a whole number within [0, 9223372036854775807], got "
+                       "18446744073709551615"));
+  EXPECT_EQ(loadExperimentSet(setFile("largest_seed", "[9223372036854775807]", "a")).seeds,
+            std::vector<std::uint64_t>{9223372036854775807ull});
+}
+
 TEST(ExperimentSetTest, ASeedListedTwiceIsRefused) {
   const std::string path = setFile("twice", "[1, 2, 1]", "a");
   EXPECT_THAT(testing::inputErrorOf([&] { loadExperimentSet(path); }),

@@ -31,8 +31,11 @@ inline constexpr const char* kCheckpoint = "checkpoint.json";
 /// A run's inputs (config.json).
 struct RunConfig {
   WalkSetup setup;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;  ///< at most kMaxRunSeed
 };
+
+/// The largest seed of a run: the command line's --seed and experiment sets' seeds alike.
+inline constexpr std::uint64_t kMaxRunSeed = 9223372036854775807ull;  // 2^63 − 1
 
 /// The best walk of a run so far.
 struct Champion {
