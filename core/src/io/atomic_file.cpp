@@ -8,20 +8,40 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
 
 #include "leggen/common/error.h"
 
 namespace leggen {
+namespace {
+
+// A file that cannot be written because of where it was asked to go (a read-only or missing
+// folder) is bad input; one that cannot be written because the machine failed (a full disk, an
+// I/O error) is not: the command's exit status tells them apart.
+[[noreturn]] void cannotWrite(const std::string& message, int error) {
+  switch (error) {
+    case EACCES:
+    case EPERM:
+    case EROFS:
+    case ENOENT:
+    case ENOTDIR:
+    case EISDIR:
+    case ENAMETOOLONG: throw InputError(message);
+    default: throw std::runtime_error(message);
+  }
+}
+
+}  // namespace
 
 void writeFileAtomically(const std::string& path, const std::string& contents) {
   std::string temp = path + ".tmp-XXXXXX";
   const int fd = ::mkstemp(temp.data());
-  if (fd < 0) throw InputError(path + ": cannot write the file: " + std::strerror(errno));
+  if (fd < 0) cannotWrite(path + ": cannot write the file: " + std::strerror(errno), errno);
   auto fail = [&](const char* what) {
-    const std::string reason = std::strerror(errno);
+    const int error = errno;
     ::close(fd);
     ::unlink(temp.c_str());
-    throw InputError(path + ": cannot write the file (" + what + "): " + reason);
+    cannotWrite(path + ": cannot write the file (" + what + "): " + std::strerror(error), error);
   };
   std::size_t written = 0;
   while (written < contents.size()) {
@@ -35,13 +55,14 @@ void writeFileAtomically(const std::string& path, const std::string& contents) {
   if (::fchmod(fd, 0644) != 0) fail("chmod");
   if (::fsync(fd) != 0) fail("fsync");
   if (::close(fd) != 0) {
+    const int error = errno;
     ::unlink(temp.c_str());
-    throw InputError(path + ": cannot write the file (close): " + std::strerror(errno));
+    cannotWrite(path + ": cannot write the file (close): " + std::strerror(error), error);
   }
   if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
+    const int error = errno;
     ::unlink(temp.c_str());
-    throw InputError(path + ": cannot write the file (rename): " + reason);
+    cannotWrite(path + ": cannot write the file (rename): " + std::strerror(error), error);
   }
 }
 
@@ -51,21 +72,22 @@ namespace leggen {
 
 void appendFileDurably(const std::string& path, const std::string& contents) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError(path + ": cannot append to the file: " + std::strerror(errno));
+  if (fd < 0) cannotWrite(path + ": cannot append to the file: " + std::strerror(errno), errno);
   std::size_t written = 0;
   while (written < contents.size()) {
     const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      const std::string reason = std::strerror(errno);
+      const int error = n < 0 ? errno : ENOSPC;
       ::close(fd);
-      throw InputError(path + ": cannot append to the file: " + reason);
+      cannotWrite(path + ": cannot append to the file: " + std::strerror(error), error);
     }
     written += static_cast<std::size_t>(n);
   }
   const bool synced = ::fsync(fd) == 0;
+  const int error = errno;
   ::close(fd);
-  if (!synced) throw InputError(path + ": cannot flush the file to disk: " + std::strerror(errno));
+  if (!synced) cannotWrite(path + ": cannot flush the file to disk: " + std::strerror(error), error);
 }
 
 }  // namespace leggen

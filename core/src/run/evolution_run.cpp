@@ -53,13 +53,20 @@ std::unique_ptr<EvolutionRun> EvolutionRun::create(const std::string& dir, const
   if (fs::exists(path(dir, run_files::kConfig)))
     throw InputError(dir + ": already holds a run (continue it with `leggen-cli resume " + dir +
                      "`, or choose another --out)");
-  // The CSV headers first, then the configuration: a folder with a config.json is a run.
-  writeFileAtomically(path(dir, run_files::kIndividuals), walkLogHeader(run->m_layout));
-  writeFileAtomically(path(dir, run_files::kGenerations), generationLogHeader());
-  const std::string configText = runConfigJsonText(config);
-  run->m_configSha256 = sha256Hex(configText);
-  run->writeCheckpoint();
-  writeFileAtomically(path(dir, run_files::kConfig), configText);
+  // The CSV headers first, then the configuration: a folder with a config.json is a run. If
+  // any of it cannot be written (a full disk), what was written goes again: no half a run.
+  try {
+    writeFileAtomically(path(dir, run_files::kIndividuals), walkLogHeader(run->m_layout));
+    writeFileAtomically(path(dir, run_files::kGenerations), generationLogHeader());
+    const std::string configText = runConfigJsonText(config);
+    run->m_configSha256 = sha256Hex(configText);
+    run->writeCheckpoint();
+    writeFileAtomically(path(dir, run_files::kConfig), configText);
+  } catch (...) {
+    for (const char* file : {run_files::kIndividuals, run_files::kGenerations, run_files::kCheckpoint})
+      fs::remove(path(dir, file), error);
+    throw;
+  }
   return run;
 }
 

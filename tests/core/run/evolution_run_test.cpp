@@ -207,6 +207,72 @@ TEST(EvolutionRunTest, KilledProcessResumesToTheSameResult) {
   expectSameRun(whole, killed);
 }
 
+// A small tmpfs as the output disk (needs the right to mount, as root has on the test machines;
+// elsewhere the test is skipped, saying why).
+class SmallDisk {
+ public:
+  SmallDisk(const std::string& dir, const char* size) : m_dir(dir) {
+    fs::create_directories(dir);
+    m_mounted =
+        testing::runInShell("mount -t tmpfs -o size=" + std::string(size) + " tmpfs " + dir).status == 0;
+  }
+  ~SmallDisk() {
+    if (m_mounted) testing::runInShell("umount " + m_dir);
+  }
+  bool mounted() const { return m_mounted; }
+  bool grow(const char* size) {
+    return testing::runInShell("mount -o remount,size=" + std::string(size) + " " + m_dir).status == 0;
+  }
+
+ private:
+  std::string m_dir;
+  bool m_mounted = false;
+};
+
+// A disk that fills up during a run: `evolve` stops with exit status 1 (the machine failed, not
+// the input) naming the file and "No space left on device"; the last checkpoint is intact, so
+// once there is room `resume` finishes the run exactly as a run that never met a full disk.
+TEST(EvolutionRunTest, AFullDiskStopsTheRunAndResumeAfterwardsEqualsAnUninterruptedRun) {
+  const std::string whole = freshDir("run_disk_whole", FreshDir::Absent);
+  const std::string mountPoint = freshDir("run_disk_small", FreshDir::Empty);
+  SmallDisk disk(mountPoint, "48k");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
+  const std::string full = mountPoint + "/run";
+  const std::string args = std::string(" evolve --robot ") + testing::repoPath("robots/tetra_l2j.json") +
+                           " --seed 5 --workers 1 --walk-time 1 --set ga.population=10"
+                           " --set ga.generations=30 --set verify.time_step=0 --out ";
+  const testing::ShellRun uninterrupted = testing::runInShell(LEG_CLI_PATH + args + whole);
+  ASSERT_EQ(uninterrupted.status, 0) << uninterrupted.output;
+  const testing::ShellRun filled = testing::runInShell(LEG_CLI_PATH + args + full);
+  EXPECT_EQ(filled.status, 1) << filled.output;
+  EXPECT_THAT(filled.output, ::testing::HasSubstr("No space left on device"));
+  auto cut = EvolutionRun::open(full);  // the checkpoint reads and vouches for the folder
+  EXPECT_FALSE(cut->finished());
+  EXPECT_GT(cut->generation(), 0);
+  cut.reset();
+  ASSERT_TRUE(disk.grow("16m"));
+  const testing::ShellRun resume = testing::runInShell(std::string(LEG_CLI_PATH) + " resume " + full);
+  ASSERT_EQ(resume.status, 0) << resume.output;
+  expectSameRun(whole, full);
+}
+
+// A disk too small for even the new run's files: nothing of a run is left behind (no folder
+// that `resume` would call "no run" while evolve refuses it), exit status 1.
+TEST(EvolutionRunTest, ARunThatCannotBeCreatedLeavesNothingBehind) {
+  const std::string mountPoint = freshDir("run_disk_tiny", FreshDir::Empty);
+  SmallDisk disk(mountPoint, "8k");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
+  const testing::ShellRun r = testing::runInShell(std::string(LEG_CLI_PATH) + " evolve --robot " +
+                                                  testing::repoPath("robots/tetra_l2j.json") + " --out " +
+                                                  mountPoint + "/run --walk-time 1");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_THAT(r.output, ::testing::HasSubstr("No space left on device"));
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(mountPoint + "/run"))
+    left.push_back(entry.path().filename());
+  EXPECT_THAT(left, ::testing::IsEmpty());
+}
+
 TEST(EvolutionRunTest, BadFoldersAreReported) {
   const RunConfig config = tinyConfig();
   const std::string dir = freshDir("run_occupied", FreshDir::Absent);
