@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "io/fault_injection.h"
 #include "leggen/common/error.h"
 
 namespace leggen {
@@ -59,11 +60,13 @@ void writeFileAtomically(const std::string& path, const std::string& contents) {
     ::unlink(temp.c_str());
     cannotWrite(path + ": cannot write the file (close): " + std::strerror(error), error);
   }
+  io::writePoint();
   if (std::rename(temp.c_str(), path.c_str()) != 0) {
     const int error = errno;
     ::unlink(temp.c_str());
     cannotWrite(path + ": cannot write the file (rename): " + std::strerror(error), error);
   }
+  io::writePoint();
 }
 
 }  // namespace leggen
@@ -71,11 +74,16 @@ void writeFileAtomically(const std::string& path, const std::string& contents) {
 namespace leggen {
 
 void appendFileDurably(const std::string& path, const std::string& contents) {
+  io::writePoint();
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) cannotWrite(path + ": cannot append to the file: " + std::strerror(errno), errno);
+  // Under fault injection, the first half, a write point, then the rest.
+  const std::size_t half = io::faultInjectionArmed() ? contents.size() / 2 : contents.size();
   std::size_t written = 0;
   while (written < contents.size()) {
-    const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
+    if (written == half && half < contents.size()) io::writePoint();
+    const std::size_t end = written < half ? half : contents.size();
+    const ssize_t n = ::write(fd, contents.data() + written, end - written);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       const int error = n < 0 ? errno : ENOSPC;
@@ -88,6 +96,7 @@ void appendFileDurably(const std::string& path, const std::string& contents) {
   const int error = errno;
   ::close(fd);
   if (!synced) cannotWrite(path + ": cannot flush the file to disk: " + std::strerror(error), error);
+  io::writePoint();
 }
 
 }  // namespace leggen

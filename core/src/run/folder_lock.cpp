@@ -65,6 +65,11 @@ FolderLock::FolderLock(const std::string& dir) : m_dir(dir) {
                        " (a folder has one writer at a time; wait for it, or stop it)");
     throw InputError(dir + ": cannot hold the folder: " + std::strerror(error));
   }
+  // The folder's writer before us may have been killed while it replaced a file: the temporary
+  // it left beside that file is never read, and only a writer may remove it.
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(dir, error))
+    if (entry.path().filename().string().find(".tmp-") != std::string::npos) fs::remove(entry.path(), error);
   io::Json note;
   note["pid"] = static_cast<long>(::getpid());
   note["host"] = hostName();
