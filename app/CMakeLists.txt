@@ -8,6 +8,7 @@ add_library(leggen_cli_commands STATIC
   cli/evolve_command.cpp
   cli/genome_command.cpp
   cli/params_command.cpp
+  cli/soak_command.cpp
   cli/progress.cpp
   cli/qt_part.cpp
   cli/replay_command.cpp

@@ -8,7 +8,7 @@
 
 #include <atomic>
 
-#include "sim/ode_runtime.h"
+#include "leggen/sim/walk.h"
 
 namespace leggen::testing {
 namespace {

@@ -21,5 +21,6 @@ int reportCommand(const Args& args);
 int benchCommand(const Args& args);
 int verifyCommand(const Args& args);
 int paramsCommand(const Args& args);
+int soakCommand(const Args& args);
 
 }  // namespace leggen::cli

@@ -32,6 +32,7 @@ constexpr Command kCommands[] = {
     {"replay", "re-walk a champion or genome and write its trajectory", leggen::cli::replayCommand},
     {"bench", "measure walks per second, overhead against bare ODE, workers, IK, GA",
      leggen::cli::benchCommand},
+    {"soak", "walk many random genomes and check every end and the memory", leggen::cli::soakCommand},
     {"worker", "(internal) run walks for evolve and resume", leggen::cli::workerCommand},
 };
 

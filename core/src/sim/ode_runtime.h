@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 
+#include "leggen/sim/walk.h"  // odeWarningCount
+
 namespace leggen::sim {
 
 /// ODE reported an error or failed one of its internal checks (dError, dDebug). ODE would end
@@ -23,8 +25,5 @@ void ensureOdeInitialised();
 /// Makes the calling thread ready to use ODE (dAllocateODEDataForThread). Call it in every
 /// thread before it creates or steps a world; cheap after the first call in a thread.
 void prepareThreadForOde();
-
-/// Number of ODE warnings (dMessage) seen in this process so far.
-long odeWarningCount();
 
 }  // namespace leggen::sim

@@ -28,6 +28,12 @@ enum class WalkOutcome {
 };
 std::string toString(WalkOutcome outcome);
 
+namespace sim {
+/// ODE warnings (dMessage: e.g. "LCP internal error") seen in this process so far; the walk goes
+/// on after one, so they are counted (and the first few printed) rather than lost.
+long odeWarningCount();
+}  // namespace sim
+
 struct WalkResult {
   WalkOutcome outcome = WalkOutcome::Completed;
   std::string reason;          ///< why it stopped early (empty when completed)
