@@ -72,4 +72,16 @@ inline std::vector<std::vector<std::string>> readCsvCells(const std::string& pat
   return rows;
 }
 
+/// A run folder's generations.csv without its last column (elapsed seconds: wall time, not a
+/// result), for comparing two runs.
+inline std::string generationsWithoutTime(const std::filesystem::path& dir) {
+  std::string out;
+  for (auto row : readCsvCells((dir / "generations.csv").string())) {
+    row.pop_back();
+    for (const std::string& cell : row) out += cell + ",";
+    out += "\n";
+  }
+  return out;
+}
+
 }  // namespace leggen::testing

@@ -10,6 +10,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/setup.h"
 #include "cli/worker_pool.h"
 #include "leggen/common/error.h"
 #include "leggen/control/genome_file.h"
@@ -110,13 +111,8 @@ int benchCommand(const Args& rawArgs) {
     return 0;
   }
   const ParsedArgs args = parser.parse(rawArgs);
-  std::vector<std::string> robots = args.all("robot");
-  if (robots.empty())
-    for (const char* name : {"hexa_l3j", "hexa_l2j", "tetra_l3j", "tetra_l2j"})
-      robots.push_back(std::string("robots/") + name + ".json");
-  std::vector<GaitMethod> methods;
-  for (const std::string& m : args.all("method")) methods.push_back(parseGaitMethod(m, "--method"));
-  if (methods.empty()) methods = {GaitMethod::Angles, GaitMethod::Locus, GaitMethod::Ellipse};
+  const std::vector<std::string> robots = robotsToMeasure(args);
+  const std::vector<GaitMethod> methods = methodsToMeasure(args);
   const double walkTime = args.number("walk-time", 60.0);
   if (!(walkTime > 0)) throw InputError("--walk-time: must be > 0 s");
   Params params = defaultParams();

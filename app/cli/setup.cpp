@@ -50,4 +50,19 @@ WalkFromFlags loadWalkFromFlags(const ParsedArgs& args) {
   return setup;
 }
 
+std::vector<std::string> robotsToMeasure(const ParsedArgs& args) {
+  std::vector<std::string> robots = args.all("robot");
+  if (robots.empty())
+    for (const char* name : {"hexa_l3j", "hexa_l2j", "tetra_l3j", "tetra_l2j"})
+      robots.push_back(std::string("robots/") + name + ".json");
+  return robots;
+}
+
+std::vector<GaitMethod> methodsToMeasure(const ParsedArgs& args) {
+  std::vector<GaitMethod> methods;
+  for (const std::string& m : args.all("method")) methods.push_back(parseGaitMethod(m, "--method"));
+  if (methods.empty()) methods = {GaitMethod::Angles, GaitMethod::Locus, GaitMethod::Ellipse};
+  return methods;
+}
+
 }  // namespace leggen::cli

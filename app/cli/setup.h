@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include "cli/args.h"
@@ -33,5 +34,10 @@ nlohmann::ordered_json walkFiguresJson(const WalkResult& result);
 void addWalkOptions(ArgParser& parser);
 /// Loads and checks them. @throws InputError (every message names its file or flag).
 WalkFromFlags loadWalkFromFlags(const ParsedArgs& args);
+
+/// The robots and methods a measurement covers: every --robot and --method given, or the four
+/// paper robots (robots/*.json) and the three methods.
+std::vector<std::string> robotsToMeasure(const ParsedArgs& args);
+std::vector<GaitMethod> methodsToMeasure(const ParsedArgs& args);
 
 }  // namespace leggen::cli

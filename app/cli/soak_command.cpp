@@ -57,13 +57,8 @@ int soakCommand(const Args& rawArgs) {
   const ParsedArgs args = parser.parse(rawArgs);
   const long genomes = args.integer("genomes", 10000, 1, 100000000);
   const long seed = args.integer("seed", 1, 0, LONG_MAX);
-  std::vector<std::string> robots = args.all("robot");
-  if (robots.empty())
-    for (const char* name : {"hexa_l3j", "hexa_l2j", "tetra_l3j", "tetra_l2j"})
-      robots.push_back(std::string("robots/") + name + ".json");
-  std::vector<GaitMethod> methods;
-  for (const std::string& m : args.all("method")) methods.push_back(parseGaitMethod(m, "--method"));
-  if (methods.empty()) methods = {GaitMethod::Angles, GaitMethod::Locus, GaitMethod::Ellipse};
+  const std::vector<std::string> robots = robotsToMeasure(args);
+  const std::vector<GaitMethod> methods = methodsToMeasure(args);
   Params params = defaultParams();
   for (const std::string& assignment : args.all("set")) applyOverride(params, assignment);
   params.walk.time = args.number("walk-time", 1.0);

@@ -22,6 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::FreshDir;
 using testing::freshDir;
+using testing::generationsWithoutTime;
 using testing::readFile;
 
 testing::ShellRun cli(const std::string& arguments, long killAt = 0) {
@@ -30,17 +31,6 @@ testing::ShellRun cli(const std::string& arguments, long killAt = 0) {
 }
 
 constexpr int kKilled = 128 + 9;  // the shell's status of a child killed by SIGKILL
-
-// generations.csv without its last column (elapsed seconds: wall time, not a result).
-std::string generationsWithoutTime(const fs::path& dir) {
-  std::string out;
-  for (auto row : testing::readCsvCells((dir / "generations.csv").string())) {
-    row.pop_back();
-    for (const std::string& cell : row) out += cell + ",";
-    out += "\n";
-  }
-  return out;
-}
 
 // Every file of a run folder that holds a result, and nothing that should not be there.
 void expectSameRunFolder(const fs::path& expected, const fs::path& actual, const std::string& where) {

@@ -26,6 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::FreshDir;
 using testing::freshDir;
+using testing::generationsWithoutTime;
 using testing::readFile;
 
 // A tiny run: 6 individuals, 4 generations after the first, 2 s walks.
@@ -34,17 +35,6 @@ RunConfig tinyConfig(std::uint64_t seed = 3) {
 }
 
 std::vector<std::vector<std::string>> readCsv(const std::string& path) { return testing::readCsvCells(path); }
-
-// generations.csv without its last column (elapsed seconds: wall time, not a result).
-std::string generationsWithoutTime(const std::string& dir) {
-  std::string out;
-  for (auto row : readCsv(dir + "/generations.csv")) {
-    row.pop_back();
-    for (const std::string& cell : row) out += cell + ",";
-    out += "\n";
-  }
-  return out;
-}
 
 std::string optimizerState(const std::string& dir) {
   return nlohmann::json::parse(readFile(dir + "/checkpoint.json")).at("optimizer").dump();
