@@ -51,6 +51,10 @@ GenomeFile genomeFromJson(const io::Json& json, const std::string& source) {
 
 GenomeFile readGenomeFile(const std::string& path) { return genomeFromJson(io::readJsonFile(path), path); }
 
+GenomeFile parseGenomeFile(const std::string& text, const std::string& source) {
+  return genomeFromJson(io::parseJson(text, source), source);
+}
+
 std::vector<double> genesInLayout(const GenomeFile& file, const GenomeLayout& layout,
                                   const std::string& source) {
   std::map<std::string, double> byName(file.genes.begin(), file.genes.end());

@@ -1,6 +1,9 @@
 #include "run/worker_protocol.h"
 
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "io/json_archive.h"
 #include "leggen/common/error.h"
@@ -22,11 +25,16 @@ std::string encodeSetup(const WalkSetup& setup) {
 WalkSetup decodeSetup(const std::string& line) {
   const Json j = io::parseJson(line, "worker setup");
   WalkSetup setup;
-  setup.robotSource = j.value("robot_source", std::string("worker setup"));
-  setup.robot = parseRobot(j.at("robot").dump(), setup.robotSource).spec();
-  setup.params = parseParams(j.at("params").dump(), setup.robotSource + " (parameters)");
-  setup.method = parseGaitMethod(j.at("method").get<std::string>());
-  setup.pattern = parseGaitPattern(j.at("pattern").get<std::string>());
+  try {
+    setup.robotSource = j.value("robot_source", std::string("worker setup"));
+    setup.robot = parseRobot(j.at("robot").dump(), setup.robotSource).spec();
+    setup.params = parseParams(j.at("params").dump(), setup.robotSource + " (parameters)");
+    setup.method = parseGaitMethod(j.at("method").get<std::string>());
+    setup.pattern = parseGaitPattern(j.at("pattern").get<std::string>());
+  } catch (const Json::exception& e) {
+    // A key missing or of the wrong type (nlohmann/json's own exceptions).
+    throw InputError(std::string("worker setup: not a complete setup: ") + e.what());
+  }
   return setup;
 }
 
@@ -37,7 +45,16 @@ std::string encodeJob(const std::vector<double>& genes) {
 }
 
 std::vector<double> decodeJob(const std::string& line) {
-  return Json::parse(line).at("genes").get<std::vector<double>>();
+  const Json j = Json::parse(line, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("genes") || !j.at("genes").is_array())
+    throw std::runtime_error("not a walk job: " + line.substr(0, 200));
+  std::vector<double> genes;
+  for (const Json& gene : j.at("genes")) {
+    if (!gene.is_number())
+      throw std::runtime_error("not a walk job (a gene that is not a number): " + gene.dump());
+    genes.push_back(gene.get<double>());
+  }
+  return genes;
 }
 
 std::string encodeResult(const WalkResult& r) {
@@ -58,16 +75,36 @@ WalkResult decodeResult(const std::string& line) {
   if (j.is_discarded() || !j.is_object() || !j.contains("fitness") || !j["fitness"].is_number())
     throw std::runtime_error("not a walk result: " + line.substr(0, 200));
   WalkResult r;
-  const std::string outcome = j.at("outcome").get<std::string>();
-  for (WalkOutcome o : {WalkOutcome::Completed, WalkOutcome::Fell, WalkOutcome::BlewUp, WalkOutcome::Crashed})
-    if (outcome == toString(o)) r.outcome = o;
-  r.reason = j.at("reason").get<std::string>();
-  r.distance = j.at("distance").get<double>();
-  r.instability = j.at("instability").get<double>();
-  r.contacts = j.at("contacts").get<double>();
-  r.fitness = j.at("fitness").get<double>();
-  r.simulatedTime = j.at("simulated_time").get<double>();
-  r.samples = j.at("samples").get<long>();
+  try {
+    const std::string outcome = j.at("outcome").get<std::string>();
+    bool known = false;
+    for (WalkOutcome o :
+         {WalkOutcome::Completed, WalkOutcome::Fell, WalkOutcome::BlewUp, WalkOutcome::Crashed})
+      if (outcome == toString(o)) {
+        r.outcome = o;
+        known = true;
+      }
+    if (!known) throw std::runtime_error("not a walk result: unknown outcome " + j.at("outcome").dump());
+    r.reason = j.at("reason").get<std::string>();
+    for (auto [key, value] : {std::pair{"distance", &r.distance},
+                              {"instability", &r.instability},
+                              {"contacts", &r.contacts},
+                              {"fitness", &r.fitness},
+                              {"simulated_time", &r.simulatedTime}}) {
+      if (!j.at(key).is_number())
+        throw std::runtime_error(std::string("not a walk result: ") + key + " is not a number");
+      *value = j.at(key).get<double>();
+    }
+    // A count: a whole number a long holds (a double beyond it would not convert).
+    const Json& samples = j.at("samples");
+    if (!samples.is_number_integer() ||
+        (samples.is_number_unsigned() && samples.get<std::uint64_t>() > std::numeric_limits<long>::max()))
+      throw std::runtime_error("not a walk result: samples is not a whole number: " + samples.dump());
+    r.samples = samples.get<long>();
+  } catch (const Json::exception& e) {
+    // A key missing or of the wrong type (nlohmann/json's own exceptions).
+    throw std::runtime_error(std::string("not a walk result: ") + e.what());
+  }
   return r;
 }
 

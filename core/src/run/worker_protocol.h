@@ -20,10 +20,12 @@ std::string encodeSetup(const WalkSetup& setup);
 WalkSetup decodeSetup(const std::string& line);
 
 std::string encodeJob(const std::vector<double>& genes);
+/// @throws std::runtime_error if the line is not a job (a list of numbers under "genes").
 std::vector<double> decodeJob(const std::string& line);
 
 std::string encodeResult(const WalkResult& result);
-/// @throws std::runtime_error if the line is not a result.
+/// @throws std::runtime_error if the line is not a result (every field, of its type, and a known
+/// outcome).
 WalkResult decodeResult(const std::string& line);
 
 /// The result given to a walk that could not be run.

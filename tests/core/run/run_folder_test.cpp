@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "io/json_archive.h"
 #include "leggen/run/evaluator.h"
 #include "leggen/run/evolution_run.h"
 #include "test_support.h"
@@ -170,6 +171,57 @@ TEST(RunFolderTest, ARunsOwnFilesReadBackAsItRecordedThem) {
 TEST(RunFolderTest, AFolderWithoutAConfigIsNoRun) {
   const std::string dir = freshDir("run_folder_empty", FreshDir::Empty);
   EXPECT_EQ(testing::inputErrorOf([&] { readRunFolderInfo(dir); }), dir + ": holds no run (no config.json)");
+}
+
+// Found by fuzz/run_folder_fuzzer: a "schema" that is not a string escaped as nlohmann/json's
+// type_error instead of an InputError.
+TEST(RunFolderTest, AConfigWhoseSchemaIsNoStringIsNoRunConfig) {
+  const std::string dir = freshDir("run_folder_schema", FreshDir::Empty);
+  writeText(dir + "/" + run_files::kConfig, "{\"schema\": {\"a\": 1}}");
+  EXPECT_EQ(testing::inputErrorOf([&] { readRunFolderInfo(dir); }),
+            dir + "/config.json: schema: must be \"leggen.run/1\" (a run's config.json)");
+  writeText(dir + "/" + run_files::kCheckpoint, "[1]");
+  EXPECT_EQ(testing::inputErrorOf([&] { readCheckpoint(dir); }),
+            dir + "/checkpoint.json: schema: must be \"leggen.checkpoint/1\"");
+}
+
+// A count beyond its type's range was converted from a double (undefined behaviour, UBSan's
+// float-cast-overflow); a negative size or seed wrapped around.
+TEST(RunFolderTest, ACheckpointOrConfigWithAnImpossibleCountIsDamaged) {
+  const std::string dir = freshDir("run_folder_counts", FreshDir::Empty);
+  const std::string checkpoint = dir + "/" + run_files::kCheckpoint;
+  const auto withGeneration = [&](const std::string& generation, const std::string& bytes) {
+    writeText(checkpoint, "{\"schema\": \"leggen.checkpoint/1\", \"generation\": " + generation +
+                              ", \"finished\": false, \"elapsed_s\": 1, \"files\": {\"generations.csv\": " +
+                              bytes + ", \"individuals.csv\": 0}, \"champion\": null, \"optimizer\": {}}");
+  };
+  withGeneration("3", "10");
+  EXPECT_EQ(readCheckpoint(dir).generation, 3);
+  EXPECT_EQ(readCheckpoint(dir).generationLogBytes, 10u);
+  withGeneration("1e300", "10");
+  EXPECT_EQ(testing::inputErrorOf([&] { readCheckpoint(dir); }),
+            checkpoint +
+                ": damaged checkpoint: generation: must be a whole number within [-2147483648, "
+                "2147483647], got 1e+300");
+  withGeneration("2.5", "10");
+  EXPECT_EQ(testing::inputErrorOf([&] { readCheckpoint(dir); }),
+            checkpoint +
+                ": damaged checkpoint: generation: must be a whole number within [-2147483648, "
+                "2147483647], got 2.5");
+  withGeneration("3", "-1");
+  EXPECT_EQ(testing::inputErrorOf([&] { readCheckpoint(dir); }),
+            checkpoint +
+                ": damaged checkpoint: generations.csv: must be a whole number within [0, "
+                "18446744073709551615], got -1");
+
+  io::Json config =
+      io::readJsonFile(testing::repoPath("docs/results/tetra_l3j_angles_seed1/cmaes/config.json"));
+  config["seed"] = -5;
+  writeText(dir + "/" + run_files::kConfig, config.dump());
+  EXPECT_EQ(testing::inputErrorOf([&] { readRunConfig(dir); }),
+            dir +
+                "/config.json: not a complete run configuration: seed: must be a whole number within [0, "
+                "18446744073709551615], got -5");
 }
 
 }  // namespace

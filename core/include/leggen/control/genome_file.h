@@ -22,6 +22,8 @@ struct GenomeFile {
 
 /// Reads a genome file. @throws InputError naming the file and the field.
 GenomeFile readGenomeFile(const std::string& path);
+/// The same from JSON text; `source` names it in messages.
+GenomeFile parseGenomeFile(const std::string& text, const std::string& source);
 
 /// The genes in `layout` order. Every gene of the layout must be present, none other, each
 /// within its bounds. @throws InputError listing every problem, prefixed with `source`.

@@ -27,6 +27,8 @@ struct ChampionFile {
 std::string championToJsonText(const ChampionFile& champion, const GenomeLayout& layout);
 /// @throws InputError naming the file and the field.
 ChampionFile readChampionFile(const std::string& path);
+/// The same from JSON text; `source` names it in messages.
+ChampionFile parseChampionFile(const std::string& text, const std::string& source);
 /// Whether the JSON file at `path` says it is a champion file (its schema). @throws InputError
 /// when it cannot be read or is not JSON, so that such a file is named as what it is.
 bool isChampionFile(const std::string& path);
