@@ -5,6 +5,12 @@ project(LegGenWorkbench VERSION 0.1.0 LANGUAGES CXX
 option(LEG_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LEG_BUILD_UI "Build the workbench window and the Qt part of the command line (figures, videos)" ON)
 option(LEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LEG_BUILD_FUZZERS "Build the libFuzzer targets of the file loaders (fuzz/, clang only; docs/fuzzing.md)" OFF)
+if(LEG_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(WARNING "LEG_BUILD_FUZZERS needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: no fuzz "
+                  "targets are built (the preset fuzz uses clang-14)")
+  set(LEG_BUILD_FUZZERS OFF)
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -45,6 +51,10 @@ endif()
 find_package(mujoco CONFIG QUIET)
 if(mujoco_FOUND)
   add_subdirectory(bench/mujoco)
+endif()
+
+if(LEG_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 if(LEG_BUILD_TESTS)

@@ -10,7 +10,13 @@ function(leg_set_warnings target)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-restrict)
   endif()
-  if(LEG_SANITIZE)
+  if(LEG_BUILD_FUZZERS)
+    # The fuzz build (fuzz/, docs/fuzzing.md): every target instrumented for libFuzzer's coverage
+    # and under ASan + UBSan, any undefined behaviour fatal; only the fuzz targets link libFuzzer.
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                                             -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  elseif(LEG_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
