@@ -101,7 +101,11 @@ std::vector<std::string> similarParams(const std::string& key) {
   constexpr std::size_t kMaxEdits = 2;
   std::vector<std::pair<std::size_t, std::string>> ranked;
   for (const ParamInfo& info : paramCatalog()) {
-    const std::size_t d = editDistance(key, info.key);
+    // The distance is at least the difference in length: a long key is not compared letter by
+    // letter (which takes its length times each key's).
+    const std::size_t gap =
+        key.size() > info.key.size() ? key.size() - info.key.size() : info.key.size() - key.size();
+    const std::size_t d = gap > kMaxEdits ? kMaxEdits + 1 : editDistance(key, info.key);
     if (d <= kMaxEdits)
       ranked.emplace_back(d, info.key);
     else if (nameOf(info.key) == nameOf(key))

@@ -1,6 +1,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -110,6 +111,15 @@ TEST(ParamCatalogTest, SuggestsWhatATypoMeant) {
   const std::vector<std::string> sigma = similarParams("ga.sigma0");
   EXPECT_THAT(sigma, ElementsAre("cmaes.sigma0"));
   EXPECT_TRUE(similarParams("nothing.like_it").empty());
+}
+
+// Found by fuzz/set_override_fuzzer: every unknown key was compared letter by letter with every
+// parameter, so a --set of a few megabytes took seconds (and minutes under the sanitizers).
+TEST(ParamCatalogTest, ALongUnknownKeyIsAnsweredAtOnce) {
+  const std::string key = std::string(1 << 22, 'x') + ".time";
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THAT(similarParams(key), ElementsAre("walk.time"));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(500));
 }
 
 // Every parameter is documented in docs/params-file.md, in its section's table.
