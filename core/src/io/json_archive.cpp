@@ -195,12 +195,18 @@ std::string dumpJson(const Json& json) {
 
 namespace {
 
+// No file of ours nests deeper than this; the JSON library's writer and copies recurse, so a
+// deeper text (a 400 kB one of brackets would do) would overflow the stack instead of being refused.
+constexpr int kMaxJsonDepth = 64;
+struct TooDeep {};
+
 // The JSON library keeps the last of two equal keys in an object: the first value would be lost
 // without a word, so a text that names a key twice is refused. Finds the first such key, as a
-// path of object keys ("genes.s0.FL.hip").
+// path of object keys ("genes.s0.FL.hip"). Throws TooDeep beyond kMaxJsonDepth.
 class DuplicateKeyFinder {
  public:
-  bool operator()(int /*depth*/, Json::parse_event_t event, const Json& parsed) {
+  bool operator()(int depth, Json::parse_event_t event, const Json& parsed) {
+    if (depth > kMaxJsonDepth) throw TooDeep{};
     switch (event) {
       case Json::parse_event_t::object_start: m_objects.emplace_back(); break;
       case Json::parse_event_t::object_end: m_objects.pop_back(); break;
@@ -240,6 +246,10 @@ Json parseJson(const std::string& text, const std::string& file) {
       throw InputError(std::vector<InputProblem>{
           {file, finder.duplicate(), "appears twice in its object (a key may be given once)"}});
     return j;
+  } catch (const TooDeep&) {
+    throw InputError(std::vector<InputProblem>{
+        {file, "",
+         "nested more than " + std::to_string(kMaxJsonDepth) + " levels deep (no file of ours is)"}});
   } catch (const Json::exception& e) {
     // Syntax errors, and numbers too large for a double ("number overflow parsing '1e999'").
     std::string what = e.what();

@@ -24,8 +24,9 @@ std::vector<std::string> readOverrides(const Json& j, const std::string& file, c
     return out;
   }
   for (const auto& item : j.items()) {
-    if (item.key().find('.') == std::string::npos)
-      problems.push_back({file, field + "." + item.key(), "must name section.key, e.g. \"walk.time\""});
+    if (item.key().find('.') == std::string::npos || item.key().find('=') != std::string::npos)
+      problems.push_back(
+          {file, field + "." + item.key(), "must name section.key (without '='), e.g. \"walk.time\""});
     out.push_back(item.key() + "=" + item.value().dump());
   }
   return out;

@@ -670,6 +670,18 @@ TEST(ParseJsonTest, AKeyGivenTwiceInOneObjectIsRefusedAtItsPath) {
   EXPECT_EQ(j["l"][1]["a"], 2);
 }
 
+// A text nested deeper than any file of ours is refused, not walked into a stack overflow (the
+// fuzzers' find: 200 000 brackets); 64 levels still parse.
+TEST(ParseJsonTest, TextNestedBeyond64LevelsIsRefused) {
+  const std::string deep = "{\"a\": " + std::string(200000, '[') + std::string(200000, ']') + "}";
+  EXPECT_EQ(testing::inputErrorOf([&] { io::parseJson(deep, "deep.json"); }),
+            "deep.json: nested more than 64 levels deep (no file of ours is)");
+  const std::string ok = std::string(63, '[') + std::string(63, ']');
+  EXPECT_EQ(io::parseJson(ok, "ok.json").dump(), ok);
+  const std::string over = std::string(66, '[') + std::string(66, ']');
+  EXPECT_THROW(io::parseJson(over, "over.json"), InputError);
+}
+
 TEST(ReadJsonFileTest, AFolderAMissingFileAndABrokenFileAreNamed) {
   const std::string dir = testing::freshDir("json_archive_files", testing::FreshDir::Empty);
   std::filesystem::create_directories(dir + "/folder.json");

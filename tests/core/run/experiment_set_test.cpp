@@ -42,6 +42,20 @@ TEST(ExperimentSetTest, ASeedBeyondTheLargestRunSeedIsRefused) {
             std::vector<std::uint64_t>{9223372036854775807ull});
 }
 
+// A "set" key with '=' in it would be written to batch.json as another key (the fuzzers' find):
+// refused, as a key without a section is.
+TEST(ExperimentSetTest, AnOverrideKeyWithAnEqualsSignIsRefused) {
+  const std::string path = ::testing::TempDir() + "/leggen_set_equals.json";
+  std::ofstream(path)
+      << R"({"seeds": 1, "set": {"a=b.c": 1, "walk": 2}, "experiments": [{"label": "x", "robot": ")"
+      << testing::repoPath("robots/tetra_l2j.json") << R"(", "method": "angles"}]})";
+  const std::string message = testing::inputErrorOf([&] { loadExperimentSet(path); });
+  EXPECT_THAT(message,
+              HasSubstr(path + ": set.a=b.c: must name section.key (without '='), e.g. \"walk.time\""));
+  EXPECT_THAT(message,
+              HasSubstr(path + ": set.walk: must name section.key (without '='), e.g. \"walk.time\""));
+}
+
 TEST(ExperimentSetTest, ASeedListedTwiceIsRefused) {
   const std::string path = setFile("twice", "[1, 2, 1]", "a");
   EXPECT_THAT(testing::inputErrorOf([&] { loadExperimentSet(path); }),
