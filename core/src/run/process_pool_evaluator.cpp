@@ -5,7 +5,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdint>
@@ -74,6 +73,7 @@ std::string describeExit(pid_t pid) {
 }
 
 constexpr int kWatchdogPollMs = 250;
+constexpr double kAwaySeconds = 5.0;  // between two looks at the workers: this process was stopped
 
 }  // namespace
 
@@ -199,6 +199,7 @@ std::vector<WalkResult> ProcessPoolEvaluator::evaluate(const std::vector<std::ve
   };
 
   for (std::size_t w = 0; w < m_workers.size(); ++w) dispatch(w);
+  double lastLook = monotonicSeconds();
   while (done < total) {
     std::vector<pollfd> fds{{m_interruptFd, POLLIN, 0}};
     std::vector<std::size_t> owner{m_workers.size()};  // fds[0]: the interrupt, no worker
@@ -242,8 +243,13 @@ std::vector<WalkResult> ProcessPoolEvaluator::evaluate(const std::vector<std::ve
       dispatch(w);
     }
     const double now = monotonicSeconds();
+    // A gap far beyond the poll's timeout means this process was not running: stopped with its
+    // workers (Ctrl+Z, then fg) or the machine asleep. The workers may not have run again yet.
+    const bool weWereAway = now - lastLook > kAwaySeconds;
+    lastLook = now;
     for (std::size_t w = 0; w < m_workers.size(); ++w) {
       if (job[w] < 0) continue;
+      if (weWereAway) m_watchdogs[w].excuse(now);
       if (const auto why = m_watchdogs[w].check(now)) {
         workerHung(w, *why);
         dispatch(w);

@@ -22,6 +22,9 @@ class WalkWatchdog {
   void started(pid_t pid, double now);
   /// Why the walk in progress counts as hung, if it does.
   std::optional<std::string> check(double now);
+  /// The process watching was itself not running until `now` (stopped with its workers, as
+  /// Ctrl+Z stops a terminal's job, or the machine slept): that time is not the worker's stall.
+  void excuse(double now) { m_lastProgress = now; }
   /// The walk ended after `simulatedTime` seconds of simulated time: its cost per simulated
   /// second raises the expected cost of the walks to come (never lowers it).
   void finished(double simulatedTime);

@@ -121,6 +121,39 @@ TEST(EvaluatorTest, AStoppedWorkerIsKilledAfterTheStallTimeAndCostsOneWalk) {
   EXPECT_EQ(pool.restarts(), 1);
 }
 
+// The whole program stopped and continued (Ctrl+Z, then fg, some time later): nothing is hung, and
+// every walk is as it would have been. A child process does what the terminal would: 0.2 s into
+// the walks (both workers amid one) it stops this process and the workers, continues this process
+// 6 s later, and the workers 0.3 s after that (as when the pool is scheduled before them).
+TEST(EvaluatorTest, AProgramStoppedWithItsWorkersIsNotHungWhenContinued) {
+  WalkSetup setup = tinySetup("hexa_l3j");
+  setup.params.walk.time = 20.0;
+  const auto batch = genomes(setup, 2);
+  SerialEvaluator serial(setup);
+  const auto expected = serial.evaluate(batch);
+  WatchdogLimits limits;
+  limits.stallSeconds = 1.0;
+  ProcessPoolEvaluator pool(setup, kWorker, 2, limits);
+  const pid_t self = ::getpid();
+  const std::vector<pid_t> workers = pool.workerPids();
+  const pid_t terminal = ::fork();
+  ASSERT_GE(terminal, 0);
+  if (terminal == 0) {
+    ::usleep(200000);
+    ::kill(self, SIGSTOP);
+    for (pid_t pid : workers) ::kill(pid, SIGSTOP);
+    ::sleep(6);
+    ::kill(self, SIGCONT);
+    ::usleep(300000);
+    for (pid_t pid : workers) ::kill(pid, SIGCONT);
+    ::_exit(0);
+  }
+  const auto results = pool.evaluate(batch);
+  ::waitpid(terminal, nullptr, 0);
+  expectSameResults(results, expected);
+  EXPECT_EQ(pool.restarts(), 0);
+}
+
 // A worker that loops (here a shell that answers the setup, then spins) spends CPU time without
 // answering: past its budget (0.5 + 1 × 0.1 × 3 = 0.8 CPU s) it is killed and its walk crashed.
 TEST(EvaluatorTest, ALoopingWorkerIsKilledPastItsCpuBudget) {

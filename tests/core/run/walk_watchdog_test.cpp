@@ -72,6 +72,10 @@ TEST(WalkWatchdogTest, AWorkerWithoutCpuTimeIsStalledAfterTheStallTime) {
   const auto why = dog.check(102.5);
   ASSERT_TRUE(why);
   EXPECT_EQ(*why, "the walk worker got no CPU time for 2 s (stopped or blocked)");
+  // Time the watching process itself was away does not count: the stall starts again.
+  dog.excuse(200.0);
+  EXPECT_FALSE(dog.check(201.5));
+  EXPECT_TRUE(dog.check(202.5));
   endChild(child);
 }
 
