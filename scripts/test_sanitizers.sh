@@ -9,4 +9,5 @@ jobs=$(nproc 2>/dev/null || echo 2)
 cmake --build build/asan-headless -j "$jobs"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0
 ctest --test-dir build/asan-headless --output-on-failure -j "$jobs" "$@"

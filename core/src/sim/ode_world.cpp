@@ -38,11 +38,13 @@ OdeWorld::~OdeWorld() {
   if (m_stepFailed) {
     // A step that ODE broke off left jobs in the threading object's list, and freeing it then
     // fails ODE's own check (and would end the process). It is kept, reachable, for the rest of
-    // the process: a few hundred bytes per walk that ended so, which is rare.
+    // the process, with the step memory it holds: about 160 kB per walk that ended so, which is
+    // rare (and the 80 bytes of the job the step was running, which only ODE could reach:
+    // tests/lsan.supp). Never destroyed, so that it still holds them when a leak checker looks.
     static std::mutex mutex;
-    static std::vector<dThreadingImplementationID> abandoned;
+    static auto* const abandoned = new std::vector<dThreadingImplementationID>;
     const std::lock_guard lock(mutex);
-    abandoned.push_back(m_threading);
+    abandoned->push_back(m_threading);
   } else {
     dThreadingFreeImplementation(m_threading);
   }

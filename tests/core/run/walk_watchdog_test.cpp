@@ -4,6 +4,7 @@
 
 #include <signal.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -12,12 +13,23 @@
 namespace leggen::run {
 namespace {
 
-// A child that sleeps: it spends no CPU time.
+double cpuSecondsOf(pid_t pid) {
+  clockid_t clock;
+  timespec ts{};
+  if (clock_getcpuclockid(pid, &clock) != 0 || clock_gettime(clock, &ts) != 0) return -1.0;
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// A child that sleeps: once it is asleep (its CPU time stands still for 0.1 s), it spends none.
 pid_t sleepingChild() {
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::pause();
     ::_exit(0);
+  }
+  for (double before = -1.0, now = cpuSecondsOf(pid); now != before; now = cpuSecondsOf(pid)) {
+    before = now;
+    ::usleep(100000);
   }
   return pid;
 }
