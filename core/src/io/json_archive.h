@@ -9,8 +9,10 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -191,6 +193,28 @@ void JsonReader::object(const char* key, T& value, Need need) {
   JsonReader child(*j, m_file, pathOf(key), m_problems);
   visit(child, value);
   child.finish();
+}
+
+// The whole number at `key` of `j` as a T: nlohmann/json's get<T>() would take a fraction, a
+// boolean or a negative number for one and leave a double beyond T's range undefined behaviour.
+// @throws std::out_of_range naming the key (the readers add the file).
+template <typename T>
+T wholeNumber(const Json& j, const char* key) {
+  const Json& v = j.at(key);
+  if (v.is_number_unsigned() && std::in_range<T>(v.get<std::uint64_t>()))
+    return static_cast<T>(v.get<std::uint64_t>());
+  if (v.is_number_integer() && !v.is_number_unsigned() && std::in_range<T>(v.get<std::int64_t>()))
+    return static_cast<T>(v.get<std::int64_t>());
+  throw std::out_of_range(std::string(key) + ": must be a whole number within [" +
+                          std::to_string(std::numeric_limits<T>::min()) + ", " +
+                          std::to_string(std::numeric_limits<T>::max()) + "], got " + v.dump());
+}
+
+// The file's "schema" if it is an object with a string there, else "" (get would throw).
+inline std::string schemaOf(const Json& j) {
+  return j.is_object() && j.contains("schema") && j.at("schema").is_string()
+             ? j.at("schema").get<std::string>()
+             : std::string();
 }
 
 }  // namespace leggen::io

@@ -21,28 +21,6 @@ using io::Json;
 
 constexpr const char* kChampionSchema = "leggen.champion/1";
 
-// The whole number at `key` of `j` as a T: nlohmann/json's get<T>() would take a fraction, a
-// boolean or a negative number for one and leave a double beyond T's range undefined behaviour.
-// @throws std::out_of_range naming the key (the readers add the file).
-template <typename T>
-T wholeNumber(const Json& j, const char* key) {
-  const Json& v = j.at(key);
-  if (v.is_number_unsigned() && std::in_range<T>(v.get<std::uint64_t>()))
-    return static_cast<T>(v.get<std::uint64_t>());
-  if (v.is_number_integer() && !v.is_number_unsigned() && std::in_range<T>(v.get<std::int64_t>()))
-    return static_cast<T>(v.get<std::int64_t>());
-  throw std::out_of_range(std::string(key) + ": must be a whole number within [" +
-                          std::to_string(std::numeric_limits<T>::min()) + ", " +
-                          std::to_string(std::numeric_limits<T>::max()) + "], got " + v.dump());
-}
-
-// The file's "schema" if it is an object with a string there, else "" (get would throw).
-std::string schemaOf(const Json& j) {
-  return j.is_object() && j.contains("schema") && j.at("schema").is_string()
-             ? j.at("schema").get<std::string>()
-             : std::string();
-}
-
 }  // namespace
 
 std::string championToJsonText(const ChampionFile& c, const GenomeLayout& layout) {
@@ -81,13 +59,13 @@ void writeChampionFile(const ChampionFile& champion, const std::string& path) {
 
 bool isChampionFile(const std::string& path) {
   const io::Json j = io::readJsonFile(path);
-  return schemaOf(j) == kChampionSchema;
+  return io::schemaOf(j) == kChampionSchema;
 }
 
 namespace {
 
 ChampionFile championFromJson(const io::Json& j, const std::string& path) {
-  if (schemaOf(j) != kChampionSchema)
+  if (io::schemaOf(j) != kChampionSchema)
     throw InputError(path + ": schema: must be \"" + kChampionSchema + "\" (a champion file)");
   ChampionFile c;
   try {
@@ -96,9 +74,9 @@ ChampionFile championFromJson(const io::Json& j, const std::string& path) {
     c.setup.params = parseParams(j.at("params").dump(), path + ": params");
     c.setup.method = parseGaitMethod(j.at("method").get<std::string>(), path + ": method");
     c.setup.pattern = parseGaitPattern(j.at("pattern").get<std::string>(), path + ": pattern");
-    c.seed = wholeNumber<std::uint64_t>(j, "seed");
-    c.generation = wholeNumber<int>(j, "generation");
-    c.index = wholeNumber<std::size_t>(j, "index");
+    c.seed = io::wholeNumber<std::uint64_t>(j, "seed");
+    c.generation = io::wholeNumber<int>(j, "generation");
+    c.index = io::wholeNumber<std::size_t>(j, "index");
     c.figures = run::decodeResult(j.at("figures").dump());
     if (j.contains("reference")) {
       const io::Json& r = j.at("reference");

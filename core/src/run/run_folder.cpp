@@ -32,28 +32,6 @@ constexpr std::array<const char*, 11> kGenerationColumns = {
     "generation",  "evaluations",   "best_fitness",     "mean_fitness",  "min_fitness", "max_fitness",
     "std_fitness", "best_distance", "best_instability", "best_contacts", "elapsed_s"};
 
-// The whole number at `key` of `j` as a T: nlohmann/json's get<T>() would take a fraction, a
-// boolean or a negative number for one and leave a double beyond T's range undefined behaviour.
-// @throws std::out_of_range naming the key (the readers add the file).
-template <typename T>
-T wholeNumber(const Json& j, const char* key) {
-  const Json& v = j.at(key);
-  if (v.is_number_unsigned() && std::in_range<T>(v.get<std::uint64_t>()))
-    return static_cast<T>(v.get<std::uint64_t>());
-  if (v.is_number_integer() && !v.is_number_unsigned() && std::in_range<T>(v.get<std::int64_t>()))
-    return static_cast<T>(v.get<std::int64_t>());
-  throw std::out_of_range(std::string(key) + ": must be a whole number within [" +
-                          std::to_string(std::numeric_limits<T>::min()) + ", " +
-                          std::to_string(std::numeric_limits<T>::max()) + "], got " + v.dump());
-}
-
-// The file's "schema" if it is an object with a string there, else "" (get would throw).
-std::string schemaOf(const Json& j) {
-  return j.is_object() && j.contains("schema") && j.at("schema").is_string()
-             ? j.at("schema").get<std::string>()
-             : std::string();
-}
-
 std::string filePath(const std::string& dir, const char* file) { return (fs::path(dir) / file).string(); }
 
 template <std::size_t N>
@@ -144,8 +122,8 @@ Json championToJson(const Champion& c) {
 
 Champion championFromJson(const Json& j) {
   Champion c;
-  c.generation = wholeNumber<int>(j, "generation");
-  c.index = wholeNumber<std::size_t>(j, "index");
+  c.generation = io::wholeNumber<int>(j, "generation");
+  c.index = io::wholeNumber<std::size_t>(j, "index");
   c.genes = j.at("genes").get<std::vector<double>>();
   c.walk = run::decodeResult(j.at("walk").dump());
   return c;
@@ -302,11 +280,11 @@ RunConfig readRunConfig(const std::string& dir) {
   const std::string file = filePath(dir, run_files::kConfig);
   if (!fs::exists(file)) throw InputError(dir + ": holds no run (no " + run_files::kConfig + ")");
   const Json j = io::readJsonFile(file);
-  if (schemaOf(j) != kRunSchema)
+  if (io::schemaOf(j) != kRunSchema)
     throw InputError(file + ": schema: must be \"" + std::string(kRunSchema) + "\" (a run's config.json)");
   RunConfig c;
   try {
-    c.seed = wholeNumber<std::uint64_t>(j, "seed");
+    c.seed = io::wholeNumber<std::uint64_t>(j, "seed");
     c.setup.robotSource = j.at("robot_source").get<std::string>();
     c.setup.robot = parseRobot(j.at("robot").dump(), file + ": robot").spec();
     c.setup.params = parseParams(j.at("params").dump(), file + ": params");
@@ -346,14 +324,14 @@ Checkpoint readCheckpoint(const std::string& dir) {
   const std::string file = filePath(dir, run_files::kCheckpoint);
   const Json j = io::readJsonFile(file);
   try {
-    if (schemaOf(j) != kCheckpointSchema)
+    if (io::schemaOf(j) != kCheckpointSchema)
       throw InputError(file + ": schema: must be \"" + std::string(kCheckpointSchema) + "\"");
     Checkpoint c;
-    c.generation = wholeNumber<int>(j, "generation");
+    c.generation = io::wholeNumber<int>(j, "generation");
     c.finished = j.at("finished").get<bool>();
     c.elapsedSeconds = j.at("elapsed_s").get<double>();
-    c.generationLogBytes = wholeNumber<std::uintmax_t>(j.at("files"), run_files::kGenerations);
-    c.walkLogBytes = wholeNumber<std::uintmax_t>(j.at("files"), run_files::kIndividuals);
+    c.generationLogBytes = io::wholeNumber<std::uintmax_t>(j.at("files"), run_files::kGenerations);
+    c.walkLogBytes = io::wholeNumber<std::uintmax_t>(j.at("files"), run_files::kIndividuals);
     if (j.contains("sha256")) {
       const Json& sha = j.at("sha256");
       c.configSha256 = sha.at(run_files::kConfig).get<std::string>();
