@@ -4,7 +4,9 @@ project(LegGenWorkbench VERSION 0.1.0 LANGUAGES CXX
 
 option(LEG_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LEG_BUILD_UI "Build the workbench window and the Qt part of the command line (figures, videos)" ON)
-option(LEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(LEG_SANITIZE OFF CACHE STRING
+    "Sanitizers: OFF, ON or address (AddressSanitizer + UndefinedBehaviorSanitizer), thread (ThreadSanitizer)")
+set_property(CACHE LEG_SANITIZE PROPERTY STRINGS OFF ON address thread)
 option(LEG_BUILD_FUZZERS "Build the libFuzzer targets of the file loaders (fuzz/, clang only; docs/fuzzing.md)" OFF)
 if(LEG_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(WARNING "LEG_BUILD_FUZZERS needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: no fuzz "

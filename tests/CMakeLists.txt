@@ -1,11 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# leg_add_test(name SOURCES a_test.cpp ... [LIBS extra-libs] [OWN_MAIN]): one GoogleTest binary,
-# its tests discovered into CTest. Tests may include core internals (core/src). OWN_MAIN: the
-# sources define main() (e.g. to create a QApplication first).
+# leg_add_test(name SOURCES a_test.cpp ... [LIBS extra-libs] [OWN_MAIN] [PROPERTIES p v ...]): one
+# GoogleTest binary, its tests discovered into CTest (with the given CTest properties). Tests may
+# include core internals (core/src). OWN_MAIN: the sources define main() (e.g. to create a
+# QApplication first).
 function(leg_add_test name)
-  cmake_parse_arguments(ARG "OWN_MAIN" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "OWN_MAIN" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/ode_message_guard.cpp)
   if(NOT ARG_OWN_MAIN)
     target_link_libraries(${name} PRIVATE GTest::gtest_main)
@@ -20,7 +21,8 @@ function(leg_add_test name)
     LEG_CLI_PATH="$<TARGET_FILE:leggen-cli>"
     LEG_HAS_UI=$<BOOL:${LEG_BUILD_UI}>)
   leg_set_warnings(${name})
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ${ARG_PROPERTIES})
 endfunction()
 
 add_subdirectory(core)

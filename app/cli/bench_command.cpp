@@ -103,7 +103,7 @@ int benchCommand(const Args& rawArgs) {
               "10 minutes for TetraL3J / Angles on 2 cores).");
   parser.option("set", "KEY=VALUE",
                 "Override a parameter, e.g. physics.time_step=0.005, to\n"
-                "measure what a setting costs. (repeatable)",
+                "measure what a setting costs.",
                 true);
   parser.flag("json", "Print one JSON object with a list `configurations`.");
   if (ArgParser::wantsHelp(rawArgs)) {

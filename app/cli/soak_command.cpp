@@ -49,7 +49,7 @@ int soakCommand(const Args& rawArgs) {
   parser.option("robot", "FILE", "A robot file (default: the four in robots/).", true);
   parser.option("method", "M", "angles, locus or ellipse (default: all three).", true);
   parser.option("seed", "N", "Seed of the first genome (default 1).");
-  parser.option("set", "KEY=VALUE", "Override a parameter. (repeatable)", true);
+  parser.option("set", "KEY=VALUE", "Override a parameter, e.g. walk.time=2.", true);
   if (ArgParser::wantsHelp(rawArgs)) {
     std::cout << parser.help();
     return 0;

@@ -49,10 +49,14 @@ TEST(CliTest, VersionAndHelp) {
   EXPECT_EQ(help.status, 0);
   EXPECT_THAT(help.output, HasSubstr("simulate"));
   EXPECT_THAT(help.output, HasSubstr("validate"));
-  for (const char* command : {"simulate", "validate"}) {
+  // Every command the list names has its own help; a repeatable option says so once.
+  for (const char* command : {"simulate", "validate", "params", "genome", "evolve", "resume", "batch",
+                              "report", "verify", "replay", "bench", "soak", "worker"}) {
+    EXPECT_THAT(help.output, HasSubstr(std::string("\n  ") + command + " ")) << command;
     const CliRun h = cli(std::string(command) + " --help");
     EXPECT_EQ(h.status, 0) << command;
     EXPECT_THAT(h.output, HasSubstr(std::string("Usage: leggen-cli ") + command));
+    EXPECT_THAT(h.output, ::testing::Not(HasSubstr("(repeatable) (repeatable)"))) << command;
   }
 }
 
@@ -85,11 +89,15 @@ TEST(CliTest, BrokenFilesAreNamedAsWhatTheyAre) {
       nlohmann::json::parse(std::ifstream(repoPath("docs/results/tetra_l3j_angles_seed1/ga/champion.json")));
   champion.erase("genes");
   std::ofstream(dir + "/no_genes.json") << champion.dump();
+  champion.erase("robot");
+  std::ofstream(dir + "/no_robot.json") << champion.dump();
   std::ofstream(dir + "/cut.json") << champion.dump().substr(0, 100);
   const struct {
     std::string command, message;
   } cases[] = {
       {"replay " + dir + "/no_genes.json", dir + "/no_genes.json: genes: missing"},
+      {"replay " + dir + "/no_robot.json",
+       dir + "/no_robot.json: not a complete champion file: no key 'robot'"},
       {"replay " + dir, dir + ": a folder, not a file"},
       {"validate " + dir, dir + ": a folder, not a file"},
       {"replay " + dir + "/none.json", dir + "/none.json: cannot open the file for reading"},
@@ -99,6 +107,7 @@ TEST(CliTest, BrokenFilesAreNamedAsWhatTheyAre) {
     const CliRun r = cli(c.command);
     EXPECT_EQ(r.status, 2) << c.command << "\n" << r.output;
     EXPECT_THAT(r.output, HasSubstr(c.message)) << c.command;
+    EXPECT_THAT(r.output, ::testing::Not(HasSubstr("json.exception"))) << c.command;
   }
 }
 

@@ -5,9 +5,12 @@
 #include <QApplication>
 #include <QFile>
 #include <QImage>
+#include <QPointer>
 #include <QXmlStreamReader>
+#include <QtCharts/QAreaSeries>
 #include <QtCharts/QBarCategoryAxis>
 #include <QtCharts/QChart>
+#include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 
 #include <cmath>
@@ -92,6 +95,27 @@ TEST_F(ChartsTest, FitnessPerGeneration) {
 TEST_F(ChartsTest, FitnessOverSeedsWithBand) {
   expectFigure(createSeedsFitnessChart({sampleLog(0.0), sampleLog(0.4), sampleLog(-0.2)}, "3 seeds"),
                "fitness_seeds");
+}
+
+// Every series of a fitness chart, the band's two edge lines included, goes with the chart
+// (an area series does not own its lines; a report draws dozens of such charts).
+TEST_F(ChartsTest, AFitnessChartFreesEverySeriesWithIt) {
+  for (QChart* chart : {createFitnessChart(sampleLog(0.0), "one run"),
+                        createSeedsFitnessChart({sampleLog(0.0), sampleLog(0.4)}, "2 seeds")}) {
+    std::vector<QPointer<QObject>> parts;
+    for (QAbstractSeries* series : chart->series()) {
+      parts.emplace_back(series);
+      if (auto* area = qobject_cast<QAreaSeries*>(series)) {
+        ASSERT_NE(area->upperSeries(), nullptr);
+        ASSERT_NE(area->lowerSeries(), nullptr);
+        parts.emplace_back(area->upperSeries());
+        parts.emplace_back(area->lowerSeries());
+      }
+    }
+    ASSERT_EQ(parts.size(), 5u);  // the band (its two lines), mean and best
+    delete chart;
+    for (const QPointer<QObject>& part : parts) EXPECT_TRUE(part.isNull());
+  }
 }
 
 TEST_F(ChartsTest, InstabilityAgainstDistance) {

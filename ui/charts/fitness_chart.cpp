@@ -11,16 +11,20 @@
 #include "charts/chart_style.h"
 
 namespace leggen::ui {
-namespace {
 
-QAreaSeries* band(QLineSeries* lower, QLineSeries* upper, const QString& name, QColor color) {
+QAreaSeries* createBandSeries(QLineSeries* lower, QLineSeries* upper, const QString& name, QColor color) {
   auto* area = new QAreaSeries(upper, lower);
+  // The area draws its edges but does not own them: parented to it, they go with it.
+  upper->setParent(area);
+  lower->setParent(area);
   area->setName(name);
   color.setAlphaF(0.18);
   area->setBrush(color);
   area->setPen(Qt::NoPen);
   return area;
 }
+
+namespace {
 
 // Whole generations between ticks: the smallest of 1, 2, 5, 10, 20, 50, ... that gives at most
 // 10 intervals.
@@ -68,7 +72,7 @@ QChart* createFitnessChart(const std::vector<GenerationStats>& log, const QStrin
     lo = std::min({lo, s.min, s.mean});
     hi = std::max({hi, s.max, s.best});
   }
-  chart->addSeries(band(lower, upper, "min–max", seriesColor(0)));
+  chart->addSeries(createBandSeries(lower, upper, "min–max", seriesColor(0)));
   chart->addSeries(mean);
   chart->addSeries(best);
   attachAxes(chart, log.empty() ? 1 : log.back().generation, lo, hi);
@@ -104,7 +108,8 @@ QChart* createSeedsFitnessChart(const std::vector<std::vector<GenerationStats>>&
     lo = std::min({lo, m - sd, sumMean / n});
     hi = std::max(hi, m + sd);
   }
-  chart->addSeries(band(lower, upper, QString("± 1 sd of best (%1 runs)").arg(runs.size()), seriesColor(3)));
+  chart->addSeries(
+      createBandSeries(lower, upper, QString("± 1 sd of best (%1 runs)").arg(runs.size()), seriesColor(3)));
   chart->addSeries(mean);
   chart->addSeries(best);
   attachAxes(chart, generations > 0 ? static_cast<double>(generations - 1) : 1, lo, hi);

@@ -1,15 +1,22 @@
 // Fitness per generation (the paper's "the best and mean fitness per generation of a run").
 #pragma once
 
+#include <QColor>
 #include <QString>
 
 #include <vector>
 
 #include "leggen/ga/optimizer.h"
 
+class QAreaSeries;
 class QChart;
+class QLineSeries;
 
 namespace leggen::ui {
+
+/// A band between two lines, filled in `color` at 18 % opacity, without an outline. It owns the
+/// two lines (an area series alone does not), so the chart that owns it frees them too.
+QAreaSeries* createBandSeries(QLineSeries* lower, QLineSeries* upper, const QString& name, QColor color);
 
 /// One run: best so far and mean F per generation, with the generation's min–max as a band.
 QChart* createFitnessChart(const std::vector<GenerationStats>& log, const QString& title);

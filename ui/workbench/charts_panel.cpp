@@ -66,13 +66,7 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   m_fitness->addAxis(m_fAxis, Qt::AlignLeft);
   m_lower = new QLineSeries;
   m_upper = new QLineSeries;
-  auto* band = new QAreaSeries(m_upper, m_lower);
-  band->setName("min–max");
-  QColor bandColor = seriesColor(0);
-  bandColor.setAlphaF(0.18);
-  band->setBrush(bandColor);
-  band->setPen(Qt::NoPen);
-  attach(m_fitness, band, m_genAxis, m_fAxis);
+  attach(m_fitness, createBandSeries(m_lower, m_upper, "min–max", seriesColor(0)), m_genAxis, m_fAxis);
   m_mean = createLineSeries("mean", seriesColor(0), 2.0);
   attach(m_fitness, m_mean, m_genAxis, m_fAxis);
   m_best = createLineSeries("best so far", seriesColor(3), 2.5);

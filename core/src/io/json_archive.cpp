@@ -238,6 +238,29 @@ class DuplicateKeyFinder {
 
 }  // namespace
 
+std::string describeJsonError(const std::exception& error) {
+  std::string what = error.what();
+  // nlohmann's "[json.exception.parse_error.101] " prefix means nothing to a user.
+  if (const auto close = what.find("] "); what.rfind("[json.exception", 0) == 0 && close != std::string::npos)
+    what = what.substr(close + 2);
+  // With JSON_DIAGNOSTICS a value below the top comes as "(/reference/walks/0) …": the field
+  // path, written as our messages write it (reference.walks[0]).
+  std::string where;
+  if (const auto close = what.find(") "); what.rfind("(/", 0) == 0 && close != std::string::npos) {
+    std::istringstream pointer(what.substr(2, close - 2));
+    for (std::string part; std::getline(pointer, part, '/');) {
+      const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+      where += index ? "[" + part + "]" : (where.empty() ? "" : ".") + part;
+    }
+    what = what.substr(close + 2);
+  }
+  static const std::string keyStart = "key '", keyEnd = "' not found";
+  if (what.rfind(keyStart, 0) == 0 && what.size() > keyStart.size() + keyEnd.size() &&
+      what.compare(what.size() - keyEnd.size(), keyEnd.size(), keyEnd) == 0)
+    what = "no key '" + what.substr(keyStart.size(), what.size() - keyStart.size() - keyEnd.size()) + "'";
+  return where.empty() ? what : where + ": " + what;
+}
+
 Json parseJson(const std::string& text, const std::string& file) {
   try {
     DuplicateKeyFinder finder;
@@ -252,12 +275,7 @@ Json parseJson(const std::string& text, const std::string& file) {
          "nested more than " + std::to_string(kMaxJsonDepth) + " levels deep (no file of ours is)"}});
   } catch (const Json::exception& e) {
     // Syntax errors, and numbers too large for a double ("number overflow parsing '1e999'").
-    std::string what = e.what();
-    // Drop nlohmann's "[json.exception.parse_error.101] " prefix: it means nothing to a user.
-    if (const auto close = what.find("] ");
-        what.rfind("[json.exception", 0) == 0 && close != std::string::npos)
-      what = what.substr(close + 2);
-    throw InputError(std::vector<InputProblem>{{file, "", "not valid JSON: " + what}});
+    throw InputError(std::vector<InputProblem>{{file, "", "not valid JSON: " + describeJsonError(e)}});
   }
 }
 

@@ -150,6 +150,9 @@ std::string toJsonText(const char* schema, T value) {
 Json readJsonFile(const std::string& file);
 /// Parses JSON text that came from `file` (used for messages). Throws InputError.
 Json parseJson(const std::string& text, const std::string& file);
+/// What went wrong reading a JSON value, for people: the JSON library's messages without their
+/// "[json.exception.…]" prefix, and "key 'x' not found" as "no key 'x'"; other messages as they are.
+std::string describeJsonError(const std::exception& error);
 
 // ---- template members --------------------------------------------------------------------------
 

@@ -95,7 +95,7 @@ BatchReport readBatchReport(const std::string& dir) {
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    throw InputError(batchFile + ": damaged batch folder: " + e.what());
+    throw InputError(batchFile + ": damaged batch folder: " + io::describeJsonError(e));
   }
   return report;
 }

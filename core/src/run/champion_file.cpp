@@ -94,7 +94,7 @@ ChampionFile championFromJson(const io::Json& j, const std::string& path) {
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    throw InputError(path + ": not a complete champion file: " + e.what());
+    throw InputError(path + ": not a complete champion file: " + io::describeJsonError(e));
   }
   const RobotModel model = buildRobotModel(c.setup.robot, path);
   GenomeFile genome;

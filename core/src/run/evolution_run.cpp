@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "common/sha256.h"
+#include "io/json_archive.h"
 #include "leggen/common/assert.h"
 #include "leggen/common/error.h"
 #include "leggen/io/atomic_file.h"
@@ -83,7 +84,7 @@ std::unique_ptr<EvolutionRun> EvolutionRun::open(const std::string& dir) {
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    throw InputError(path(dir, run_files::kCheckpoint) + ": damaged checkpoint: " + e.what());
+    throw InputError(path(dir, run_files::kCheckpoint) + ": damaged checkpoint: " + io::describeJsonError(e));
   }
   // The checkpoint vouches for the folder: its config, the logs' bytes up to the sizes it saw,
   // and a generation that agrees with the log's rows. Anything else was changed after it.

@@ -293,7 +293,7 @@ RunConfig readRunConfig(const std::string& dir) {
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    throw InputError(file + ": not a complete run configuration: " + e.what());
+    throw InputError(file + ": not a complete run configuration: " + io::describeJsonError(e));
   }
   return c;
 }
@@ -344,7 +344,7 @@ Checkpoint readCheckpoint(const std::string& dir) {
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    throw InputError(file + ": damaged checkpoint: " + e.what());
+    throw InputError(file + ": damaged checkpoint: " + io::describeJsonError(e));
   }
 }
 

@@ -33,7 +33,7 @@ WalkSetup decodeSetup(const std::string& line) {
     setup.pattern = parseGaitPattern(j.at("pattern").get<std::string>());
   } catch (const Json::exception& e) {
     // A key missing or of the wrong type (nlohmann/json's own exceptions).
-    throw InputError(std::string("worker setup: not a complete setup: ") + e.what());
+    throw InputError(std::string("worker setup: not a complete setup: ") + io::describeJsonError(e));
   }
   return setup;
 }

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <limits>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,34 @@ TEST(FormatNumberTest, NonFiniteValuesHaveWords) {
 }
 
 // ---- describeRule ------------------------------------------------------------------------------
+
+// The library's own errors, met for real, as a user reads them; messages of other origins as
+// they are.
+TEST(DescribeJsonErrorTest, LibraryMessagesLoseTheirPrefixAndMissingKeysAreNamed) {
+  const io::Json object = io::Json::parse(R"({"a": 1, "s": "x"})");
+  try {
+    (void)object.at("genes");
+    FAIL() << "at() of a missing key did not throw";
+  } catch (const std::exception& e) {
+    EXPECT_EQ(io::describeJsonError(e), "no key 'genes'");
+  }
+  try {
+    (void)object.at("s").get<double>();
+    FAIL() << "a string read as a number did not throw";
+  } catch (const std::exception& e) {
+    EXPECT_EQ(io::describeJsonError(e), "s: type must be number, but is string");
+  }
+  const io::Json nested = io::Json::parse(R"({"reference": {"walks": [{"a": 1}]}})");
+  try {
+    (void)nested.at("reference").at("walks").at(0).at("figures");
+    FAIL() << "at() of a missing key did not throw";
+  } catch (const std::exception& e) {
+    EXPECT_EQ(io::describeJsonError(e), "reference.walks[0]: no key 'figures'");
+  }
+  EXPECT_EQ(io::describeJsonError(std::runtime_error("key 'x' not found")), "no key 'x'");
+  EXPECT_EQ(io::describeJsonError(std::runtime_error("the disk is full")), "the disk is full");
+  EXPECT_EQ(io::describeJsonError(std::runtime_error("key '")), "key '");
+}
 
 TEST(DescribeRuleTest, EveryFormOfRule) {
   // Both bounds: an interval, brackets for closed ends, parentheses for open ones.

@@ -4,6 +4,7 @@
 
 #include <signal.h>
 
+#include <atomic>
 #include <thread>
 
 #include "leggen/control/genome_file.h"
@@ -231,6 +232,41 @@ TEST(EvaluatorTest, InterruptCallsTheHandlerWithoutWaitingForAWalk) {
       });
   expectSameResults(results, expected);
   EXPECT_EQ(handled, 1);
+}
+
+// interrupt() from another thread while evaluate() waits for its workers (the window's Stop):
+// the handler runs once, in the evaluating thread, and the walks end as without it.
+TEST(EvaluatorTest, AnInterruptFromAnotherThreadDuringTheWaitIsHandledOnce) {
+  const WalkSetup setup = tinySetup("tetra_l2j");
+  const auto batch = genomes(setup, 8);
+  SerialEvaluator serial(setup);
+  const auto expected = serial.evaluate(batch);
+  ProcessPoolEvaluator pool(setup, kWorker, 2);
+  const std::thread::id evaluating = std::this_thread::get_id();
+  int handled = 0;
+  bool handledInTheEvaluatingThread = false;
+  pool.setInterruptHandler([&] {
+    ++handled;
+    handledInTheEvaluatingThread = std::this_thread::get_id() == evaluating;
+  });
+  std::atomic<bool> interrupted{false};
+  std::thread stopper;
+  const auto results =
+      pool.evaluate(batch, [&](std::size_t, const WalkResult&, std::size_t done, std::size_t) {
+        // The first walk's end starts the other thread, which interrupts while evaluate() waits;
+        // the second waits for it, so the interrupt comes with walks still to go.
+        if (done == 1)
+          stopper = std::thread([&] {
+            pool.interrupt();
+            interrupted = true;
+          });
+        if (done == 2)
+          while (!interrupted) std::this_thread::yield();
+      });
+  stopper.join();
+  expectSameResults(results, expected);
+  EXPECT_EQ(handled, 1);
+  EXPECT_TRUE(handledInTheEvaluatingThread);
 }
 
 TEST(EvaluatorTest, WorkerThatCannotStartIsReported) {

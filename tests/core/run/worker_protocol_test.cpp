@@ -102,8 +102,7 @@ TEST(WorkerProtocolTest, AResultWithAnImpossibleCountOrOutcomeIsRefused) {
 
 TEST(WorkerProtocolTest, AnIncompleteSetupIsAnInputError) {
   const std::string message = testing::inputErrorOf([] { decodeSetup("{\"robot_source\": \"r.json\"}"); });
-  EXPECT_EQ(message.rfind("worker setup: not a complete setup: [json.exception.out_of_range.403]", 0), 0u)
-      << message;
+  EXPECT_EQ(message, "worker setup: not a complete setup: no key 'robot'") << message;
   EXPECT_EQ(testing::inputErrorOf([] { decodeSetup("nope"); }).rfind("worker setup: not valid JSON: ", 0),
             0u);
 }

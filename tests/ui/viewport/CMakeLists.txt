@@ -1,8 +1,19 @@
-# The viewport: camera math, picking, replay and video settings without OpenGL (any platform),
-# and `leggen-cli replay --video` run without a display (it starts its own virtual X server).
-leg_add_test(viewport_test SOURCES camera_test.cpp replay_test.cpp video_cli_test.cpp viewport_test_main.cpp
+# Under AddressSanitizer, what draws with Mesa's OpenGL is not checked for leaks: Mesa's driver
+# and libdbus leave allocations behind at exit (the driver is unloaded by then, so its frames
+# cannot even be named for a suppression). Memory errors and undefined behaviour still fail.
+set(leg_gl_test_environment)
+if(LEG_SANITIZE AND NOT LEG_SANITIZE STREQUAL "thread")
+  set(leg_gl_test_environment ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+endif()
+
+# The viewport: camera math, picking, replay and video settings without OpenGL (any platform).
+leg_add_test(viewport_test SOURCES camera_test.cpp replay_test.cpp viewport_test_main.cpp
              LIBS leggen::ui_viewport Qt6::Test OWN_MAIN)
 add_dependencies(viewport_test leggen-cli)
+# `leggen-cli replay --video` run without a display (it starts its own virtual X server).
+leg_add_test(video_cli_test SOURCES video_cli_test.cpp viewport_test_main.cpp
+             LIBS leggen::ui_viewport Qt6::Test OWN_MAIN PROPERTIES ${leg_gl_test_environment})
+add_dependencies(video_cli_test leggen-cli)
 
 # What needs real OpenGL runs under a virtual X server with Mesa's software renderer:
 # rendering, camera changes, the window's viewport, offscreen frames and video files. One CTest
@@ -19,7 +30,7 @@ if(LEG_XVFB_RUN)
   add_test(NAME viewport_gl_test
            COMMAND ${LEG_XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:viewport_gl_test>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(viewport_gl_test PROPERTIES TIMEOUT 120)
+  set_tests_properties(viewport_gl_test PROPERTIES TIMEOUT 120 ${leg_gl_test_environment})
 else()
   message(WARNING "xvfb-run not found (apt-get install xvfb xauth): the OpenGL viewport tests are not run")
 endif()
