@@ -54,16 +54,7 @@ ViewportPanel::ViewportPanel(QWidget* parent, bool allowOpenGl) : QWidget(parent
   connect(m_bar, &ReplayBar::championRequested, this, &ViewportPanel::championRequested);
   connect(m_bar, &ReplayBar::individualRequested, this, &ViewportPanel::individualRequested);
   connect(m_bar, &ReplayBar::designRequested, this, [this] {
-    m_player.setRecording(nullptr);
-    m_replaying = false;
-    m_bar->setReplayEnabled(false);
-    if (m_viewport) {
-      m_viewport->setRobot(m_designParts);
-      m_viewport->setTrails({});
-      m_viewport->setShowDistance(false);
-      m_viewport->setFollow(false);
-    }
-    m_designSummary.clear();
+    showDesignScene();
     setDesignHud();
   });
   if (m_viewport) {
@@ -95,7 +86,6 @@ void ViewportPanel::showDesign(const RobotSpec& spec) {
   try {
     const RobotModel model = buildRobotModel(spec, "the robot being designed");
     m_designParts = robotParts(model);
-    const SceneFrame rest = restFrame(model);
     m_designSummary = QStringLiteral("%1 at rest: %2 legs · body %3 × %4 × %5 m · leg %6 m · %7 kg")
                           .arg(QString::fromStdString(model.name()))
                           .arg(model.legCount())
@@ -104,24 +94,30 @@ void ViewportPanel::showDesign(const RobotSpec& spec) {
                           .arg(spec.body.size[2], 0, 'f', 3)
                           .arg(model.legLength(), 0, 'f', 3)
                           .arg(model.totalMass(), 0, 'f', 2);
-    if (m_viewport) {
-      const bool first = m_viewport->view().frame->parts.empty();
-      m_viewport->setRobot(m_designParts);
-      m_viewport->setFrame(rest);
-      m_viewport->setTrails({});
-      m_viewport->setShowDistance(false);
-      m_viewport->setFollow(false);
-      if (first) m_viewport->resetView();
-    }
+    m_designFrame = restFrame(model);
   } catch (const InputError&) {
     note = tr("(the robot has problems: showing the last valid shape)");
   }
-  m_player.setRecording(nullptr);
-  m_replaying = false;
-  m_bar->setReplayEnabled(false);
+  showDesignScene();
   m_bar->setTitle(tr("Design preview"));
   setDesignHud();
   if (!note.isEmpty()) m_bar->setReadout(note);
+}
+
+void ViewportPanel::showDesignScene() {
+  // The player first: stopping it shows its last frame once more (playingChanged), which must
+  // come before the rest pose, not over it.
+  m_player.setRecording(nullptr);
+  m_replaying = false;
+  m_bar->setReplayEnabled(false);
+  if (!m_viewport) return;
+  const bool first = m_viewport->view().frame->parts.empty();
+  m_viewport->setRobot(m_designParts);
+  m_viewport->setFrame(m_designFrame);
+  m_viewport->setTrails({});
+  m_viewport->setShowDistance(false);
+  m_viewport->setFollow(false);
+  if (first) m_viewport->resetView();
 }
 
 void ViewportPanel::setDesignHud() {

@@ -74,6 +74,8 @@ class ViewportPanel : public QWidget {
   void replayWalked();
   void showFrame();
   void setDesignHud();
+  /// The design robot at rest, the player stopped (edits and the Design button).
+  void showDesignScene();
 
   ReplayPlayer m_player;
   QElapsedTimer m_readoutClock;  // since the bar's readout last changed
@@ -82,6 +84,7 @@ class ViewportPanel : public QWidget {
   ReplayBar* m_bar = nullptr;
   bool m_replaying = false;
   std::vector<RobotPart> m_designParts;
+  SceneFrame m_designFrame;  // the design robot at rest
   QString m_designSummary;
   QThreadPool m_replayThread;  // one thread, at a lower priority: see launchNext
   QFutureWatcher<std::shared_ptr<ReplayRecording>> m_watcher;

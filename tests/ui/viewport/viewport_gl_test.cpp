@@ -19,6 +19,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolButton>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -29,6 +30,7 @@
 
 #include "leggen/control/genome_file.h"
 #include "leggen/replay/replay_source.h"
+#include "leggen/robot/robot_model.h"
 #include "leggen/run/champion_file.h"
 #include "leggen/run/evolution_run.h"
 #include "test_support.h"
@@ -322,6 +324,55 @@ TEST(ViewportGlTest, TheWindowPreviewsTheDesignReplaysRunsAndExports) {
   // Editing the robot goes back to the design preview.
   window.document()->replaceSpec(wider, "again");
   EXPECT_TRUE(panel->designMode());
+}
+
+// After a replay, the first edit of the robot and the Design button both show the design robot
+// at rest (t = 0, the rest pose of the robot as it is now), not the replay's last frame: while
+// the replay plays, and after it was paused.
+TEST(ViewportGlTest, AnEditOrTheDesignButtonAfterAReplayShowsTheRobotAtRest) {
+  MainWindow window;
+  window.setAskOnClose(false);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  ViewportPanel* panel = window.viewportPanel();
+  ASSERT_NE(panel->viewport(), nullptr) << panel->message().toStdString();
+  const SceneView& view = panel->viewport()->view();
+  const std::string dir = tinyRun();
+  ASSERT_TRUE(window.openRunFolder(QString::fromStdString(dir))) << window.lastMessage().toStdString();
+  auto expectRest = [&](const RobotSpec& spec, const char* when) {
+    const SceneFrame rest = restFrame(buildRobotModel(spec, "test"));
+    EXPECT_TRUE(panel->designMode()) << when;
+    EXPECT_EQ(view.frame->time, 0.0) << when;
+    ASSERT_EQ(view.frame->parts.size(), rest.parts.size()) << when;
+    for (std::size_t i = 0; i < rest.parts.size(); ++i)
+      EXPECT_EQ(view.frame->parts[i].p_W, rest.parts[i].p_W) << when;
+    EXPECT_EQ(view.frame->touching, rest.touching) << when;
+    EXPECT_EQ((*view.parts)[0].size, spec.body.size) << when;
+  };
+
+  // An edit while the replay plays.
+  ASSERT_TRUE(window.replayChampion());
+  panel->waitForReplay();
+  panel->player()->seek(1.0);
+  ASSERT_TRUE(panel->player()->playing());
+  ASSERT_GE(view.frame->time, 1.0);
+  RobotSpec wider = window.document()->spec();
+  wider.body.size[2] = 0.31;
+  window.document()->replaceSpec(wider, "wider");
+  expectRest(wider, "after an edit during the replay");
+
+  // The Design button, the replay paused 1 s in.
+  ASSERT_TRUE(window.replayChampion());
+  panel->waitForReplay();
+  panel->player()->pause();
+  panel->player()->seek(1.0);
+  ASSERT_GE(view.frame->time, 1.0);
+  QToolButton* design = nullptr;
+  for (QToolButton* b : panel->bar()->findChildren<QToolButton*>())
+    if (b->text() == "Design") design = b;
+  ASSERT_NE(design, nullptr);
+  design->click();
+  expectRest(wider, "after the Design button");
 }
 
 // During a live run the replay follows the champion: when the run ends, the replay on screen is
