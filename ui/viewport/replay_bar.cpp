@@ -160,6 +160,15 @@ void ReplayBar::setGenerations(int last, int populationSize) {
   for (QWidget* w : std::initializer_list<QWidget*>{m_generation, m_index, m_walk}) w->setEnabled(any);
 }
 
+void ReplayBar::showChosen(int generation, int index) {
+  if (generation < 0 || index < 0) return;
+  // The range first: a walk of the run can be newer than the range last set.
+  m_generation->setMaximum(std::max(m_generation->maximum(), generation));
+  m_index->setMaximum(std::max(m_index->maximum(), index));
+  m_generation->setValue(generation);
+  m_index->setValue(index);
+}
+
 void ReplayBar::syncToPlayer() {
   const QStyle* s = style();
   m_play->setIcon(s->standardIcon(m_player->playing() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));

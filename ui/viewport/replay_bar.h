@@ -30,6 +30,8 @@ class ReplayBar : public QWidget {
   void setReadout(const QString& text);
   /// The range of the generation chooser (the run's generations; −1: no run).
   void setGenerations(int last, int populationSize);
+  /// Shows the walk being replayed in the generation + index chooser (−1: not from a run).
+  void showChosen(int generation, int index);
 
   QToolButton* playButton() { return m_play; }
   QSlider* timeline() { return m_timeline; }
@@ -40,6 +42,8 @@ class ReplayBar : public QWidget {
   QCheckBox* trailsBox() { return m_trails; }
   QCheckBox* contactsBox() { return m_contacts; }
   QLabel* readout() { return m_readout; }
+  QSpinBox* generationBox() { return m_generation; }
+  QSpinBox* indexBox() { return m_index; }
 
  signals:
   void presetRequested(int preset);  ///< OrbitCamera::Preset; −1 for reset

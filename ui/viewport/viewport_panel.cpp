@@ -181,6 +181,7 @@ void ViewportPanel::replayWalked() {
   m_replaying = true;
   m_bar->setReplayEnabled(true);
   m_bar->setTitle(tr("Replay: %1").arg(QString::fromStdString(m_shown->label)));
+  m_bar->showChosen(m_shown->generation, m_shown->index);
   if (m_viewport) {
     m_viewport->setRobot(rec->parts);
     m_viewport->setShowDistance(true);

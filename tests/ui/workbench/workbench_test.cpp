@@ -729,6 +729,30 @@ TEST_F(WorkbenchTest, APublishedRunWithoutCheckpointOrWalkLogOpens) {
   EXPECT_FALSE(resume->isEnabled());  // finished: nothing to continue
 }
 
+// A walk picked in the scatter replays with the generation + index chooser showing it (so Walk
+// replays it again), and so does the champion.
+TEST_F(WorkbenchTest, TheChooserShowsTheWalkBeingReplayed) {
+  const QString ref = referenceRun(expectedConfig(4, 2, 1.0));
+  ASSERT_TRUE(m_window->openRunFolder(ref));
+  ViewportPanel* panel = m_window->viewportPanel();
+  ReplayBar* bar = panel->bar();
+  const WalkRecord last = m_window->chartsPanel()->walks().back();  // a walk of generation 2
+  ASSERT_EQ(last.generation, 2);
+  ASSERT_GT(last.index, 0);
+  emit m_window->chartsPanel()->walkSelected(last.generation, last.index);
+  panel->waitForReplay();
+  ASSERT_TRUE(panel->replayRequest());
+  EXPECT_EQ(panel->replayRequest()->index, last.index);
+  EXPECT_EQ(bar->generationBox()->value(), 2);
+  EXPECT_EQ(bar->indexBox()->value(), last.index);
+
+  const ChampionFile champion = readChampionFile((ref + "/champion.json").toStdString());
+  ASSERT_TRUE(m_window->replayChampion());
+  panel->waitForReplay();
+  EXPECT_EQ(bar->generationBox()->value(), champion.generation);
+  EXPECT_EQ(bar->indexBox()->value(), static_cast<int>(champion.index));
+}
+
 // Walks per second with the window shown and its charts live (a figure to compare with
 // `leggen-cli evolve` on the same settings; printed, not asserted: the machine's load varies).
 // A walk clicked in the scatter while its generation is still walked has no row yet: the window
