@@ -34,6 +34,7 @@ leg_set_warnings(leggen_ui_viewport)
 # thread). The compiled-in resources (presets, icon) come from resources/leggen.qrc.
 qt_add_resources(LEG_UI_RESOURCES ${PROJECT_SOURCE_DIR}/resources/leggen.qrc)
 add_library(leggen_ui STATIC
+  workbench/active_clock.cpp
   workbench/charts_panel.cpp
   workbench/evolution_controller.cpp
   workbench/evolution_panel.cpp

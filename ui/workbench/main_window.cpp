@@ -328,12 +328,12 @@ void MainWindow::connectController() {
     m_runDir = s.dir;
     m_runGenerationSize = s.generationSize;
     m_referenceNote.clear();
-    m_runStatus->runStarted(s.evaluationsUsed, s.evaluationBudget);
+    m_runStatus->runStarted(s);
     statusBar()->showMessage(tr("Evolving in %1").arg(s.dir));
   });
   connect(&m_controller, &EvolutionController::walkDone, this,
-          [this](int, int, int, qint64 used, const WalkRecord& walk) {
-            m_runStatus->walkDone(used);
+          [this](int generation, int done, int total, qint64 used, const WalkRecord& walk) {
+            m_runStatus->walkDone(used, generation, done, total);
             m_chartsPanel->addWalk(walk);  // provisional until the generation's rows arrive
           });
   connect(&m_controller, &EvolutionController::walksRecorded, m_chartsPanel, &ChartsPanel::addWalks);
@@ -344,7 +344,7 @@ void MainWindow::connectController() {
           [this](double timeStep, const WalkRecord& reference) { showReferenceCheck(timeStep, reference); });
   connect(&m_controller, &EvolutionController::generationFinished, this,
           [this](const GenerationStats& stats, const WalkRecord& champion) {
-            m_runStatus->generationDone(static_cast<qint64>(stats.evaluations));
+            m_runStatus->generationDone(static_cast<qint64>(stats.evaluations), stats.generation);
             m_chartsPanel->addGeneration(stats);
             m_chartsPanel->setChampion(champion);
             m_viewportPanel->bar()->setGenerations(stats.generation, m_runGenerationSize);
@@ -368,13 +368,15 @@ void MainWindow::connectController() {
     m_chartsPanel->discardProvisionalWalks();  // a stopped generation was not recorded
     m_pendingReplay.reset();
     m_runsPanel->addRun(s.dir);
-    m_runStatus->runEnded(s.evaluationsUsed, s.evaluationBudget);  // the walks the folder holds
+    m_runStatus->runEnded(s);  // the walks the folder holds
+    const QString walked = m_runStatus->summary();
     m_lastMessage = s.finished
-                        ? (m_referenceNote.isEmpty() ? tr("Run finished: %1").arg(s.dir)
-                                                     : tr("Run finished: %1; %2").arg(s.dir, m_referenceNote))
-                        : tr("Run stopped before generation %1; resume it from the Runs panel: %2")
+                        ? (m_referenceNote.isEmpty()
+                               ? tr("Run finished (%1): %2").arg(walked, s.dir)
+                               : tr("Run finished (%1): %2; %3").arg(walked, s.dir, m_referenceNote))
+                        : tr("Run stopped before generation %1 (%2); resume it from the Runs panel: %3")
                               .arg(s.nextGeneration)
-                              .arg(s.dir);
+                              .arg(walked, s.dir);
     statusBar()->showMessage(m_lastMessage);
     addRecentRun(s.dir);
   });

@@ -5,6 +5,7 @@
 #include <QStatusBar>
 #include <QTimer>
 
+#include <algorithm>
 #include <cmath>
 
 namespace leggen::ui {
@@ -16,8 +17,6 @@ RunStatusBar::RunStatusBar(QStatusBar* bar) : QObject(bar) {
   m_progress = new QProgressBar;
   m_progress->setObjectName("runProgress");
   m_progress->setMaximumWidth(260);
-  m_progress->setRange(0, 1);
-  m_progress->setValue(0);
   m_progress->setFormat(tr("%v / %m walks"));
   m_rate = new QLabel;
   m_rate->setObjectName("walkRate");
@@ -33,56 +32,91 @@ RunStatusBar::RunStatusBar(QStatusBar* bar) : QObject(bar) {
   for (QWidget* w : {static_cast<QWidget*>(m_state), static_cast<QWidget*>(m_progress),
                      static_cast<QWidget*>(m_rate), static_cast<QWidget*>(m_eta)})
     bar->addPermanentWidget(w);
+  m_progress->hide();  // no walks to count before a run
 }
 
 void RunStatusBar::showState(EvolutionController::State state) {
   switch (state) {
     case EvolutionController::State::Idle: m_state->setText(tr("Ready")); break;
-    case EvolutionController::State::Running: m_state->setText(tr("Running")); break;
-    case EvolutionController::State::Paused: m_state->setText(tr("Paused")); break;
+    case EvolutionController::State::Running:
+      m_state->setText(tr("Running"));
+      m_clock.resume();
+      break;
+    case EvolutionController::State::Paused:
+      m_state->setText(tr("Paused"));
+      m_clock.pause();
+      break;
     case EvolutionController::State::Stopping: m_state->setText(tr("Stopping…")); break;
   }
 }
 
-void RunStatusBar::runStarted(qint64 used, qint64 budget) {
-  m_budget = budget;
-  m_walksAtStart = m_used = used;
+qint64 RunStatusBar::walksFrom(int generation) const {
+  return std::max<qint64>(0, m_budget - static_cast<qint64>(generation) * m_generationSize);
+}
+
+void RunStatusBar::runStarted(const RunStatus& status) {
+  m_budget = status.evaluationBudget;
+  m_generationSize = status.generationSize;
+  m_walksAtStart = m_used = status.evaluationsUsed;
+  m_expected = m_used + walksFrom(status.nextGeneration);
   m_clock.start();
+  m_rate->clear();
+  m_eta->clear();
+  m_progress->show();
   update();
 }
 
-void RunStatusBar::walkDone(qint64 used) {
+void RunStatusBar::walkDone(qint64 used, int generation, int done, int total) {
   m_used = used;
+  // This generation walks `total` (its unchanged copies are not walked); the later ones at most
+  // their size each.
+  m_expected = used - done + total + walksFrom(generation + 1);
   if (!m_timer->isActive()) m_timer->start();
 }
 
-void RunStatusBar::generationDone(qint64 used) {
+void RunStatusBar::generationDone(qint64 used, int generation) {
   m_timer->stop();
   m_used = used;
+  m_expected = used + walksFrom(generation + 1);
   update();
 }
 
-void RunStatusBar::runEnded(qint64 used, qint64 budget) {
+void RunStatusBar::runEnded(const RunStatus& status) {
   m_timer->stop();
-  m_used = used;
-  m_budget = budget;
-  update(true);
+  m_used = status.evaluationsUsed;
+  m_expected = m_used + (status.finished ? 0 : walksFrom(status.nextGeneration));
+  m_clock.pause();
+  update();
+  m_rate->clear();
   m_eta->clear();
 }
 
-void RunStatusBar::batchEnded() { m_eta->clear(); }
+void RunStatusBar::batchEnded() {
+  m_rate->clear();
+  m_eta->clear();
+}
 
-void RunStatusBar::update(bool ended) {
-  m_progress->setRange(0, static_cast<int>(std::max<qint64>(1, m_budget)));
-  m_progress->setValue(static_cast<int>(std::min(m_used, m_budget)));
-  const double seconds = m_clock.isValid() ? m_clock.elapsed() / 1000.0 : 0.0;
+QString RunStatusBar::summary() const {
+  const double seconds = m_clock.seconds();
+  const qint64 walked = m_used - m_walksAtStart;
+  if (walked <= 0 || seconds <= 0) return tr("%1 walks").arg(walked);
+  return tr("%1 walks in %2, %3 walks/s")
+      .arg(walked)
+      .arg(formatDuration(seconds))
+      .arg(static_cast<double>(walked) / seconds, 0, 'f', 1);
+}
+
+void RunStatusBar::update() {
+  m_progress->setRange(0, static_cast<int>(std::max<qint64>(1, m_expected)));
+  m_progress->setValue(static_cast<int>(std::min(m_used, m_expected)));
+  const double seconds = m_clock.seconds();
   const double walked = static_cast<double>(m_used - m_walksAtStart);
-  // (Not in the first moments of a run: the rate would be noise. At its end: the run's own.)
-  if ((seconds > 0.2 || (ended && seconds > 0)) && walked > 0) {
+  // (Not in the first moments of a run: the rate would be noise.)
+  if (seconds > 0.2 && walked > 0) {
     const double rate = walked / seconds;
     m_rate->setText(tr("%1 walks/s").arg(rate, 0, 'f', 1));
-    // (The GA does not walk unchanged copies, so the budget is an upper bound: ETA is too.)
-    m_eta->setText(tr("ETA ≤ %1").arg(formatDuration(static_cast<double>(m_budget - m_used) / rate)));
+    // (The later generations' unchanged copies are not walked: the time left is an upper bound.)
+    m_eta->setText(tr("ETA ≤ %1").arg(formatDuration(static_cast<double>(m_expected - m_used) / rate)));
   }
 }
 

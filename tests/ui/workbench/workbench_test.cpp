@@ -57,6 +57,7 @@
 #include "workbench/main_window.h"
 #include "workbench/robot_panel.h"
 #include "workbench/robot_presets.h"
+#include "workbench/run_status_bar.h"
 #include "workbench/runs_panel.h"
 
 namespace leggen::ui {
@@ -368,14 +369,18 @@ TEST_F(WorkbenchTest, ATinyRunFillsTheChartsAndWritesTheSameFolderAsEvolutionRun
   EXPECT_GE(walks, 4);
   EXPECT_EQ(m_window->chartsPanel()->scatterPointCount(), walks);
   EXPECT_EQ(m_window->chartsPanel()->provisionalWalkCount(), 0);
-  // The status bar ends on the folder's walks of the budget (4 individuals × 2 generations),
-  // though it follows the walks only every 250 ms.
+  // The status bar ends full, on the folder's walks (at most 4 individuals × 2 generations: the
+  // unchanged copies of generation 1 are not walked), though it follows the walks only every
+  // 250 ms; the live rate is gone, the end message has the run's own.
   const auto* progress = m_window->findChild<QProgressBar*>("runProgress");
   ASSERT_NE(progress, nullptr);
   EXPECT_EQ(progress->value(), walks);
-  EXPECT_EQ(progress->maximum(), 8);
-  EXPECT_THAT(m_window->findChild<QLabel*>("walkRate")->text().toStdString(),
-              ::testing::MatchesRegex("[0-9]+\\.[0-9] walks/s"));
+  EXPECT_EQ(progress->maximum(), walks);
+  EXPECT_EQ(m_window->findChild<QLabel*>("walkRate")->text(), QString());
+  EXPECT_EQ(m_window->findChild<QLabel*>("runEta")->text(), QString());
+  EXPECT_THAT(m_window->statusBar()->currentMessage().toStdString(),
+              ::testing::ContainsRegex("Run finished \\(" + std::to_string(walks) +
+                                       " walks in [0-9]+ s, [0-9]+\\.[0-9] walks/s\\)"));
   // Every walk reached the charts as it finished: the first one before its generation was
   // recorded, and each later walk added one.
   ASSERT_EQ(walksAtWalk.size(), static_cast<std::size_t>(walks));
@@ -421,6 +426,72 @@ TEST_F(WorkbenchTest, ATinyRunFillsTheChartsAndWritesTheSameFolderAsEvolutionRun
               ::testing::HasSubstr(QString("F %1").arg(r.fitness, 0, 'f', 3).toStdString()));
   EXPECT_THAT(m_window->lastMessage().toStdString(),
               ::testing::HasSubstr(QString("D %1 m").arg(r.distance, 0, 'f', 3).toStdString()));
+}
+
+// Before any run the status bar shows no walk count ("0 / 1 walks" said nothing).
+TEST_F(WorkbenchTest, TheProgressIsHiddenBeforeTheFirstRun) {
+  m_window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+  const auto* progress = m_window->findChild<QProgressBar*>("runProgress");
+  ASSERT_NE(progress, nullptr);
+  EXPECT_FALSE(progress->isVisible());
+  EXPECT_EQ(m_window->findChild<QLabel*>("walkRate")->text(), QString());
+}
+
+// The status bar's figures with its clock driven by hand: a run of 3 generations of 20 (budget 60)
+// whose later generations walk 15 and 12 (their unchanged copies are not walked), paused for 6 s
+// in the middle. The rate counts the running time only; the bar's end is the walks that will be
+// made, so the finished run ends full; the live rate and time left go at the end.
+TEST(RunStatusBarTest, PausesAreLeftOutAndTheBarEndsFull) {
+  QStatusBar bar;
+  RunStatusBar status(&bar);
+  qint64 now = 0;
+  status.setTimeSource([&] { return now; });
+  auto* progress = bar.findChild<QProgressBar*>("runProgress");
+  auto* rate = bar.findChild<QLabel*>("walkRate");
+  auto* eta = bar.findChild<QLabel*>("runEta");
+  ASSERT_TRUE(progress && rate && eta);
+  RunStatus start;
+  start.evaluationBudget = 60;
+  start.generationSize = 20;
+  status.showState(EvolutionController::State::Running);
+  status.runStarted(start);
+  EXPECT_EQ(progress->maximum(), 60);
+
+  now = 4000;
+  status.generationDone(20, 0);  // 20 walks in 4 s
+  EXPECT_EQ(rate->text(), "5.0 walks/s");
+  EXPECT_EQ(eta->text(), "ETA ≤ 8 s");  // 40 walks at most, at 5/s
+
+  status.showState(EvolutionController::State::Paused);
+  now = 10000;
+  status.showState(EvolutionController::State::Running);
+  now = 12000;
+  status.walkDone(21, 1, 1, 15);  // generation 1 walks 15 of its 20
+  ASSERT_TRUE(QTest::qWaitFor([&] { return progress->value() == 21; }, 10000));
+  EXPECT_EQ(progress->maximum(), 20 + 15 + 20);
+  EXPECT_EQ(rate->text(), "3.5 walks/s");  // 21 walks in 6 s of running (not 12 s)
+  now = 14000;
+  status.generationDone(35, 1);  // 35 walks in 8 s of running: 4.375/s
+  EXPECT_EQ(rate->text(), "4.4 walks/s");
+  EXPECT_EQ(progress->maximum(), 55);
+  EXPECT_EQ(eta->text(), "ETA ≤ 5 s");  // 20 walks at most, at 4.375/s: 4.6 s
+
+  now = 15000;
+  status.walkDone(36, 2, 1, 12);  // generation 2 walks 12 of its 20
+  ASSERT_TRUE(QTest::qWaitFor([&] { return progress->value() == 36; }, 10000));
+  EXPECT_EQ(progress->maximum(), 35 + 12);
+  now = 16000;
+  RunStatus end = start;
+  end.evaluationsUsed = 47;
+  end.nextGeneration = 3;
+  end.finished = true;
+  status.runEnded(end);
+  EXPECT_EQ(progress->value(), 47);
+  EXPECT_EQ(progress->maximum(), 47);
+  EXPECT_EQ(rate->text(), QString());
+  EXPECT_EQ(eta->text(), QString());
+  EXPECT_EQ(status.summary(), "47 walks in 10 s, 4.7 walks/s");
 }
 
 // Walks plotted as they finish are provisional: the generation's recorded rows replace them (in
