@@ -329,6 +329,9 @@ void MainWindow::connectController() {
     m_runGenerationSize = s.generationSize;
     m_referenceNote.clear();
     m_runStatus->runStarted(s);
+    // The run in progress is listed from its start (a batch's, under its batch).
+    if (m_batchDir.isEmpty()) m_runsPanel->addRun(s.dir);
+    m_runsPanel->setRunInProgress(s.dir);
     statusBar()->showMessage(tr("Evolving in %1").arg(s.dir));
   });
   connect(&m_controller, &EvolutionController::walkDone, this,
@@ -346,6 +349,7 @@ void MainWindow::connectController() {
           [this](const GenerationStats& stats, const WalkRecord& champion) {
             m_runStatus->generationDone(static_cast<qint64>(stats.evaluations), stats.generation);
             m_chartsPanel->addGeneration(stats);
+            m_runsPanel->refreshEntry(m_runDir);
             m_chartsPanel->setChampion(champion);
             m_viewportPanel->bar()->setGenerations(stats.generation, m_runGenerationSize);
             // Follow the champion: each new best replaces the replay.
@@ -367,6 +371,7 @@ void MainWindow::connectController() {
   connect(&m_controller, &EvolutionController::ended, this, [this](const RunStatus& s) {
     m_chartsPanel->discardProvisionalWalks();  // a stopped generation was not recorded
     m_pendingReplay.reset();
+    m_runsPanel->setRunInProgress({});
     m_runsPanel->addRun(s.dir);
     m_runStatus->runEnded(s);  // the walks the folder holds
     const QString walked = m_runStatus->summary();
@@ -387,6 +392,10 @@ void MainWindow::connectController() {
                 tr("Batch run %1 of %2: %3 seed %4").arg(index + 1).arg(runs).arg(label).arg(seed);
             statusBar()->showMessage(finished ? what + tr(" (finished before, skipped)") : what);
             if (finished) return;
+            if (m_runsPanel->runs().contains(m_batchDir))
+              m_runsPanel->refreshEntry(m_batchDir);
+            else if (RunsPanel::isBatchFolder(m_batchDir))
+              m_runsPanel->addRun(m_batchDir);
             m_runDir = m_chartsDir = dir;
             m_followedGeneration = m_followedIndex = -1;
             m_pendingReplay.reset();
@@ -395,6 +404,8 @@ void MainWindow::connectController() {
   connect(&m_controller, &EvolutionController::batchEnded, this, [this](const BatchStatus& s) {
     m_chartsPanel->discardProvisionalWalks();
     m_runStatus->batchEnded();
+    m_batchDir.clear();
+    m_runsPanel->setRunInProgress({});
     m_runsPanel->addRun(s.dir);
     showBatch(s.dir);
     m_lastMessage = s.stopped
@@ -403,8 +414,11 @@ void MainWindow::connectController() {
     statusBar()->showMessage(m_lastMessage);
     addRecentRun(s.dir);
   });
-  connect(&m_controller, &EvolutionController::failed, this,
-          [this](const QString& message) { showError(tr("The run failed"), message); });
+  connect(&m_controller, &EvolutionController::failed, this, [this](const QString& message) {
+    m_batchDir.clear();
+    m_runsPanel->setRunInProgress({});
+    showError(tr("The run failed"), message);
+  });
 }
 
 QString MainWindow::robotSource() const {
@@ -620,7 +634,9 @@ bool MainWindow::startBatch(const QString& setFile, const QString& dir) {
     return false;
   }
   m_chartsPanel->clear(1, QString());
-  return m_controller.startBatch(setFile, dir, m_evolutionPanel->workers());
+  if (!m_controller.startBatch(setFile, dir, m_evolutionPanel->workers())) return false;
+  m_batchDir = QDir(dir).absolutePath();
+  return true;
 }
 
 void MainWindow::addRecentRun(const QString& dir) {

@@ -132,6 +132,7 @@ class MainWindow : public QMainWindow {
   QString m_runsDir;
   QString m_runDir;
   QString m_chartsDir;
+  QString m_batchDir;  // the batch going, if any
   int m_followedGeneration = -1;  // the champion the replay follows (generation, index)
   int m_followedIndex = -1;
   std::optional<std::pair<int, int>> m_pendingReplay;  // (generation, index) clicked before it was recorded

@@ -22,7 +22,8 @@ constexpr int kDirRole = Qt::UserRole;
 constexpr int kFinishedRole = Qt::UserRole + 1;
 constexpr int kBatchRole = Qt::UserRole + 2;
 
-QString stateText(const RunFolderInfo& info) {
+QString stateText(const RunFolderInfo& info, bool inProgress) {
+  if (inProgress) return QObject::tr("running: generation %1 being walked").arg(info.nextGeneration);
   return info.finished ? QObject::tr("finished")
                        : QObject::tr("stopped before generation %1").arg(info.nextGeneration);
 }
@@ -37,7 +38,8 @@ std::optional<RunFolderInfo> runFolderInfo(const QString& dir, QString* error = 
   }
 }
 
-void describeRun(QTreeWidgetItem* item, const RunFolderInfo& info, const QString& dir, const QString& name) {
+void describeRun(QTreeWidgetItem* item, const RunFolderInfo& info, const QString& dir, const QString& name,
+                 bool inProgress) {
   const WalkSetup& setup = info.config.setup;
   item->setText(0, QStringLiteral("%1\n  %2 · %3 %4 · %5 · seed %6 · %7")
                        .arg(name, QString::fromStdString(setup.robot.name),
@@ -45,7 +47,7 @@ void describeRun(QTreeWidgetItem* item, const RunFolderInfo& info, const QString
                             QString::fromStdString(toString(setup.pattern)),
                             QString::fromUtf8(optimizerKindName(setup.params.optimizer.kind)))
                        .arg(info.config.seed)
-                       .arg(stateText(info)));
+                       .arg(stateText(info, inProgress)));
   item->setToolTip(0, dir);
   item->setData(0, kDirRole, dir);
   item->setData(0, kFinishedRole, info.finished);
@@ -135,7 +137,8 @@ bool RunsPanel::describeBatch(QTreeWidgetItem* item, const QString& dir, QString
       const std::optional<RunFolderInfo> info = runFolderInfo(runDir);
       if (!info) continue;
       auto* child = new QTreeWidgetItem(item);
-      describeRun(child, *info, runDir, tr("%1 seed %2").arg(QString::fromStdString(e.label)).arg(r.seed));
+      describeRun(child, *info, runDir, tr("%1 seed %2").arg(QString::fromStdString(e.label)).arg(r.seed),
+                  runDir == m_inProgress);
     }
   return true;
 }
@@ -157,7 +160,7 @@ bool RunsPanel::addRun(const QString& dirIn, QString* error) {
       return false;
     }
   } else {
-    describeRun(item, *info, dir, QFileInfo(dir).fileName());
+    describeRun(item, *info, dir, QFileInfo(dir).fileName(), dir == m_inProgress);
   }
   if (isNew) m_list->insertTopLevelItem(0, item);
   m_list->setCurrentItem(item);
@@ -190,6 +193,21 @@ QStringList RunsPanel::batchRuns(const QString& dir) const {
 }
 
 void RunsPanel::refresh() {
+  refreshWhere([](const QString&) { return true; });
+}
+
+void RunsPanel::refreshEntry(const QString& dir) {
+  const QString abs = QDir(dir).absolutePath();
+  refreshWhere([&](const QString& d) { return d == abs; });
+}
+
+void RunsPanel::setRunInProgress(const QString& dir) {
+  const QString before = m_inProgress;
+  m_inProgress = dir.isEmpty() ? QString() : QDir(dir).absolutePath();
+  refreshWhere([&](const QString& d) { return d == before || d == m_inProgress; });
+}
+
+void RunsPanel::refreshWhere(const std::function<bool(const QString&)>& wanted) {
   // Rebuilding a batch's children must not move the selection (nor announce a new one).
   const QString selected = selectedRun();
   const QSignalBlocker quiet(m_list);
@@ -197,11 +215,15 @@ void RunsPanel::refresh() {
     QTreeWidgetItem* item = m_list->topLevelItem(i);
     const QString dir = item->data(0, kDirRole).toString();
     if (item->data(0, kBatchRole).toBool()) {
-      describeBatch(item, dir, nullptr);
+      bool any = wanted(dir);
+      for (int c = 0; c < item->childCount(); ++c)
+        any = any || wanted(item->child(c)->data(0, kDirRole).toString());
+      if (any) describeBatch(item, dir, nullptr);
       continue;
     }
+    if (!wanted(dir)) continue;
     if (const std::optional<RunFolderInfo> info = runFolderInfo(dir))
-      describeRun(item, *info, dir, QFileInfo(dir).fileName());
+      describeRun(item, *info, dir, QFileInfo(dir).fileName(), dir == m_inProgress);
   }
   for (QTreeWidgetItemIterator it(m_list); *it; ++it)
     if ((*it)->data(0, kDirRole).toString() == selected) m_list->setCurrentItem(*it);

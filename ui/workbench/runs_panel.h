@@ -5,6 +5,8 @@
 
 #include <QWidget>
 
+#include <functional>
+
 class QLabel;
 class QPushButton;
 class QTreeWidget;
@@ -30,6 +32,11 @@ class RunsPanel : public QWidget {
   QStringList batchRuns(const QString& dir) const;
   /// Re-reads the state of every listed folder (after a run ended).
   void refresh();
+  /// Re-reads the entries of `dir` (a run, a batch's run or a batch), keeping the selection.
+  void refreshEntry(const QString& dir);
+  /// Marks `dir` as the run being walked (empty: none): its entry, at the top or under its
+  /// batch, says so and which generation it walks (refreshEntry follows it).
+  void setRunInProgress(const QString& dir);
   void setBusy(bool busy);
 
   /// Whether `dir` is a batch folder (holds batch.json).
@@ -45,11 +52,13 @@ class RunsPanel : public QWidget {
   QTreeWidgetItem* topLevelItem(const QString& dir) const;
   bool describeBatch(QTreeWidgetItem* item, const QString& dir, QString* error);
   void updateButtons();
+  void refreshWhere(const std::function<bool(const QString&)>& wanted);
 
   QTreeWidget* m_list = nullptr;
   QPushButton* m_resume = nullptr;
   QLabel* m_details = nullptr;
   bool m_busy = false;
+  QString m_inProgress;  // the run being walked
 };
 
 }  // namespace leggen::ui

@@ -30,6 +30,7 @@
 #include <QTest>
 #include <QTimer>
 #include <QTreeWidget>
+#include <QTreeWidgetItemIterator>
 #include <QtCharts/QBoxPlotSeries>
 #include <QtCharts/QChart>
 #include <map>
@@ -68,6 +69,14 @@ std::string readBytes(const QString& path) { return testing::readFile(path.toStd
 int lineCount(const QString& path) {
   const std::string text = readBytes(path);
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// The entry of `dir` in the Runs panel (its tooltip is the folder), or empty.
+QString runsEntry(RunsPanel* panel, const QString& dir) {
+  auto* tree = panel->findChild<QTreeWidget*>("runList");
+  for (QTreeWidgetItemIterator it(tree); *it; ++it)
+    if ((*it)->toolTip(0) == QDir(dir).absolutePath()) return (*it)->text(0);
+  return {};
 }
 
 class WorkbenchTest : public ::testing::Test {
@@ -691,6 +700,44 @@ TEST_F(WorkbenchTest, StopLeavesAResumableFolderThatEndsLikeAnUninterruptedRun) 
   const QString ref = referenceRun(expectedConfig(4, 3, 1.0));
   for (const char* file : {"individuals.csv", "champion.json"})
     EXPECT_EQ(readBytes(dir + "/" + file), readBytes(ref + "/" + file)) << file;
+}
+
+// The Runs panel lists the run in progress from its start, with the generation it walks; a
+// resumed run's entry says it runs (not where it had stopped), and each ends as it ended.
+TEST_F(WorkbenchTest, TheRunsPanelShowsTheRunInProgress) {
+  setTinyRun(4, 3);
+  QSignalSpy ended(m_window->controller(), &EvolutionController::ended);
+  QStringList atGeneration;  // the entry when each generation is recorded (after the window's handler)
+  QObject::connect(m_window->controller(), &EvolutionController::generationFinished, m_window.get(),
+                   [&] { atGeneration << runsEntry(m_window->runsPanel(), m_window->currentRunDir()); });
+  QString atFirstWalk;
+  QObject::connect(m_window->controller(), &EvolutionController::walkDone, m_window.get(), [&] {
+    if (atFirstWalk.isEmpty()) atFirstWalk = runsEntry(m_window->runsPanel(), m_window->currentRunDir());
+  });
+  ASSERT_TRUE(m_window->startRun());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return atGeneration.size() == 1; }, 60000));
+  m_window->controller()->stop();
+  ASSERT_TRUE(ended.wait(30000));
+  const QString dir = m_window->currentRunDir();
+  EXPECT_THAT(atFirstWalk.toStdString(), ::testing::HasSubstr("running: generation 0 being walked"));
+  EXPECT_THAT(atGeneration.at(0).toStdString(), ::testing::HasSubstr("running: generation 1 being walked"));
+  const int next = ended.at(0).at(0).value<RunStatus>().nextGeneration;
+  EXPECT_THAT(runsEntry(m_window->runsPanel(), dir).toStdString(),
+              ::testing::HasSubstr("stopped before generation " + std::to_string(next)));
+
+  // Resumed from the panel: running again, to the end.
+  atGeneration.clear();
+  ended.clear();
+  auto* resume = m_window->findChild<QPushButton*>("resumeRun");
+  ASSERT_TRUE(resume->isEnabled());
+  resume->click();
+  ASSERT_TRUE(ended.wait(120000));
+  ASSERT_FALSE(atGeneration.isEmpty());
+  for (const QString& entry : atGeneration) {
+    EXPECT_THAT(entry.toStdString(), ::testing::HasSubstr("running: generation"));
+    EXPECT_THAT(entry.toStdString(), ::testing::Not(::testing::HasSubstr("stopped before")));
+  }
+  EXPECT_THAT(runsEntry(m_window->runsPanel(), dir).toStdString(), ::testing::HasSubstr("· finished"));
 }
 
 TEST_F(WorkbenchTest, PauseHoldsTheRunAndResumeGoesOn) {
