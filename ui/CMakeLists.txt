@@ -16,6 +16,7 @@ leg_set_warnings(leggen_ui_charts)
 # shared by the workbench and by `leggen-cli replay --video`.
 add_library(leggen_ui_viewport STATIC
   viewport/camera.cpp
+  viewport/elided_label.cpp
   viewport/offscreen_renderer.cpp
   viewport/readout.cpp
   viewport/replay_bar.cpp

@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "viewport/camera.h"
+#include "viewport/elided_label.h"
 #include "viewport/replay_player.h"
 
 namespace leggen::ui {
@@ -39,7 +40,9 @@ ReplayBar::ReplayBar(ReplayPlayer* player, QWidget* parent) : QWidget(parent), m
   // Its width follows the viewport's, never the other way round (the tool bars fold instead).
   setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
   const QStyle* s = style();
-  m_title = new QLabel(this);
+  // The title on a row of its own, cut with "…" at the bar's width: a title that changes length
+  // must not move the controls (a click would land in the wrong one).
+  m_title = new ElidedLabel(this);
   m_title->setObjectName("replayTitle");
   m_play = button(tr("Play"), s->standardIcon(QStyle::SP_MediaPlay), tr("Play / pause (Space)"), this);
   m_play->setObjectName("replayPlay");
@@ -93,8 +96,8 @@ ReplayBar::ReplayBar(ReplayPlayer* player, QWidget* parent) : QWidget(parent), m
     transport->addWidget(w);
   auto* choose = new QToolBar(this);
   choose->setIconSize(QSize(16, 16));
-  for (QWidget* w : std::initializer_list<QWidget*>{m_title, champion, m_generation, m_index, m_walk, design,
-                                                    m_followChampion})
+  for (QWidget* w :
+       std::initializer_list<QWidget*>{champion, m_generation, m_index, m_walk, design, m_followChampion})
     choose->addWidget(w);
   choose->addSeparator();
   const struct {
@@ -112,10 +115,10 @@ ReplayBar::ReplayBar(ReplayPlayer* player, QWidget* parent) : QWidget(parent), m
   }
   for (QWidget* w : std::initializer_list<QWidget*>{m_followRobot, m_trails, m_contacts})
     choose->addWidget(w);
-  m_title->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Preferred);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 0, 4, 2);
   layout->setSpacing(0);
+  layout->addWidget(m_title);
   layout->addWidget(transport);
   layout->addWidget(m_readout);
   layout->addWidget(choose);

@@ -16,6 +16,7 @@ class QToolButton;
 
 namespace leggen::ui {
 
+class ElidedLabel;
 class ReplayPlayer;
 
 class ReplayBar : public QWidget {
@@ -42,6 +43,7 @@ class ReplayBar : public QWidget {
   QCheckBox* trailsBox() { return m_trails; }
   QCheckBox* contactsBox() { return m_contacts; }
   QLabel* readout() { return m_readout; }
+  ElidedLabel* title() { return m_title; }
   QSpinBox* generationBox() { return m_generation; }
   QSpinBox* indexBox() { return m_index; }
 
@@ -56,7 +58,7 @@ class ReplayBar : public QWidget {
   void syncTimeline();
 
   ReplayPlayer* m_player;
-  QLabel* m_title = nullptr;
+  ElidedLabel* m_title = nullptr;
   QToolButton* m_play = nullptr;
   QToolButton* m_back = nullptr;
   QToolButton* m_forward = nullptr;

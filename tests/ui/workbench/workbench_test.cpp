@@ -22,6 +22,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QSpinBox>
 #include <QStandardItemModel>
 #include <QStandardPaths>
@@ -50,6 +51,7 @@
 #include "leggen/run/evolution_run.h"
 #include "shell_run.h"
 #include "test_support.h"
+#include "viewport/elided_label.h"
 #include "viewport/replay_bar.h"
 #include "viewport/viewport_panel.h"
 #include "workbench/charts_panel.h"
@@ -990,6 +992,39 @@ TEST_F(WorkbenchTest, FitsAt1280By800OnAnyScale) {
   }
   const QImage image = m_window->grab().toImage();
   EXPECT_EQ(image.size(), (QSizeF(1280, 800) * dpr).toSize());
+}
+
+// The replay bar's title changes with what is replayed: its controls stay where they are (a click
+// aimed at one lands in it), a title that fits is shown whole, a longer one ends in "…" inside
+// the bar.
+TEST_F(WorkbenchTest, TheReplayBarsControlsStayPutWhenTheTitleChanges) {
+  m_window->resize(1280, 800);
+  m_window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+  ReplayBar* bar = m_window->viewportPanel()->bar();
+  auto positions = [&] {
+    QApplication::processEvents();
+    QApplication::processEvents();
+    std::map<QWidget*, QRect> where;
+    for (QWidget* w : bar->findChildren<QWidget*>())
+      if (w->isVisible() && (qobject_cast<QAbstractButton*>(w) || qobject_cast<QAbstractSpinBox*>(w) ||
+                             qobject_cast<QComboBox*>(w) || qobject_cast<QSlider*>(w)))
+        where[w] = QRect(w->mapTo(bar, QPoint(0, 0)), w->size());
+    return where;
+  };
+  const QString shortTitle = "Replay: generation 1, individual 2";
+  bar->setTitle(shortTitle);
+  const auto before = positions();
+  ASSERT_GE(before.size(), 10u);
+  EXPECT_EQ(bar->title()->shownText(), shortTitle);
+  const QString longTitle = "Replay: champion (generation 1234, individual 56) of " + QString(200, 'x');
+  bar->setTitle(longTitle);
+  EXPECT_EQ(positions(), before);
+  EXPECT_TRUE(bar->title()->shownText().endsWith(QChar(0x2026))) << bar->title()->shownText().toStdString();
+  EXPECT_LE(bar->title()->geometry().right(), bar->width());
+  EXPECT_EQ(bar->title()->toolTip(), longTitle);
+  bar->setTitle("Design preview");
+  EXPECT_EQ(positions(), before);
 }
 
 TEST_F(WorkbenchTest, ScreenshotDuringARun) {
