@@ -36,6 +36,7 @@ leg_set_warnings(leggen_ui_viewport)
 qt_add_resources(LEG_UI_RESOURCES ${PROJECT_SOURCE_DIR}/resources/leggen.qrc)
 add_library(leggen_ui STATIC
   workbench/active_clock.cpp
+  workbench/batch_dialog.cpp
   workbench/charts_panel.cpp
   workbench/evolution_controller.cpp
   workbench/evolution_panel.cpp

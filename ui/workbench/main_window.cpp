@@ -31,6 +31,7 @@
 #include "viewport/video_export.h"
 #include "viewport/viewport_panel.h"
 #include "viewport/viewport_widget.h"
+#include "workbench/batch_dialog.h"
 #include "workbench/charts_panel.h"
 #include "workbench/evolution_panel.h"
 #include "workbench/robot_panel.h"
@@ -219,13 +220,9 @@ void MainWindow::createActions() {
       tr("Run every experiment × seed of an experiment-set file (as leggen-cli batch); "
          "choosing a batch folder that already exists continues it"));
   connect(m_runBatch, &QAction::triggered, this, [this] {
-    const QString set =
-        QFileDialog::getOpenFileName(this, tr("Experiment set"), QDir(m_runsDir).filePath("../experiments"),
-                                     tr("Experiment sets (*.json)"));
-    if (set.isEmpty()) return;
-    const QString dir =
-        QFileDialog::getExistingDirectory(this, tr("Batch folder (new or to continue)"), m_runsDir);
-    if (!dir.isEmpty()) startBatch(set, dir);
+    // A dialog of its own: the folder dialog refuses a folder that does not exist yet.
+    BatchDialog dialog(QDir(m_runsDir).filePath("../experiments"), m_runsDir, this);
+    if (dialog.exec() == QDialog::Accepted) startBatch(dialog.setFile(), dialog.folder());
   });
   m_evolutionPanel->setRunActions({m_start, m_pause, m_stop});
 }

@@ -17,6 +17,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
@@ -54,6 +55,7 @@
 #include "viewport/elided_label.h"
 #include "viewport/replay_bar.h"
 #include "viewport/viewport_panel.h"
+#include "workbench/batch_dialog.h"
 #include "workbench/charts_panel.h"
 #include "workbench/evolution_controller.h"
 #include "workbench/evolution_panel.h"
@@ -672,6 +674,48 @@ TEST_F(WorkbenchTest, ABatchFromTheWindowEndsInTheRunsPanelAndTheCharts) {
   ASSERT_TRUE(m_window->openRunFolder(dir));
   EXPECT_TRUE(m_window->chartsPanel()->showingBatch());
   EXPECT_EQ(m_window->chartsPanel()->batchChampionCount(), 4);
+}
+
+// The Run batch dialog takes a new folder typed by name (made when the batch starts, under the runs
+// folder when no path is given), continues a batch folder, and refuses a folder of other files.
+TEST(BatchDialogTest, TakesATypedNewFolderAndSaysWhatItWillDo) {
+  QTemporaryDir tmp;
+  const QString set = writeTinySet(tmp, 1);
+  const QString runs = tmp.filePath("runs");
+  ASSERT_TRUE(QDir().mkpath(runs));
+  BatchDialog dialog(tmp.path(), runs);
+  dialog.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&dialog));
+  auto* setField = dialog.findChild<QLineEdit*>("batchSetFile");
+  auto* folder = dialog.findChild<QLineEdit*>("batchFolder");
+  ASSERT_TRUE(setField && folder);
+  EXPECT_FALSE(dialog.okButton()->isEnabled());
+  QTest::keyClicks(setField, set);
+  QTest::keyClicks(folder, "my-new-batch");
+  EXPECT_TRUE(dialog.okButton()->isEnabled()) << dialog.note().toStdString();
+  EXPECT_EQ(dialog.folder(), runs + "/my-new-batch");
+  EXPECT_THAT(dialog.note().toStdString(), ::testing::HasSubstr("A new batch folder"));
+
+  // A folder of other files is refused; a batch folder continues.
+  const QString other = tmp.filePath("other");
+  ASSERT_TRUE(QDir().mkpath(other));
+  QFile(other + "/notes.txt").open(QIODevice::WriteOnly);
+  folder->clear();
+  QTest::keyClicks(folder, other);
+  EXPECT_FALSE(dialog.okButton()->isEnabled());
+  EXPECT_THAT(dialog.note().toStdString(), ::testing::HasSubstr("holds files but no batch"));
+  QFile(other + "/batch.json").open(QIODevice::WriteOnly);
+  folder->setText(other + "/");  // the same folder, retyped
+  EXPECT_TRUE(dialog.okButton()->isEnabled());
+  EXPECT_THAT(dialog.note().toStdString(), ::testing::HasSubstr("Continues the batch"));
+
+  folder->clear();
+  QTest::keyClicks(folder, tmp.filePath("new/nested"));
+  dialog.okButton()->click();
+  EXPECT_EQ(dialog.result(), QDialog::Accepted);
+  EXPECT_EQ(dialog.setFile(), set);
+  EXPECT_EQ(dialog.folder(), tmp.filePath("new/nested"));
+  EXPECT_FALSE(QFileInfo::exists(tmp.filePath("new")));  // made by the batch, not by the dialog
 }
 
 TEST_F(WorkbenchTest, StopLeavesAResumableFolderThatEndsLikeAnUninterruptedRun) {
