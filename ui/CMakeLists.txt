@@ -41,8 +41,10 @@ add_library(leggen_ui STATIC
   workbench/evolution_controller.cpp
   workbench/evolution_panel.cpp
   workbench/evolution_worker.cpp
+  workbench/figure_view.cpp
   workbench/form_panel.cpp
   workbench/main_window.cpp
+  workbench/published_batch.cpp
   workbench/robot_document.cpp
   workbench/robot_panel.cpp
   workbench/robot_presets.cpp

@@ -134,6 +134,14 @@ TEST_F(ChartsTest, BoxPlotAxesFitTheValues) {
   EXPECT_GE(nhi, 1.4);
 }
 
+// A batch whose runs have no champion yet: no axes (an empty category axis drew its title,
+// "experiment", in the chart's top-left corner), and the title says why the chart is empty.
+TEST_F(ChartsTest, ABoxPlotWithoutBoxesHasNoAxes) {
+  std::unique_ptr<QChart> chart(createBoxPlotChart({}, "F", "F per experiment", "experiment"));
+  EXPECT_TRUE(chart->axes().isEmpty());
+  EXPECT_EQ(chart->title(), "F per experiment — no run has a champion yet");
+}
+
 TEST_F(ChartsTest, UnwritablePathIsReported) {
   EXPECT_THROW(
       exportChart(createFitnessChart(sampleLog(0), "x"), QSize(100, 100), "/nonexistent/dir/x.png", ""),

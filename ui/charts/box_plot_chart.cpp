@@ -18,6 +18,12 @@ namespace leggen::ui {
 QChart* createBoxPlotChart(const std::vector<BoxSummary>& boxes, const QString& valueTitle,
                            const QString& title, const QString& categoryTitle) {
   auto* chart = new QChart;
+  if (boxes.empty()) {
+    // No axes: a category axis without categories draws its title in the chart's corner.
+    chart->legend()->hide();
+    styleChart(chart, QObject::tr("%1 — no run has a champion yet").arg(title));
+    return chart;
+  }
   auto* series = new QBoxPlotSeries;
   series->setName(valueTitle);
   auto* outliers = new QScatterSeries;

@@ -21,7 +21,8 @@ struct BoxSummary {
 };
 
 /// Boxes side by side, labelled by name (under `categoryTitle`), with `valueTitle` (with its
-/// unit) on the y axis, which starts at zero unless a value is below it.
+/// unit) on the y axis, which starts at zero unless a value is below it. Without boxes: the
+/// title saying so, and no axes.
 QChart* createBoxPlotChart(const std::vector<BoxSummary>& boxes, const QString& valueTitle,
                            const QString& title, const QString& categoryTitle);
 

@@ -4,6 +4,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QSplitter>
+#include <QStackedWidget>
 #include <QTimer>
 #include <QToolTip>
 #include <QVBoxLayout>
@@ -28,6 +29,8 @@
 #include "leggen/run/batch_report.h"
 #include "leggen/run/champion_file.h"
 #include "leggen/run/run_folder.h"
+#include "workbench/figure_view.h"
+#include "workbench/published_batch.h"
 
 namespace leggen::ui {
 namespace {
@@ -124,9 +127,21 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   m_splitter->addWidget(m_fitnessView);
   m_splitter->addWidget(m_scatterView);
   m_splitter->setChildrenCollapsible(false);
+  // A published batch's figures take the charts' place (figures from its files, no data).
+  auto* figures = new QSplitter(Qt::Vertical);
+  m_fitnessFigure = new FigureView;
+  m_fitnessFigure->setObjectName("fitnessFigure");
+  m_championsFigure = new FigureView;
+  m_championsFigure->setObjectName("championsFigure");
+  figures->addWidget(m_fitnessFigure);
+  figures->addWidget(m_championsFigure);
+  figures->setChildrenCollapsible(false);
+  m_pages = new QStackedWidget;
+  m_pages->addWidget(m_splitter);
+  m_pages->addWidget(figures);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(m_splitter);
+  layout->addWidget(m_pages);
   clear(1, {});
 }
 
@@ -136,6 +151,7 @@ ChartsPanel::~ChartsPanel() {
 }
 
 void ChartsPanel::showRunCharts() {
+  m_pages->setCurrentIndex(0);
   if (!m_batchFitness) return;
   // setChart deletes nothing; the batch charts go with their report.
   m_fitnessView->setChart(m_fitness);
@@ -156,6 +172,21 @@ void ChartsPanel::showBatch(const BatchReport& report) {
       createChampionsChart(report, tr("Champions: instability against distance — %1").arg(name));
   m_fitnessView->setChart(m_batchFitness);
   m_scatterView->setChart(m_batchChampions);
+}
+
+void ChartsPanel::showBatchFigures(const PublishedBatch& batch) {
+  showRunCharts();
+  m_fitnessFigure->setFigure(batch.fitnessFigure);
+  m_championsFigure->setFigure(batch.championsFigure);
+  m_pages->setCurrentIndex(1);
+}
+
+QStringList ChartsPanel::shownFigures() const {
+  if (m_pages->currentIndex() != 1) return {};
+  QStringList out;
+  for (const FigureView* f : {m_fitnessFigure, m_championsFigure})
+    if (!f->figure().isEmpty()) out << f->figure();
+  return out;
 }
 
 int ChartsPanel::batchBoxCount() const {

@@ -19,6 +19,7 @@ class QLineSeries;
 class QScatterSeries;
 class QValueAxis;
 class QSplitter;
+class QStackedWidget;
 class QTimer;
 
 namespace leggen {
@@ -26,6 +27,9 @@ struct BatchReport;
 }
 
 namespace leggen::ui {
+
+class FigureView;
+struct PublishedBatch;
 
 class ChartsPanel : public QWidget {
   Q_OBJECT
@@ -71,6 +75,11 @@ class ChartsPanel : public QWidget {
 
   /// Shows a batch (read by readBatchReport) in place of a run's charts, until the next clear().
   void showBatch(const BatchReport& report);
+  /// Shows a published batch's figures (drawn when it was reported) in place of the charts,
+  /// until the next clear() or showBatch().
+  void showBatchFigures(const PublishedBatch& batch);
+  /// The figure files shown in place of the charts (empty while the charts are shown).
+  QStringList shownFigures() const;
   bool showingBatch() const { return m_batchFitness != nullptr; }
   /// Boxes in the batch's F chart (experiments with runs), and champions plotted.
   int batchBoxCount() const;
@@ -96,6 +105,9 @@ class ChartsPanel : public QWidget {
   void showRunCharts();
 
   QSplitter* m_splitter = nullptr;
+  QStackedWidget* m_pages = nullptr;  // the charts, or a published batch's figures
+  FigureView* m_fitnessFigure = nullptr;
+  FigureView* m_championsFigure = nullptr;
   std::unique_ptr<BatchReport> m_batch;  // shown when set
   QChart* m_batchFitness = nullptr;      // owned by their views while shown
   QChart* m_batchChampions = nullptr;

@@ -19,6 +19,8 @@
 #include <QUndoStack>
 
 #include <cmath>
+#include <limits>
+#include <tuple>
 
 #include "charts/chart_export.h"
 #include "leggen/common/error.h"
@@ -34,6 +36,7 @@
 #include "workbench/batch_dialog.h"
 #include "workbench/charts_panel.h"
 #include "workbench/evolution_panel.h"
+#include "workbench/published_batch.h"
 #include "workbench/robot_panel.h"
 #include "workbench/robot_presets.h"
 #include "workbench/run_status_bar.h"
@@ -394,6 +397,8 @@ void MainWindow::connectController() {
             else if (RunsPanel::isBatchFolder(m_batchDir))
               m_runsPanel->addRun(m_batchDir);
             m_runDir = m_chartsDir = dir;
+            m_shownBatch.clear();
+            m_batchChampionDir.clear();
             m_followedGeneration = m_followedIndex = -1;
             m_pendingReplay.reset();
             m_chartsPanel->clear(1, QStringLiteral("%1 seed %2").arg(label).arg(seed));
@@ -459,6 +464,8 @@ bool MainWindow::startRun() {
                        QString::fromStdString(m_document.spec().name));
   m_runDir = dir;
   m_chartsDir = dir;
+  m_shownBatch.clear();
+  m_batchChampionDir.clear();
   m_followedGeneration = m_followedIndex = -1;
   m_pendingReplay.reset();
   m_viewportPanel->bar()->setGenerations(-1, 0);
@@ -616,8 +623,22 @@ bool MainWindow::openRunFolder(const QString& dir) {
 
 bool MainWindow::showBatch(const QString& dir) {
   try {
-    m_chartsPanel->showBatch(readBatchReport(dir.toStdString()));
-    m_chartsDir.clear();  // no single run: nothing to replay from the charts
+    const BatchReport report = readBatchReport(dir.toStdString());
+    // No single run: the charts replay nothing; Champion replays the batch's best champion.
+    m_chartsDir.clear();
+    m_shownBatch = dir;
+    m_batchChampionDir.clear();
+    double best = -std::numeric_limits<double>::infinity();
+    for (const ExperimentRecord& e : report.experiments)
+      for (const RunRecord& r : e.runs)
+        if (r.fitness > best)
+          std::tie(best, m_batchChampionDir) = std::pair{r.fitness, QString::fromStdString(r.dir)};
+    const std::optional<PublishedBatch> published =
+        m_batchChampionDir.isEmpty() ? readPublishedBatch(dir) : std::nullopt;
+    if (published)
+      m_chartsPanel->showBatchFigures(*published);
+    else
+      m_chartsPanel->showBatch(report);
     return true;
   } catch (const std::exception& e) {
     showError(tr("Cannot show the batch"), QString::fromUtf8(e.what()));
@@ -651,6 +672,8 @@ void MainWindow::showRunCharts(const QString& dir) {
     return;
   }
   m_chartsDir = dir;
+  m_shownBatch.clear();
+  m_batchChampionDir.clear();
   m_pendingReplay.reset();  // it was the live run's
   int lastGeneration = -1, population = 0;
   for (const WalkRecord& w : m_chartsPanel->walks()) {
@@ -705,13 +728,24 @@ void MainWindow::writeSettings() const {
 
 namespace leggen::ui {
 
+QString MainWindow::nothingToReplay() const {
+  if (m_shownBatch.isEmpty()) return tr("No run yet: start one (F5) or open a run folder.");
+  if (m_batchChampionDir.isEmpty())
+    return tr("The batch %1 has no run folders here (a published summary): there is nothing to replay.")
+        .arg(QFileInfo(m_shownBatch).fileName());
+  return tr("The charts show the batch %1: pick one of its runs in the Runs panel to replay its walks.")
+      .arg(QFileInfo(m_shownBatch).fileName());
+}
+
 bool MainWindow::replayChampion() {
-  if (m_chartsDir.isEmpty()) {
-    showError(tr("Cannot replay"), tr("No run yet: start one (F5) or open a run folder."));
+  // A batch shown: its best champion.
+  const QString dir = m_chartsDir.isEmpty() ? m_batchChampionDir : m_chartsDir;
+  if (dir.isEmpty()) {
+    showError(tr("Cannot replay"), nothingToReplay());
     return false;
   }
   try {
-    ReplayRequest request = championReplay(QDir(m_chartsDir).filePath(run_files::kChampion).toStdString());
+    ReplayRequest request = championReplay(QDir(dir).filePath(run_files::kChampion).toStdString());
     m_followedGeneration = request.generation;
     m_followedIndex = request.index;
     m_viewportPanel->startReplay(std::move(request));
@@ -724,7 +758,7 @@ bool MainWindow::replayChampion() {
 
 bool MainWindow::replayIndividual(int generation, int index) {
   if (m_chartsDir.isEmpty()) {
-    showError(tr("Cannot replay"), tr("No run yet: start one (F5) or open a run folder."));
+    showError(tr("Cannot replay"), nothingToReplay());
     return false;
   }
   try {

@@ -100,6 +100,8 @@ class MainWindow : public QMainWindow {
   void addRecentRobot(const QString& path);
   void rebuildRecentMenu();
   void showRunCharts(const QString& dir);
+  /// Why Champion or Walk has nothing to replay now.
+  QString nothingToReplay() const;
   bool showBatch(const QString& dir);
   void addRecentRun(const QString& dir);
   void readSettings();
@@ -132,7 +134,9 @@ class MainWindow : public QMainWindow {
   QString m_runsDir;
   QString m_runDir;
   QString m_chartsDir;
-  QString m_batchDir;  // the batch going, if any
+  QString m_batchDir;             // the batch going, if any
+  QString m_shownBatch;           // the batch in the charts, if any
+  QString m_batchChampionDir;     // the run of its best champion (empty: none on disk)
   int m_followedGeneration = -1;  // the champion the replay follows (generation, index)
   int m_followedIndex = -1;
   std::optional<std::pair<int, int>> m_pendingReplay;  // (generation, index) clicked before it was recorded

@@ -11,9 +11,12 @@
 #include <QTreeWidgetItemIterator>
 #include <QVBoxLayout>
 
+#include <optional>
+
 #include "leggen/ga/optimizer_settings.h"
 #include "leggen/run/batch_report.h"
 #include "leggen/run/run_folder.h"
+#include "workbench/published_batch.h"
 
 namespace leggen::ui {
 namespace {
@@ -21,6 +24,7 @@ namespace {
 constexpr int kDirRole = Qt::UserRole;
 constexpr int kFinishedRole = Qt::UserRole + 1;
 constexpr int kBatchRole = Qt::UserRole + 2;
+constexpr int kPublishedRole = Qt::UserRole + 3;
 
 QString stateText(const RunFolderInfo& info, bool inProgress) {
   if (inProgress) return QObject::tr("running: generation %1 being walked").arg(info.nextGeneration);
@@ -119,16 +123,26 @@ bool RunsPanel::describeBatch(QTreeWidgetItem* item, const QString& dir, QString
     started += static_cast<int>(e.runs.size());
     for (const RunRecord& r : e.runs) finished += r.finished ? 1 : 0;
   }
-  item->setText(0, tr("%1\n  batch · %2 experiments · %3 of %4 runs finished%5")
-                       .arg(QFileInfo(dir).fileName())
-                       .arg(report.experiments.size())
-                       .arg(finished)
-                       .arg(planned)
-                       .arg(started > finished ? tr(", %1 under way").arg(started - finished) : QString()));
+  // Without run folders but with a summary: a batch kept for its results (published).
+  const std::optional<PublishedBatch> published = started == 0 ? readPublishedBatch(dir) : std::nullopt;
+  if (published)
+    item->setText(0,
+                  tr("%1\n  batch · %2 experiments · published summary of %3 runs (run folders not included)")
+                      .arg(QFileInfo(dir).fileName())
+                      .arg(report.experiments.size())
+                      .arg(published->runs));
+  else
+    item->setText(0, tr("%1\n  batch · %2 experiments · %3 of %4 runs finished%5")
+                         .arg(QFileInfo(dir).fileName())
+                         .arg(report.experiments.size())
+                         .arg(finished)
+                         .arg(planned)
+                         .arg(started > finished ? tr(", %1 under way").arg(started - finished) : QString()));
   item->setToolTip(0, dir);
   item->setData(0, kDirRole, dir);
   item->setData(0, kFinishedRole, finished == planned);
   item->setData(0, kBatchRole, true);
+  item->setData(0, kPublishedRole, published.has_value());
   // Its runs, in the batch's order.
   qDeleteAll(item->takeChildren());
   for (const ExperimentRecord& e : report.experiments)
@@ -192,6 +206,8 @@ QStringList RunsPanel::batchRuns(const QString& dir) const {
   return out;
 }
 
+QString RunsPanel::details() const { return m_details->text(); }
+
 void RunsPanel::refresh() {
   refreshWhere([](const QString&) { return true; });
 }
@@ -240,9 +256,18 @@ void RunsPanel::updateButtons() {
   const bool batch = item && item->data(0, kBatchRole).toBool();
   m_resume->setEnabled(!m_busy && item && !batch && !item->data(0, kFinishedRole).toBool());
   if (!item) return;
-  m_details->setText(batch ? tr("%1\nContinue a batch with: leggen-cli batch FILE --out %1")
-                                 .arg(item->data(0, kDirRole).toString())
-                           : item->data(0, kDirRole).toString());
+  const QString dir = item->data(0, kDirRole).toString();
+  if (!batch)
+    m_details->setText(dir);
+  else if (item->data(0, kPublishedRole).toBool())
+    m_details->setText(tr("%1\nA published batch: its summary and figures, without its run folders (nothing "
+                          "to continue or replay here).")
+                           .arg(dir));
+  else if (item->data(0, kFinishedRole).toBool())
+    m_details->setText(tr("%1\nEvery run of the batch has finished.").arg(dir));
+  else
+    m_details->setText(
+        tr("%1\nTo continue it: Run → Run batch…, with its experiment-set file and this folder.").arg(dir));
 }
 
 }  // namespace leggen::ui

@@ -30,6 +30,8 @@ class RunsPanel : public QWidget {
   bool selectedIsBatch() const;
   /// Runs listed under the batch `dir` (empty if it is not listed).
   QStringList batchRuns(const QString& dir) const;
+  /// The text under the list: the selected folder and what can be done with it.
+  QString details() const;
   /// Re-reads the state of every listed folder (after a run ended).
   void refresh();
   /// Re-reads the entries of `dir` (a run, a batch's run or a batch), keeping the selection.

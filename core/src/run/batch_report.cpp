@@ -76,7 +76,9 @@ BatchReport readBatchReport(const std::string& dir) {
         x.robot = champion.setup.robot.name;
         const WalkResult& f = champion.figures;
         std::vector<GenerationStats> log;
-        for (const GenerationRow& row : readGenerationLog(runDir.string())) log.push_back(row.stats);
+        // (A published run keeps config.json and champion.json only: no generation log.)
+        if (fs::exists(runDir / run_files::kGenerations))
+          for (const GenerationRow& row : readGenerationLog(runDir.string())) log.push_back(row.stats);
         RunRecord r{seed,       runDir.string(), readRunFolderInfo(runDir.string()).finished,
                     f.fitness,  f.distance,      f.instability,
                     f.contacts, std::move(log)};

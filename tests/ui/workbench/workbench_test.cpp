@@ -59,6 +59,7 @@
 #include "workbench/charts_panel.h"
 #include "workbench/evolution_controller.h"
 #include "workbench/evolution_panel.h"
+#include "workbench/figure_view.h"
 #include "workbench/main_window.h"
 #include "workbench/robot_panel.h"
 #include "workbench/robot_presets.h"
@@ -716,6 +717,54 @@ TEST(BatchDialogTest, TakesATypedNewFolderAndSaysWhatItWillDo) {
   EXPECT_EQ(dialog.setFile(), set);
   EXPECT_EQ(dialog.folder(), tmp.filePath("new/nested"));
   EXPECT_FALSE(QFileInfo::exists(tmp.filePath("new")));  // made by the batch, not by the dialog
+}
+
+// The committed batch docs/results/paper-small keeps batch.json, summary.csv and figures/ but not
+// its run folders: it opens as a published summary of its 60 runs (12 experiments × seeds 1–5)
+// with the figures it was reported with, suggests nothing that would write into it, and Champion
+// says why there is nothing to replay. Its first-method/ batch keeps its runs' champions:
+// Champion replays the best of them.
+TEST_F(WorkbenchTest, APublishedBatchShowsItsSummaryAndFigures) {
+  const QString dir = QString::fromStdString(testing::repoPath("docs/results/paper-small"));
+  ASSERT_TRUE(m_window->openRunFolder(dir)) << m_window->lastMessage().toStdString();
+  const QString entry = runsEntry(m_window->runsPanel(), dir);
+  EXPECT_THAT(entry.toStdString(), ::testing::HasSubstr("12 experiments · published summary of 60 runs"));
+  EXPECT_THAT(entry.toStdString(), ::testing::Not(::testing::HasSubstr("runs finished")));
+  const QString details = m_window->runsPanel()->details();
+  EXPECT_THAT(details.toStdString(), ::testing::HasSubstr("A published batch"));
+  EXPECT_THAT(details.toStdString(), ::testing::Not(::testing::HasSubstr("--out")));
+  EXPECT_EQ(m_window->chartsPanel()->shownFigures(),
+            (QStringList{dir + "/figures/fitness_by_experiment.png", dir + "/figures/champions.png"}));
+  auto* figure = m_window->chartsPanel()->findChild<FigureView*>("fitnessFigure");
+  ASSERT_NE(figure, nullptr);
+  EXPECT_EQ(figure->imageSize(), QImage(dir + "/figures/fitness_by_experiment.png").size());
+  EXPECT_FALSE(m_window->replayChampion());
+  EXPECT_THAT(m_window->lastMessage().toStdString(), ::testing::HasSubstr("has no run folders here"));
+
+  const QString first = dir + "/first-method";
+  ASSERT_TRUE(m_window->openRunFolder(first)) << m_window->lastMessage().toStdString();
+  EXPECT_THAT(runsEntry(m_window->runsPanel(), first).toStdString(),
+              ::testing::HasSubstr("36 of 36 runs finished"));
+  EXPECT_THAT(m_window->runsPanel()->details().toStdString(),
+              ::testing::HasSubstr("Every run of the batch has finished"));
+  EXPECT_TRUE(m_window->chartsPanel()->shownFigures().isEmpty());
+  EXPECT_TRUE(m_window->chartsPanel()->showingBatch());
+  // The best champion of its 36 runs, read here from their champion files.
+  double best = -1e300;
+  QString bestRun;
+  for (const QString& experiment : QDir(first).entryList(QDir::Dirs | QDir::NoDotAndDotDot))
+    for (const QString& seed : QDir(first + "/" + experiment).entryList({"seed-*"}, QDir::Dirs)) {
+      const QString run = first + "/" + experiment + "/" + seed;
+      const ChampionFile c = readChampionFile((run + "/champion.json").toStdString());
+      if (c.figures.fitness > best) std::tie(best, bestRun) = std::pair{c.figures.fitness, run};
+    }
+  ASSERT_FALSE(bestRun.isEmpty());
+  ASSERT_TRUE(m_window->replayChampion()) << m_window->lastMessage().toStdString();
+  m_window->viewportPanel()->waitForReplay();
+  ASSERT_TRUE(m_window->viewportPanel()->recording());
+  const ChampionFile c = readChampionFile((bestRun + "/champion.json").toStdString());
+  EXPECT_EQ(m_window->viewportPanel()->replayRequest()->recorded->fitness, c.figures.fitness);
+  EXPECT_EQ(m_window->viewportPanel()->replayRequest()->generation, c.generation);
 }
 
 TEST_F(WorkbenchTest, StopLeavesAResumableFolderThatEndsLikeAnUninterruptedRun) {
