@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace leggen::ui {
 
@@ -37,6 +38,32 @@ void styleChart(QChart* chart, const QString& title) {
   QFont legend;
   legend.setPointSize(10);
   chart->legend()->setFont(legend);
+}
+
+void setRoundTicks(QValueAxis* axis, double lo, double hi, int maxIntervals) {
+  if (!(hi > lo)) hi = lo + 1.0;
+  const auto intervals = [&](double step) {
+    return std::ceil(hi / step - 1e-9) - std::floor(lo / step + 1e-9);
+  };
+  double step = 0.0;
+  for (double scale = std::pow(10.0, std::floor(std::log10((hi - lo) / maxIntervals))); step == 0.0;
+       scale *= 10.0)
+    for (double m : {1.0, 2.0, 5.0})
+      if (step == 0.0 && intervals(m * scale) <= maxIntervals) step = m * scale;
+  const double first = std::floor(lo / step + 1e-9) * step, last = std::ceil(hi / step - 1e-9) * step;
+  const double lift = 1e-9 * step;  // see the header
+  const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+  axis->setTickType(QValueAxis::TicksDynamic);
+  axis->setTickAnchor(lift);
+  axis->setTickInterval(step);
+  axis->setLabelFormat(QStringLiteral("%.%1f").arg(decimals));
+  axis->setRange(first, last + 2 * lift);
+}
+
+double generationTickStep(double maxGeneration) {
+  for (double scale = 1.0;; scale *= 10.0)
+    for (double s : {1.0, 2.0, 5.0})
+      if (maxGeneration <= 10.0 * s * scale) return s * scale;
 }
 
 QColor rampColor(int i, int count) {

@@ -6,6 +6,7 @@
 
 class QChart;
 class QAbstractAxis;
+class QValueAxis;
 class QLineSeries;
 
 namespace leggen::ui {
@@ -17,6 +18,15 @@ void styleChart(QChart* chart, const QString& title);
 QColor rampColor(int i, int count);
 /// A distinct colour for series i (lines, groups).
 QColor seriesColor(int i);
+/// Round ticks on `axis` for data from `lo` to `hi`: the step is the smallest of 1, 2, 5 × 10^k
+/// that takes at most `maxIntervals` steps, the range is widened to whole steps, and the labels
+/// have the step's decimals. The ticks sit a billionth of a step above k × step: the axis adds
+/// its step up from the lowest tick, and the tick at 0 would otherwise come out a rounding error
+/// below it, printed "-0.00".
+void setRoundTicks(QValueAxis* axis, double lo, double hi, int maxIntervals = 5);
+/// Whole generations between ticks for generations 0 to `maxGeneration`: the smallest of 1, 2, 5,
+/// 10, 20, 50, ... that gives at most 10 intervals.
+double generationTickStep(double maxGeneration);
 /// A named line series drawn in `color`, `width` pixels wide.
 QLineSeries* createLineSeries(const QString& name, QColor color, double width);
 

@@ -22,14 +22,6 @@ QAreaSeries* band(QLineSeries* lower, QLineSeries* upper, const QString& name, Q
   return area;
 }
 
-// Whole generations between ticks: the smallest of 1, 2, 5, 10, 20, 50, ... that gives at most
-// 10 intervals.
-double generationTickStep(double maxGeneration) {
-  for (double scale = 1.0;; scale *= 10.0)
-    for (double s : {1.0, 2.0, 5.0})
-      if (maxGeneration <= 10.0 * s * scale) return s * scale;
-}
-
 // Axes: generation (x) and F (y), fitted to the data with a margin.
 void attachAxes(QChart* chart, double maxGeneration, double lo, double hi) {
   auto* x = new QValueAxis;

@@ -45,6 +45,12 @@ void attachAxes(QChart* chart, const std::vector<WalkPoint>& points) {
 
 }  // namespace
 
+GroupBucket groupBucket(int group, int groups, int buckets) {
+  const int b = std::min(buckets - 1, group * buckets / groups);
+  // The groups g with g × buckets / groups == b, rounded down.
+  return {b, (b * groups + buckets - 1) / buckets, ((b + 1) * groups + buckets - 1) / buckets - 1};
+}
+
 QChart* createScatterChart(const std::vector<WalkPoint>& points, const QString& groupName,
                            const QString& title, std::optional<WalkPoint> highlight) {
   int maxGroup = 0;
@@ -54,15 +60,16 @@ QChart* createScatterChart(const std::vector<WalkPoint>& points, const QString& 
   auto* chart = new QChart;
   std::vector<QScatterSeries*> series;
   for (int b = 0; b < buckets; ++b) {
-    const int first = b * groups / buckets, last = (b + 1) * groups / buckets - 1;
+    const GroupBucket bucket = groupBucket((b * groups + buckets - 1) / buckets, groups, buckets);
+    const int first = bucket.first, last = bucket.last;
     const QString name = first == last ? QString("%1 %2").arg(groupName).arg(first)
                                        : QString("%1 %2–%3").arg(groupName).arg(first).arg(last);
     // (The legend sits at the right, where ranges such as "generation 88–99" fit.)
     series.push_back(scatter(name, rampColor(b, buckets), 7.0));
   }
   for (const WalkPoint& p : points)
-    series[static_cast<std::size_t>(std::min(buckets - 1, p.group * buckets / groups))]->append(
-        p.distance, p.instability);
+    series[static_cast<std::size_t>(groupBucket(p.group, groups, buckets).index)]->append(p.distance,
+                                                                                          p.instability);
   for (auto* s : series) chart->addSeries(s);
   std::vector<WalkPoint> all = points;
   if (highlight) {

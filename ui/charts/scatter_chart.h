@@ -20,6 +20,13 @@ struct WalkPoint {
   int group;           ///< generation (or experiment index), for the colour
 };
 
+/// Where group `group` of `groups` goes when they are drawn in `buckets` bunches (consecutive
+/// groups, one colour and one legend entry each): the bunch, and its first and last group.
+struct GroupBucket {
+  int index, first, last;
+};
+GroupBucket groupBucket(int group, int groups, int buckets);
+
 /// Every point coloured by its group along a ramp (groups bucketed into at most 8 legend entries
 /// named with `groupName` ranges, e.g. "generation 0–12"); `highlight`, if given, drawn as a
 /// large star (the champion).

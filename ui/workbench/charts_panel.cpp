@@ -3,6 +3,7 @@
 #include <QCursor>
 #include <QDir>
 #include <QFileInfo>
+#include <QMouseEvent>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QTimer>
@@ -122,6 +123,10 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   m_fitnessView->setRenderHint(QPainter::Antialiasing);
   m_scatterView = new QChartView(m_scatter);
   m_scatterView->setRenderHint(QPainter::Antialiasing);
+  // Hover is found here, from the pointer's distance to the points drawn (the series' own hover
+  // signal did not come for these points).
+  m_scatterView->viewport()->setMouseTracking(true);
+  m_scatterView->viewport()->installEventFilter(this);
   // Both charts at once, one above the other: watching both grow is the point.
   m_splitter = new QSplitter(Qt::Vertical);
   m_splitter->addWidget(m_fitnessView);
@@ -212,6 +217,7 @@ void ChartsPanel::clear(int generations, const QString& title) {
   m_plotTimer->stop();
   m_provisional = m_plotted = 0;
   m_champion.reset();
+  m_reference.reset();
   for (QLineSeries* s : {m_best, m_mean, m_lower, m_upper}) s->clear();
   for (QScatterSeries* s : m_generationSeries) {
     m_scatter->removeSeries(s);
@@ -239,29 +245,66 @@ void ChartsPanel::addGeneration(const GenerationStats& s) {
 }
 
 QScatterSeries* ChartsPanel::seriesForGeneration(int generation) {
+  if (static_cast<int>(m_generationSeries.size()) > generation)
+    return m_generationSeries[static_cast<std::size_t>(generation)];
   while (static_cast<int>(m_generationSeries.size()) <= generation) {
-    const int g = static_cast<int>(m_generationSeries.size());
     auto* s = new QScatterSeries;
-    s->setName(QStringLiteral("generation %1").arg(g));
-    const QColor c = rampColor(std::min(g, m_expectedGenerations - 1), m_expectedGenerations);
-    s->setColor(c);
-    s->setBorderColor(c.darker(130));
     s->setMarkerSize(7.0);
     m_scatter->addSeries(s);
     s->attachAxis(m_dAxis);
     s->attachAxis(m_gAxis);
-    connect(s, &QScatterSeries::hovered, this, [this](const QPointF& p, bool on) {
-      if (!on) return QToolTip::hideText();
-      if (const WalkRecord* w = nearest(p.x(), p.y())) QToolTip::showText(QCursor::pos(), walkText(*w));
-    });
     connect(s, &QScatterSeries::clicked, this, [this](const QPointF& p) { selectNearest(p.x(), p.y()); });
     m_generationSeries.push_back(s);
-    // Only the first and the latest generations get a legend entry.
-    for (std::size_t i = 0; i < m_generationSeries.size(); ++i)
-      for (QLegendMarker* m : m_scatter->legend()->markers(m_generationSeries[i]))
-        m->setVisible(i == 0 || i + 1 == m_generationSeries.size());
   }
+  styleGenerations();
   return m_generationSeries[static_cast<std::size_t>(generation)];
+}
+
+void ChartsPanel::styleGenerations() {
+  const int groups = static_cast<int>(m_generationSeries.size());
+  const int buckets = std::min(groups, 8);
+  for (int g = 0; g < groups; ++g) {
+    const GroupBucket bucket = groupBucket(g, groups, buckets);
+    QScatterSeries* s = m_generationSeries[static_cast<std::size_t>(g)];
+    const QColor c = rampColor(bucket.index, buckets);
+    s->setColor(c);
+    s->setBorderColor(c.darker(130));
+    s->setName(bucket.first == bucket.last
+                   ? QStringLiteral("generation %1").arg(bucket.first)
+                   : QStringLiteral("generation %1–%2").arg(bucket.first).arg(bucket.last));
+    for (QLegendMarker* m : m_scatter->legend()->markers(s)) m->setVisible(g == bucket.first);
+  }
+}
+
+bool ChartsPanel::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == m_scatterView->viewport()) {
+    if (event->type() == QEvent::MouseMove)
+      showWalkTip(static_cast<QMouseEvent*>(event)->position().toPoint());
+    else if (event->type() == QEvent::Leave)
+      QToolTip::hideText();
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
+void ChartsPanel::showWalkTip(const QPoint& pos) {
+  if (m_scatterView->chart() != m_scatter) return;  // a batch is shown
+  // The walks drawn: all but the newest provisional ones, not plotted yet.
+  const std::size_t drawn = m_walks.size() - static_cast<std::size_t>(m_provisional - m_plotted);
+  const WalkRecord* best = nullptr;
+  double bestSquared = kHoverRadiusPx * kHoverRadiusPx;
+  for (std::size_t i = 0; i < drawn; ++i) {
+    const WalkRecord& w = m_walks[i];
+    const QPointF at = m_scatterView->mapFromScene(m_scatter->mapToScene(
+        m_scatter->mapToPosition(QPointF(w.distance, w.instability), m_championSeries)));
+    const QPointF d = at - QPointF(pos);
+    if (const double squared = QPointF::dotProduct(d, d); squared <= bestSquared)
+      std::tie(best, bestSquared) = std::pair{&w, squared};
+  }
+  QWidget* viewport = m_scatterView->viewport();
+  if (best)
+    QToolTip::showText(viewport->mapToGlobal(pos), walkText(*best), viewport);
+  else
+    QToolTip::hideText();
 }
 
 void ChartsPanel::addWalk(const WalkRecord& walk) {
@@ -343,6 +386,7 @@ void ChartsPanel::setChampion(const WalkRecord& champion) {
   m_championSeries->clear();
   m_championSeries->append(champion.distance, champion.instability);
   m_championSeries->setName(QStringLiteral("champion (F %1)").arg(champion.fitness, 0, 'f', 3));
+  fitAxes();
 }
 
 void ChartsPanel::setReferenceCheck(double timeStep, const WalkRecord& reference) {
@@ -350,9 +394,8 @@ void ChartsPanel::setReferenceCheck(double timeStep, const WalkRecord& reference
   m_referenceSeries->append(reference.distance, reference.instability);
   m_referenceSeries->setName(tr("at dt %1 s (F %2)").arg(timeStep).arg(reference.fitness, 0, 'f', 3));
   // Both stars inside the axes, even when the reference walk went further than any walk of the run.
-  m_dAxis->setRange(std::min(m_dAxis->min(), reference.distance),
-                    std::max(m_dAxis->max(), reference.distance));
-  m_gAxis->setRange(m_gAxis->min(), std::max(m_gAxis->max(), reference.instability));
+  m_reference = reference;
+  fitAxes();
 }
 
 int ChartsPanel::referencePointCount() const { return m_referenceSeries->count(); }
@@ -395,25 +438,27 @@ void ChartsPanel::fitAxes() {
   m_genAxis->setRange(0, lastGeneration);
   m_genAxis->setTickType(QValueAxis::TicksDynamic);
   m_genAxis->setTickAnchor(0);
-  m_genAxis->setTickInterval(std::max(1, (lastGeneration + 5) / 6));  // whole generations
+  m_genAxis->setTickInterval(generationTickStep(lastGeneration));  // as the exported figure
   double lo = 0.0, hi = 0.0;
   for (const GenerationStats& s : m_log) {
     lo = std::min({lo, s.min, s.mean});
     hi = std::max({hi, s.max, s.best});
   }
   const double mf = hi > lo ? 0.05 * (hi - lo) : 0.5;
-  m_fAxis->setRange(lo - mf, hi + mf);
-  m_fAxis->applyNiceNumbers();
-  // Scatter: every walk, with a margin.
+  setRoundTicks(m_fAxis, lo - mf, hi + mf);
+  // Scatter: every walk and both stars, with a margin.
   double x0 = 0, x1 = 0, y1 = 0;
-  for (const WalkRecord& w : m_walks) {
+  const auto include = [&](const WalkRecord& w) {
     x0 = std::min(x0, w.distance);
     x1 = std::max(x1, w.distance);
     y1 = std::max(y1, w.instability);
-  }
+  };
+  for (const WalkRecord& w : m_walks) include(w);
+  if (m_champion) include(*m_champion);
+  if (m_reference) include(*m_reference);
   const double mx = x1 > x0 ? 0.05 * (x1 - x0) : 0.5;
-  m_dAxis->setRange(x0 - mx, x1 + mx);
-  m_gAxis->setRange(0.0, y1 > 0 ? 1.05 * y1 : 1.0);
+  setRoundTicks(m_dAxis, x0 - mx, x1 + mx);
+  setRoundTicks(m_gAxis, 0.0, y1 > 0 ? 1.05 * y1 : 1.0);
 }
 
 QChart* ChartsPanel::createFitnessFigure() const {

@@ -93,6 +93,11 @@ class ChartsPanel : public QWidget {
 
   /// Selects the walk nearest to (D, G) in chart coordinates, as a click does.
   void selectNearest(double distance, double instability);
+  /// Hovering the scatter within this many pixels of a walk's point shows its figures.
+  static constexpr int kHoverRadiusPx = 8;
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  signals:
   void walkSelected(int generation, int index);
@@ -101,6 +106,11 @@ class ChartsPanel : public QWidget {
   QScatterSeries* seriesForGeneration(int generation);
   const WalkRecord* nearest(double distance, double instability) const;
   void fitAxes();
+  /// Colours and legend entries of the generations as the exported scatter has them: at most 8
+  /// bunches of consecutive generations along the ramp, over the generations shown.
+  void styleGenerations();
+  /// The tooltip of the walk drawn nearest to `pos` (scatter view pixels), if one is close.
+  void showWalkTip(const QPoint& pos);
 
   void showRunCharts();
 
@@ -120,7 +130,7 @@ class ChartsPanel : public QWidget {
   QLineSeries* m_lower = nullptr;
   QLineSeries* m_upper = nullptr;
   QValueAxis* m_genAxis = nullptr;
-  QValueAxis* m_fAxis = nullptr;
+  QValueAxis* m_fAxis = nullptr;  // round ticks (setRoundTicks)
   QValueAxis* m_dAxis = nullptr;
   QValueAxis* m_gAxis = nullptr;
   std::vector<QScatterSeries*> m_generationSeries;
@@ -130,6 +140,7 @@ class ChartsPanel : public QWidget {
   std::vector<GenerationStats> m_log;
   std::vector<WalkRecord> m_walks;
   std::optional<WalkRecord> m_champion;
+  std::optional<WalkRecord> m_reference;  // the champion walked at the reference step
   void plotProvisionalWalks();
 
   int m_provisional = 0;  // the last walks of m_walks, not yet recorded

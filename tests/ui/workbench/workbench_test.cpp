@@ -31,13 +31,20 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QToolTip>
 #include <QTreeWidget>
 #include <QTreeWidgetItemIterator>
 #include <QtCharts/QBoxPlotSeries>
 #include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLegend>
+#include <QtCharts/QLegendMarker>
+#include <QtCharts/QScatterSeries>
+#include <QtCharts/QValueAxis>
 #include <map>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -46,6 +53,7 @@
 #include <sstream>
 #include "leggen/run/champion_file.h"
 
+#include "charts/chart_style.h"
 #include "leggen/robot/param_catalog.h"
 #include "leggen/robot/robot_model.h"
 #include "leggen/run/batch_report.h"
@@ -537,6 +545,127 @@ TEST(ChartsPanelTest, ProvisionalWalksGiveWayToRecordedRows) {
   QTest::qWait(ChartsPanel::kWalkPlotIntervalMs + 150);
   EXPECT_EQ(panel.scatterPointCount(), 3);
   EXPECT_EQ(panel.walks().back().index, 2);
+}
+
+// The chart of `panel` whose title starts with `title`, and its axis in `orientation`.
+QChart* chartTitled(ChartsPanel& panel, const QString& title) {
+  for (QChartView* view : panel.findChildren<QChartView*>())
+    if (view->chart()->title().startsWith(title)) return view->chart();
+  return nullptr;
+}
+// The tick labels of `chart`'s axis in `orientation`, made as Qt Charts makes them for dynamic
+// ticks (ChartAxisElement::createValueLabels): from the lowest tick at or above the minimum
+// (anchor − ⌊(anchor − min) / interval⌋ × interval), the interval added each time up to the
+// maximum, each printed with the axis's label format.
+QStringList tickLabels(QChart* chart, Qt::Orientation orientation) {
+  const auto* axis = qobject_cast<QValueAxis*>(chart->axes(orientation).at(0));
+  if (!axis || axis->tickType() != QValueAxis::TicksDynamic) return {"no dynamic ticks"};
+  const double interval = axis->tickInterval();
+  QStringList labels;
+  for (double v = axis->tickAnchor() - std::floor((axis->tickAnchor() - axis->min()) / interval) * interval;
+       v <= axis->max(); v += interval)
+    labels << QString::asprintf(axis->labelFormat().toLatin1().constData(), v);
+  return labels;
+}
+
+// Hovering a point of the scatter (within kHoverRadiusPx of it, not only on its small marker)
+// shows its walk's figures; away from the points, nothing.
+TEST(ChartsPanelTest, HoveringAPointShowsItsWalksFigures) {
+  ChartsPanel panel;
+  panel.resize(600, 700);
+  panel.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
+  panel.clear(3, "test");
+  const WalkRecord a{0, 0, 0.5, 1.0, 0.4, 2.0}, b{0, 1, 0.2, -0.5, 0.8, 1.5}, c{1, 0, 1.2, 2.0, 0.3, 2.5};
+  panel.addWalks({a, b});
+  panel.addWalks({c});
+  QApplication::processEvents();
+  QChart* chart = chartTitled(panel, "Instability against distance");
+  ASSERT_NE(chart, nullptr);
+  QChartView* view = nullptr;
+  for (QChartView* v : panel.findChildren<QChartView*>())
+    if (v->chart() == chart) view = v;
+  const QPoint at = view->mapFromScene(
+      chart->mapToScene(chart->mapToPosition(QPointF(b.distance, b.instability), chart->series().at(0))));
+  ASSERT_TRUE(view->viewport()->rect().contains(at));
+  // 6.4 px from its centre: beside the 7-px marker, within the hover radius.
+  QTest::mouseMove(view->viewport(), at + QPoint(5, -4));
+  ASSERT_TRUE(QTest::qWaitFor([] { return QToolTip::isVisible(); }, 5000));
+  EXPECT_EQ(QToolTip::text().toStdString(),
+            "generation 0, individual 1\nF 0.2000\nD -0.5000 m\nG 0.8000 rad/s\nB 1.500");
+  QTest::mouseMove(view->viewport(), QPoint(3, 3));
+  EXPECT_TRUE(QTest::qWaitFor([] { return !QToolTip::isVisible(); }, 5000));
+}
+
+// The live charts' ticks are round, as the exported figures' are: steps of 1, 2 or 5 × 10^k
+// (at most 5 of them), 0 read "0" or "0.0", never "-0.0"; generations in steps of 1, 2, 5, 10, ...
+// (the values below worked out by hand).
+TEST(ChartsPanelTest, TheAxesHaveRoundTicks) {
+  ChartsPanel panel;
+  panel.clear(101, "test");
+  GenerationStats g;
+  g.min = -0.25;
+  g.mean = 0.0;
+  g.max = 0.15;
+  g.best = 0.15;
+  panel.addGeneration(g);
+  panel.addWalks({{0, 0, 0.1, -1.5, 0.2, 2.0}, {0, 1, 0.3, 2.3, 0.9, 2.0}});
+  QChart* scatter = chartTitled(panel, "Instability against distance");
+  QChart* fitness = chartTitled(panel, "Fitness per generation");
+  ASSERT_TRUE(scatter && fitness);
+  // D −1.5 … 2.3 with 5 % margins (−1.69 … 2.49): steps of 1.
+  EXPECT_EQ(tickLabels(scatter, Qt::Horizontal), (QStringList{"-2", "-1", "0", "1", "2", "3"}));
+  // G 0 … 0.9 × 1.05 = 0.945: steps of 0.2.
+  EXPECT_EQ(tickLabels(scatter, Qt::Vertical), (QStringList{"0.0", "0.2", "0.4", "0.6", "0.8", "1.0"}));
+  // F −0.25 … 0.15 with 5 % margins (−0.27 … 0.17): steps of 0.1, from −0.3 (added up from
+  // there, plain multiples of 0.1 reach 0 as −2.8e-17, "-0.0").
+  EXPECT_EQ(tickLabels(fitness, Qt::Vertical), (QStringList{"-0.3", "-0.2", "-0.1", "0.0", "0.1", "0.2"}));
+  auto* generations = qobject_cast<QValueAxis*>(fitness->axes(Qt::Horizontal).at(0));
+  ASSERT_NE(generations, nullptr);
+  EXPECT_EQ(generations->tickInterval(), 10.0);  // 0 … 100 (it was 17)
+}
+
+// The scatter's generations are coloured and named as in the exported figure: up to 8 bunches of
+// consecutive generations along the whole colour ramp, each with a legend entry, over the
+// generations shown so far (two generations of a 101-generation run were both near-black purple).
+TEST(ChartsPanelTest, TheGenerationLegendNamesBunchesInDistinctColours) {
+  ChartsPanel panel;
+  panel.resize(700, 1000);  // room for the legend (entries that do not fit are hidden)
+  panel.show();             // (and its markers are visible only in a shown chart)
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
+  panel.clear(101, "test");
+  const auto legend = [&] {
+    QApplication::processEvents();  // the legend lays its markers out when the event loop turns
+    QStringList names;
+    QChart* chart = chartTitled(panel, "Instability against distance");
+    for (QAbstractSeries* s : chart->series())
+      if (s->name().startsWith("generation"))
+        for (QLegendMarker* m : chart->legend()->markers(s))
+          if (m->isVisible()) names << s->name();
+    return names;
+  };
+  const auto colourOf = [&](const QString& name) {
+    for (QAbstractSeries* s : chartTitled(panel, "Instability against distance")->series())
+      if (s->name() == name) return qobject_cast<QScatterSeries*>(s)->color();
+    return QColor();
+  };
+  panel.addWalks({{0, 0, 0.1, 0.5, 0.2, 2.0}, {1, 0, 0.2, 0.7, 0.3, 2.0}});
+  EXPECT_EQ(legend().join(", ").toStdString(), "generation 0, generation 1");
+  EXPECT_EQ(colourOf("generation 0"), rampColor(0, 2));
+  EXPECT_EQ(colourOf("generation 1"), rampColor(1, 2));
+  for (int generation = 2; generation < 12; ++generation)
+    panel.addWalks({{generation, 0, 0.1, 0.4, 0.2, 2.0}});
+  // 12 generations in 8 bunches: generation g in bunch ⌊8g / 12⌋.
+  const QStringList bunches{"generation 0–1", "generation 2", "generation 3–4",  "generation 5",
+                            "generation 6–7", "generation 8", "generation 9–10", "generation 11"};
+  EXPECT_EQ(legend().join(", ").toStdString(), bunches.join(", ").toStdString());
+  EXPECT_EQ(colourOf("generation 5"), rampColor(3, 8));
+  EXPECT_EQ(colourOf("generation 11"), rampColor(7, 8));
+  std::unique_ptr<QChart> exported(panel.createScatterFigure());
+  QStringList exportedNames;
+  for (QAbstractSeries* s : exported->series())
+    if (s->name().startsWith("generation")) exportedNames << s->name();
+  EXPECT_EQ(exportedNames.join(", ").toStdString(), bunches.join(", ").toStdString());
 }
 
 // A batch folder made by leggen-cli batch (2 experiments × 2 seeds, a tiny budget) in the Runs
