@@ -17,6 +17,7 @@ leg_set_warnings(leggen_ui_charts)
 add_library(leggen_ui_viewport STATIC
   viewport/camera.cpp
   viewport/elided_label.cpp
+  viewport/flow_layout.cpp
   viewport/offscreen_renderer.cpp
   viewport/readout.cpp
   viewport/replay_bar.cpp

@@ -23,4 +23,9 @@ QStringList readoutLines(const ReplayRecording& recording, std::size_t frame) {
   return lines;
 }
 
+QString readoutText(const QStringList& lines) {
+  const QString figures = lines.mid(0, 2).join("   ");
+  return lines.size() > 2 ? figures + "\n" + lines.mid(2).join("   ") : figures;
+}
+
 }  // namespace leggen::ui

@@ -8,14 +8,15 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QStyle>
-#include <QToolBar>
 #include <QToolButton>
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <vector>
 
 #include "viewport/camera.h"
 #include "viewport/elided_label.h"
+#include "viewport/flow_layout.h"
 #include "viewport/replay_player.h"
 
 namespace leggen::ui {
@@ -37,8 +38,11 @@ QToolButton* button(const QString& text, const QIcon& icon, const QString& tip, 
 
 ReplayBar::ReplayBar(ReplayPlayer* player, QWidget* parent) : QWidget(parent), m_player(player) {
   setObjectName("replayBar");
-  // Its width follows the viewport's, never the other way round (the tool bars fold instead).
-  setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  // Its width follows the viewport's, never the other way round (its controls wrap instead);
+  // its height follows from its width.
+  QSizePolicy policy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  policy.setHeightForWidth(true);
+  setSizePolicy(policy);
   const QStyle* s = style();
   // The title on a row of its own, cut with "…" at the bar's width: a title that changes length
   // must not move the controls (a click would land in the wrong one).
@@ -82,24 +86,38 @@ ReplayBar::ReplayBar(ReplayPlayer* player, QWidget* parent) : QWidget(parent), m
   m_readout = new QLabel(this);
   m_readout->setObjectName("replayReadout");
   m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  m_readout->setMinimumWidth(320);
 
-  // Two tool bars (they fold what does not fit into a » menu, so the bar never widens the
-  // window) and the readout: transport and timeline; what to replay and the view.
-  m_readout->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  // Rows: the title; transport and timeline; the readout (two lines: the figures so far, and at
+  // the end how the walk ended); then the choices of what to replay and how to view it, in groups
+  // that wrap onto as many rows as the width needs (FlowLayout), so that every control is on
+  // screen at any width and the bar never widens the window.
+  m_readout->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
   m_readout->setMinimumWidth(0);
-  m_timeline->setMinimumWidth(120);
+  m_readout->setWordWrap(true);
+  m_readout->setFixedHeight(2 * m_readout->fontMetrics().lineSpacing() + 2);
+  m_timeline->setMinimumWidth(80);
   m_timeline->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
-  auto* transport = new QToolBar(this);
-  transport->setIconSize(QSize(16, 16));
+  auto* transport = new QHBoxLayout;
+  transport->setSpacing(2);
   for (QWidget* w : std::initializer_list<QWidget*>{m_back, m_play, m_forward, m_speed, m_timeline, m_loop})
     transport->addWidget(w);
-  auto* choose = new QToolBar(this);
-  choose->setIconSize(QSize(16, 16));
-  for (QWidget* w :
-       std::initializer_list<QWidget*>{champion, m_generation, m_index, m_walk, design, m_followChampion})
-    choose->addWidget(w);
-  choose->addSeparator();
+  auto* choices = new QWidget(this);
+  choices->setObjectName("replayChoices");
+  QSizePolicy flowPolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  flowPolicy.setHeightForWidth(true);
+  choices->setSizePolicy(flowPolicy);
+  auto* flow = new FlowLayout(choices, 10);
+  // A group of controls that stays on one row.
+  auto group = [choices, flow](std::initializer_list<QWidget*> widgets) {
+    auto* g = new QWidget(choices);
+    auto* row = new QHBoxLayout(g);
+    row->setContentsMargins(0, 0, 0, 0);
+    row->setSpacing(2);
+    for (QWidget* w : widgets) row->addWidget(w);
+    flow->addWidget(g);
+  };
+  group({champion, m_generation, m_index, m_walk});
+  group({design, m_followChampion});
   const struct {
     const char* name;
     int preset;
@@ -107,21 +125,23 @@ ReplayBar::ReplayBar(ReplayPlayer* player, QWidget* parent) : QWidget(parent), m
                {"Top", static_cast<int>(OrbitCamera::Preset::Top)},
                {"¾", static_cast<int>(OrbitCamera::Preset::ThreeQuarter)},
                {"Reset", -1}};
+  std::vector<QWidget*> cameras;
   for (const auto& v : views) {
     auto* b = button(tr(v.name), {}, tr("Camera: %1 view").arg(tr(v.name)), this);
+    b->setObjectName(QStringLiteral("camera%1").arg(v.preset));
     b->setToolButtonStyle(Qt::ToolButtonTextOnly);
     connect(b, &QToolButton::clicked, this, [this, p = v.preset] { emit presetRequested(p); });
-    choose->addWidget(b);
+    cameras.push_back(b);
   }
-  for (QWidget* w : std::initializer_list<QWidget*>{m_followRobot, m_trails, m_contacts})
-    choose->addWidget(w);
+  group({cameras[0], cameras[1], cameras[2], cameras[3]});
+  group({m_followRobot, m_trails, m_contacts});
   auto* layout = new QVBoxLayout(this);
-  layout->setContentsMargins(4, 0, 4, 2);
-  layout->setSpacing(0);
+  layout->setContentsMargins(6, 2, 6, 4);
+  layout->setSpacing(2);
   layout->addWidget(m_title);
-  layout->addWidget(transport);
+  layout->addLayout(transport);
   layout->addWidget(m_readout);
-  layout->addWidget(choose);
+  layout->addWidget(choices);
 
   connect(m_play, &QToolButton::clicked, m_player, &ReplayPlayer::togglePlaying);
   connect(m_back, &QToolButton::clicked, m_player, &ReplayPlayer::stepBack);

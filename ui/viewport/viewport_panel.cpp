@@ -201,7 +201,7 @@ void ViewportPanel::showFrame() {
   // readable, and each change re-lays out the bar. The viewport's own readout shows every frame.
   if (!m_player.playing() || !m_readoutClock.isValid() || m_readoutClock.elapsed() >= kReadoutIntervalMs ||
       index + 1 == rec->frames.size()) {
-    m_bar->setReadout(lines.join("   "));
+    m_bar->setReadout(readoutText(lines));
     m_readoutClock.start();
   }
   if (!m_viewport) return;

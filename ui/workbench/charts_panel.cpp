@@ -101,7 +101,7 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   attach(m_scatter, m_championSeries, m_dAxis, m_gAxis);
   // Hollow, in the champion's colour: where the champion lands at the reference step.
   m_referenceSeries = new QScatterSeries;
-  m_referenceSeries->setName("champion at the reference step");
+  m_referenceSeries->setName("at the reference step");
   m_referenceSeries->setMarkerShape(QScatterSeries::MarkerShapeStar);
   m_referenceSeries->setMarkerSize(18.0);
   m_referenceSeries->setColor(Qt::transparent);

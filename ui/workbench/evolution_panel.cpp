@@ -19,6 +19,8 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "leggen/common/error.h"
 #include "leggen/robot/param_catalog.h"
@@ -91,11 +93,12 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   };
 
   // A choice of one of two values of a parameter: `items` name them, first the one `isFirst` says.
-  auto twoWay = [this](const char* key, const QStringList& items, std::function<bool()> isFirst,
-                       std::function<void(bool first)> set) {
+  // `items`: a short name and a description for each.
+  auto twoWay = [this](const char* key, const std::vector<std::pair<QString, QString>>& items,
+                       std::function<bool()> isFirst, std::function<void(bool first)> set) {
     auto* box = new QComboBox;
     box->setObjectName(key);
-    box->addItems(items);
+    for (const auto& [name, description] : items) addChoice(box, name, description);
     box->setToolTip(QString::fromStdString(paramInfo(key).help));
     connect(box, &QComboBox::currentIndexChanged, this, [this, set](int i) {
       set(i == 0);
@@ -111,8 +114,8 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(formGroup(tr("Optimizer"), &form));
   auto* kind = new QComboBox;
   kind->setObjectName("optimizer.kind");
-  kind->addItem(tr("Genetic algorithm (the paper's simple GA)"));
-  kind->addItem(tr("CMA-ES (bounded)"));
+  addChoice(kind, tr("Genetic algorithm"), tr("The paper's simple genetic algorithm"));
+  addChoice(kind, tr("CMA-ES"), tr("CMA-ES, bounded to the genes' ranges"));
   connect(kind, &QComboBox::currentIndexChanged, this, [this](int i) {
     m_params.optimizer.kind = i == 0 ? OptimizerKind::Ga : OptimizerKind::CmaEs;
     changed();
@@ -140,7 +143,8 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Elitism"), elitism);
   auto* scaling = twoWay(
       "ga.scaling",
-      {tr("shift (remedy: worst score becomes 0)"), tr("faithful (GAlib: uniform selection if any F < 0)")},
+      {{tr("shift"), tr("Shift (a remedy): the worst score becomes 0")},
+       {tr("faithful (GAlib)"), tr("Faithful to GAlib: uniform selection if any F < 0")}},
       [&ga] { return ga.scaling == ScalingMode::Shift; },
       [&ga](bool first) { ga.scaling = first ? ScalingMode::Shift : ScalingMode::Faithful; });
   form->addRow(tr("Scaling"), scaling);
@@ -157,9 +161,9 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(formGroup(tr("Gait"), &form));
   m_methodBox = new QComboBox;
   m_methodBox->setObjectName("gait.method");
-  m_methodBox->addItem(tr("Angles (joint-angle state machine)"));
-  m_methodBox->addItem(tr("Locus (endpoint positions, IK)"));
-  m_methodBox->addItem(tr("Ellipse (half-ellipse endpoint path)"));
+  addChoice(m_methodBox, tr("Angles"), tr("Angles: a state machine of joint angles"));
+  addChoice(m_methodBox, tr("Locus"), tr("Locus: endpoint positions, reached by inverse kinematics"));
+  addChoice(m_methodBox, tr("Ellipse"), tr("Ellipse: the endpoint follows a half-ellipse"));
   connect(m_methodBox, &QComboBox::currentIndexChanged, this, [this](int i) {
     m_method = kMethods[std::max(0, i)];
     updatePatternChoices();
@@ -169,8 +173,8 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Method"), m_methodBox);
   m_patternBox = new QComboBox;
   m_patternBox->setObjectName("gait.pattern");
-  m_patternBox->addItem(tr("Trot (diagonal legs together)"));
-  m_patternBox->addItem(tr("Walk (one leg at a time)"));
+  addChoice(m_patternBox, tr("Trot"), tr("Trot: diagonal legs together"));
+  addChoice(m_patternBox, tr("Walk"), tr("Walk: one leg at a time"));
   connect(m_patternBox, &QComboBox::currentIndexChanged, this, [this](int i) {
     m_pattern = kPatterns[std::max(0, i)];
     changed();
@@ -185,12 +189,15 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
                dbl("gait.velocity_max", 2, 0.05, [&gait]() -> double& { return gait.velocityMax; }));
   auto* rule = twoWay(
       "gait.speed_rule",
-      {tr("paper (eq. 1: V = k × way, k in 1/s)"), tr("servo fraction (k × max speed for the longest way)")},
+      {{tr("paper (eq. 1)"), tr("The paper's eq. 1: V = k × way, k in 1/s")},
+       {tr("servo fraction"), tr("Servo fraction: k × the maximum speed for the longest way")}},
       [&gait] { return gait.speedRule == SpeedRule::Paper; },
       [&gait](bool first) { gait.speedRule = first ? SpeedRule::Paper : SpeedRule::ServoFraction; });
   form->addRow(tr("Speed rule"), rule);
   auto* bounds = twoWay(
-      "gait.ellipse_layout", {tr("paper (the leg's whole reach)"), tr("assisted (reachable paths only)")},
+      "gait.ellipse_layout",
+      {{tr("paper"), tr("The paper's: the leg's whole reach")},
+       {tr("assisted"), tr("Assisted: reachable paths only")}},
       [&gait] { return gait.ellipseLayout == EllipseLayout::Paper; },
       [&gait](bool first) { gait.ellipseLayout = first ? EllipseLayout::Paper : EllipseLayout::Assisted; });
   form->addRow(tr("Ellipse bounds"), bounds);
@@ -207,7 +214,8 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Friction"),
                twoWay(
                    "physics.friction_directions",
-                   {tr("along the slip (the same in every direction)"), tr("ODE's fixed directions")},
+                   {{tr("along the slip"), tr("Along the slip: the same in every direction")},
+                    {tr("fixed directions"), tr("ODE's fixed directions")}},
                    [&physics] { return physics.frictionDirections == FrictionDirections::Slip; },
                    [&physics](bool first) {
                      physics.frictionDirections =
@@ -311,7 +319,7 @@ void EvolutionPanel::updatePatternChoices() {
     const bool ok = gaitCombinationAllowed(m_method, kPatterns[i], &why);
     QStandardItem* item = model->item(i);
     item->setEnabled(ok);
-    item->setToolTip(ok ? QString() : QString::fromStdString(why));
+    item->setToolTip(ok ? item->data(kChoiceDescriptionRole).toString() : QString::fromStdString(why));
     if (ok && firstAllowed < 0) firstAllowed = i;
   }
   if (!gaitCombinationAllowed(m_method, m_pattern) && firstAllowed >= 0)

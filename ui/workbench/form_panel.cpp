@@ -33,4 +33,10 @@ void placeInScrollArea(QWidget* panel, QWidget* content, int comboLength) {
   outer->addWidget(scroll);
 }
 
+void addChoice(QComboBox* box, const QString& name, const QString& description) {
+  box->addItem(name);
+  box->setItemData(box->count() - 1, description, Qt::ToolTipRole);
+  box->setItemData(box->count() - 1, description, kChoiceDescriptionRole);
+}
+
 }  // namespace leggen::ui

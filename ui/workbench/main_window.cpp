@@ -47,6 +47,14 @@ namespace leggen::ui {
 namespace {
 
 constexpr int kMaxRecent = 8;
+// The side columns' widths at first (px; the charts' grows with a wider window, to 30 % of it); the
+// viewport takes the rest (about 540 of 1280, 1000 of 1920).
+constexpr int kFormsWidth = 330;
+constexpr int kChartsWidth = 400;
+constexpr double kChartsShare = 0.3;
+// Saved window states of an older layout are not restored (a new default layout comes with a new
+// number).
+constexpr int kWindowStateVersion = 2;
 
 QDockWidget* dock(const QString& title, const QString& name, QWidget* widget) {
   auto* d = new QDockWidget(title);
@@ -119,15 +127,16 @@ void MainWindow::createDocks() {
   auto* evolutionDock = dock(tr("Evolution"), "evolutionDock", m_evolutionPanel);
   auto* chartsDock = dock(tr("Charts"), "chartsDock", m_chartsPanel);
   auto* runsDock = dock(tr("Runs"), "runsDock", m_runsPanel);
+  // The viewport in the middle gets the room (it is what one watches); the forms and the runs
+  // share the left column as tabs, the charts have the right one.
   addDockWidget(Qt::LeftDockWidgetArea, evolutionDock);
   addDockWidget(Qt::LeftDockWidgetArea, robotDock);
+  addDockWidget(Qt::LeftDockWidgetArea, runsDock);
   tabifyDockWidget(evolutionDock, robotDock);
+  tabifyDockWidget(robotDock, runsDock);
   evolutionDock->raise();
   addDockWidget(Qt::RightDockWidgetArea, chartsDock);
-  addDockWidget(Qt::RightDockWidgetArea, runsDock);
-  splitDockWidget(chartsDock, runsDock, Qt::Vertical);
-  resizeDocks({evolutionDock, chartsDock}, {360, 600}, Qt::Horizontal);
-  resizeDocks({chartsDock, runsDock}, {560, 140}, Qt::Vertical);
+  resizeDocks({evolutionDock, chartsDock}, {kFormsWidth, kChartsWidth}, Qt::Horizontal);
 
   connect(m_robotPanel, &RobotPanel::presetRequested, this, &MainWindow::loadPreset);
   connect(m_robotPanel, &RobotPanel::validityChanged, this, &MainWindow::updateActions);
@@ -613,6 +622,8 @@ bool MainWindow::openRunFolder(const QString& dir) {
     return false;
   }
   QSettings().setValue("paths/runs", dir);
+  // (The Runs panel shares its column with the forms: it comes to the front with what was opened.)
+  if (auto* runs = findChild<QDockWidget*>("runsDock")) runs->raise();
   if (RunsPanel::isBatchFolder(dir))
     showBatch(QDir(dir).absolutePath());
   else
@@ -695,6 +706,18 @@ void MainWindow::showReferenceCheck(double timeStep, const WalkRecord& reference
   statusBar()->showMessage(m_referenceNote);
 }
 
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  // The first time, at the size the window got, unless a saved layout was restored.
+  if (m_columnsSized) return;
+  m_columnsSized = true;
+  auto* forms = findChild<QDockWidget*>("evolutionDock");
+  auto* charts = findChild<QDockWidget*>("chartsDock");
+  resizeDocks({forms, charts},
+              {kFormsWidth, std::max(kChartsWidth, static_cast<int>(kChartsShare * width()))},
+              Qt::Horizontal);
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (m_controller.busy() && m_askOnClose) {
     const auto answer = QMessageBox::question(
@@ -711,7 +734,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 void MainWindow::readSettings() {
   QSettings settings;
   if (settings.contains("window/geometry")) restoreGeometry(settings.value("window/geometry").toByteArray());
-  if (settings.contains("window/state")) restoreState(settings.value("window/state").toByteArray());
+  if (settings.contains("window/state"))
+    m_columnsSized = restoreState(settings.value("window/state").toByteArray(), kWindowStateVersion);
   m_recentRobots = settings.value("recent/robots").toStringList();
   rebuildRecentMenu();
   const QStringList runs = settings.value("recent/runs").toStringList();
@@ -721,7 +745,7 @@ void MainWindow::readSettings() {
 void MainWindow::writeSettings() const {
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
-  settings.setValue("window/state", saveState());
+  settings.setValue("window/state", saveState(kWindowStateVersion));
 }
 
 }  // namespace leggen::ui

@@ -83,6 +83,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   void showReferenceCheck(double timeStep, const WalkRecord& reference);
@@ -145,6 +146,7 @@ class MainWindow : public QMainWindow {
   int m_runGenerationSize = 0;  // individuals per generation of the run going
   QStringList m_recentRobots;
   bool m_askOnClose = true;
+  bool m_columnsSized = false;  // the side columns have their first widths (or the saved ones)
 };
 
 }  // namespace leggen::ui

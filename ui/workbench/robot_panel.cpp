@@ -163,8 +163,9 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
   addMassRow(form, "legs.shin.mass", [](RobotSpec& s) -> double& { return s.legs.shin.mass; });
   m_pawMode = new QComboBox;
   m_pawMode->setObjectName("legs.paw_mode");
-  m_pawMode->addItem(tr("parallel (3 joints: paw held parallel to the ground)"));
-  m_pawMode->addItem(tr("none (2 joints: the shin's end is the foot)"));
+  addChoice(m_pawMode, tr("parallel (3 joints)"),
+            tr("Parallel: 3 joints, the paw held parallel to the ground"));
+  addChoice(m_pawMode, tr("none (2 joints)"), tr("None: 2 joints, the shin's end is the foot"));
   connect(m_pawMode, &QComboBox::currentIndexChanged, this, [this](int i) {
     m_document->edit(tr("Change paw mode"),
                      [i](RobotSpec& s) { s.legs.pawMode = i == 0 ? PawMode::Parallel : PawMode::None; });

@@ -9,6 +9,7 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QGuiApplication>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
@@ -433,11 +434,13 @@ TEST(ViewportGlTest, Screenshot) {
   ASSERT_TRUE(shot.save(QDir(QString::fromLocal8Bit(out)).filePath("screenshot-viewport.png")));
 }
 
-// The README's window screenshot: a tiny TetraL3J run at generation 8, the viewport following
-// its champion, at 1280 x 800.
+// The window's screenshots: a tiny TetraL3J run at generation 8, the viewport following its
+// champion, the window filling the screen (run under a 1280x800 and a 1920x1080 X server:
+// docs/screenshot-workbench-1280x800.png, which is also the README's screenshot-workbench.png,
+// and docs/screenshot-workbench-1920x1080.png).
 TEST(ViewportGlTest, WorkbenchScreenshot) {
   const QByteArray out = qgetenv("LEGGEN_SCREENSHOT_DIR");
-  if (out.isEmpty()) GTEST_SKIP() << "set LEGGEN_SCREENSHOT_DIR to write docs/screenshot-workbench.png";
+  if (out.isEmpty()) GTEST_SKIP() << "set LEGGEN_SCREENSHOT_DIR to write docs/screenshot-workbench-*.png";
   QTemporaryDir runs;
   MainWindow window;
   window.setAskOnClose(false);
@@ -448,7 +451,8 @@ TEST(ViewportGlTest, WorkbenchScreenshot) {
   params.optimizer.ga.generations = 12;
   params.walk.time = 8.0;
   window.evolutionPanel()->setSettings(params, GaitMethod::Angles, GaitPattern::Trot, 7);
-  window.resize(1280, 800);
+  const QSize size = QGuiApplication::primaryScreen()->size();
+  window.resize(size);
   window.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
   QSignalSpy generations(window.controller(), &EvolutionController::generationFinished);
@@ -458,7 +462,12 @@ TEST(ViewportGlTest, WorkbenchScreenshot) {
   // Time on purpose, for the picture: the replay walks a little, the charts repaint.
   QTest::qWait(1500);
   const QImage shot = window.screen()->grabWindow(window.winId()).toImage();
-  ASSERT_TRUE(shot.save(QDir(QString::fromLocal8Bit(out)).filePath("screenshot-workbench.png")));
+  const QDir dir(QString::fromLocal8Bit(out));
+  const QString name = QStringLiteral("screenshot-workbench-%1x%2.png").arg(size.width()).arg(size.height());
+  ASSERT_TRUE(shot.save(dir.filePath(name)));
+  if (size == QSize(1280, 800)) {
+    ASSERT_TRUE(shot.save(dir.filePath("screenshot-workbench.png")));
+  }
   window.controller()->stopAndWait();
 }
 

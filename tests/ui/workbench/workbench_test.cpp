@@ -28,6 +28,7 @@
 #include <QStandardItemModel>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QStyleOptionComboBox>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -61,6 +62,7 @@
 #include "shell_run.h"
 #include "test_support.h"
 #include "viewport/elided_label.h"
+#include "viewport/readout.h"
 #include "viewport/replay_bar.h"
 #include "viewport/viewport_panel.h"
 #include "workbench/batch_dialog.h"
@@ -1214,6 +1216,68 @@ TEST_F(WorkbenchTest, FitsAt1280By800OnAnyScale) {
   }
   const QImage image = m_window->grab().toImage();
   EXPECT_EQ(image.size(), (QSizeF(1280, 800) * dpr).toSize());
+}
+
+// At the default 1280 × 800 the viewport has the room — the widest column, at least 40 % of the
+// window's width and 60 % of its height — and every control is on screen: each button, box and
+// slider of the replay bar inside the bar (no » menu anywhere), a replay's whole readout inside
+// its box, and every choice of every combo box whole in the Evolution, Robot and Runs tabs.
+TEST_F(WorkbenchTest, AtTheDefaultSizeTheViewportHasTheRoomAndEveryControlIsOnScreen) {
+  m_window->resize(1280, 800);
+  m_window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+  QApplication::processEvents();
+  ViewportPanel* panel = m_window->viewportPanel();
+  ReplayBar* bar = panel->bar();
+  const int viewWidth = panel->width(), viewHeight = panel->height() - bar->height();
+  std::printf("[ layout         ] viewport %d x %d of the window's 1280 x 800, replay bar %d px high\n",
+              viewWidth, viewHeight, bar->height());
+  EXPECT_GE(viewWidth, 0.4 * 1280);
+  EXPECT_GE(viewHeight, 0.6 * 800);
+  for (const char* column : {"evolutionDock", "chartsDock"})  // the left and right columns
+    EXPECT_LT(m_window->findChild<QDockWidget*>(column)->width(), viewWidth) << column;
+
+  int controls = 0;
+  for (QWidget* w : bar->findChildren<QWidget*>()) {
+    if (!qobject_cast<QAbstractButton*>(w) && !qobject_cast<QAbstractSpinBox*>(w) &&
+        !qobject_cast<QComboBox*>(w) && !qobject_cast<QSlider*>(w))
+      continue;
+    ++controls;
+    EXPECT_TRUE(w->isVisible()) << w->metaObject()->className() << " " << w->objectName().toStdString();
+    EXPECT_TRUE(bar->rect().contains(QRect(w->mapTo(bar, QPoint(0, 0)), w->size())))
+        << w->metaObject()->className() << " " << w->objectName().toStdString();
+  }
+  // Back, play, step, speed, timeline, loop; champion, gen, #, walk; design, follow the
+  // champion; 4 camera views; follow robot, trails, contacts.
+  EXPECT_EQ(controls, 19);
+  for (const QWidget* w : m_window->findChildren<QWidget*>("qt_toolbar_ext_button"))
+    EXPECT_FALSE(w->isVisible());
+
+  QLabel* readout = bar->readout();
+  bar->setReadout(readoutText({"t 60.00 / 60.00 s", "D 12.345 m   G 0.5321 rad/s   B 2.005   F 12.9913",
+                               "= the recorded figures, exactly"}));
+  EXPECT_LE(readout->heightForWidth(readout->width()), readout->height()) << readout->width();
+  for (const QString& line : readout->text().split('\n'))
+    EXPECT_LE(readout->fontMetrics().horizontalAdvance(line), readout->width()) << line.toStdString();
+
+  for (const char* name : {"evolutionDock", "robotDock", "runsDock"}) {
+    auto* dock = m_window->findChild<QDockWidget*>(name);
+    ASSERT_NE(dock, nullptr) << name;
+    dock->raise();
+    QApplication::processEvents();
+    ASSERT_TRUE(dock->isVisible()) << name;
+    for (QComboBox* box : dock->findChildren<QComboBox*>()) {
+      QStyleOptionComboBox option;
+      option.initFrom(box);
+      option.editable = box->isEditable();
+      option.frame = box->hasFrame();
+      const QRect field =
+          box->style()->subControlRect(QStyle::CC_ComboBox, &option, QStyle::SC_ComboBoxEditField, box);
+      for (int i = 0; i < box->count(); ++i)
+        EXPECT_LE(box->fontMetrics().horizontalAdvance(box->itemText(i)), field.width())
+            << name << " " << box->objectName().toStdString() << ": " << box->itemText(i).toStdString();
+    }
+  }
 }
 
 // The replay bar's title changes with what is replayed: its controls stay where they are (a click
