@@ -50,7 +50,8 @@ ReplayBar::ReplayBar(ReplayPlayer* player, QWidget* parent) : QWidget(parent), m
   m_title->setObjectName("replayTitle");
   m_play = button(tr("Play"), s->standardIcon(QStyle::SP_MediaPlay), tr("Play / pause (Space)"), this);
   m_play->setObjectName("replayPlay");
-  m_play->setShortcut(Qt::Key_Space);
+  // (Space is the window's: a shortcut of this button worked only while it was on screen and
+  // nothing else had the key.)
   m_back = button(tr("Back"), s->standardIcon(QStyle::SP_MediaSeekBackward), tr("One frame back"), this);
   m_forward = button(tr("Step"), s->standardIcon(QStyle::SP_MediaSeekForward), tr("One frame forward"), this);
   m_speed = new QComboBox(this);

@@ -237,6 +237,17 @@ void MainWindow::createActions() {
     if (dialog.exec() == QDialog::Accepted) startBatch(dialog.setFile(), dialog.folder());
   });
   m_evolutionPanel->setRunActions({m_start, m_pause, m_stop});
+
+  // Space plays and pauses the replay wherever the focus is in the window (a focused button or
+  // box does not take it), except in a field being typed into: text fields take Space first.
+  m_playPause = new QAction(tr("Play / pause the replay"), this);
+  m_playPause->setObjectName("playPauseAction");
+  m_playPause->setShortcut(Qt::Key_Space);
+  m_playPause->setShortcutContext(Qt::WindowShortcut);
+  connect(m_playPause, &QAction::triggered, this, [this] {
+    if (m_viewportPanel->recording()) m_viewportPanel->player()->togglePlaying();
+  });
+  addAction(m_playPause);
 }
 
 void MainWindow::createMenus() {
@@ -285,6 +296,8 @@ void MainWindow::createMenus() {
     presets->addAction(name, this, [this, name] { loadPreset(name); });
 
   m_viewMenu = menuBar()->addMenu(tr("&View"));
+  m_viewMenu->addAction(m_playPause);
+  m_viewMenu->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) m_viewMenu->addAction(d->toggleViewAction());
 
   QMenu* run = menuBar()->addMenu(tr("&Run"));

@@ -125,6 +125,7 @@ class MainWindow : public QMainWindow {
   QAction* m_pause = nullptr;
   QAction* m_stop = nullptr;
   QAction* m_runBatch = nullptr;
+  QAction* m_playPause = nullptr;
   QAction* m_quit = nullptr;
   QMenu* m_recentMenu = nullptr;
   QMenu* m_viewMenu = nullptr;

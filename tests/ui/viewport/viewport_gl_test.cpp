@@ -376,6 +376,27 @@ TEST(ViewportGlTest, AnEditOrTheDesignButtonAfterAReplayShowsTheRobotAtRest) {
   expectRest(wider, "after the Design button");
 }
 
+// With the 3D view focused (clicked into), Space plays and pauses the replay.
+TEST(ViewportGlTest, SpaceInTheViewPlaysAndPausesTheReplay) {
+  MainWindow window;
+  window.setAskOnClose(false);
+  window.show();
+  window.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&window));
+  ViewportPanel* panel = window.viewportPanel();
+  ASSERT_NE(panel->viewport(), nullptr) << panel->message().toStdString();
+  ASSERT_TRUE(window.openRunFolder(QString::fromStdString(tinyRun()))) << window.lastMessage().toStdString();
+  ASSERT_TRUE(window.replayChampion());
+  panel->waitForReplay();
+  panel->player()->pause();
+  QWindow* view = panel->viewport()->glWindow();
+  QTest::mouseClick(view, Qt::LeftButton, {}, QPoint(view->width() / 2, view->height() / 2));
+  QTest::keyClick(view, Qt::Key_Space);
+  EXPECT_TRUE(panel->player()->playing());
+  QTest::keyClick(view, Qt::Key_Space);
+  EXPECT_FALSE(panel->player()->playing());
+}
+
 // During a live run the replay follows the champion: when the run ends, the replay on screen is
 // the run's champion, re-walked to its recorded figures.
 TEST(ViewportGlTest, FollowTheChampionDuringALiveRun) {

@@ -64,6 +64,7 @@
 #include "viewport/elided_label.h"
 #include "viewport/readout.h"
 #include "viewport/replay_bar.h"
+#include "viewport/replay_player.h"
 #include "viewport/viewport_panel.h"
 #include "workbench/batch_dialog.h"
 #include "workbench/charts_panel.h"
@@ -1278,6 +1279,37 @@ TEST_F(WorkbenchTest, AtTheDefaultSizeTheViewportHasTheRoomAndEveryControlIsOnSc
             << name << " " << box->objectName().toStdString() << ": " << box->itemText(i).toStdString();
     }
   }
+}
+
+// Space plays and pauses the replay wherever the focus is in the window — on a check box or the
+// timeline of the replay bar, which do not take it — but a field being typed into keeps it.
+TEST_F(WorkbenchTest, SpacePlaysAndPausesTheReplayUnlessAFieldIsTypedInto) {
+  ASSERT_TRUE(m_window->openRunFolder(referenceRun(expectedConfig(4, 1, 1.0))));
+  m_window->show();
+  m_window->activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(m_window.get()));
+  ViewportPanel* panel = m_window->viewportPanel();
+  ASSERT_TRUE(m_window->replayChampion());
+  panel->waitForReplay();
+  ReplayPlayer* player = panel->player();
+  player->pause();
+  auto space = [&](QWidget* focus) {
+    focus->setFocus();
+    EXPECT_TRUE(QTest::qWaitFor([&] { return focus->hasFocus(); }, 2000)) << focus->metaObject()->className();
+    QTest::keyClick(focus, Qt::Key_Space);
+  };
+  QCheckBox* loop = panel->bar()->loopBox();
+  space(loop);
+  EXPECT_TRUE(player->playing());
+  EXPECT_FALSE(loop->isChecked());  // the check box did not take the key
+  space(panel->bar()->timeline());
+  EXPECT_FALSE(player->playing());
+  // A spin box is typed into: Space is its (and nothing plays).
+  space(panel->bar()->generationBox());
+  EXPECT_FALSE(player->playing());
+  m_window->findChild<QDockWidget*>("robotDock")->raise();
+  space(m_window->findChild<QDoubleSpinBox*>("body.mass"));
+  EXPECT_FALSE(player->playing());
 }
 
 // The replay bar's title changes with what is replayed: its controls stay where they are (a click
