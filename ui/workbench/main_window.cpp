@@ -371,7 +371,10 @@ void MainWindow::connectController() {
           [this](const GenerationStats& stats, const WalkRecord& champion) {
             m_runStatus->generationDone(static_cast<qint64>(stats.evaluations), stats.generation);
             m_chartsPanel->addGeneration(stats);
-            m_runsPanel->refreshEntry(m_runDir);
+            if (m_batchDir.isEmpty())
+              m_runsPanel->refreshEntry(m_runDir);
+            else
+              listBatchInRuns();  // (its run's folder may have been made after the run started)
             m_chartsPanel->setChampion(champion);
             m_viewportPanel->bar()->setGenerations(stats.generation, m_runGenerationSize);
             // Follow the champion: each new best replaces the replay.
@@ -414,10 +417,7 @@ void MainWindow::connectController() {
                 tr("Batch run %1 of %2: %3 seed %4").arg(index + 1).arg(runs).arg(label).arg(seed);
             statusBar()->showMessage(finished ? what + tr(" (finished before, skipped)") : what);
             if (finished) return;
-            if (m_runsPanel->runs().contains(m_batchDir))
-              m_runsPanel->refreshEntry(m_batchDir);
-            else if (RunsPanel::isBatchFolder(m_batchDir))
-              m_runsPanel->addRun(m_batchDir);
+            listBatchInRuns();
             m_runDir = m_chartsDir = dir;
             m_shownBatch.clear();
             m_batchChampionDir.clear();
@@ -443,6 +443,13 @@ void MainWindow::connectController() {
     m_runsPanel->setRunInProgress({});
     showError(tr("The run failed"), message);
   });
+}
+
+void MainWindow::listBatchInRuns() {
+  if (m_runsPanel->runs().contains(m_batchDir))
+    m_runsPanel->refreshEntry(m_batchDir);
+  else if (RunsPanel::isBatchFolder(m_batchDir))
+    m_runsPanel->addRun(m_batchDir);
 }
 
 QString MainWindow::robotSource() const {

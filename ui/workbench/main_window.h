@@ -101,6 +101,8 @@ class MainWindow : public QMainWindow {
   void addRecentRobot(const QString& path);
   void rebuildRecentMenu();
   void showRunCharts(const QString& dir);
+  /// Lists the batch going in the Runs panel, or brings its entry up to date.
+  void listBatchInRuns();
   /// Why Champion or Walk has nothing to replay now.
   QString nothingToReplay() const;
   bool showBatch(const QString& dir);

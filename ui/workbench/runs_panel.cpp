@@ -27,7 +27,9 @@ constexpr int kBatchRole = Qt::UserRole + 2;
 constexpr int kPublishedRole = Qt::UserRole + 3;
 
 QString stateText(const RunFolderInfo& info, bool inProgress) {
-  if (inProgress) return QObject::tr("running: generation %1 being walked").arg(info.nextGeneration);
+  if (inProgress)
+    return info.finished ? QObject::tr("running: the champion walked at the reference steps")
+                         : QObject::tr("running: generation %1 being walked").arg(info.nextGeneration);
   return info.finished ? QObject::tr("finished")
                        : QObject::tr("stopped before generation %1").arg(info.nextGeneration);
 }

@@ -792,9 +792,21 @@ TEST_F(WorkbenchTest, ABatchFromTheWindowEndsInTheRunsPanelAndTheCharts) {
   const QString set = writeTinySet(tmp, 1);
   const QString dir = tmp.filePath("batch");
   QSignalSpy ended(m_window->controller(), &EvolutionController::batchEnded);
+  // The entry of each run when each of its generations is recorded: listed under the batch, running.
+  QStringList atGeneration;
+  QObject::connect(m_window->controller(), &EvolutionController::generationFinished, m_window.get(),
+                   [&] { atGeneration << runsEntry(m_window->runsPanel(), m_window->currentRunDir()); });
   ASSERT_TRUE(m_window->startBatch(set, dir));
   ASSERT_TRUE(ended.wait(120000)) << m_window->lastMessage().toStdString();
   EXPECT_FALSE(ended.at(0).at(0).value<BatchStatus>().stopped);
+  ASSERT_EQ(atGeneration.size(), 8);  // 4 runs × generations 0 and 1
+  for (int i = 0; i < atGeneration.size(); ++i)
+    EXPECT_THAT(atGeneration[i].toStdString(),
+                ::testing::HasSubstr(i % 2 == 0 ? "running: generation 1 being walked"
+                                                : "running: the champion walked at the reference steps"))
+        << i;
+  EXPECT_THAT(runsEntry(m_window->runsPanel(), dir + "/B/seed-2").toStdString(),
+              ::testing::HasSubstr("· finished"));
   EXPECT_TRUE(m_window->runsPanel()->runs().contains(dir));
   EXPECT_EQ(m_window->runsPanel()->batchRuns(dir).size(), 4);
   ASSERT_TRUE(m_window->chartsPanel()->showingBatch());
@@ -961,9 +973,14 @@ TEST_F(WorkbenchTest, TheRunsPanelShowsTheRunInProgress) {
   ASSERT_TRUE(ended.wait(120000));
   ASSERT_FALSE(atGeneration.isEmpty());
   for (const QString& entry : atGeneration) {
-    EXPECT_THAT(entry.toStdString(), ::testing::HasSubstr("running: generation"));
+    EXPECT_THAT(entry.toStdString(), ::testing::HasSubstr("running: "));
     EXPECT_THAT(entry.toStdString(), ::testing::Not(::testing::HasSubstr("stopped before")));
   }
+  // After its last generation, the run walks its champion at the reference steps.
+  EXPECT_THAT(atGeneration.back().toStdString(),
+              ::testing::HasSubstr("running: the champion walked at the reference steps"));
+  for (int i = 0; i + 1 < atGeneration.size(); ++i)
+    EXPECT_THAT(atGeneration[i].toStdString(), ::testing::HasSubstr("running: generation")) << i;
   EXPECT_THAT(runsEntry(m_window->runsPanel(), dir).toStdString(), ::testing::HasSubstr("· finished"));
 }
 
