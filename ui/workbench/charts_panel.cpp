@@ -10,6 +10,7 @@
 #include <QToolTip>
 #include <QVBoxLayout>
 #include <QtCharts/QAreaSeries>
+#include <QtCharts/QBarCategoryAxis>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLegendMarker>
@@ -173,6 +174,9 @@ void ChartsPanel::showBatch(const BatchReport& report) {
   const QString name = QFileInfo(QString::fromStdString(report.dir)).fileName();
   m_batchFitness =
       createFitnessBoxPlotChart(report.experiments, tr("Champions' F per experiment — %1").arg(name));
+  // Upright experiment labels: a dozen of them side by side do not fit a narrow panel.
+  for (QAbstractAxis* axis : m_batchFitness->axes(Qt::Horizontal))
+    if (auto* categories = qobject_cast<QBarCategoryAxis*>(axis)) categories->setLabelsAngle(-90);
   m_batchChampions =
       createChampionsChart(report, tr("Champions: instability against distance — %1").arg(name));
   m_fitnessView->setChart(m_batchFitness);

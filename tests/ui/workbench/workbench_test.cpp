@@ -35,6 +35,7 @@
 #include <QToolTip>
 #include <QTreeWidget>
 #include <QTreeWidgetItemIterator>
+#include <QtCharts/QBarCategoryAxis>
 #include <QtCharts/QBoxPlotSeries>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
@@ -893,6 +894,13 @@ TEST_F(WorkbenchTest, APublishedBatchShowsItsSummaryAndFigures) {
               ::testing::HasSubstr("Every run of the batch has finished"));
   EXPECT_TRUE(m_window->chartsPanel()->shownFigures().isEmpty());
   EXPECT_TRUE(m_window->chartsPanel()->showingBatch());
+  // Its 12 experiments' labels stand upright under the boxes (side by side they were cut to "…").
+  QChart* boxes = chartTitled(*m_window->chartsPanel(), "Champions' F per experiment");
+  ASSERT_NE(boxes, nullptr);
+  auto* experiments = qobject_cast<QBarCategoryAxis*>(boxes->axes(Qt::Horizontal).at(0));
+  ASSERT_NE(experiments, nullptr);
+  EXPECT_EQ(experiments->count(), 12);
+  EXPECT_EQ(experiments->labelsAngle(), -90);
   // The best champion of its 36 runs, read here from their champion files.
   double best = -1e300;
   QString bestRun;
