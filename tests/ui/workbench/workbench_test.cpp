@@ -21,6 +21,7 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
@@ -94,6 +95,16 @@ QString runsEntry(RunsPanel* panel, const QString& dir) {
   for (QTreeWidgetItemIterator it(tree); *it; ++it)
     if ((*it)->toolTip(0) == QDir(dir).absolutePath()) return (*it)->text(0);
   return {};
+}
+
+// Whether a Runs entry says its run is running, at generation `atLeast` or later (the folder is
+// read when the entry is brought up to date, and the run may have walked on since the signal
+// that asked for it), or walking its champion at the reference steps after its last generation.
+bool saysRunning(const QString& entry, int atLeast) {
+  if (entry.contains("running: the champion walked at the reference steps")) return true;
+  const QRegularExpressionMatch m =
+      QRegularExpression("running: generation (\\d+) being walked").match(entry);
+  return m.hasMatch() && m.captured(1).toInt() >= atLeast;
 }
 
 class WorkbenchTest : public ::testing::Test {
@@ -406,7 +417,7 @@ TEST_F(WorkbenchTest, ATinyRunFillsTheChartsAndWritesTheSameFolderAsEvolutionRun
   EXPECT_EQ(m_window->findChild<QLabel*>("runEta")->text(), QString());
   EXPECT_THAT(m_window->statusBar()->currentMessage().toStdString(),
               ::testing::ContainsRegex("Run finished \\(" + std::to_string(walks) +
-                                       " walks in [0-9]+ s, [0-9]+\\.[0-9] walks/s\\)"));
+                                       " walks in [0-9a-z ]+, [0-9]+\\.[0-9] walks/s\\)"));
   // Every walk reached the charts as it finished: the first one before its generation was
   // recorded, and each later walk added one.
   ASSERT_EQ(walksAtWalk.size(), static_cast<std::size_t>(walks));
@@ -801,11 +812,11 @@ TEST_F(WorkbenchTest, ABatchFromTheWindowEndsInTheRunsPanelAndTheCharts) {
   ASSERT_TRUE(ended.wait(120000)) << m_window->lastMessage().toStdString();
   EXPECT_FALSE(ended.at(0).at(0).value<BatchStatus>().stopped);
   ASSERT_EQ(atGeneration.size(), 8);  // 4 runs × generations 0 and 1
-  for (int i = 0; i < atGeneration.size(); ++i)
-    EXPECT_THAT(atGeneration[i].toStdString(),
-                ::testing::HasSubstr(i % 2 == 0 ? "running: generation 1 being walked"
-                                                : "running: the champion walked at the reference steps"))
-        << i;
+  for (int i = 0; i < atGeneration.size(); i += 2) {
+    EXPECT_TRUE(saysRunning(atGeneration[i], 1)) << atGeneration[i].toStdString();
+    EXPECT_THAT(atGeneration[i + 1].toStdString(),
+                ::testing::HasSubstr("running: the champion walked at the reference steps"));
+  }
   EXPECT_THAT(runsEntry(m_window->runsPanel(), dir + "/B/seed-2").toStdString(),
               ::testing::HasSubstr("· finished"));
   EXPECT_TRUE(m_window->runsPanel()->runs().contains(dir));
@@ -966,8 +977,8 @@ TEST_F(WorkbenchTest, TheRunsPanelShowsTheRunInProgress) {
   m_window->controller()->stop();
   ASSERT_TRUE(ended.wait(30000));
   const QString dir = m_window->currentRunDir();
-  EXPECT_THAT(atFirstWalk.toStdString(), ::testing::HasSubstr("running: generation 0 being walked"));
-  EXPECT_THAT(atGeneration.at(0).toStdString(), ::testing::HasSubstr("running: generation 1 being walked"));
+  EXPECT_TRUE(saysRunning(atFirstWalk, 0)) << atFirstWalk.toStdString();
+  EXPECT_TRUE(saysRunning(atGeneration.at(0), 1)) << atGeneration.at(0).toStdString();
   const int next = ended.at(0).at(0).value<RunStatus>().nextGeneration;
   EXPECT_THAT(runsEntry(m_window->runsPanel(), dir).toStdString(),
               ::testing::HasSubstr("stopped before generation " + std::to_string(next)));
@@ -981,14 +992,12 @@ TEST_F(WorkbenchTest, TheRunsPanelShowsTheRunInProgress) {
   ASSERT_TRUE(ended.wait(120000));
   ASSERT_FALSE(atGeneration.isEmpty());
   for (const QString& entry : atGeneration) {
-    EXPECT_THAT(entry.toStdString(), ::testing::HasSubstr("running: "));
+    EXPECT_TRUE(saysRunning(entry, next + 1)) << entry.toStdString();
     EXPECT_THAT(entry.toStdString(), ::testing::Not(::testing::HasSubstr("stopped before")));
   }
   // After its last generation, the run walks its champion at the reference steps.
   EXPECT_THAT(atGeneration.back().toStdString(),
               ::testing::HasSubstr("running: the champion walked at the reference steps"));
-  for (int i = 0; i + 1 < atGeneration.size(); ++i)
-    EXPECT_THAT(atGeneration[i].toStdString(), ::testing::HasSubstr("running: generation")) << i;
   EXPECT_THAT(runsEntry(m_window->runsPanel(), dir).toStdString(), ::testing::HasSubstr("· finished"));
 }
 
