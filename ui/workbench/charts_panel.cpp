@@ -1,6 +1,5 @@
 #include "workbench/charts_panel.h"
 
-#include <QCursor>
 #include <QDir>
 #include <QFileInfo>
 #include <QMouseEvent>
@@ -125,7 +124,7 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   m_scatterView = new QChartView(m_scatter);
   m_scatterView->setRenderHint(QPainter::Antialiasing);
   // Hover is found here, from the pointer's distance to the points drawn (the series' own hover
-  // signal did not come for these points).
+  // signal needs the pointer on a 7-px marker itself).
   m_scatterView->viewport()->setMouseTracking(true);
   m_scatterView->viewport()->installEventFilter(this);
   // Both charts at once, one above the other: watching both grow is the point.
