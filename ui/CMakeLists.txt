@@ -16,6 +16,8 @@ leg_set_warnings(leggen_ui_charts)
 # shared by the workbench and by `leggen-cli replay --video`.
 add_library(leggen_ui_viewport STATIC
   viewport/camera.cpp
+  viewport/elided_label.cpp
+  viewport/flow_layout.cpp
   viewport/offscreen_renderer.cpp
   viewport/readout.cpp
   viewport/replay_bar.cpp
@@ -34,12 +36,16 @@ leg_set_warnings(leggen_ui_viewport)
 # thread). The compiled-in resources (presets, icon) come from resources/leggen.qrc.
 qt_add_resources(LEG_UI_RESOURCES ${PROJECT_SOURCE_DIR}/resources/leggen.qrc)
 add_library(leggen_ui STATIC
+  workbench/active_clock.cpp
+  workbench/batch_dialog.cpp
   workbench/charts_panel.cpp
   workbench/evolution_controller.cpp
   workbench/evolution_panel.cpp
   workbench/evolution_worker.cpp
+  workbench/figure_view.cpp
   workbench/form_panel.cpp
   workbench/main_window.cpp
+  workbench/published_batch.cpp
   workbench/robot_document.cpp
   workbench/robot_panel.cpp
   workbench/robot_presets.cpp

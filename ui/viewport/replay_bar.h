@@ -16,6 +16,7 @@ class QToolButton;
 
 namespace leggen::ui {
 
+class ElidedLabel;
 class ReplayPlayer;
 
 class ReplayBar : public QWidget {
@@ -30,6 +31,8 @@ class ReplayBar : public QWidget {
   void setReadout(const QString& text);
   /// The range of the generation chooser (the run's generations; −1: no run).
   void setGenerations(int last, int populationSize);
+  /// Shows the walk being replayed in the generation + index chooser (−1: not from a run).
+  void showChosen(int generation, int index);
 
   QToolButton* playButton() { return m_play; }
   QSlider* timeline() { return m_timeline; }
@@ -40,6 +43,9 @@ class ReplayBar : public QWidget {
   QCheckBox* trailsBox() { return m_trails; }
   QCheckBox* contactsBox() { return m_contacts; }
   QLabel* readout() { return m_readout; }
+  ElidedLabel* title() { return m_title; }
+  QSpinBox* generationBox() { return m_generation; }
+  QSpinBox* indexBox() { return m_index; }
 
  signals:
   void presetRequested(int preset);  ///< OrbitCamera::Preset; −1 for reset
@@ -52,7 +58,7 @@ class ReplayBar : public QWidget {
   void syncTimeline();
 
   ReplayPlayer* m_player;
-  QLabel* m_title = nullptr;
+  ElidedLabel* m_title = nullptr;
   QToolButton* m_play = nullptr;
   QToolButton* m_back = nullptr;
   QToolButton* m_forward = nullptr;

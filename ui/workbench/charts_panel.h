@@ -19,6 +19,7 @@ class QLineSeries;
 class QScatterSeries;
 class QValueAxis;
 class QSplitter;
+class QStackedWidget;
 class QTimer;
 
 namespace leggen {
@@ -26,6 +27,9 @@ struct BatchReport;
 }
 
 namespace leggen::ui {
+
+class FigureView;
+struct PublishedBatch;
 
 class ChartsPanel : public QWidget {
   Q_OBJECT
@@ -71,6 +75,11 @@ class ChartsPanel : public QWidget {
 
   /// Shows a batch (read by readBatchReport) in place of a run's charts, until the next clear().
   void showBatch(const BatchReport& report);
+  /// Shows a published batch's figures (drawn when it was reported) in place of the charts,
+  /// until the next clear() or showBatch().
+  void showBatchFigures(const PublishedBatch& batch);
+  /// The figure files shown in place of the charts (empty while the charts are shown).
+  QStringList shownFigures() const;
   bool showingBatch() const { return m_batchFitness != nullptr; }
   /// Boxes in the batch's F chart (experiments with runs), and champions plotted.
   int batchBoxCount() const;
@@ -84,6 +93,11 @@ class ChartsPanel : public QWidget {
 
   /// Selects the walk nearest to (D, G) in chart coordinates, as a click does.
   void selectNearest(double distance, double instability);
+  /// Hovering the scatter within this many pixels of a walk's point shows its figures.
+  static constexpr int kHoverRadiusPx = 8;
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  signals:
   void walkSelected(int generation, int index);
@@ -92,10 +106,18 @@ class ChartsPanel : public QWidget {
   QScatterSeries* seriesForGeneration(int generation);
   const WalkRecord* nearest(double distance, double instability) const;
   void fitAxes();
+  /// Colours and legend entries of the generations as the exported scatter has them: at most 8
+  /// bunches of consecutive generations along the ramp, over the generations shown.
+  void styleGenerations();
+  /// The tooltip of the walk drawn nearest to `pos` (scatter view pixels), if one is close.
+  void showWalkTip(const QPoint& pos);
 
   void showRunCharts();
 
   QSplitter* m_splitter = nullptr;
+  QStackedWidget* m_pages = nullptr;  // the charts, or a published batch's figures
+  FigureView* m_fitnessFigure = nullptr;
+  FigureView* m_championsFigure = nullptr;
   std::unique_ptr<BatchReport> m_batch;  // shown when set
   QChart* m_batchFitness = nullptr;      // owned by their views while shown
   QChart* m_batchChampions = nullptr;
@@ -108,7 +130,7 @@ class ChartsPanel : public QWidget {
   QLineSeries* m_lower = nullptr;
   QLineSeries* m_upper = nullptr;
   QValueAxis* m_genAxis = nullptr;
-  QValueAxis* m_fAxis = nullptr;
+  QValueAxis* m_fAxis = nullptr;  // round ticks (setRoundTicks)
   QValueAxis* m_dAxis = nullptr;
   QValueAxis* m_gAxis = nullptr;
   std::vector<QScatterSeries*> m_generationSeries;
@@ -118,6 +140,7 @@ class ChartsPanel : public QWidget {
   std::vector<GenerationStats> m_log;
   std::vector<WalkRecord> m_walks;
   std::optional<WalkRecord> m_champion;
+  std::optional<WalkRecord> m_reference;  // the champion walked at the reference step
   void plotProvisionalWalks();
 
   int m_provisional = 0;  // the last walks of m_walks, not yet recorded

@@ -19,6 +19,8 @@
 #include <QUndoStack>
 
 #include <cmath>
+#include <limits>
+#include <tuple>
 
 #include "charts/chart_export.h"
 #include "leggen/common/error.h"
@@ -31,8 +33,10 @@
 #include "viewport/video_export.h"
 #include "viewport/viewport_panel.h"
 #include "viewport/viewport_widget.h"
+#include "workbench/batch_dialog.h"
 #include "workbench/charts_panel.h"
 #include "workbench/evolution_panel.h"
+#include "workbench/published_batch.h"
 #include "workbench/robot_panel.h"
 #include "workbench/robot_presets.h"
 #include "workbench/run_status_bar.h"
@@ -43,6 +47,14 @@ namespace leggen::ui {
 namespace {
 
 constexpr int kMaxRecent = 8;
+// The side columns' widths at first (px; the charts' grows with a wider window, to 30 % of it); the
+// viewport takes the rest (about 540 of 1280, 1000 of 1920).
+constexpr int kFormsWidth = 330;
+constexpr int kChartsWidth = 400;
+constexpr double kChartsShare = 0.3;
+// Saved window states of an older layout are not restored (a new default layout comes with a new
+// number).
+constexpr int kWindowStateVersion = 2;
 
 QDockWidget* dock(const QString& title, const QString& name, QWidget* widget) {
   auto* d = new QDockWidget(title);
@@ -115,15 +127,16 @@ void MainWindow::createDocks() {
   auto* evolutionDock = dock(tr("Evolution"), "evolutionDock", m_evolutionPanel);
   auto* chartsDock = dock(tr("Charts"), "chartsDock", m_chartsPanel);
   auto* runsDock = dock(tr("Runs"), "runsDock", m_runsPanel);
+  // The viewport in the middle gets the room (it is what one watches); the forms and the runs
+  // share the left column as tabs, the charts have the right one.
   addDockWidget(Qt::LeftDockWidgetArea, evolutionDock);
   addDockWidget(Qt::LeftDockWidgetArea, robotDock);
+  addDockWidget(Qt::LeftDockWidgetArea, runsDock);
   tabifyDockWidget(evolutionDock, robotDock);
+  tabifyDockWidget(robotDock, runsDock);
   evolutionDock->raise();
   addDockWidget(Qt::RightDockWidgetArea, chartsDock);
-  addDockWidget(Qt::RightDockWidgetArea, runsDock);
-  splitDockWidget(chartsDock, runsDock, Qt::Vertical);
-  resizeDocks({evolutionDock, chartsDock}, {360, 600}, Qt::Horizontal);
-  resizeDocks({chartsDock, runsDock}, {560, 140}, Qt::Vertical);
+  resizeDocks({evolutionDock, chartsDock}, {kFormsWidth, kChartsWidth}, Qt::Horizontal);
 
   connect(m_robotPanel, &RobotPanel::presetRequested, this, &MainWindow::loadPreset);
   connect(m_robotPanel, &RobotPanel::validityChanged, this, &MainWindow::updateActions);
@@ -219,15 +232,22 @@ void MainWindow::createActions() {
       tr("Run every experiment × seed of an experiment-set file (as leggen-cli batch); "
          "choosing a batch folder that already exists continues it"));
   connect(m_runBatch, &QAction::triggered, this, [this] {
-    const QString set =
-        QFileDialog::getOpenFileName(this, tr("Experiment set"), QDir(m_runsDir).filePath("../experiments"),
-                                     tr("Experiment sets (*.json)"));
-    if (set.isEmpty()) return;
-    const QString dir =
-        QFileDialog::getExistingDirectory(this, tr("Batch folder (new or to continue)"), m_runsDir);
-    if (!dir.isEmpty()) startBatch(set, dir);
+    // A dialog of its own: the folder dialog refuses a folder that does not exist yet.
+    BatchDialog dialog(QDir(m_runsDir).filePath("../experiments"), m_runsDir, this);
+    if (dialog.exec() == QDialog::Accepted) startBatch(dialog.setFile(), dialog.folder());
   });
   m_evolutionPanel->setRunActions({m_start, m_pause, m_stop});
+
+  // Space plays and pauses the replay wherever the focus is in the window (a focused button or
+  // box does not take it), except in a field being typed into: text fields take Space first.
+  m_playPause = new QAction(tr("Play / pause the replay"), this);
+  m_playPause->setObjectName("playPauseAction");
+  m_playPause->setShortcut(Qt::Key_Space);
+  m_playPause->setShortcutContext(Qt::WindowShortcut);
+  connect(m_playPause, &QAction::triggered, this, [this] {
+    if (m_viewportPanel->recording()) m_viewportPanel->player()->togglePlaying();
+  });
+  addAction(m_playPause);
 }
 
 void MainWindow::createMenus() {
@@ -276,6 +296,8 @@ void MainWindow::createMenus() {
     presets->addAction(name, this, [this, name] { loadPreset(name); });
 
   m_viewMenu = menuBar()->addMenu(tr("&View"));
+  m_viewMenu->addAction(m_playPause);
+  m_viewMenu->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) m_viewMenu->addAction(d->toggleViewAction());
 
   QMenu* run = menuBar()->addMenu(tr("&Run"));
@@ -328,12 +350,15 @@ void MainWindow::connectController() {
     m_runDir = s.dir;
     m_runGenerationSize = s.generationSize;
     m_referenceNote.clear();
-    m_runStatus->runStarted(s.evaluationsUsed, s.evaluationBudget);
+    m_runStatus->runStarted(s);
+    // The run in progress is listed from its start (a batch's, under its batch).
+    if (m_batchDir.isEmpty()) m_runsPanel->addRun(s.dir);
+    m_runsPanel->setRunInProgress(s.dir);
     statusBar()->showMessage(tr("Evolving in %1").arg(s.dir));
   });
   connect(&m_controller, &EvolutionController::walkDone, this,
-          [this](int, int, int, qint64 used, const WalkRecord& walk) {
-            m_runStatus->walkDone(used);
+          [this](int generation, int done, int total, qint64 used, const WalkRecord& walk) {
+            m_runStatus->walkDone(used, generation, done, total);
             m_chartsPanel->addWalk(walk);  // provisional until the generation's rows arrive
           });
   connect(&m_controller, &EvolutionController::walksRecorded, m_chartsPanel, &ChartsPanel::addWalks);
@@ -344,8 +369,12 @@ void MainWindow::connectController() {
           [this](double timeStep, const WalkRecord& reference) { showReferenceCheck(timeStep, reference); });
   connect(&m_controller, &EvolutionController::generationFinished, this,
           [this](const GenerationStats& stats, const WalkRecord& champion) {
-            m_runStatus->generationDone(static_cast<qint64>(stats.evaluations));
+            m_runStatus->generationDone(static_cast<qint64>(stats.evaluations), stats.generation);
             m_chartsPanel->addGeneration(stats);
+            if (m_batchDir.isEmpty())
+              m_runsPanel->refreshEntry(m_runDir);
+            else
+              listBatchInRuns();  // (its run's folder may have been made after the run started)
             m_chartsPanel->setChampion(champion);
             m_viewportPanel->bar()->setGenerations(stats.generation, m_runGenerationSize);
             // Follow the champion: each new best replaces the replay.
@@ -367,14 +396,17 @@ void MainWindow::connectController() {
   connect(&m_controller, &EvolutionController::ended, this, [this](const RunStatus& s) {
     m_chartsPanel->discardProvisionalWalks();  // a stopped generation was not recorded
     m_pendingReplay.reset();
+    m_runsPanel->setRunInProgress({});
     m_runsPanel->addRun(s.dir);
-    m_runStatus->runEnded(s.evaluationsUsed, s.evaluationBudget);  // the walks the folder holds
+    m_runStatus->runEnded(s);  // the walks the folder holds
+    const QString walked = m_runStatus->summary();
     m_lastMessage = s.finished
-                        ? (m_referenceNote.isEmpty() ? tr("Run finished: %1").arg(s.dir)
-                                                     : tr("Run finished: %1; %2").arg(s.dir, m_referenceNote))
-                        : tr("Run stopped before generation %1; resume it from the Runs panel: %2")
+                        ? (m_referenceNote.isEmpty()
+                               ? tr("Run finished (%1): %2").arg(walked, s.dir)
+                               : tr("Run finished (%1): %2; %3").arg(walked, s.dir, m_referenceNote))
+                        : tr("Run stopped before generation %1 (%2); resume it from the Runs panel: %3")
                               .arg(s.nextGeneration)
-                              .arg(s.dir);
+                              .arg(walked, s.dir);
     statusBar()->showMessage(m_lastMessage);
     addRecentRun(s.dir);
   });
@@ -385,7 +417,10 @@ void MainWindow::connectController() {
                 tr("Batch run %1 of %2: %3 seed %4").arg(index + 1).arg(runs).arg(label).arg(seed);
             statusBar()->showMessage(finished ? what + tr(" (finished before, skipped)") : what);
             if (finished) return;
+            listBatchInRuns();
             m_runDir = m_chartsDir = dir;
+            m_shownBatch.clear();
+            m_batchChampionDir.clear();
             m_followedGeneration = m_followedIndex = -1;
             m_pendingReplay.reset();
             m_chartsPanel->clear(1, QStringLiteral("%1 seed %2").arg(label).arg(seed));
@@ -393,6 +428,8 @@ void MainWindow::connectController() {
   connect(&m_controller, &EvolutionController::batchEnded, this, [this](const BatchStatus& s) {
     m_chartsPanel->discardProvisionalWalks();
     m_runStatus->batchEnded();
+    m_batchDir.clear();
+    m_runsPanel->setRunInProgress({});
     m_runsPanel->addRun(s.dir);
     showBatch(s.dir);
     m_lastMessage = s.stopped
@@ -401,8 +438,18 @@ void MainWindow::connectController() {
     statusBar()->showMessage(m_lastMessage);
     addRecentRun(s.dir);
   });
-  connect(&m_controller, &EvolutionController::failed, this,
-          [this](const QString& message) { showError(tr("The run failed"), message); });
+  connect(&m_controller, &EvolutionController::failed, this, [this](const QString& message) {
+    m_batchDir.clear();
+    m_runsPanel->setRunInProgress({});
+    showError(tr("The run failed"), message);
+  });
+}
+
+void MainWindow::listBatchInRuns() {
+  if (m_runsPanel->runs().contains(m_batchDir))
+    m_runsPanel->refreshEntry(m_batchDir);
+  else if (RunsPanel::isBatchFolder(m_batchDir))
+    m_runsPanel->addRun(m_batchDir);
 }
 
 QString MainWindow::robotSource() const {
@@ -446,6 +493,8 @@ bool MainWindow::startRun() {
                        QString::fromStdString(m_document.spec().name));
   m_runDir = dir;
   m_chartsDir = dir;
+  m_shownBatch.clear();
+  m_batchChampionDir.clear();
   m_followedGeneration = m_followedIndex = -1;
   m_pendingReplay.reset();
   m_viewportPanel->bar()->setGenerations(-1, 0);
@@ -593,6 +642,8 @@ bool MainWindow::openRunFolder(const QString& dir) {
     return false;
   }
   QSettings().setValue("paths/runs", dir);
+  // (The Runs panel shares its column with the forms: it comes to the front with what was opened.)
+  if (auto* runs = findChild<QDockWidget*>("runsDock")) runs->raise();
   if (RunsPanel::isBatchFolder(dir))
     showBatch(QDir(dir).absolutePath());
   else
@@ -603,8 +654,22 @@ bool MainWindow::openRunFolder(const QString& dir) {
 
 bool MainWindow::showBatch(const QString& dir) {
   try {
-    m_chartsPanel->showBatch(readBatchReport(dir.toStdString()));
-    m_chartsDir.clear();  // no single run: nothing to replay from the charts
+    const BatchReport report = readBatchReport(dir.toStdString());
+    // No single run: the charts replay nothing; Champion replays the batch's best champion.
+    m_chartsDir.clear();
+    m_shownBatch = dir;
+    m_batchChampionDir.clear();
+    double best = -std::numeric_limits<double>::infinity();
+    for (const ExperimentRecord& e : report.experiments)
+      for (const RunRecord& r : e.runs)
+        if (r.fitness > best)
+          std::tie(best, m_batchChampionDir) = std::pair{r.fitness, QString::fromStdString(r.dir)};
+    const std::optional<PublishedBatch> published =
+        m_batchChampionDir.isEmpty() ? readPublishedBatch(dir) : std::nullopt;
+    if (published)
+      m_chartsPanel->showBatchFigures(*published);
+    else
+      m_chartsPanel->showBatch(report);
     return true;
   } catch (const std::exception& e) {
     showError(tr("Cannot show the batch"), QString::fromUtf8(e.what()));
@@ -618,7 +683,9 @@ bool MainWindow::startBatch(const QString& setFile, const QString& dir) {
     return false;
   }
   m_chartsPanel->clear(1, QString());
-  return m_controller.startBatch(setFile, dir, m_evolutionPanel->workers());
+  if (!m_controller.startBatch(setFile, dir, m_evolutionPanel->workers())) return false;
+  m_batchDir = QDir(dir).absolutePath();
+  return true;
 }
 
 void MainWindow::addRecentRun(const QString& dir) {
@@ -636,6 +703,8 @@ void MainWindow::showRunCharts(const QString& dir) {
     return;
   }
   m_chartsDir = dir;
+  m_shownBatch.clear();
+  m_batchChampionDir.clear();
   m_pendingReplay.reset();  // it was the live run's
   int lastGeneration = -1, population = 0;
   for (const WalkRecord& w : m_chartsPanel->walks()) {
@@ -657,6 +726,18 @@ void MainWindow::showReferenceCheck(double timeStep, const WalkRecord& reference
   statusBar()->showMessage(m_referenceNote);
 }
 
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  // The first time, at the size the window got, unless a saved layout was restored.
+  if (m_columnsSized) return;
+  m_columnsSized = true;
+  auto* forms = findChild<QDockWidget*>("evolutionDock");
+  auto* charts = findChild<QDockWidget*>("chartsDock");
+  resizeDocks({forms, charts},
+              {kFormsWidth, std::max(kChartsWidth, static_cast<int>(kChartsShare * width()))},
+              Qt::Horizontal);
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (m_controller.busy() && m_askOnClose) {
     const auto answer = QMessageBox::question(
@@ -673,7 +754,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 void MainWindow::readSettings() {
   QSettings settings;
   if (settings.contains("window/geometry")) restoreGeometry(settings.value("window/geometry").toByteArray());
-  if (settings.contains("window/state")) restoreState(settings.value("window/state").toByteArray());
+  if (settings.contains("window/state"))
+    m_columnsSized = restoreState(settings.value("window/state").toByteArray(), kWindowStateVersion);
   m_recentRobots = settings.value("recent/robots").toStringList();
   rebuildRecentMenu();
   const QStringList runs = settings.value("recent/runs").toStringList();
@@ -683,20 +765,31 @@ void MainWindow::readSettings() {
 void MainWindow::writeSettings() const {
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
-  settings.setValue("window/state", saveState());
+  settings.setValue("window/state", saveState(kWindowStateVersion));
 }
 
 }  // namespace leggen::ui
 
 namespace leggen::ui {
 
+QString MainWindow::nothingToReplay() const {
+  if (m_shownBatch.isEmpty()) return tr("No run yet: start one (F5) or open a run folder.");
+  if (m_batchChampionDir.isEmpty())
+    return tr("The batch %1 has no run folders here (a published summary): there is nothing to replay.")
+        .arg(QFileInfo(m_shownBatch).fileName());
+  return tr("The charts show the batch %1: pick one of its runs in the Runs panel to replay its walks.")
+      .arg(QFileInfo(m_shownBatch).fileName());
+}
+
 bool MainWindow::replayChampion() {
-  if (m_chartsDir.isEmpty()) {
-    showError(tr("Cannot replay"), tr("No run yet: start one (F5) or open a run folder."));
+  // A batch shown: its best champion.
+  const QString dir = m_chartsDir.isEmpty() ? m_batchChampionDir : m_chartsDir;
+  if (dir.isEmpty()) {
+    showError(tr("Cannot replay"), nothingToReplay());
     return false;
   }
   try {
-    ReplayRequest request = championReplay(QDir(m_chartsDir).filePath(run_files::kChampion).toStdString());
+    ReplayRequest request = championReplay(QDir(dir).filePath(run_files::kChampion).toStdString());
     m_followedGeneration = request.generation;
     m_followedIndex = request.index;
     m_viewportPanel->startReplay(std::move(request));
@@ -709,7 +802,7 @@ bool MainWindow::replayChampion() {
 
 bool MainWindow::replayIndividual(int generation, int index) {
   if (m_chartsDir.isEmpty()) {
-    showError(tr("Cannot replay"), tr("No run yet: start one (F5) or open a run folder."));
+    showError(tr("Cannot replay"), nothingToReplay());
     return false;
   }
   try {

@@ -83,6 +83,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   void showReferenceCheck(double timeStep, const WalkRecord& reference);
@@ -100,6 +101,10 @@ class MainWindow : public QMainWindow {
   void addRecentRobot(const QString& path);
   void rebuildRecentMenu();
   void showRunCharts(const QString& dir);
+  /// Lists the batch going in the Runs panel, or brings its entry up to date.
+  void listBatchInRuns();
+  /// Why Champion or Walk has nothing to replay now.
+  QString nothingToReplay() const;
   bool showBatch(const QString& dir);
   void addRecentRun(const QString& dir);
   void readSettings();
@@ -122,6 +127,7 @@ class MainWindow : public QMainWindow {
   QAction* m_pause = nullptr;
   QAction* m_stop = nullptr;
   QAction* m_runBatch = nullptr;
+  QAction* m_playPause = nullptr;
   QAction* m_quit = nullptr;
   QMenu* m_recentMenu = nullptr;
   QMenu* m_viewMenu = nullptr;
@@ -132,6 +138,9 @@ class MainWindow : public QMainWindow {
   QString m_runsDir;
   QString m_runDir;
   QString m_chartsDir;
+  QString m_batchDir;             // the batch going, if any
+  QString m_shownBatch;           // the batch in the charts, if any
+  QString m_batchChampionDir;     // the run of its best champion (empty: none on disk)
   int m_followedGeneration = -1;  // the champion the replay follows (generation, index)
   int m_followedIndex = -1;
   std::optional<std::pair<int, int>> m_pendingReplay;  // (generation, index) clicked before it was recorded
@@ -140,6 +149,7 @@ class MainWindow : public QMainWindow {
   int m_runGenerationSize = 0;  // individuals per generation of the run going
   QStringList m_recentRobots;
   bool m_askOnClose = true;
+  bool m_columnsSized = false;  // the side columns have their first widths (or the saved ones)
 };
 
 }  // namespace leggen::ui

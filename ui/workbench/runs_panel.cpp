@@ -11,9 +11,12 @@
 #include <QTreeWidgetItemIterator>
 #include <QVBoxLayout>
 
+#include <optional>
+
 #include "leggen/ga/optimizer_settings.h"
 #include "leggen/run/batch_report.h"
 #include "leggen/run/run_folder.h"
+#include "workbench/published_batch.h"
 
 namespace leggen::ui {
 namespace {
@@ -21,8 +24,12 @@ namespace {
 constexpr int kDirRole = Qt::UserRole;
 constexpr int kFinishedRole = Qt::UserRole + 1;
 constexpr int kBatchRole = Qt::UserRole + 2;
+constexpr int kPublishedRole = Qt::UserRole + 3;
 
-QString stateText(const RunFolderInfo& info) {
+QString stateText(const RunFolderInfo& info, bool inProgress) {
+  if (inProgress)
+    return info.finished ? QObject::tr("running: the champion walked at the reference steps")
+                         : QObject::tr("running: generation %1 being walked").arg(info.nextGeneration);
   return info.finished ? QObject::tr("finished")
                        : QObject::tr("stopped before generation %1").arg(info.nextGeneration);
 }
@@ -37,7 +44,8 @@ std::optional<RunFolderInfo> runFolderInfo(const QString& dir, QString* error = 
   }
 }
 
-void describeRun(QTreeWidgetItem* item, const RunFolderInfo& info, const QString& dir, const QString& name) {
+void describeRun(QTreeWidgetItem* item, const RunFolderInfo& info, const QString& dir, const QString& name,
+                 bool inProgress) {
   const WalkSetup& setup = info.config.setup;
   item->setText(0, QStringLiteral("%1\n  %2 · %3 %4 · %5 · seed %6 · %7")
                        .arg(name, QString::fromStdString(setup.robot.name),
@@ -45,7 +53,7 @@ void describeRun(QTreeWidgetItem* item, const RunFolderInfo& info, const QString
                             QString::fromStdString(toString(setup.pattern)),
                             QString::fromUtf8(optimizerKindName(setup.params.optimizer.kind)))
                        .arg(info.config.seed)
-                       .arg(stateText(info)));
+                       .arg(stateText(info, inProgress)));
   item->setToolTip(0, dir);
   item->setData(0, kDirRole, dir);
   item->setData(0, kFinishedRole, info.finished);
@@ -117,16 +125,26 @@ bool RunsPanel::describeBatch(QTreeWidgetItem* item, const QString& dir, QString
     started += static_cast<int>(e.runs.size());
     for (const RunRecord& r : e.runs) finished += r.finished ? 1 : 0;
   }
-  item->setText(0, tr("%1\n  batch · %2 experiments · %3 of %4 runs finished%5")
-                       .arg(QFileInfo(dir).fileName())
-                       .arg(report.experiments.size())
-                       .arg(finished)
-                       .arg(planned)
-                       .arg(started > finished ? tr(", %1 under way").arg(started - finished) : QString()));
+  // Without run folders but with a summary: a batch kept for its results (published).
+  const std::optional<PublishedBatch> published = started == 0 ? readPublishedBatch(dir) : std::nullopt;
+  if (published)
+    item->setText(0,
+                  tr("%1\n  batch · %2 experiments · published summary of %3 runs (run folders not included)")
+                      .arg(QFileInfo(dir).fileName())
+                      .arg(report.experiments.size())
+                      .arg(published->runs));
+  else
+    item->setText(0, tr("%1\n  batch · %2 experiments · %3 of %4 runs finished%5")
+                         .arg(QFileInfo(dir).fileName())
+                         .arg(report.experiments.size())
+                         .arg(finished)
+                         .arg(planned)
+                         .arg(started > finished ? tr(", %1 under way").arg(started - finished) : QString()));
   item->setToolTip(0, dir);
   item->setData(0, kDirRole, dir);
   item->setData(0, kFinishedRole, finished == planned);
   item->setData(0, kBatchRole, true);
+  item->setData(0, kPublishedRole, published.has_value());
   // Its runs, in the batch's order.
   qDeleteAll(item->takeChildren());
   for (const ExperimentRecord& e : report.experiments)
@@ -135,7 +153,8 @@ bool RunsPanel::describeBatch(QTreeWidgetItem* item, const QString& dir, QString
       const std::optional<RunFolderInfo> info = runFolderInfo(runDir);
       if (!info) continue;
       auto* child = new QTreeWidgetItem(item);
-      describeRun(child, *info, runDir, tr("%1 seed %2").arg(QString::fromStdString(e.label)).arg(r.seed));
+      describeRun(child, *info, runDir, tr("%1 seed %2").arg(QString::fromStdString(e.label)).arg(r.seed),
+                  runDir == m_inProgress);
     }
   return true;
 }
@@ -157,7 +176,7 @@ bool RunsPanel::addRun(const QString& dirIn, QString* error) {
       return false;
     }
   } else {
-    describeRun(item, *info, dir, QFileInfo(dir).fileName());
+    describeRun(item, *info, dir, QFileInfo(dir).fileName(), dir == m_inProgress);
   }
   if (isNew) m_list->insertTopLevelItem(0, item);
   m_list->setCurrentItem(item);
@@ -189,7 +208,24 @@ QStringList RunsPanel::batchRuns(const QString& dir) const {
   return out;
 }
 
+QString RunsPanel::details() const { return m_details->text(); }
+
 void RunsPanel::refresh() {
+  refreshWhere([](const QString&) { return true; });
+}
+
+void RunsPanel::refreshEntry(const QString& dir) {
+  const QString abs = QDir(dir).absolutePath();
+  refreshWhere([&](const QString& d) { return d == abs; });
+}
+
+void RunsPanel::setRunInProgress(const QString& dir) {
+  const QString before = m_inProgress;
+  m_inProgress = dir.isEmpty() ? QString() : QDir(dir).absolutePath();
+  refreshWhere([&](const QString& d) { return d == before || d == m_inProgress; });
+}
+
+void RunsPanel::refreshWhere(const std::function<bool(const QString&)>& wanted) {
   // Rebuilding a batch's children must not move the selection (nor announce a new one).
   const QString selected = selectedRun();
   const QSignalBlocker quiet(m_list);
@@ -197,11 +233,15 @@ void RunsPanel::refresh() {
     QTreeWidgetItem* item = m_list->topLevelItem(i);
     const QString dir = item->data(0, kDirRole).toString();
     if (item->data(0, kBatchRole).toBool()) {
-      describeBatch(item, dir, nullptr);
+      bool any = wanted(dir);
+      for (int c = 0; c < item->childCount(); ++c)
+        any = any || wanted(item->child(c)->data(0, kDirRole).toString());
+      if (any) describeBatch(item, dir, nullptr);
       continue;
     }
+    if (!wanted(dir)) continue;
     if (const std::optional<RunFolderInfo> info = runFolderInfo(dir))
-      describeRun(item, *info, dir, QFileInfo(dir).fileName());
+      describeRun(item, *info, dir, QFileInfo(dir).fileName(), dir == m_inProgress);
   }
   for (QTreeWidgetItemIterator it(m_list); *it; ++it)
     if ((*it)->data(0, kDirRole).toString() == selected) m_list->setCurrentItem(*it);
@@ -218,9 +258,18 @@ void RunsPanel::updateButtons() {
   const bool batch = item && item->data(0, kBatchRole).toBool();
   m_resume->setEnabled(!m_busy && item && !batch && !item->data(0, kFinishedRole).toBool());
   if (!item) return;
-  m_details->setText(batch ? tr("%1\nContinue a batch with: leggen-cli batch FILE --out %1")
-                                 .arg(item->data(0, kDirRole).toString())
-                           : item->data(0, kDirRole).toString());
+  const QString dir = item->data(0, kDirRole).toString();
+  if (!batch)
+    m_details->setText(dir);
+  else if (item->data(0, kPublishedRole).toBool())
+    m_details->setText(tr("%1\nA published batch: its summary and figures, without its run folders (nothing "
+                          "to continue or replay here).")
+                           .arg(dir));
+  else if (item->data(0, kFinishedRole).toBool())
+    m_details->setText(tr("%1\nEvery run of the batch has finished.").arg(dir));
+  else
+    m_details->setText(
+        tr("%1\nTo continue it: Run → Run batch…, with its experiment-set file and this folder.").arg(dir));
 }
 
 }  // namespace leggen::ui

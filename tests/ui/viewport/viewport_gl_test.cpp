@@ -9,6 +9,7 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QGuiApplication>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
@@ -19,6 +20,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolButton>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -29,6 +31,7 @@
 
 #include "leggen/control/genome_file.h"
 #include "leggen/replay/replay_source.h"
+#include "leggen/robot/robot_model.h"
 #include "leggen/run/champion_file.h"
 #include "leggen/run/evolution_run.h"
 #include "test_support.h"
@@ -324,6 +327,76 @@ TEST(ViewportGlTest, TheWindowPreviewsTheDesignReplaysRunsAndExports) {
   EXPECT_TRUE(panel->designMode());
 }
 
+// After a replay, the first edit of the robot and the Design button both show the design robot
+// at rest (t = 0, the rest pose of the robot as it is now), not the replay's last frame: while
+// the replay plays, and after it was paused.
+TEST(ViewportGlTest, AnEditOrTheDesignButtonAfterAReplayShowsTheRobotAtRest) {
+  MainWindow window;
+  window.setAskOnClose(false);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  ViewportPanel* panel = window.viewportPanel();
+  ASSERT_NE(panel->viewport(), nullptr) << panel->message().toStdString();
+  const SceneView& view = panel->viewport()->view();
+  const std::string dir = tinyRun();
+  ASSERT_TRUE(window.openRunFolder(QString::fromStdString(dir))) << window.lastMessage().toStdString();
+  auto expectRest = [&](const RobotSpec& spec, const char* when) {
+    const SceneFrame rest = restFrame(buildRobotModel(spec, "test"));
+    EXPECT_TRUE(panel->designMode()) << when;
+    EXPECT_EQ(view.frame->time, 0.0) << when;
+    ASSERT_EQ(view.frame->parts.size(), rest.parts.size()) << when;
+    for (std::size_t i = 0; i < rest.parts.size(); ++i)
+      EXPECT_EQ(view.frame->parts[i].p_W, rest.parts[i].p_W) << when;
+    EXPECT_EQ(view.frame->touching, rest.touching) << when;
+    EXPECT_EQ((*view.parts)[0].size, spec.body.size) << when;
+  };
+
+  // An edit while the replay plays.
+  ASSERT_TRUE(window.replayChampion());
+  panel->waitForReplay();
+  panel->player()->seek(1.0);
+  ASSERT_TRUE(panel->player()->playing());
+  ASSERT_GE(view.frame->time, 1.0);
+  RobotSpec wider = window.document()->spec();
+  wider.body.size[2] = 0.31;
+  window.document()->replaceSpec(wider, "wider");
+  expectRest(wider, "after an edit during the replay");
+
+  // The Design button, the replay paused 1 s in.
+  ASSERT_TRUE(window.replayChampion());
+  panel->waitForReplay();
+  panel->player()->pause();
+  panel->player()->seek(1.0);
+  ASSERT_GE(view.frame->time, 1.0);
+  QToolButton* design = nullptr;
+  for (QToolButton* b : panel->bar()->findChildren<QToolButton*>())
+    if (b->text() == "Design") design = b;
+  ASSERT_NE(design, nullptr);
+  design->click();
+  expectRest(wider, "after the Design button");
+}
+
+// With the 3D view focused (clicked into), Space plays and pauses the replay.
+TEST(ViewportGlTest, SpaceInTheViewPlaysAndPausesTheReplay) {
+  MainWindow window;
+  window.setAskOnClose(false);
+  window.show();
+  window.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&window));
+  ViewportPanel* panel = window.viewportPanel();
+  ASSERT_NE(panel->viewport(), nullptr) << panel->message().toStdString();
+  ASSERT_TRUE(window.openRunFolder(QString::fromStdString(tinyRun()))) << window.lastMessage().toStdString();
+  ASSERT_TRUE(window.replayChampion());
+  panel->waitForReplay();
+  panel->player()->pause();
+  QWindow* view = panel->viewport()->glWindow();
+  QTest::mouseClick(view, Qt::LeftButton, {}, QPoint(view->width() / 2, view->height() / 2));
+  QTest::keyClick(view, Qt::Key_Space);
+  EXPECT_TRUE(panel->player()->playing());
+  QTest::keyClick(view, Qt::Key_Space);
+  EXPECT_FALSE(panel->player()->playing());
+}
+
 // During a live run the replay follows the champion: when the run ends, the replay on screen is
 // the run's champion, re-walked to its recorded figures.
 TEST(ViewportGlTest, FollowTheChampionDuringALiveRun) {
@@ -382,11 +455,13 @@ TEST(ViewportGlTest, Screenshot) {
   ASSERT_TRUE(shot.save(QDir(QString::fromLocal8Bit(out)).filePath("screenshot-viewport.png")));
 }
 
-// The README's window screenshot: a tiny TetraL3J run at generation 8, the viewport following
-// its champion, at 1280 x 800.
+// The window's screenshots: a tiny TetraL3J run at generation 8, the viewport following its
+// champion, the window filling the screen (run under a 1280x800 and a 1920x1080 X server:
+// docs/screenshot-workbench-1280x800.png, which is also the README's screenshot-workbench.png,
+// and docs/screenshot-workbench-1920x1080.png).
 TEST(ViewportGlTest, WorkbenchScreenshot) {
   const QByteArray out = qgetenv("LEGGEN_SCREENSHOT_DIR");
-  if (out.isEmpty()) GTEST_SKIP() << "set LEGGEN_SCREENSHOT_DIR to write docs/screenshot-workbench.png";
+  if (out.isEmpty()) GTEST_SKIP() << "set LEGGEN_SCREENSHOT_DIR to write docs/screenshot-workbench-*.png";
   QTemporaryDir runs;
   MainWindow window;
   window.setAskOnClose(false);
@@ -397,7 +472,8 @@ TEST(ViewportGlTest, WorkbenchScreenshot) {
   params.optimizer.ga.generations = 12;
   params.walk.time = 8.0;
   window.evolutionPanel()->setSettings(params, GaitMethod::Angles, GaitPattern::Trot, 7);
-  window.resize(1280, 800);
+  const QSize size = QGuiApplication::primaryScreen()->size();
+  window.resize(size);
   window.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
   QSignalSpy generations(window.controller(), &EvolutionController::generationFinished);
@@ -407,7 +483,12 @@ TEST(ViewportGlTest, WorkbenchScreenshot) {
   // Time on purpose, for the picture: the replay walks a little, the charts repaint.
   QTest::qWait(1500);
   const QImage shot = window.screen()->grabWindow(window.winId()).toImage();
-  ASSERT_TRUE(shot.save(QDir(QString::fromLocal8Bit(out)).filePath("screenshot-workbench.png")));
+  const QDir dir(QString::fromLocal8Bit(out));
+  const QString name = QStringLiteral("screenshot-workbench-%1x%2.png").arg(size.width()).arg(size.height());
+  ASSERT_TRUE(shot.save(dir.filePath(name)));
+  if (size == QSize(1280, 800)) {
+    ASSERT_TRUE(shot.save(dir.filePath("screenshot-workbench.png")));
+  }
   window.controller()->stopAndWait();
 }
 

@@ -17,24 +17,37 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QSpinBox>
 #include <QStandardItemModel>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QStyleOptionComboBox>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QToolTip>
 #include <QTreeWidget>
+#include <QTreeWidgetItemIterator>
+#include <QtCharts/QBarCategoryAxis>
 #include <QtCharts/QBoxPlotSeries>
 #include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLegend>
+#include <QtCharts/QLegendMarker>
+#include <QtCharts/QScatterSeries>
+#include <QtCharts/QValueAxis>
 #include <map>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -43,20 +56,27 @@
 #include <sstream>
 #include "leggen/run/champion_file.h"
 
+#include "charts/chart_style.h"
 #include "leggen/robot/param_catalog.h"
 #include "leggen/robot/robot_model.h"
 #include "leggen/run/batch_report.h"
 #include "leggen/run/evolution_run.h"
 #include "shell_run.h"
 #include "test_support.h"
+#include "viewport/elided_label.h"
+#include "viewport/readout.h"
 #include "viewport/replay_bar.h"
+#include "viewport/replay_player.h"
 #include "viewport/viewport_panel.h"
+#include "workbench/batch_dialog.h"
 #include "workbench/charts_panel.h"
 #include "workbench/evolution_controller.h"
 #include "workbench/evolution_panel.h"
+#include "workbench/figure_view.h"
 #include "workbench/main_window.h"
 #include "workbench/robot_panel.h"
 #include "workbench/robot_presets.h"
+#include "workbench/run_status_bar.h"
 #include "workbench/runs_panel.h"
 
 namespace leggen::ui {
@@ -67,6 +87,24 @@ std::string readBytes(const QString& path) { return testing::readFile(path.toStd
 int lineCount(const QString& path) {
   const std::string text = readBytes(path);
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// The entry of `dir` in the Runs panel (its tooltip is the folder), or empty.
+QString runsEntry(RunsPanel* panel, const QString& dir) {
+  auto* tree = panel->findChild<QTreeWidget*>("runList");
+  for (QTreeWidgetItemIterator it(tree); *it; ++it)
+    if ((*it)->toolTip(0) == QDir(dir).absolutePath()) return (*it)->text(0);
+  return {};
+}
+
+// Whether a Runs entry says its run is running, at generation `atLeast` or later (the folder is
+// read when the entry is brought up to date, and the run may have walked on since the signal
+// that asked for it), or walking its champion at the reference steps after its last generation.
+bool saysRunning(const QString& entry, int atLeast) {
+  if (entry.contains("running: the champion walked at the reference steps")) return true;
+  const QRegularExpressionMatch m =
+      QRegularExpression("running: generation (\\d+) being walked").match(entry);
+  return m.hasMatch() && m.captured(1).toInt() >= atLeast;
 }
 
 class WorkbenchTest : public ::testing::Test {
@@ -368,14 +406,18 @@ TEST_F(WorkbenchTest, ATinyRunFillsTheChartsAndWritesTheSameFolderAsEvolutionRun
   EXPECT_GE(walks, 4);
   EXPECT_EQ(m_window->chartsPanel()->scatterPointCount(), walks);
   EXPECT_EQ(m_window->chartsPanel()->provisionalWalkCount(), 0);
-  // The status bar ends on the folder's walks of the budget (4 individuals × 2 generations),
-  // though it follows the walks only every 250 ms.
+  // The status bar ends full, on the folder's walks (at most 4 individuals × 2 generations: the
+  // unchanged copies of generation 1 are not walked), though it follows the walks only every
+  // 250 ms; the live rate is gone, the end message has the run's own.
   const auto* progress = m_window->findChild<QProgressBar*>("runProgress");
   ASSERT_NE(progress, nullptr);
   EXPECT_EQ(progress->value(), walks);
-  EXPECT_EQ(progress->maximum(), 8);
-  EXPECT_THAT(m_window->findChild<QLabel*>("walkRate")->text().toStdString(),
-              ::testing::MatchesRegex("[0-9]+\\.[0-9] walks/s"));
+  EXPECT_EQ(progress->maximum(), walks);
+  EXPECT_EQ(m_window->findChild<QLabel*>("walkRate")->text(), QString());
+  EXPECT_EQ(m_window->findChild<QLabel*>("runEta")->text(), QString());
+  EXPECT_THAT(m_window->statusBar()->currentMessage().toStdString(),
+              ::testing::ContainsRegex("Run finished \\(" + std::to_string(walks) +
+                                       " walks in [0-9a-z ]+, [0-9]+\\.[0-9] walks/s\\)"));
   // Every walk reached the charts as it finished: the first one before its generation was
   // recorded, and each later walk added one.
   ASSERT_EQ(walksAtWalk.size(), static_cast<std::size_t>(walks));
@@ -423,6 +465,72 @@ TEST_F(WorkbenchTest, ATinyRunFillsTheChartsAndWritesTheSameFolderAsEvolutionRun
               ::testing::HasSubstr(QString("D %1 m").arg(r.distance, 0, 'f', 3).toStdString()));
 }
 
+// Before any run the status bar shows no walk count ("0 / 1 walks" said nothing).
+TEST_F(WorkbenchTest, TheProgressIsHiddenBeforeTheFirstRun) {
+  m_window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+  const auto* progress = m_window->findChild<QProgressBar*>("runProgress");
+  ASSERT_NE(progress, nullptr);
+  EXPECT_FALSE(progress->isVisible());
+  EXPECT_EQ(m_window->findChild<QLabel*>("walkRate")->text(), QString());
+}
+
+// The status bar's figures with its clock driven by hand: a run of 3 generations of 20 (budget 60)
+// whose later generations walk 15 and 12 (their unchanged copies are not walked), paused for 6 s
+// in the middle. The rate counts the running time only; the bar's end is the walks that will be
+// made, so the finished run ends full; the live rate and time left go at the end.
+TEST(RunStatusBarTest, PausesAreLeftOutAndTheBarEndsFull) {
+  QStatusBar bar;
+  RunStatusBar status(&bar);
+  qint64 now = 0;
+  status.setTimeSource([&] { return now; });
+  auto* progress = bar.findChild<QProgressBar*>("runProgress");
+  auto* rate = bar.findChild<QLabel*>("walkRate");
+  auto* eta = bar.findChild<QLabel*>("runEta");
+  ASSERT_TRUE(progress && rate && eta);
+  RunStatus start;
+  start.evaluationBudget = 60;
+  start.generationSize = 20;
+  status.showState(EvolutionController::State::Running);
+  status.runStarted(start);
+  EXPECT_EQ(progress->maximum(), 60);
+
+  now = 4000;
+  status.generationDone(20, 0);  // 20 walks in 4 s
+  EXPECT_EQ(rate->text(), "5.0 walks/s");
+  EXPECT_EQ(eta->text(), "ETA ≤ 8 s");  // 40 walks at most, at 5/s
+
+  status.showState(EvolutionController::State::Paused);
+  now = 10000;
+  status.showState(EvolutionController::State::Running);
+  now = 12000;
+  status.walkDone(21, 1, 1, 15);  // generation 1 walks 15 of its 20
+  ASSERT_TRUE(QTest::qWaitFor([&] { return progress->value() == 21; }, 10000));
+  EXPECT_EQ(progress->maximum(), 20 + 15 + 20);
+  EXPECT_EQ(rate->text(), "3.5 walks/s");  // 21 walks in 6 s of running (not 12 s)
+  now = 14000;
+  status.generationDone(35, 1);  // 35 walks in 8 s of running: 4.375/s
+  EXPECT_EQ(rate->text(), "4.4 walks/s");
+  EXPECT_EQ(progress->maximum(), 55);
+  EXPECT_EQ(eta->text(), "ETA ≤ 5 s");  // 20 walks at most, at 4.375/s: 4.6 s
+
+  now = 15000;
+  status.walkDone(36, 2, 1, 12);  // generation 2 walks 12 of its 20
+  ASSERT_TRUE(QTest::qWaitFor([&] { return progress->value() == 36; }, 10000));
+  EXPECT_EQ(progress->maximum(), 35 + 12);
+  now = 16000;
+  RunStatus end = start;
+  end.evaluationsUsed = 47;
+  end.nextGeneration = 3;
+  end.finished = true;
+  status.runEnded(end);
+  EXPECT_EQ(progress->value(), 47);
+  EXPECT_EQ(progress->maximum(), 47);
+  EXPECT_EQ(rate->text(), QString());
+  EXPECT_EQ(eta->text(), QString());
+  EXPECT_EQ(status.summary(), "47 walks in 10 s, 4.7 walks/s");
+}
+
 // Walks plotted as they finish are provisional: the generation's recorded rows replace them (in
 // row order), and a generation stopped before it was recorded takes them away again.
 TEST(ChartsPanelTest, ProvisionalWalksGiveWayToRecordedRows) {
@@ -452,6 +560,127 @@ TEST(ChartsPanelTest, ProvisionalWalksGiveWayToRecordedRows) {
   QTest::qWait(ChartsPanel::kWalkPlotIntervalMs + 150);
   EXPECT_EQ(panel.scatterPointCount(), 3);
   EXPECT_EQ(panel.walks().back().index, 2);
+}
+
+// The chart of `panel` whose title starts with `title`, and its axis in `orientation`.
+QChart* chartTitled(ChartsPanel& panel, const QString& title) {
+  for (QChartView* view : panel.findChildren<QChartView*>())
+    if (view->chart()->title().startsWith(title)) return view->chart();
+  return nullptr;
+}
+// The tick labels of `chart`'s axis in `orientation`, made as Qt Charts makes them for dynamic
+// ticks (ChartAxisElement::createValueLabels): from the lowest tick at or above the minimum
+// (anchor − ⌊(anchor − min) / interval⌋ × interval), the interval added each time up to the
+// maximum, each printed with the axis's label format.
+QStringList tickLabels(QChart* chart, Qt::Orientation orientation) {
+  const auto* axis = qobject_cast<QValueAxis*>(chart->axes(orientation).at(0));
+  if (!axis || axis->tickType() != QValueAxis::TicksDynamic) return {"no dynamic ticks"};
+  const double interval = axis->tickInterval();
+  QStringList labels;
+  for (double v = axis->tickAnchor() - std::floor((axis->tickAnchor() - axis->min()) / interval) * interval;
+       v <= axis->max(); v += interval)
+    labels << QString::asprintf(axis->labelFormat().toLatin1().constData(), v);
+  return labels;
+}
+
+// Hovering a point of the scatter (within kHoverRadiusPx of it, not only on its small marker)
+// shows its walk's figures; away from the points, nothing.
+TEST(ChartsPanelTest, HoveringAPointShowsItsWalksFigures) {
+  ChartsPanel panel;
+  panel.resize(600, 700);
+  panel.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
+  panel.clear(3, "test");
+  const WalkRecord a{0, 0, 0.5, 1.0, 0.4, 2.0}, b{0, 1, 0.2, -0.5, 0.8, 1.5}, c{1, 0, 1.2, 2.0, 0.3, 2.5};
+  panel.addWalks({a, b});
+  panel.addWalks({c});
+  QApplication::processEvents();
+  QChart* chart = chartTitled(panel, "Instability against distance");
+  ASSERT_NE(chart, nullptr);
+  QChartView* view = nullptr;
+  for (QChartView* v : panel.findChildren<QChartView*>())
+    if (v->chart() == chart) view = v;
+  const QPoint at = view->mapFromScene(
+      chart->mapToScene(chart->mapToPosition(QPointF(b.distance, b.instability), chart->series().at(0))));
+  ASSERT_TRUE(view->viewport()->rect().contains(at));
+  // 6.4 px from its centre: beside the 7-px marker, within the hover radius.
+  QTest::mouseMove(view->viewport(), at + QPoint(5, -4));
+  ASSERT_TRUE(QTest::qWaitFor([] { return QToolTip::isVisible(); }, 5000));
+  EXPECT_EQ(QToolTip::text().toStdString(),
+            "generation 0, individual 1\nF 0.2000\nD -0.5000 m\nG 0.8000 rad/s\nB 1.500");
+  QTest::mouseMove(view->viewport(), QPoint(3, 3));
+  EXPECT_TRUE(QTest::qWaitFor([] { return !QToolTip::isVisible(); }, 5000));
+}
+
+// The live charts' ticks are round, as the exported figures' are: steps of 1, 2 or 5 × 10^k
+// (at most 5 of them), 0 read "0" or "0.0", never "-0.0"; generations in steps of 1, 2, 5, 10, ...
+// (the values below worked out by hand).
+TEST(ChartsPanelTest, TheAxesHaveRoundTicks) {
+  ChartsPanel panel;
+  panel.clear(101, "test");
+  GenerationStats g;
+  g.min = -0.25;
+  g.mean = 0.0;
+  g.max = 0.15;
+  g.best = 0.15;
+  panel.addGeneration(g);
+  panel.addWalks({{0, 0, 0.1, -1.5, 0.2, 2.0}, {0, 1, 0.3, 2.3, 0.9, 2.0}});
+  QChart* scatter = chartTitled(panel, "Instability against distance");
+  QChart* fitness = chartTitled(panel, "Fitness per generation");
+  ASSERT_TRUE(scatter && fitness);
+  // D −1.5 … 2.3 with 5 % margins (−1.69 … 2.49): steps of 1.
+  EXPECT_EQ(tickLabels(scatter, Qt::Horizontal), (QStringList{"-2", "-1", "0", "1", "2", "3"}));
+  // G 0 … 0.9 × 1.05 = 0.945: steps of 0.2.
+  EXPECT_EQ(tickLabels(scatter, Qt::Vertical), (QStringList{"0.0", "0.2", "0.4", "0.6", "0.8", "1.0"}));
+  // F −0.25 … 0.15 with 5 % margins (−0.27 … 0.17): steps of 0.1, from −0.3 (added up from
+  // there, plain multiples of 0.1 reach 0 as −2.8e-17, "-0.0").
+  EXPECT_EQ(tickLabels(fitness, Qt::Vertical), (QStringList{"-0.3", "-0.2", "-0.1", "0.0", "0.1", "0.2"}));
+  auto* generations = qobject_cast<QValueAxis*>(fitness->axes(Qt::Horizontal).at(0));
+  ASSERT_NE(generations, nullptr);
+  EXPECT_EQ(generations->tickInterval(), 10.0);  // 0 … 100 (it was 17)
+}
+
+// The scatter's generations are coloured and named as in the exported figure: up to 8 bunches of
+// consecutive generations along the whole colour ramp, each with a legend entry, over the
+// generations shown so far (two generations of a 101-generation run were both near-black purple).
+TEST(ChartsPanelTest, TheGenerationLegendNamesBunchesInDistinctColours) {
+  ChartsPanel panel;
+  panel.resize(700, 1000);  // room for the legend (entries that do not fit are hidden)
+  panel.show();             // (and its markers are visible only in a shown chart)
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
+  panel.clear(101, "test");
+  const auto legend = [&] {
+    QApplication::processEvents();  // the legend lays its markers out when the event loop turns
+    QStringList names;
+    QChart* chart = chartTitled(panel, "Instability against distance");
+    for (QAbstractSeries* s : chart->series())
+      if (s->name().startsWith("generation"))
+        for (QLegendMarker* m : chart->legend()->markers(s))
+          if (m->isVisible()) names << s->name();
+    return names;
+  };
+  const auto colourOf = [&](const QString& name) {
+    for (QAbstractSeries* s : chartTitled(panel, "Instability against distance")->series())
+      if (s->name() == name) return qobject_cast<QScatterSeries*>(s)->color();
+    return QColor();
+  };
+  panel.addWalks({{0, 0, 0.1, 0.5, 0.2, 2.0}, {1, 0, 0.2, 0.7, 0.3, 2.0}});
+  EXPECT_EQ(legend().join(", ").toStdString(), "generation 0, generation 1");
+  EXPECT_EQ(colourOf("generation 0"), rampColor(0, 2));
+  EXPECT_EQ(colourOf("generation 1"), rampColor(1, 2));
+  for (int generation = 2; generation < 12; ++generation)
+    panel.addWalks({{generation, 0, 0.1, 0.4, 0.2, 2.0}});
+  // 12 generations in 8 bunches: generation g in bunch ⌊8g / 12⌋.
+  const QStringList bunches{"generation 0–1", "generation 2", "generation 3–4",  "generation 5",
+                            "generation 6–7", "generation 8", "generation 9–10", "generation 11"};
+  EXPECT_EQ(legend().join(", ").toStdString(), bunches.join(", ").toStdString());
+  EXPECT_EQ(colourOf("generation 5"), rampColor(3, 8));
+  EXPECT_EQ(colourOf("generation 11"), rampColor(7, 8));
+  std::unique_ptr<QChart> exported(panel.createScatterFigure());
+  QStringList exportedNames;
+  for (QAbstractSeries* s : exported->series())
+    if (s->name().startsWith("generation")) exportedNames << s->name();
+  EXPECT_EQ(exportedNames.join(", ").toStdString(), bunches.join(", ").toStdString());
 }
 
 // A batch folder made by leggen-cli batch (2 experiments × 2 seeds, a tiny budget) in the Runs
@@ -575,9 +804,21 @@ TEST_F(WorkbenchTest, ABatchFromTheWindowEndsInTheRunsPanelAndTheCharts) {
   const QString set = writeTinySet(tmp, 1);
   const QString dir = tmp.filePath("batch");
   QSignalSpy ended(m_window->controller(), &EvolutionController::batchEnded);
+  // The entry of each run when each of its generations is recorded: listed under the batch, running.
+  QStringList atGeneration;
+  QObject::connect(m_window->controller(), &EvolutionController::generationFinished, m_window.get(),
+                   [&] { atGeneration << runsEntry(m_window->runsPanel(), m_window->currentRunDir()); });
   ASSERT_TRUE(m_window->startBatch(set, dir));
   ASSERT_TRUE(ended.wait(120000)) << m_window->lastMessage().toStdString();
   EXPECT_FALSE(ended.at(0).at(0).value<BatchStatus>().stopped);
+  ASSERT_EQ(atGeneration.size(), 8);  // 4 runs × generations 0 and 1
+  for (int i = 0; i < atGeneration.size(); i += 2) {
+    EXPECT_TRUE(saysRunning(atGeneration[i], 1)) << atGeneration[i].toStdString();
+    EXPECT_THAT(atGeneration[i + 1].toStdString(),
+                ::testing::HasSubstr("running: the champion walked at the reference steps"));
+  }
+  EXPECT_THAT(runsEntry(m_window->runsPanel(), dir + "/B/seed-2").toStdString(),
+              ::testing::HasSubstr("· finished"));
   EXPECT_TRUE(m_window->runsPanel()->runs().contains(dir));
   EXPECT_EQ(m_window->runsPanel()->batchRuns(dir).size(), 4);
   ASSERT_TRUE(m_window->chartsPanel()->showingBatch());
@@ -590,6 +831,103 @@ TEST_F(WorkbenchTest, ABatchFromTheWindowEndsInTheRunsPanelAndTheCharts) {
   ASSERT_TRUE(m_window->openRunFolder(dir));
   EXPECT_TRUE(m_window->chartsPanel()->showingBatch());
   EXPECT_EQ(m_window->chartsPanel()->batchChampionCount(), 4);
+}
+
+// The Run batch dialog takes a new folder typed by name (made when the batch starts, under the runs
+// folder when no path is given), continues a batch folder, and refuses a folder of other files.
+TEST(BatchDialogTest, TakesATypedNewFolderAndSaysWhatItWillDo) {
+  QTemporaryDir tmp;
+  const QString set = writeTinySet(tmp, 1);
+  const QString runs = tmp.filePath("runs");
+  ASSERT_TRUE(QDir().mkpath(runs));
+  BatchDialog dialog(tmp.path(), runs);
+  dialog.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&dialog));
+  auto* setField = dialog.findChild<QLineEdit*>("batchSetFile");
+  auto* folder = dialog.findChild<QLineEdit*>("batchFolder");
+  ASSERT_TRUE(setField && folder);
+  EXPECT_FALSE(dialog.okButton()->isEnabled());
+  QTest::keyClicks(setField, set);
+  QTest::keyClicks(folder, "my-new-batch");
+  EXPECT_TRUE(dialog.okButton()->isEnabled()) << dialog.note().toStdString();
+  EXPECT_EQ(dialog.folder(), runs + "/my-new-batch");
+  EXPECT_THAT(dialog.note().toStdString(), ::testing::HasSubstr("A new batch folder"));
+
+  // A folder of other files is refused; a batch folder continues.
+  const QString other = tmp.filePath("other");
+  ASSERT_TRUE(QDir().mkpath(other));
+  QFile(other + "/notes.txt").open(QIODevice::WriteOnly);
+  folder->clear();
+  QTest::keyClicks(folder, other);
+  EXPECT_FALSE(dialog.okButton()->isEnabled());
+  EXPECT_THAT(dialog.note().toStdString(), ::testing::HasSubstr("holds files but no batch"));
+  QFile(other + "/batch.json").open(QIODevice::WriteOnly);
+  folder->setText(other + "/");  // the same folder, retyped
+  EXPECT_TRUE(dialog.okButton()->isEnabled());
+  EXPECT_THAT(dialog.note().toStdString(), ::testing::HasSubstr("Continues the batch"));
+
+  folder->clear();
+  QTest::keyClicks(folder, tmp.filePath("new/nested"));
+  dialog.okButton()->click();
+  EXPECT_EQ(dialog.result(), QDialog::Accepted);
+  EXPECT_EQ(dialog.setFile(), set);
+  EXPECT_EQ(dialog.folder(), tmp.filePath("new/nested"));
+  EXPECT_FALSE(QFileInfo::exists(tmp.filePath("new")));  // made by the batch, not by the dialog
+}
+
+// The committed batch docs/results/paper-small keeps batch.json, summary.csv and figures/ but not
+// its run folders: it opens as a published summary of its 60 runs (12 experiments × seeds 1–5)
+// with the figures it was reported with, suggests nothing that would write into it, and Champion
+// says why there is nothing to replay. Its first-method/ batch keeps its runs' champions:
+// Champion replays the best of them.
+TEST_F(WorkbenchTest, APublishedBatchShowsItsSummaryAndFigures) {
+  const QString dir = QString::fromStdString(testing::repoPath("docs/results/paper-small"));
+  ASSERT_TRUE(m_window->openRunFolder(dir)) << m_window->lastMessage().toStdString();
+  const QString entry = runsEntry(m_window->runsPanel(), dir);
+  EXPECT_THAT(entry.toStdString(), ::testing::HasSubstr("12 experiments · published summary of 60 runs"));
+  EXPECT_THAT(entry.toStdString(), ::testing::Not(::testing::HasSubstr("runs finished")));
+  const QString details = m_window->runsPanel()->details();
+  EXPECT_THAT(details.toStdString(), ::testing::HasSubstr("A published batch"));
+  EXPECT_THAT(details.toStdString(), ::testing::Not(::testing::HasSubstr("--out")));
+  EXPECT_EQ(m_window->chartsPanel()->shownFigures(),
+            (QStringList{dir + "/figures/fitness_by_experiment.png", dir + "/figures/champions.png"}));
+  auto* figure = m_window->chartsPanel()->findChild<FigureView*>("fitnessFigure");
+  ASSERT_NE(figure, nullptr);
+  EXPECT_EQ(figure->imageSize(), QImage(dir + "/figures/fitness_by_experiment.png").size());
+  EXPECT_FALSE(m_window->replayChampion());
+  EXPECT_THAT(m_window->lastMessage().toStdString(), ::testing::HasSubstr("has no run folders here"));
+
+  const QString first = dir + "/first-method";
+  ASSERT_TRUE(m_window->openRunFolder(first)) << m_window->lastMessage().toStdString();
+  EXPECT_THAT(runsEntry(m_window->runsPanel(), first).toStdString(),
+              ::testing::HasSubstr("36 of 36 runs finished"));
+  EXPECT_THAT(m_window->runsPanel()->details().toStdString(),
+              ::testing::HasSubstr("Every run of the batch has finished"));
+  EXPECT_TRUE(m_window->chartsPanel()->shownFigures().isEmpty());
+  EXPECT_TRUE(m_window->chartsPanel()->showingBatch());
+  // Its 12 experiments' labels stand upright under the boxes (side by side they were cut to "…").
+  QChart* boxes = chartTitled(*m_window->chartsPanel(), "Champions' F per experiment");
+  ASSERT_NE(boxes, nullptr);
+  auto* experiments = qobject_cast<QBarCategoryAxis*>(boxes->axes(Qt::Horizontal).at(0));
+  ASSERT_NE(experiments, nullptr);
+  EXPECT_EQ(experiments->count(), 12);
+  EXPECT_EQ(experiments->labelsAngle(), -90);
+  // The best champion of its 36 runs, read here from their champion files.
+  double best = -1e300;
+  QString bestRun;
+  for (const QString& experiment : QDir(first).entryList(QDir::Dirs | QDir::NoDotAndDotDot))
+    for (const QString& seed : QDir(first + "/" + experiment).entryList({"seed-*"}, QDir::Dirs)) {
+      const QString run = first + "/" + experiment + "/" + seed;
+      const ChampionFile c = readChampionFile((run + "/champion.json").toStdString());
+      if (c.figures.fitness > best) std::tie(best, bestRun) = std::pair{c.figures.fitness, run};
+    }
+  ASSERT_FALSE(bestRun.isEmpty());
+  ASSERT_TRUE(m_window->replayChampion()) << m_window->lastMessage().toStdString();
+  m_window->viewportPanel()->waitForReplay();
+  ASSERT_TRUE(m_window->viewportPanel()->recording());
+  const ChampionFile c = readChampionFile((bestRun + "/champion.json").toStdString());
+  EXPECT_EQ(m_window->viewportPanel()->replayRequest()->recorded->fitness, c.figures.fitness);
+  EXPECT_EQ(m_window->viewportPanel()->replayRequest()->generation, c.generation);
 }
 
 TEST_F(WorkbenchTest, StopLeavesAResumableFolderThatEndsLikeAnUninterruptedRun) {
@@ -620,6 +958,47 @@ TEST_F(WorkbenchTest, StopLeavesAResumableFolderThatEndsLikeAnUninterruptedRun) 
   const QString ref = referenceRun(expectedConfig(4, 3, 1.0));
   for (const char* file : {"individuals.csv", "champion.json"})
     EXPECT_EQ(readBytes(dir + "/" + file), readBytes(ref + "/" + file)) << file;
+}
+
+// The Runs panel lists the run in progress from its start, with the generation it walks; a
+// resumed run's entry says it runs (not where it had stopped), and each ends as it ended.
+TEST_F(WorkbenchTest, TheRunsPanelShowsTheRunInProgress) {
+  setTinyRun(4, 3);
+  QSignalSpy ended(m_window->controller(), &EvolutionController::ended);
+  QStringList atGeneration;  // the entry when each generation is recorded (after the window's handler)
+  QObject::connect(m_window->controller(), &EvolutionController::generationFinished, m_window.get(),
+                   [&] { atGeneration << runsEntry(m_window->runsPanel(), m_window->currentRunDir()); });
+  QString atFirstWalk;
+  QObject::connect(m_window->controller(), &EvolutionController::walkDone, m_window.get(), [&] {
+    if (atFirstWalk.isEmpty()) atFirstWalk = runsEntry(m_window->runsPanel(), m_window->currentRunDir());
+  });
+  ASSERT_TRUE(m_window->startRun());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return atGeneration.size() == 1; }, 60000));
+  m_window->controller()->stop();
+  ASSERT_TRUE(ended.wait(30000));
+  const QString dir = m_window->currentRunDir();
+  EXPECT_TRUE(saysRunning(atFirstWalk, 0)) << atFirstWalk.toStdString();
+  EXPECT_TRUE(saysRunning(atGeneration.at(0), 1)) << atGeneration.at(0).toStdString();
+  const int next = ended.at(0).at(0).value<RunStatus>().nextGeneration;
+  EXPECT_THAT(runsEntry(m_window->runsPanel(), dir).toStdString(),
+              ::testing::HasSubstr("stopped before generation " + std::to_string(next)));
+
+  // Resumed from the panel: running again, to the end.
+  atGeneration.clear();
+  ended.clear();
+  auto* resume = m_window->findChild<QPushButton*>("resumeRun");
+  ASSERT_TRUE(resume->isEnabled());
+  resume->click();
+  ASSERT_TRUE(ended.wait(120000));
+  ASSERT_FALSE(atGeneration.isEmpty());
+  for (const QString& entry : atGeneration) {
+    EXPECT_TRUE(saysRunning(entry, next + 1)) << entry.toStdString();
+    EXPECT_THAT(entry.toStdString(), ::testing::Not(::testing::HasSubstr("stopped before")));
+  }
+  // After its last generation, the run walks its champion at the reference steps.
+  EXPECT_THAT(atGeneration.back().toStdString(),
+              ::testing::HasSubstr("running: the champion walked at the reference steps"));
+  EXPECT_THAT(runsEntry(m_window->runsPanel(), dir).toStdString(), ::testing::HasSubstr("· finished"));
 }
 
 TEST_F(WorkbenchTest, PauseHoldsTheRunAndResumeGoesOn) {
@@ -727,6 +1106,30 @@ TEST_F(WorkbenchTest, APublishedRunWithoutCheckpointOrWalkLogOpens) {
   auto* resume = m_window->findChild<QPushButton*>("resumeRun");
   ASSERT_NE(resume, nullptr);
   EXPECT_FALSE(resume->isEnabled());  // finished: nothing to continue
+}
+
+// A walk picked in the scatter replays with the generation + index chooser showing it (so Walk
+// replays it again), and so does the champion.
+TEST_F(WorkbenchTest, TheChooserShowsTheWalkBeingReplayed) {
+  const QString ref = referenceRun(expectedConfig(4, 2, 1.0));
+  ASSERT_TRUE(m_window->openRunFolder(ref));
+  ViewportPanel* panel = m_window->viewportPanel();
+  ReplayBar* bar = panel->bar();
+  const WalkRecord last = m_window->chartsPanel()->walks().back();  // a walk of generation 2
+  ASSERT_EQ(last.generation, 2);
+  ASSERT_GT(last.index, 0);
+  emit m_window->chartsPanel()->walkSelected(last.generation, last.index);
+  panel->waitForReplay();
+  ASSERT_TRUE(panel->replayRequest());
+  EXPECT_EQ(panel->replayRequest()->index, last.index);
+  EXPECT_EQ(bar->generationBox()->value(), 2);
+  EXPECT_EQ(bar->indexBox()->value(), last.index);
+
+  const ChampionFile champion = readChampionFile((ref + "/champion.json").toStdString());
+  ASSERT_TRUE(m_window->replayChampion());
+  panel->waitForReplay();
+  EXPECT_EQ(bar->generationBox()->value(), champion.generation);
+  EXPECT_EQ(bar->indexBox()->value(), static_cast<int>(champion.index));
 }
 
 // Walks per second with the window shown and its charts live (a figure to compare with
@@ -848,6 +1251,132 @@ TEST_F(WorkbenchTest, FitsAt1280By800OnAnyScale) {
   }
   const QImage image = m_window->grab().toImage();
   EXPECT_EQ(image.size(), (QSizeF(1280, 800) * dpr).toSize());
+}
+
+// At the default 1280 × 800 the viewport has the room — the widest column, at least 40 % of the
+// window's width and 60 % of its height — and every control is on screen: each button, box and
+// slider of the replay bar inside the bar (no » menu anywhere), a replay's whole readout inside
+// its box, and every choice of every combo box whole in the Evolution, Robot and Runs tabs.
+TEST_F(WorkbenchTest, AtTheDefaultSizeTheViewportHasTheRoomAndEveryControlIsOnScreen) {
+  m_window->resize(1280, 800);
+  m_window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+  QApplication::processEvents();
+  ViewportPanel* panel = m_window->viewportPanel();
+  ReplayBar* bar = panel->bar();
+  const int viewWidth = panel->width(), viewHeight = panel->height() - bar->height();
+  std::printf("[ layout         ] viewport %d x %d of the window's 1280 x 800, replay bar %d px high\n",
+              viewWidth, viewHeight, bar->height());
+  EXPECT_GE(viewWidth, 0.4 * 1280);
+  EXPECT_GE(viewHeight, 0.6 * 800);
+  for (const char* column : {"evolutionDock", "chartsDock"})  // the left and right columns
+    EXPECT_LT(m_window->findChild<QDockWidget*>(column)->width(), viewWidth) << column;
+
+  int controls = 0;
+  for (QWidget* w : bar->findChildren<QWidget*>()) {
+    if (!qobject_cast<QAbstractButton*>(w) && !qobject_cast<QAbstractSpinBox*>(w) &&
+        !qobject_cast<QComboBox*>(w) && !qobject_cast<QSlider*>(w))
+      continue;
+    ++controls;
+    EXPECT_TRUE(w->isVisible()) << w->metaObject()->className() << " " << w->objectName().toStdString();
+    EXPECT_TRUE(bar->rect().contains(QRect(w->mapTo(bar, QPoint(0, 0)), w->size())))
+        << w->metaObject()->className() << " " << w->objectName().toStdString();
+  }
+  // Back, play, step, speed, timeline, loop; champion, gen, #, walk; design, follow the
+  // champion; 4 camera views; follow robot, trails, contacts.
+  EXPECT_EQ(controls, 19);
+  for (const QWidget* w : m_window->findChildren<QWidget*>("qt_toolbar_ext_button"))
+    EXPECT_FALSE(w->isVisible());
+
+  QLabel* readout = bar->readout();
+  bar->setReadout(readoutText({"t 60.00 / 60.00 s", "D 12.345 m   G 0.5321 rad/s   B 2.005   F 12.9913",
+                               "= the recorded figures, exactly"}));
+  EXPECT_LE(readout->heightForWidth(readout->width()), readout->height()) << readout->width();
+  for (const QString& line : readout->text().split('\n'))
+    EXPECT_LE(readout->fontMetrics().horizontalAdvance(line), readout->width()) << line.toStdString();
+
+  for (const char* name : {"evolutionDock", "robotDock", "runsDock"}) {
+    auto* dock = m_window->findChild<QDockWidget*>(name);
+    ASSERT_NE(dock, nullptr) << name;
+    dock->raise();
+    QApplication::processEvents();
+    ASSERT_TRUE(dock->isVisible()) << name;
+    for (QComboBox* box : dock->findChildren<QComboBox*>()) {
+      QStyleOptionComboBox option;
+      option.initFrom(box);
+      option.editable = box->isEditable();
+      option.frame = box->hasFrame();
+      const QRect field =
+          box->style()->subControlRect(QStyle::CC_ComboBox, &option, QStyle::SC_ComboBoxEditField, box);
+      for (int i = 0; i < box->count(); ++i)
+        EXPECT_LE(box->fontMetrics().horizontalAdvance(box->itemText(i)), field.width())
+            << name << " " << box->objectName().toStdString() << ": " << box->itemText(i).toStdString();
+    }
+  }
+}
+
+// Space plays and pauses the replay wherever the focus is in the window — on a check box or the
+// timeline of the replay bar, which do not take it — but a field being typed into keeps it.
+TEST_F(WorkbenchTest, SpacePlaysAndPausesTheReplayUnlessAFieldIsTypedInto) {
+  ASSERT_TRUE(m_window->openRunFolder(referenceRun(expectedConfig(4, 1, 1.0))));
+  m_window->show();
+  m_window->activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(m_window.get()));
+  ViewportPanel* panel = m_window->viewportPanel();
+  ASSERT_TRUE(m_window->replayChampion());
+  panel->waitForReplay();
+  ReplayPlayer* player = panel->player();
+  player->pause();
+  auto space = [&](QWidget* focus) {
+    focus->setFocus();
+    EXPECT_TRUE(QTest::qWaitFor([&] { return focus->hasFocus(); }, 2000)) << focus->metaObject()->className();
+    QTest::keyClick(focus, Qt::Key_Space);
+  };
+  QCheckBox* loop = panel->bar()->loopBox();
+  space(loop);
+  EXPECT_TRUE(player->playing());
+  EXPECT_FALSE(loop->isChecked());  // the check box did not take the key
+  space(panel->bar()->timeline());
+  EXPECT_FALSE(player->playing());
+  // A spin box is typed into: Space is its (and nothing plays).
+  space(panel->bar()->generationBox());
+  EXPECT_FALSE(player->playing());
+  m_window->findChild<QDockWidget*>("robotDock")->raise();
+  space(m_window->findChild<QDoubleSpinBox*>("body.mass"));
+  EXPECT_FALSE(player->playing());
+}
+
+// The replay bar's title changes with what is replayed: its controls stay where they are (a click
+// aimed at one lands in it), a title that fits is shown whole, a longer one ends in "…" inside
+// the bar.
+TEST_F(WorkbenchTest, TheReplayBarsControlsStayPutWhenTheTitleChanges) {
+  m_window->resize(1280, 800);
+  m_window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+  ReplayBar* bar = m_window->viewportPanel()->bar();
+  auto positions = [&] {
+    QApplication::processEvents();
+    QApplication::processEvents();
+    std::map<QWidget*, QRect> where;
+    for (QWidget* w : bar->findChildren<QWidget*>())
+      if (w->isVisible() && (qobject_cast<QAbstractButton*>(w) || qobject_cast<QAbstractSpinBox*>(w) ||
+                             qobject_cast<QComboBox*>(w) || qobject_cast<QSlider*>(w)))
+        where[w] = QRect(w->mapTo(bar, QPoint(0, 0)), w->size());
+    return where;
+  };
+  const QString shortTitle = "Replay: generation 1, individual 2";
+  bar->setTitle(shortTitle);
+  const auto before = positions();
+  ASSERT_GE(before.size(), 10u);
+  EXPECT_EQ(bar->title()->shownText(), shortTitle);
+  const QString longTitle = "Replay: champion (generation 1234, individual 56) of " + QString(200, 'x');
+  bar->setTitle(longTitle);
+  EXPECT_EQ(positions(), before);
+  EXPECT_TRUE(bar->title()->shownText().endsWith(QChar(0x2026))) << bar->title()->shownText().toStdString();
+  EXPECT_LE(bar->title()->geometry().right(), bar->width());
+  EXPECT_EQ(bar->title()->toolTip(), longTitle);
+  bar->setTitle("Design preview");
+  EXPECT_EQ(positions(), before);
 }
 
 TEST_F(WorkbenchTest, ScreenshotDuringARun) {
