@@ -39,11 +39,14 @@ add_library(leggen_ui STATIC
   workbench/active_clock.cpp
   workbench/batch_dialog.cpp
   workbench/charts_panel.cpp
+  workbench/command_line.cpp
   workbench/evolution_controller.cpp
   workbench/evolution_panel.cpp
   workbench/evolution_worker.cpp
   workbench/figure_view.cpp
+  workbench/file_kind.cpp
   workbench/form_panel.cpp
+  workbench/genome_replay.cpp
   workbench/main_window.cpp
   workbench/published_batch.cpp
   workbench/robot_document.cpp

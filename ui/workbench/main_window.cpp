@@ -6,10 +6,13 @@
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QProgressDialog>
 #include <QSettings>
 #include <QStandardPaths>
@@ -18,6 +21,7 @@
 #include <QToolBar>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <tuple>
@@ -36,6 +40,8 @@
 #include "workbench/batch_dialog.h"
 #include "workbench/charts_panel.h"
 #include "workbench/evolution_panel.h"
+#include "workbench/file_kind.h"
+#include "workbench/genome_replay.h"
 #include "workbench/published_batch.h"
 #include "workbench/robot_panel.h"
 #include "workbench/robot_presets.h"
@@ -71,6 +77,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName("mainWindow");
   setWindowIcon(QIcon(":/icons/leggen.svg"));
   setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
+  setAcceptDrops(true);  // a robot, run, batch or gait dropped on the window opens (openPath)
 
   // The robot the window starts with: the default preset (compiled in, so it is always there).
   m_presetName = defaultRobotPreset();
@@ -199,6 +206,20 @@ void MainWindow::createActions() {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Open run folder"), m_runsDir);
     if (!dir.isEmpty()) openRunFolder(dir);
   });
+  m_openGait = new QAction(tr("Open &gait…"), this);
+  m_openGait->setObjectName("openGaitAction");
+  m_openGait->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_G));
+  m_openGait->setToolTip(
+      tr("Replay a champion.json or a genome file (on the current robot) in the viewport"));
+  connect(m_openGait, &QAction::triggered, this, [this] {
+    QSettings settings;
+    const QString start = settings.value("paths/gaits", m_runsDir).toString();
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open gait"), start,
+                                                      tr("Champion or genome files (*.json);;All files (*)"));
+    if (path.isEmpty()) return;
+    settings.setValue("paths/gaits", QFileInfo(path).absolutePath());
+    openGait(path);
+  });
   m_quit = new QAction(tr("&Quit"), this);
   m_quit->setShortcut(QKeySequence::Quit);
   connect(m_quit, &QAction::triggered, this, &QWidget::close);
@@ -258,6 +279,7 @@ void MainWindow::createMenus() {
   file->addAction(m_saveRobotAs);
   file->addSeparator();
   file->addAction(m_openRun);
+  file->addAction(m_openGait);
   QMenu* exportMenu = file->addMenu(tr("&Export chart"));
   exportMenu->addAction(tr("&Fitness per generation…"), this, [this] { exportChart(true); });
   exportMenu->addAction(tr("&Instability against distance…"), this, [this] { exportChart(false); });
@@ -543,6 +565,77 @@ bool MainWindow::openRobot(const QString& path) {
   QSettings().setValue("paths/robots", QFileInfo(path).absolutePath());
   statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
   return true;
+}
+
+bool MainWindow::openPath(const QString& path) {
+  const FileKindResult what = fileKind(path);
+  switch (what.kind) {
+    case FileKind::Robot:
+      if (m_controller.busy()) {
+        showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()),
+                  tr("%1: a robot cannot be opened while a run is going").arg(path));
+        return false;
+      }
+      return maybeSaveRobot() && openRobot(path);
+    case FileKind::RunFolder:
+    case FileKind::BatchFolder: return openRunFolder(path);
+    case FileKind::Champion:
+    case FileKind::Genome: return openGait(path);
+    case FileKind::Unknown: break;
+  }
+  showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()),
+            tr("%1 is not a robot file, run folder, batch folder or gait file: %2").arg(path, what.problem));
+  return false;
+}
+
+bool MainWindow::openGait(const QString& path) {
+  const FileKindResult what = fileKind(path);
+  try {
+    ReplayRequest request;
+    if (what.kind == FileKind::Champion) {
+      request = championReplay(path.toStdString());
+    } else if (what.kind == FileKind::Genome) {
+      // The genes are checked against the robot and parameters they will walk with, now.
+      if (!m_document.problems().empty())
+        throw InputError(tr("the current robot %1 has problems: fix them in the Robot panel first")
+                             .arg(m_document.displayName())
+                             .toStdString());
+      request = genomeReplay(path.toStdString(), m_document.spec(), robotSource().toStdString(),
+                             m_evolutionPanel->params());
+    } else {
+      throw InputError(tr("%1 is not a gait file (a champion.json or a genome file): %2")
+                           .arg(path, what.kind == FileKind::Unknown
+                                          ? what.problem
+                                          : tr("it is a robot file, run folder or batch folder"))
+                           .toStdString());
+    }
+    m_followedGeneration = m_followedIndex = -1;
+    m_viewportPanel->startReplay(request);
+    m_lastMessage = tr("Replaying %1 (%2)").arg(path, QString::fromStdString(request.label));
+    statusBar()->showMessage(m_lastMessage, 8000);
+    return true;
+  } catch (const std::exception& e) {
+    showError(tr("Cannot replay %1").arg(QFileInfo(path).fileName()), QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  const QList<QUrl> urls = event->mimeData()->urls();
+  if (std::any_of(urls.begin(), urls.end(), [](const QUrl& url) { return url.isLocalFile(); }))
+    event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  QStringList paths;
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile()) paths << url.toLocalFile();
+  if (paths.isEmpty()) return;
+  event->acceptProposedAction();
+  // A robot first: a genome dropped with it then walks on that robot.
+  std::stable_partition(paths.begin(), paths.end(),
+                        [](const QString& p) { return fileKind(p).kind == FileKind::Robot; });
+  for (const QString& path : paths) openPath(path);
 }
 
 void MainWindow::loadPreset(const QString& name) {

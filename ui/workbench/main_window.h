@@ -59,6 +59,14 @@ class MainWindow : public QMainWindow {
   /// Starts a run of the current robot and settings; false (with the reason shown) if refused.
   bool startRun();
   bool openRobot(const QString& path);
+  /// Opens whatever `path` is, told by its content: a robot file, a run folder, a batch folder or
+  /// a gait file (as openGait). The command line and files dropped on the window come here; false
+  /// (with the reason shown, naming the file) when it is none of these or does not open.
+  bool openPath(const QString& path);
+  /// Replays a gait file in the viewport (File → Open gait…): a champion file with its robot,
+  /// parameters and recorded figures, or a genome file on the current robot with the Evolution
+  /// panel's parameters (refused, with the loader's reason, when its genes do not fit them).
+  bool openGait(const QString& path);
   /// Opens a run folder, or a batch folder (its F box plots and champions in the charts).
   bool openRunFolder(const QString& dir);
   /// Runs (or continues) the experiment set `setFile` into the batch folder `dir` with the
@@ -84,6 +92,8 @@ class MainWindow : public QMainWindow {
  protected:
   void closeEvent(QCloseEvent* event) override;
   void showEvent(QShowEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
   void showReferenceCheck(double timeStep, const WalkRecord& reference);
@@ -123,6 +133,7 @@ class MainWindow : public QMainWindow {
   QAction* m_saveRobot = nullptr;
   QAction* m_saveRobotAs = nullptr;
   QAction* m_openRun = nullptr;
+  QAction* m_openGait = nullptr;
   QAction* m_start = nullptr;
   QAction* m_pause = nullptr;
   QAction* m_stop = nullptr;

@@ -19,6 +19,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -54,6 +55,7 @@
 
 #include <iterator>
 #include <sstream>
+#include "leggen/control/genome_file.h"
 #include "leggen/run/champion_file.h"
 
 #include "charts/chart_style.h"
@@ -70,6 +72,7 @@
 #include "viewport/viewport_panel.h"
 #include "workbench/batch_dialog.h"
 #include "workbench/charts_panel.h"
+#include "workbench/command_line.h"
 #include "workbench/evolution_controller.h"
 #include "workbench/evolution_panel.h"
 #include "workbench/figure_view.h"
@@ -1396,6 +1399,152 @@ TEST_F(WorkbenchTest, ScreenshotDuringARun) {
   EXPECT_TRUE(image.save(path)) << path.toStdString();
   m_window->controller()->stop();
   EXPECT_TRUE(waitForIdle(30000));
+}
+
+// A genome file of `robot` with the default parameters, every gene at random (seed 3).
+QString writeGenome(const QString& path, const RobotSpec& robot) {
+  const RobotModel model = buildRobotModel(robot, "test");
+  const GenomeLayout layout = genomeLayout(GaitMethod::Angles, GaitPattern::Trot, model, defaultParams());
+  Rng rng(3);
+  std::ofstream(path.toStdString()) << genomeToJsonText(robot.name, GaitMethod::Angles, GaitPattern::Trot,
+                                                        layout, randomGenome(layout, rng));
+  return path;
+}
+
+const QString& publishedRun() {
+  static const QString dir =
+      QString::fromStdString(testing::repoPath("docs/results/tetra_l3j_angles_seed1/ga"));
+  return dir;
+}
+
+// File → Open gait… with a champion.json: the viewport replays that champion, with its robot
+// and parameters, and its readout ends on the figures the file records (the re-walk gives them).
+TEST_F(WorkbenchTest, OpeningAChampionReplaysItWithItsRecordedFigures) {
+  const QString path = publishedRun() + "/champion.json";
+  const ChampionFile champion = readChampionFile(path.toStdString());
+  ViewportPanel* panel = m_window->viewportPanel();
+  ASSERT_TRUE(panel->designMode());
+  ASSERT_TRUE(m_window->openGait(path)) << m_window->lastMessage().toStdString();
+  panel->waitForReplay();
+  EXPECT_FALSE(panel->designMode());
+  ASSERT_TRUE(panel->replayRequest());
+  EXPECT_EQ(panel->replayRequest()->generation, champion.generation);
+  EXPECT_EQ(panel->replayRequest()->index, static_cast<int>(champion.index));
+  EXPECT_EQ(panel->replayRequest()->genes, champion.genes);
+  EXPECT_EQ(panel->replayRequest()->setup.robot.name, champion.setup.robot.name);
+  ASSERT_TRUE(panel->replayRequest()->recorded);
+  EXPECT_TRUE(sameFigures(*panel->replayRequest()->recorded, champion.figures));
+  ASSERT_TRUE(panel->recording());
+  EXPECT_TRUE(panel->recording()->hasRecorded);
+  EXPECT_TRUE(panel->recording()->matchesRecorded);
+  EXPECT_THAT(m_window->statusBar()->currentMessage().toStdString(), ::testing::HasSubstr("champion.json"));
+}
+
+// A genome file walks on the current robot with the Evolution panel's parameters; one that does
+// not fit the robot is refused with the loader's reasons, and the replay on screen stays.
+TEST_F(WorkbenchTest, AGenomeFileReplaysOnTheCurrentRobotOrSaysWhyItDoesNot) {
+  const QString path = writeGenome(m_tmp.filePath("tetra.genome.json"), robotPreset("TetraL3J"));
+  ViewportPanel* panel = m_window->viewportPanel();
+  ASSERT_TRUE(m_window->openGait(path)) << m_window->lastMessage().toStdString();
+  panel->waitForReplay();
+  ASSERT_TRUE(panel->replayRequest());
+  EXPECT_FALSE(panel->replayRequest()->recorded);  // nothing recorded for a genome file
+  EXPECT_EQ(panel->replayRequest()->setup.robot.name, "TetraL3J");
+  EXPECT_THAT(panel->replayRequest()->label, ::testing::HasSubstr("tetra.genome.json"));
+  ASSERT_TRUE(panel->recording());
+  const std::vector<double> genes = panel->replayRequest()->genes;
+
+  m_window->loadPreset("HexaL3J");
+  EXPECT_FALSE(m_window->openGait(path));
+  const std::string message = m_window->lastMessage().toStdString();
+  EXPECT_THAT(message, ::testing::HasSubstr("does not fit the robot HexaL3J"));
+  EXPECT_THAT(message, ::testing::HasSubstr("genes.s0.ML.hip: missing"));  // the loader's reason
+  EXPECT_NE(m_window->findChild<QMessageBox*>("errorBox"), nullptr);
+  panel->waitForReplay();
+  ASSERT_TRUE(panel->replayRequest());
+  EXPECT_EQ(panel->replayRequest()->genes, genes);
+}
+
+// `leggen FILE`: the argument is read as main does, and opened by what it is.
+TEST_F(WorkbenchTest, TheCommandLineOpensARobotARunABatchOrAGait) {
+  EXPECT_EQ(fileArgument({"leggen"}), QString());
+  const auto open = [&](const QString& path) {
+    EXPECT_EQ(fileArgument({"leggen", path}), path);
+    return m_window->openPath(fileArgument({"leggen", path}));
+  };
+  const QString robot = QString::fromStdString(testing::repoPath("robots/hexa_l2j.json"));
+  ASSERT_TRUE(open(robot)) << m_window->lastMessage().toStdString();
+  EXPECT_EQ(QFileInfo(m_window->document()->filePath()).absoluteFilePath(),
+            QFileInfo(robot).absoluteFilePath());
+  EXPECT_EQ(m_window->document()->spec().name, "HexaL2J");
+
+  ASSERT_TRUE(open(publishedRun())) << m_window->lastMessage().toStdString();
+  EXPECT_EQ(m_window->chartsRunDir(), QDir(publishedRun()).absolutePath());
+
+  const QString batch = QString::fromStdString(testing::repoPath("docs/results/paper-small"));
+  ASSERT_TRUE(open(batch)) << m_window->lastMessage().toStdString();
+  EXPECT_TRUE(m_window->runsPanel()->runs().contains(QDir(batch).absolutePath()));
+  EXPECT_TRUE(m_window->chartsRunDir().isEmpty());  // a batch shown, not a run
+
+  ASSERT_TRUE(open(publishedRun() + "/champion.json")) << m_window->lastMessage().toStdString();
+  m_window->viewportPanel()->waitForReplay();
+  ASSERT_TRUE(m_window->viewportPanel()->replayRequest());
+  EXPECT_TRUE(m_window->viewportPanel()->replayRequest()->recorded);
+
+  const QString genome = writeGenome(m_tmp.filePath("hexa2.json"), robotPreset("HexaL2J"));
+  ASSERT_TRUE(open(genome)) << m_window->lastMessage().toStdString();  // on the robot opened above
+  m_window->viewportPanel()->waitForReplay();
+  EXPECT_THAT(m_window->viewportPanel()->replayRequest()->label, ::testing::HasSubstr("hexa2.json"));
+}
+
+// What is none of them is named, with why, in a message box and the status bar.
+TEST_F(WorkbenchTest, AFileOfNoKindTheWorkbenchOpensIsNamedWithWhy) {
+  const QString params = QString::fromStdString(testing::repoPath("resources/params/paper.json"));
+  const QString text = m_tmp.filePath("notes.txt");
+  std::ofstream(text.toStdString()) << "not json\n";
+  const QString folder = m_tmp.filePath("empty");
+  ASSERT_TRUE(QDir().mkpath(folder));
+  for (const auto& [path, why] : {std::pair{params, "a parameter file"}, std::pair{text, "not JSON"},
+                                  std::pair{folder, "neither a run folder"},
+                                  std::pair{m_tmp.filePath("missing.json"), "no such file"}}) {
+    const std::string robotBefore = robotToJsonText(m_window->document()->spec());
+    EXPECT_FALSE(m_window->openPath(path)) << path.toStdString();
+    EXPECT_THAT(m_window->lastMessage().toStdString(), ::testing::HasSubstr(path.toStdString()));
+    EXPECT_THAT(m_window->lastMessage().toStdString(), ::testing::HasSubstr(why));
+    EXPECT_THAT(m_window->statusBar()->currentMessage().toStdString(),
+                ::testing::HasSubstr(QFileInfo(path).fileName().toStdString()));
+    EXPECT_EQ(robotToJsonText(m_window->document()->spec()), robotBefore);
+  }
+  auto* box = m_window->findChild<QMessageBox*>("errorBox");
+  ASSERT_NE(box, nullptr);
+  EXPECT_THAT(box->windowTitle().toStdString(), ::testing::HasSubstr("Cannot open"));
+  // A robot file is no gait: Open gait… says so.
+  EXPECT_FALSE(m_window->openGait(QString::fromStdString(testing::repoPath("robots/tetra_l3j.json"))));
+  EXPECT_THAT(m_window->lastMessage().toStdString(), ::testing::HasSubstr("not a gait file"));
+}
+
+// Files dropped on the window open as on the command line, a robot first: a genome of that
+// robot dropped with it walks on it.
+TEST_F(WorkbenchTest, FilesDroppedOnTheWindowOpen) {
+  const QString genome = writeGenome(m_tmp.filePath("hexa3.json"), robotPreset("HexaL3J"));
+  const QString robot = QString::fromStdString(testing::repoPath("robots/hexa_l3j.json"));
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(genome), QUrl::fromLocalFile(robot)});
+  QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(m_window.get(), &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(m_window.get(), &drop);
+  EXPECT_EQ(m_window->document()->spec().name, "HexaL3J");
+  m_window->viewportPanel()->waitForReplay();
+  ASSERT_TRUE(m_window->viewportPanel()->replayRequest()) << m_window->lastMessage().toStdString();
+  EXPECT_EQ(m_window->viewportPanel()->replayRequest()->setup.robot.name, "HexaL3J");
+
+  QMimeData text;
+  text.setText("no file");
+  QDragEnterEvent refused(QPoint(10, 10), Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(m_window.get(), &refused);
+  EXPECT_FALSE(refused.isAccepted());
 }
 
 }  // namespace
