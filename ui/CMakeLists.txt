@@ -40,6 +40,7 @@ add_library(leggen_ui STATIC
   workbench/batch_dialog.cpp
   workbench/charts_panel.cpp
   workbench/command_line.cpp
+  workbench/dock_layout.cpp
   workbench/evolution_controller.cpp
   workbench/evolution_panel.cpp
   workbench/evolution_worker.cpp

@@ -39,6 +39,7 @@
 #include "viewport/viewport_widget.h"
 #include "workbench/batch_dialog.h"
 #include "workbench/charts_panel.h"
+#include "workbench/dock_layout.h"
 #include "workbench/evolution_panel.h"
 #include "workbench/file_kind.h"
 #include "workbench/genome_replay.h"
@@ -89,9 +90,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(m_viewportPanel);
   m_viewportPanel->showDesign(m_document.spec());
 
+  m_layout = new DockLayout(this, kWindowStateVersion);
   createDocks();
   createActions();
   createMenus();
+  m_layout->keepDefault();  // (before a saved layout is restored)
   connectController();
 
   m_runStatus = new RunStatusBar(statusBar());
@@ -269,6 +272,25 @@ void MainWindow::createActions() {
     if (m_viewportPanel->recording()) m_viewportPanel->player()->togglePlaying();
   });
   addAction(m_playPause);
+
+  m_maximiseViewport = new QAction(tr("&Maximise viewport"), this);
+  m_maximiseViewport->setObjectName("maximiseViewportAction");
+  m_maximiseViewport->setCheckable(true);
+  m_maximiseViewport->setShortcut(Qt::Key_F11);
+  m_maximiseViewport->setToolTip(
+      tr("Give the viewport the whole window: hide the panels and the tool bar (F11)"));
+  // A window shortcut: it must bring the panels back wherever the focus is (they are hidden).
+  m_maximiseViewport->setShortcutContext(Qt::WindowShortcut);
+  addAction(m_maximiseViewport);
+  connect(m_maximiseViewport, &QAction::toggled, m_layout, &DockLayout::setViewportMaximised);
+  connect(m_layout, &DockLayout::viewportMaximisedChanged, this, [this](bool on) {
+    const QSignalBlocker block(m_maximiseViewport);
+    m_maximiseViewport->setChecked(on);
+  });
+  m_resetLayout = new QAction(tr("&Reset layout"), this);
+  m_resetLayout->setObjectName("resetLayoutAction");
+  m_resetLayout->setToolTip(tr("Every panel and the tool bar back where they were at first"));
+  connect(m_resetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
 }
 
 void MainWindow::createMenus() {
@@ -319,6 +341,9 @@ void MainWindow::createMenus() {
 
   m_viewMenu = menuBar()->addMenu(tr("&View"));
   m_viewMenu->addAction(m_playPause);
+  m_viewMenu->addSeparator();
+  m_viewMenu->addAction(m_maximiseViewport);
+  m_viewMenu->addAction(m_resetLayout);
   m_viewMenu->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) m_viewMenu->addAction(d->toggleViewAction());
 
@@ -824,6 +849,16 @@ void MainWindow::showEvent(QShowEvent* event) {
   // The first time, at the size the window got, unless a saved layout was restored.
   if (m_columnsSized) return;
   m_columnsSized = true;
+  sizeColumns();
+}
+
+void MainWindow::resetLayout() {
+  m_layout->reset();
+  sizeColumns();
+  statusBar()->showMessage(tr("The panels are back where they were at first"), 5000);
+}
+
+void MainWindow::sizeColumns() {
   auto* forms = findChild<QDockWidget*>("evolutionDock");
   auto* charts = findChild<QDockWidget*>("chartsDock");
   resizeDocks({forms, charts},
@@ -840,6 +875,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   }
   if (!maybeSaveRobot()) return event->ignore();
   m_controller.stopAndWait();
+  m_layout->setViewportMaximised(false);  // the panels are saved as they were before
   writeSettings();
   event->accept();
 }

@@ -18,6 +18,7 @@ class QMenu;
 namespace leggen::ui {
 
 class ChartsPanel;
+class DockLayout;
 class ViewportPanel;
 struct VideoSettings;
 class EvolutionPanel;
@@ -42,6 +43,10 @@ class MainWindow : public QMainWindow {
   QAction* startAction() { return m_start; }
   QAction* pauseAction() { return m_pause; }
   QAction* stopAction() { return m_stop; }
+  /// View → Maximise viewport (checkable): the docks and the tool bar hidden, and back.
+  QAction* maximiseViewportAction() { return m_maximiseViewport; }
+  /// View → Reset layout: the docks and the tool bar shown, where and as wide as at first.
+  void resetLayout();
 
   /// Where new run folders go (default: the repository's runs/ folder, else the user's data
   /// folder).
@@ -104,6 +109,8 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void updateActions();
   void showError(const QString& title, const QString& message);
+  /// The side columns at their first widths (the charts' grows with a wider window).
+  void sizeColumns();
   bool maybeSaveRobot();
   bool saveRobot();
   bool saveRobotAs();
@@ -140,6 +147,9 @@ class MainWindow : public QMainWindow {
   QAction* m_runBatch = nullptr;
   QAction* m_playPause = nullptr;
   QAction* m_quit = nullptr;
+  QAction* m_maximiseViewport = nullptr;
+  QAction* m_resetLayout = nullptr;
+  DockLayout* m_layout = nullptr;
   QMenu* m_recentMenu = nullptr;
   QMenu* m_viewMenu = nullptr;
 

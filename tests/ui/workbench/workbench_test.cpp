@@ -18,6 +18,7 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
@@ -31,9 +32,11 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QStyleOptionComboBox>
+#include <QTabBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QToolBar>
 #include <QToolTip>
 #include <QTreeWidget>
 #include <QTreeWidgetItemIterator>
@@ -1545,6 +1548,105 @@ TEST_F(WorkbenchTest, FilesDroppedOnTheWindowOpen) {
   QDragEnterEvent refused(QPoint(10, 10), Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(m_window.get(), &refused);
   EXPECT_FALSE(refused.isAccepted());
+}
+
+QDockWidget* dockNamed(MainWindow* window, const char* name) {
+  auto* d = window->findChild<QDockWidget*>(name);
+  EXPECT_NE(d, nullptr) << name;
+  return d;
+}
+
+// The tab in front of the dock tabs that include `title` (empty: no such tabs).
+QString frontTab(MainWindow* window, const QString& title) {
+  for (QTabBar* bar : window->findChildren<QTabBar*>())
+    for (int i = 0; i < bar->count(); ++i)
+      if (bar->tabText(i) == title) return bar->tabText(bar->currentIndex());
+  return {};
+}
+
+// View → Reset layout: panels moved, floated and closed by hand, and the tool bar hidden, are
+// all back: the forms and runs tabbed on the left (Evolution in front), the charts on the right.
+TEST_F(WorkbenchTest, ResetLayoutPutsThePanelsBackWhereTheyWereAtFirst) {
+  m_window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+  QDockWidget* evolution = dockNamed(m_window.get(), "evolutionDock");
+  QDockWidget* robot = dockNamed(m_window.get(), "robotDock");
+  QDockWidget* runs = dockNamed(m_window.get(), "runsDock");
+  QDockWidget* charts = dockNamed(m_window.get(), "chartsDock");
+  auto* tools = m_window->findChild<QToolBar*>("mainToolBar");
+  ASSERT_NE(tools, nullptr);
+  const int chartsWidth = charts->width();
+  runs->raise();
+  m_window->addDockWidget(Qt::LeftDockWidgetArea, charts);  // as a drag to the left would
+  m_window->addDockWidget(Qt::BottomDockWidgetArea, runs);
+  robot->setFloating(true);
+  evolution->close();
+  tools->hide();
+  ASSERT_EQ(m_window->dockWidgetArea(charts), Qt::LeftDockWidgetArea);
+  ASSERT_EQ(m_window->dockWidgetArea(runs), Qt::BottomDockWidgetArea);
+
+  auto* reset = m_window->findChild<QAction*>("resetLayoutAction");
+  ASSERT_NE(reset, nullptr);
+  reset->trigger();
+  EXPECT_EQ(m_window->dockWidgetArea(charts), Qt::RightDockWidgetArea);
+  for (QDockWidget* d : {evolution, robot, runs}) {
+    EXPECT_EQ(m_window->dockWidgetArea(d), Qt::LeftDockWidgetArea) << d->objectName().toStdString();
+    EXPECT_FALSE(d->isFloating()) << d->objectName().toStdString();
+    EXPECT_TRUE(d->toggleViewAction()->isChecked()) << d->objectName().toStdString();
+  }
+  const QList<QDockWidget*> tabbed = m_window->tabifiedDockWidgets(evolution);
+  EXPECT_EQ(tabbed.size(), 2);
+  EXPECT_TRUE(tabbed.contains(robot) && tabbed.contains(runs));
+  EXPECT_TRUE(QTest::qWaitFor([&] { return evolution->isVisible() && charts->isVisible(); }));
+  EXPECT_EQ(frontTab(m_window.get(), "Evolution"), "Evolution");  // Robot and Runs behind it
+  EXPECT_TRUE(tools->isVisible());
+  EXPECT_NEAR(charts->width(), chartsWidth, 10);
+}
+
+// View → Maximise viewport (F11) hides every panel and the tool bar, the viewport taking the
+// window; again brings back the layout as it was (a panel moved by hand stays moved), and a
+// window closed maximised keeps the panels for the next session.
+TEST_F(WorkbenchTest, MaximiseViewportHidesThePanelsAndBringsThemBack) {
+  m_window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+  QAction* maximise = m_window->maximiseViewportAction();
+  ASSERT_TRUE(maximise->isCheckable());
+  EXPECT_EQ(maximise->shortcut(), QKeySequence(Qt::Key_F11));
+  QDockWidget* charts = dockNamed(m_window.get(), "chartsDock");
+  QDockWidget* evolution = dockNamed(m_window.get(), "evolutionDock");
+  m_window->addDockWidget(Qt::BottomDockWidgetArea, charts);
+  auto* tools = m_window->findChild<QToolBar*>("mainToolBar");
+  ASSERT_TRUE(QTest::qWaitFor([&] { return charts->isVisible(); }));
+  const int viewportWidth = m_window->viewportPanel()->width();
+
+  maximise->trigger();
+  EXPECT_TRUE(maximise->isChecked());
+  for (QDockWidget* d : m_window->findChildren<QDockWidget*>())
+    EXPECT_FALSE(d->isVisible()) << d->objectName().toStdString();
+  EXPECT_FALSE(tools->isVisible());
+  EXPECT_TRUE(QTest::qWaitFor([&] { return m_window->viewportPanel()->width() > viewportWidth; }));
+  EXPECT_TRUE(m_window->menuBar()->isVisible());  // the way back stays in sight
+
+  maximise->trigger();
+  EXPECT_FALSE(maximise->isChecked());
+  EXPECT_TRUE(QTest::qWaitFor([&] { return charts->isVisible() && evolution->isVisible(); }));
+  EXPECT_EQ(m_window->dockWidgetArea(charts), Qt::BottomDockWidgetArea);
+  EXPECT_TRUE(tools->isVisible());
+
+  // Reset layout ends it too.
+  maximise->trigger();
+  m_window->resetLayout();
+  EXPECT_FALSE(maximise->isChecked());
+  EXPECT_TRUE(QTest::qWaitFor([&] { return charts->isVisible(); }));
+  EXPECT_EQ(m_window->dockWidgetArea(charts), Qt::RightDockWidgetArea);
+
+  maximise->trigger();
+  ASSERT_TRUE(m_window->close());
+  m_window = std::make_unique<MainWindow>();
+  m_window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+  EXPECT_TRUE(QTest::qWaitFor([&] { return dockNamed(m_window.get(), "chartsDock")->isVisible(); }));
+  EXPECT_FALSE(m_window->maximiseViewportAction()->isChecked());
 }
 
 }  // namespace
