@@ -41,6 +41,7 @@ add_library(leggen_ui STATIC
   workbench/charts_panel.cpp
   workbench/command_line.cpp
   workbench/dock_layout.cpp
+  workbench/documentation.cpp
   workbench/evolution_controller.cpp
   workbench/evolution_panel.cpp
   workbench/evolution_worker.cpp
@@ -55,6 +56,7 @@ add_library(leggen_ui STATIC
   workbench/robot_presets.cpp
   workbench/run_status_bar.cpp
   workbench/runs_panel.cpp
+  workbench/shortcuts_dialog.cpp
   workbench/video_dialog.cpp
   ${LEG_UI_RESOURCES})
 add_library(leggen::ui ALIAS leggen_ui)

@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDateTime>
+#include <QDesktopServices>
 #include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
@@ -20,6 +21,7 @@
 #include <QStyle>
 #include <QToolBar>
 #include <QUndoStack>
+#include <QUrl>
 
 #include <algorithm>
 #include <cmath>
@@ -40,6 +42,7 @@
 #include "workbench/batch_dialog.h"
 #include "workbench/charts_panel.h"
 #include "workbench/dock_layout.h"
+#include "workbench/documentation.h"
 #include "workbench/evolution_panel.h"
 #include "workbench/file_kind.h"
 #include "workbench/genome_replay.h"
@@ -48,6 +51,7 @@
 #include "workbench/robot_presets.h"
 #include "workbench/run_status_bar.h"
 #include "workbench/runs_panel.h"
+#include "workbench/shortcuts_dialog.h"
 #include "workbench/video_dialog.h"
 
 namespace leggen::ui {
@@ -74,7 +78,8 @@ QDockWidget* dock(const QString& title, const QString& name, QWidget* widget) {
 
 }  // namespace
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), m_openUrl([](const QUrl& url) { return QDesktopServices::openUrl(url); }) {
   setObjectName("mainWindow");
   setWindowIcon(QIcon(":/icons/leggen.svg"));
   setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
@@ -355,6 +360,12 @@ void MainWindow::createMenus() {
   run->addAction(m_runBatch);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
+  QAction* docs = help->addAction(tr("&Documentation"), this, &MainWindow::showDocumentation);
+  docs->setObjectName("documentationAction");
+  docs->setShortcut(QKeySequence::HelpContents);
+  help->addAction(tr("&Keyboard shortcuts"), this, &MainWindow::showShortcuts)
+      ->setObjectName("shortcutsAction");
+  help->addSeparator();
   help->addAction(tr("&About LegGen Workbench"), this, [this] {
     QMessageBox::about(this, tr("About LegGen Workbench"),
                        tr("<b>LegGen Workbench %1</b><p>Evolves stable gaits for simulated legged robots "
@@ -567,6 +578,39 @@ void MainWindow::updateActions() {
   m_robotPanel->setEnabled(!busy);
   m_evolutionPanel->setLocked(busy);
   m_runsPanel->setBusy(busy);
+}
+
+void MainWindow::showShortcuts() {
+  // Built each time from the actions: a key changed or added is listed as it is now.
+  auto* dialog = new ShortcutsDialog(this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->show();
+}
+
+bool MainWindow::showDocumentation() {
+  const QString dir = documentationDirectory();
+  if (!dir.isEmpty() && m_openUrl(QUrl::fromLocalFile(dir))) {
+    m_lastMessage = tr("Opened the documentation: %1").arg(dir);
+    statusBar()->showMessage(m_lastMessage, 8000);
+    return true;
+  }
+  const QString where =
+      dir.isEmpty()
+          ? tr("The documentation was not found next to the program (%1) or in the source tree it was "
+               "built in. It is the docs folder of the LegGen sources: workbench.md describes this "
+               "window.")
+                .arg(QCoreApplication::applicationDirPath())
+          : tr("The documentation could not be opened here. It is in %1: workbench.md describes this "
+               "window.")
+                .arg(dir);
+  m_lastMessage = where;
+  statusBar()->showMessage(where, 10000);
+  auto* box = new QMessageBox(QMessageBox::Information, tr("Documentation"), where, QMessageBox::Ok, this);
+  box->setObjectName("documentationBox");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setTextInteractionFlags(Qt::TextSelectableByMouse);  // (the path can be copied)
+  box->open();
+  return false;
 }
 
 void MainWindow::showError(const QString& title, const QString& message) {

@@ -6,6 +6,7 @@
 
 #include <QMainWindow>
 
+#include <functional>
 #include <optional>
 #include <utility>
 
@@ -13,6 +14,7 @@
 #include "workbench/robot_document.h"
 
 class QAction;
+class QUrl;
 class QMenu;
 
 namespace leggen::ui {
@@ -45,6 +47,13 @@ class MainWindow : public QMainWindow {
   QAction* stopAction() { return m_stop; }
   /// View → Maximise viewport (checkable): the docks and the tool bar hidden, and back.
   QAction* maximiseViewportAction() { return m_maximiseViewport; }
+  /// Help → Keyboard shortcuts: a dialog listing every action with a shortcut (non-modal).
+  void showShortcuts();
+  /// Help → Documentation: opens the docs folder (documentationDirectory()) with the desktop's
+  /// file manager or browser; when there is none, or it cannot be opened, says where the docs are.
+  bool showDocumentation();
+  /// How URLs are opened (default QDesktopServices::openUrl; tests open nothing).
+  void setUrlOpener(std::function<bool(const QUrl&)> opener) { m_openUrl = std::move(opener); }
   /// View → Reset layout: the docks and the tool bar shown, where and as wide as at first.
   void resetLayout();
 
@@ -150,6 +159,7 @@ class MainWindow : public QMainWindow {
   QAction* m_maximiseViewport = nullptr;
   QAction* m_resetLayout = nullptr;
   DockLayout* m_layout = nullptr;
+  std::function<bool(const QUrl&)> m_openUrl;
   QMenu* m_recentMenu = nullptr;
   QMenu* m_viewMenu = nullptr;
 

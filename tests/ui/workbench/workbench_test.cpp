@@ -76,6 +76,7 @@
 #include "workbench/batch_dialog.h"
 #include "workbench/charts_panel.h"
 #include "workbench/command_line.h"
+#include "workbench/documentation.h"
 #include "workbench/evolution_controller.h"
 #include "workbench/evolution_panel.h"
 #include "workbench/figure_view.h"
@@ -84,6 +85,7 @@
 #include "workbench/robot_presets.h"
 #include "workbench/run_status_bar.h"
 #include "workbench/runs_panel.h"
+#include "workbench/shortcuts_dialog.h"
 
 namespace leggen::ui {
 namespace {
@@ -1647,6 +1649,90 @@ TEST_F(WorkbenchTest, MaximiseViewportHidesThePanelsAndBringsThemBack) {
   ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
   EXPECT_TRUE(QTest::qWaitFor([&] { return dockNamed(m_window.get(), "chartsDock")->isVisible(); }));
   EXPECT_FALSE(m_window->maximiseViewportAction()->isChecked());
+}
+
+// Help → Keyboard shortcuts lists every action that has a shortcut, once, with its keys, and
+// nothing else; it is read from the actions, so one added later is listed the next time.
+TEST_F(WorkbenchTest, TheShortcutsDialogListsExactlyTheActionsWithShortcuts) {
+  auto* help = m_window->findChild<QAction*>("shortcutsAction");
+  ASSERT_NE(help, nullptr);
+  const auto expected = [&] {
+    std::map<QObject*, QString> keys;
+    for (QAction* a : m_window->findChildren<QAction*>()) {
+      QStringList k;
+      for (const QKeySequence& key : a->shortcuts()) k << key.toString(QKeySequence::NativeText);
+      if (!k.isEmpty()) keys[a] = k.join(" or ");
+    }
+    return keys;
+  };
+  const auto listed = [&] {
+    help->trigger();
+    ShortcutsDialog* dialog = nullptr;
+    EXPECT_TRUE(QTest::qWaitFor([&] {
+      for (auto* d : m_window->findChildren<ShortcutsDialog*>())
+        if (d->isVisible()) dialog = d;
+      return dialog != nullptr;
+    }));
+    std::map<QObject*, QString> keys;
+    std::map<QString, QString> byText;
+    if (!dialog) return std::pair{keys, byText};
+    QTreeWidget* list = dialog->list();
+    for (int i = 0; i < list->topLevelItemCount(); ++i) {
+      QTreeWidgetItem* item = list->topLevelItem(i);
+      QObject* action = item->data(0, ShortcutsDialog::kActionRole).value<QObject*>();
+      EXPECT_EQ(keys.count(action), 0u) << item->text(0).toStdString() << " is listed twice";
+      keys[action] = item->text(1);
+      byText[item->text(0)] = item->text(1);
+    }
+    dialog->close();
+    return std::pair{keys, byText};
+  };
+  const auto want = expected();
+  ASSERT_GE(want.size(), 10u);
+  const auto [got, byText] = listed();
+  EXPECT_EQ(got, want);
+  EXPECT_EQ(byText.at("Start"), "F5");
+  EXPECT_EQ(byText.at("Maximise viewport"), "F11");
+  EXPECT_EQ(byText.at("Open gait…"), QKeySequence(Qt::CTRL | Qt::Key_G).toString(QKeySequence::NativeText));
+
+  auto* added = new QAction("Something new", m_window.get());
+  added->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_K));
+  m_window->addAction(added);
+  const auto [again, againByText] = listed();
+  EXPECT_EQ(again, expected());
+  EXPECT_EQ(againByText.count("Something new"), 1u);
+}
+
+// Help → Documentation (F1) opens the source tree's docs folder, the one this test is built from;
+// when it cannot be opened, or there is none, it says where the docs are.
+TEST_F(WorkbenchTest, HelpDocumentationOpensTheDocsFolderOrSaysWhereItIs) {
+  const QString docs = QDir(QString::fromStdString(testing::repoPath("docs"))).canonicalPath();
+  EXPECT_EQ(documentationDirectory(), docs);
+  QList<QUrl> opened;
+  bool opens = true;
+  m_window->setUrlOpener([&](const QUrl& url) {
+    opened << url;
+    return opens;
+  });
+  auto* action = m_window->findChild<QAction*>("documentationAction");
+  ASSERT_NE(action, nullptr);
+  EXPECT_EQ(action->shortcut(), QKeySequence(QKeySequence::HelpContents));
+  action->trigger();
+  ASSERT_EQ(opened.size(), 1);
+  EXPECT_EQ(opened.front(), QUrl::fromLocalFile(docs));
+
+  opens = false;
+  EXPECT_FALSE(m_window->showDocumentation());
+  EXPECT_THAT(m_window->lastMessage().toStdString(), ::testing::HasSubstr(docs.toStdString()));
+  EXPECT_NE(m_window->findChild<QMessageBox*>("documentationBox"), nullptr);
+
+  // Looked for from a folder with no docs above it: none; with ours above it: found.
+  EXPECT_EQ(documentationDirectory(m_tmp.path()), QString());
+  ASSERT_TRUE(QDir().mkpath(m_tmp.filePath("tree/docs")));
+  ASSERT_TRUE(QDir().mkpath(m_tmp.filePath("tree/build/release/app")));
+  std::ofstream(m_tmp.filePath("tree/docs/workbench.md").toStdString()) << "# The workbench\n";
+  EXPECT_EQ(documentationDirectory(m_tmp.filePath("tree/build/release/app")),
+            QDir(m_tmp.filePath("tree/docs")).canonicalPath());
 }
 
 }  // namespace
