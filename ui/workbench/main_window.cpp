@@ -241,8 +241,9 @@ void MainWindow::createActions() {
   m_pause->setObjectName("pauseAction");
   m_pause->setCheckable(true);
   m_pause->setShortcut(Qt::Key_F6);
-  m_pause->setToolTip(tr("Pause after the walks in progress; press again to resume (F6)"));
+  showPauseAs(false);
   connect(m_pause, &QAction::toggled, this, [this](bool on) {
+    showPauseAs(on);
     if (on)
       m_controller.pause();
     else
@@ -394,12 +395,21 @@ void MainWindow::createMenus() {
   m_viewMenu->addAction(tools->toggleViewAction());
 }
 
+void MainWindow::showPauseAs(bool paused) {
+  const QStyle* s = style();
+  m_pause->setIcon(s->standardIcon(paused ? QStyle::SP_MediaPlay : QStyle::SP_MediaPause));
+  m_pause->setText(paused ? tr("&Resume") : tr("&Pause"));
+  m_pause->setToolTip(paused ? tr("Resume the paused run (F6)")
+                             : tr("Pause after the walks in progress; press again to resume (F6)"));
+}
+
 void MainWindow::connectController() {
   connect(&m_controller, &EvolutionController::stateChanged, this, [this](EvolutionController::State st) {
     m_runStatus->showState(st);
     if (st == EvolutionController::State::Idle) {
       const QSignalBlocker block(m_pause);
       m_pause->setChecked(false);
+      showPauseAs(false);
     }
     m_viewportPanel->setWalksRunning(st != EvolutionController::State::Idle);
     updateActions();

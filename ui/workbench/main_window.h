@@ -117,6 +117,8 @@ class MainWindow : public QMainWindow {
   void connectController();
   void updateTitle();
   void updateActions();
+  // The pause action reads Pause while a run goes on and Resume while it is paused.
+  void showPauseAs(bool paused);
   void showError(const QString& title, const QString& message);
   /// The side columns at their first widths (the charts' grows with a wider window).
   void sizeColumns();

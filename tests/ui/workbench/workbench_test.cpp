@@ -1014,16 +1014,23 @@ TEST_F(WorkbenchTest, PauseHoldsTheRunAndResumeGoesOn) {
   QSignalSpy state(m_window->controller(), &EvolutionController::stateChanged);
   QSignalSpy ended(m_window->controller(), &EvolutionController::ended);
   ASSERT_TRUE(m_window->startRun());
-  m_window->pauseAction()->setChecked(true);
+  QAction* pause = m_window->pauseAction();
+  EXPECT_EQ(pause->text(), "&Pause");
+  pause->setChecked(true);
+  EXPECT_EQ(pause->text(), "&Resume");  // what pressing it again does
   ASSERT_TRUE(QTest::qWaitFor(
       [&] { return m_window->controller()->state() == EvolutionController::State::Paused; }, 30000));
   ASSERT_EQ(m_window->controller()->state(), EvolutionController::State::Paused);
   // Time on purpose: a paused run must not go on to its end meanwhile.
   QTest::qWait(300);
   EXPECT_EQ(ended.count(), 0);
-  m_window->pauseAction()->setChecked(false);
+  EXPECT_EQ(pause->text(), "&Resume");
+  pause->setChecked(false);
+  EXPECT_EQ(pause->text(), "&Pause");
   ASSERT_TRUE(ended.wait(120000));
   EXPECT_TRUE(ended.at(0).at(0).value<RunStatus>().finished);
+  EXPECT_FALSE(pause->isChecked());
+  EXPECT_EQ(pause->text(), "&Pause");
 }
 
 TEST_F(WorkbenchTest, ClosingTheWindowDuringARunStopsItCleanly) {
