@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDateTime>
 #include <QDesktopServices>
 #include <QDir>
@@ -278,6 +279,36 @@ void MainWindow::createActions() {
     if (m_viewportPanel->recording()) m_viewportPanel->player()->togglePlaying();
   });
   addAction(m_playPause);
+  // The replay's other keys work the same way: fields that take a key (arrows and Home/End in a
+  // spin box, a combo box's arrows) keep it, everywhere else it steers the replay.
+  auto replayKey = [this](const QString& text, const char* name, QKeySequence key, auto act) {
+    auto* a = new QAction(text, this);
+    a->setObjectName(name);
+    a->setShortcut(key);
+    a->setShortcutContext(Qt::WindowShortcut);
+    connect(a, &QAction::triggered, this, [this, act] {
+      if (m_viewportPanel->recording()) act(*m_viewportPanel);
+    });
+    addAction(a);
+    m_replayKeys.push_back(a);
+  };
+  replayKey(tr("Step forward"), "stepForwardAction", QKeySequence(Qt::Key_Right),
+            [](ViewportPanel& v) { v.player()->stepForward(); });
+  replayKey(tr("Step back"), "stepBackAction", QKeySequence(Qt::Key_Left),
+            [](ViewportPanel& v) { v.player()->stepBack(); });
+  replayKey(tr("Go to the start"), "seekStartAction", QKeySequence(Qt::Key_Home),
+            [](ViewportPanel& v) { v.player()->seek(0.0); });
+  replayKey(tr("Go to the end"), "seekEndAction", QKeySequence(Qt::Key_End),
+            [](ViewportPanel& v) { v.player()->seek(v.recording()->duration()); });
+  // Through the speed box, so that it shows the speed: its next or previous step.
+  auto stepSpeed = [](ViewportPanel& v, int by) {
+    QComboBox* box = v.bar()->speedBox();
+    box->setCurrentIndex(std::clamp(box->currentIndex() + by, 0, box->count() - 1));
+  };
+  replayKey(tr("Faster"), "fasterAction", QKeySequence(Qt::Key_BracketRight),
+            [stepSpeed](ViewportPanel& v) { stepSpeed(v, +1); });
+  replayKey(tr("Slower"), "slowerAction", QKeySequence(Qt::Key_BracketLeft),
+            [stepSpeed](ViewportPanel& v) { stepSpeed(v, -1); });
 
   m_maximiseViewport = new QAction(tr("&Maximise viewport"), this);
   m_maximiseViewport->setObjectName("maximiseViewportAction");
@@ -347,6 +378,8 @@ void MainWindow::createMenus() {
 
   m_viewMenu = menuBar()->addMenu(tr("&View"));
   m_viewMenu->addAction(m_playPause);
+  QMenu* replay = m_viewMenu->addMenu(tr("&Replay"));
+  replay->addActions(m_replayKeys);
   m_viewMenu->addSeparator();
   m_viewMenu->addAction(m_maximiseViewport);
   m_viewMenu->addAction(m_resetLayout);

@@ -157,6 +157,7 @@ class MainWindow : public QMainWindow {
   QAction* m_stop = nullptr;
   QAction* m_runBatch = nullptr;
   QAction* m_playPause = nullptr;
+  QList<QAction*> m_replayKeys;  // step, seek to either end, speed
   QAction* m_quit = nullptr;
   QAction* m_maximiseViewport = nullptr;
   QAction* m_resetLayout = nullptr;

@@ -1361,6 +1361,52 @@ TEST_F(WorkbenchTest, SpacePlaysAndPausesTheReplayUnlessAFieldIsTypedInto) {
   EXPECT_FALSE(player->playing());
 }
 
+// The replay's keys, from the timeline: Right and Left step one recorded frame (and pause), End
+// and Home go to the last and the first frame, ] and [ step the speed box; a spin box being typed
+// into keeps its arrows.
+TEST_F(WorkbenchTest, ReplayKeysStepSeekAndChangeTheSpeed) {
+  ASSERT_TRUE(m_window->openRunFolder(referenceRun(expectedConfig(4, 1, 1.0))));
+  m_window->show();
+  m_window->activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(m_window.get()));
+  ViewportPanel* panel = m_window->viewportPanel();
+  ASSERT_TRUE(m_window->replayChampion());
+  panel->waitForReplay();
+  ReplayPlayer* player = panel->player();
+  const ReplayRecording& recording = *player->recording();
+  ASSERT_GT(recording.frames.size(), 3u);
+  QWidget* timeline = panel->bar()->timeline();
+  timeline->setFocus();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return timeline->hasFocus(); }, 2000));
+  auto key = [&](Qt::Key k, QWidget* where) { QTest::keyClick(where, k); };
+  key(Qt::Key_Home, timeline);
+  EXPECT_EQ(player->time(), recording.frames[0].time);
+  key(Qt::Key_Right, timeline);
+  EXPECT_FALSE(player->playing());
+  EXPECT_EQ(player->time(), recording.frames[1].time);
+  key(Qt::Key_Right, timeline);
+  key(Qt::Key_Left, timeline);
+  EXPECT_EQ(player->time(), recording.frames[1].time);
+  key(Qt::Key_End, timeline);
+  EXPECT_EQ(player->time(), recording.duration());
+  QComboBox* speed = panel->bar()->speedBox();
+  ASSERT_EQ(speed->currentText(), "1×");
+  key(Qt::Key_BracketRight, timeline);
+  EXPECT_EQ(speed->currentText(), "2×");
+  EXPECT_EQ(player->speed(), 2.0);
+  key(Qt::Key_BracketLeft, timeline);
+  key(Qt::Key_BracketLeft, timeline);
+  EXPECT_EQ(speed->currentText(), "0.5×");
+  EXPECT_EQ(player->speed(), 0.5);
+  // In a spin box the arrows are its own: the replay stays where it was.
+  key(Qt::Key_Home, timeline);
+  QAbstractSpinBox* generation = panel->bar()->generationBox();
+  generation->setFocus();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return generation->hasFocus(); }, 2000));
+  key(Qt::Key_Right, generation);
+  EXPECT_EQ(player->time(), recording.frames[0].time);
+}
+
 // The replay bar's title changes with what is replayed: its controls stay where they are (a click
 // aimed at one lands in it), a title that fits is shown whole, a longer one ends in "…" inside
 // the bar.
