@@ -128,6 +128,16 @@ class WorkbenchTest : public ::testing::Test {
   }
   void TearDown() override { m_window.reset(); }
 
+  // The window shown and active (it takes the keys), replaying a reference run's champion.
+  void replayTheReferenceChampionInTheActiveWindow() {
+    ASSERT_TRUE(m_window->openRunFolder(referenceRun(expectedConfig(4, 1, 1.0))));
+    m_window->show();
+    m_window->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(m_window.get()));
+    ASSERT_TRUE(m_window->replayChampion());
+    m_window->viewportPanel()->waitForReplay();
+  }
+
   template <class Spin>
   Spin* field(QWidget* panel, const char* name) {
     auto* spin = panel->findChild<Spin*>(name);
@@ -1333,13 +1343,8 @@ TEST_F(WorkbenchTest, AtTheDefaultSizeTheViewportHasTheRoomAndEveryControlIsOnSc
 // Space plays and pauses the replay wherever the focus is in the window — on a check box or the
 // timeline of the replay bar, which do not take it — but a field being typed into keeps it.
 TEST_F(WorkbenchTest, SpacePlaysAndPausesTheReplayUnlessAFieldIsTypedInto) {
-  ASSERT_TRUE(m_window->openRunFolder(referenceRun(expectedConfig(4, 1, 1.0))));
-  m_window->show();
-  m_window->activateWindow();
-  ASSERT_TRUE(QTest::qWaitForWindowActive(m_window.get()));
+  ASSERT_NO_FATAL_FAILURE(replayTheReferenceChampionInTheActiveWindow());
   ViewportPanel* panel = m_window->viewportPanel();
-  ASSERT_TRUE(m_window->replayChampion());
-  panel->waitForReplay();
   ReplayPlayer* player = panel->player();
   player->pause();
   auto space = [&](QWidget* focus) {
@@ -1365,13 +1370,8 @@ TEST_F(WorkbenchTest, SpacePlaysAndPausesTheReplayUnlessAFieldIsTypedInto) {
 // and Home go to the last and the first frame, ] and [ step the speed box; a spin box being typed
 // into keeps its arrows.
 TEST_F(WorkbenchTest, ReplayKeysStepSeekAndChangeTheSpeed) {
-  ASSERT_TRUE(m_window->openRunFolder(referenceRun(expectedConfig(4, 1, 1.0))));
-  m_window->show();
-  m_window->activateWindow();
-  ASSERT_TRUE(QTest::qWaitForWindowActive(m_window.get()));
+  ASSERT_NO_FATAL_FAILURE(replayTheReferenceChampionInTheActiveWindow());
   ViewportPanel* panel = m_window->viewportPanel();
-  ASSERT_TRUE(m_window->replayChampion());
-  panel->waitForReplay();
   ReplayPlayer* player = panel->player();
   const ReplayRecording& recording = *player->recording();
   ASSERT_GT(recording.frames.size(), 3u);
