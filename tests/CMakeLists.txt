@@ -5,6 +5,9 @@ include(GoogleTest)
 # GoogleTest binary, its tests discovered into CTest (with the given CTest properties). Tests may
 # include core internals (core/src). OWN_MAIN: the sources define main() (e.g. to create a
 # QApplication first).
+set(LEG_TEST_TMPDIR "${CMAKE_BINARY_DIR}/test-tmp")
+file(MAKE_DIRECTORY "${LEG_TEST_TMPDIR}")
+
 function(leg_add_test name)
   cmake_parse_arguments(ARG "OWN_MAIN" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/ode_message_guard.cpp)
@@ -21,8 +24,10 @@ function(leg_add_test name)
     LEG_CLI_PATH="$<TARGET_FILE:leggen-cli>"
     LEG_HAS_UI=$<BOOL:${LEG_BUILD_UI}>)
   leg_set_warnings(${name})
+  # Each build folder's tests keep their scratch folders apart (GoogleTest's TempDir() reads
+  # TEST_TMPDIR), so two builds' suites can run at once without clearing each other's files.
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ${ARG_PROPERTIES})
+                       PROPERTIES ENVIRONMENT "TEST_TMPDIR=${LEG_TEST_TMPDIR}" ${ARG_PROPERTIES})
 endfunction()
 
 add_subdirectory(core)

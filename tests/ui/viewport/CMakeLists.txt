@@ -30,7 +30,8 @@ if(LEG_XVFB_RUN)
   add_test(NAME viewport_gl_test
            COMMAND ${LEG_XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:viewport_gl_test>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(viewport_gl_test PROPERTIES TIMEOUT 120 ${leg_gl_test_environment})
+  set_tests_properties(viewport_gl_test PROPERTIES TIMEOUT 120 ENVIRONMENT "TEST_TMPDIR=${LEG_TEST_TMPDIR}"
+                       ${leg_gl_test_environment})
 else()
   message(WARNING "xvfb-run not found (apt-get install xvfb xauth): the OpenGL viewport tests are not run")
 endif()

@@ -7,4 +7,4 @@ add_test(NAME WorkbenchTest.FitsAt1280By800OnAnyScale/scale2
          COMMAND workbench_test --gtest_filter=WorkbenchTest.FitsAt1280By800OnAnyScale
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(WorkbenchTest.FitsAt1280By800OnAnyScale/scale2 PROPERTIES
-                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2")
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2;TEST_TMPDIR=${LEG_TEST_TMPDIR}")
