@@ -58,6 +58,7 @@ add_library(leggen_ui STATIC
   workbench/runs_panel.cpp
   workbench/shortcuts_dialog.cpp
   workbench/video_dialog.cpp
+  workbench/walk_cost_probe.cpp
   ${LEG_UI_RESOURCES})
 add_library(leggen::ui ALIAS leggen_ui)
 target_include_directories(leggen_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

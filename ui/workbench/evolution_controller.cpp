@@ -81,9 +81,11 @@ bool EvolutionController::resumeRun(const QString& dir, int workers) {
   return launch(r);
 }
 
-bool EvolutionController::startBatch(const QString& setFile, const QString& dir, int workers) {
+bool EvolutionController::startBatch(const QString& setFile, const QString& dir, int workers,
+                                     const std::vector<std::uint64_t>& seeds,
+                                     const std::vector<std::string>& overrides) {
   if (busy()) return false;
-  BatchRequest request{setFile, dir, workers, m_workerProgram};
+  BatchRequest request{setFile, dir, workers, m_workerProgram, seeds, overrides};
   m_worker->prepareRun();
   setState(State::Running);
   emit batchRequested(request);

@@ -35,7 +35,9 @@ class EvolutionController : public QObject {
   /// Runs (or continues) the experiment set `setFile` into the batch folder `dir`, as
   /// `leggen-cli batch` does; pause and stop work as for a run (a stopped batch continues when
   /// started again on the same folder).
-  bool startBatch(const QString& setFile, const QString& dir, int workers);
+  bool startBatch(const QString& setFile, const QString& dir, int workers,
+                  const std::vector<std::uint64_t>& seeds = {},
+                  const std::vector<std::string>& overrides = {});
   /// Pause takes effect after the walks in progress; resume continues.
   void pause();
   void resume();

@@ -4,11 +4,15 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMessageBox>
 #include <QScrollArea>
+#include <QSettings>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QStandardItemModel>
@@ -23,8 +27,11 @@
 #include <vector>
 
 #include "leggen/common/error.h"
+#include "leggen/ga/optimizer_settings.h"
 #include "leggen/robot/param_catalog.h"
+#include "leggen/run/run_estimate.h"
 #include "workbench/form_panel.h"
+#include "workbench/run_status_bar.h"
 
 namespace leggen::ui {
 namespace {
@@ -242,6 +249,9 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   m_workers->setToolTip(tr("Walk worker processes (results do not depend on it)"));
   m_editors.push_back(m_workers);
   form->addRow(tr("Workers"), m_workers);
+  connect(m_workers, &QSpinBox::valueChanged, this, [this] {
+    if (!m_locked) showStatus();
+  });
   layout->addStretch(1);
   placeInScrollArea(this, content, 12);
   refresh();
@@ -332,11 +342,105 @@ void EvolutionPanel::updatePatternChoices() {
 
 void EvolutionPanel::changed() {
   updatePatternChoices();
-  const QStringList p = problems();
-  m_problems->setText(p.isEmpty()
-                          ? tr("<span style='color:#2e7d32'>✔ Ready: press Start (F5).</span>")
-                          : "<span style='color:#b00020'>✖ " + p.join("<br>").toHtmlEscaped() + "</span>");
+  showStatus();
   emit settingsChanged();
+}
+
+void EvolutionPanel::setWalkCost(double cpuSecondsPerSimulatedSecond) {
+  m_walkCost = cpuSecondsPerSimulatedSecond;
+  if (!m_locked) showStatus();
+}
+
+QString EvolutionPanel::status() const { return m_problems->text(); }
+
+void EvolutionPanel::showStatus() {
+  const QStringList p = problems();
+  if (!p.isEmpty()) {
+    m_problems->setText("<span style='color:#b00020'>✖ " + p.join("<br>").toHtmlEscaped() + "</span>");
+    return;
+  }
+  QString cost = tr("at most %L1 walks").arg(evaluationBudget(m_params.optimizer));
+  if (m_walkCost >= 0) {
+    const double seconds =
+        estimatedSeconds(evaluationBudget(m_params.optimizer), m_walkCost * m_params.walk.time, workers(),
+                         QThread::idealThreadCount());
+    cost += tr(", about %1 on %2")
+                .arg(RunStatusBar::formatEstimate(seconds),
+                     workers() == 1 ? tr("1 worker") : tr("%1 workers").arg(workers()));
+  }
+  m_problems->setText(tr("<span style='color:#2e7d32'>✔ Ready: %1. Press Start (F5).</span>").arg(cost));
+}
+
+bool EvolutionPanel::loadParameters(const QString& path, QString* error) {
+  try {
+    Params loaded = loadParams(path.toStdString());
+    checkParams(loaded, path.toStdString());
+    m_params = loaded;
+  } catch (const InputError& e) {
+    *error = QString::fromStdString(e.what());
+    return false;
+  }
+  refresh();
+  changed();
+  return true;
+}
+
+bool EvolutionPanel::saveParameters(const QString& path, QString* error) const {
+  try {
+    saveParams(m_params, path.toStdString());
+    return true;
+  } catch (const std::exception& e) {
+    *error = QString::fromStdString(e.what());
+    return false;
+  }
+}
+
+void EvolutionPanel::chooseAndLoadParameters(const QString& folder) {
+  const QString path =
+      QFileDialog::getOpenFileName(this, tr("Load parameters"), folder, tr("Parameter files (*.json)"));
+  if (path.isEmpty()) return;
+  if (QString error; !loadParameters(path, &error))
+    QMessageBox::warning(this, tr("Load parameters"), tr("The parameters were not loaded:\n%1").arg(error));
+}
+
+void EvolutionPanel::chooseAndSaveParameters(const QString& folder) {
+  QString path = QFileDialog::getSaveFileName(this, tr("Save parameters"), folder + "/params.json",
+                                              tr("Parameter files (*.json)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".json";
+  if (QString error; !saveParameters(path, &error))
+    QMessageBox::warning(this, tr("Save parameters"), tr("The parameters were not saved:\n%1").arg(error));
+}
+
+void EvolutionPanel::saveSettings(QSettings& settings) const {
+  settings.setValue("evolution/params", QString::fromStdString(paramsToJsonText(m_params)));
+  settings.setValue("evolution/method", QString::fromStdString(toString(m_method)));
+  settings.setValue("evolution/pattern", QString::fromStdString(toString(m_pattern)));
+  settings.setValue("evolution/seed", m_seed->value());
+  settings.setValue("evolution/workers", m_workers->value());
+}
+
+QString EvolutionPanel::restoreSettings(QSettings& settings) {
+  if (!settings.contains("evolution/params")) return {};
+  try {
+    const Params params = parseParams(settings.value("evolution/params").toString().toStdString(),
+                                      "the last session's parameters");
+    checkParams(params, "the last session's parameters");
+    const GaitMethod method = parseGaitMethod(settings.value("evolution/method").toString().toStdString(),
+                                              "the last session's method");
+    const GaitPattern pattern = parseGaitPattern(settings.value("evolution/pattern").toString().toStdString(),
+                                                 "the last session's pattern");
+    bool seedOk = false, workersOk = false;
+    const qlonglong seed = settings.value("evolution/seed").toLongLong(&seedOk);
+    const int workers = settings.value("evolution/workers").toInt(&workersOk);
+    if (!seedOk || seed < 0 || !workersOk || workers < 1)
+      throw InputError("the last session's seed or workers are not numbers of their range");
+    setSettings(params, method, pattern, static_cast<std::uint64_t>(seed));
+    setWorkers(workers);
+    return {};
+  } catch (const InputError& e) {
+    return QString::fromStdString(e.what());
+  }
 }
 
 }  // namespace leggen::ui

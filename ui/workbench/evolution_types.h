@@ -7,6 +7,8 @@
 #include <QVector>
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "leggen/ga/optimizer.h"
 #include "leggen/run/evolution_run.h"
@@ -41,12 +43,14 @@ struct RunRequest {
 };
 
 /// What the GUI asks the worker to do for a batch: run (or continue) the experiment set `setFile`
-/// into the batch folder `dir`, as `leggen-cli batch setFile --out dir` does.
+/// into the batch folder `dir`, as `leggen-cli batch setFile --out dir [--seeds] [--set]` does.
 struct BatchRequest {
   QString setFile;
   QString dir;
   int workers = 1;
   QString workerProgram;
+  std::vector<std::uint64_t> seeds;    ///< instead of the file's (empty: the file's)
+  std::vector<std::string> overrides;  ///< "section.key=value" for every experiment
 };
 
 /// How a batch ended.

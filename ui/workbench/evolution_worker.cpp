@@ -169,7 +169,8 @@ void EvolutionWorker::runBatch(const BatchRequest& request) {
   BatchStatus status;
   status.dir = request.dir;
   try {
-    const ExperimentSet set = loadExperimentSet(request.setFile.toStdString());
+    ExperimentSet set = loadExperimentSet(request.setFile.toStdString());
+    adjustExperimentSet(set, request.seeds, request.overrides);
     const std::string dir = request.dir.toStdString();
     const std::vector<BatchRun> plan = planBatch(set, dir, {});
     status.runs = static_cast<int>(plan.size());

@@ -16,6 +16,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressDialog>
+#include <QSaveFile>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -54,6 +55,7 @@
 #include "workbench/runs_panel.h"
 #include "workbench/shortcuts_dialog.h"
 #include "workbench/video_dialog.h"
+#include "workbench/walk_cost_probe.h"
 
 namespace leggen::ui {
 namespace {
@@ -124,12 +126,36 @@ MainWindow::MainWindow(QWidget* parent)
   connect(&m_document, &RobotDocument::modifiedChanged, this, &MainWindow::updateTitle);
   connect(&m_document, &RobotDocument::filePathChanged, this, &MainWindow::updateTitle);
   connect(m_evolutionPanel, &EvolutionPanel::settingsChanged, this, &MainWindow::updateActions);
+  // The estimate before Start: what a walk of this robot with these settings costs.
+  m_walkCost = new WalkCostProbe(
+      [this]() -> std::optional<WalkSetup> {
+        if (!m_document.problems().empty() || !m_evolutionPanel->problems().isEmpty()) return std::nullopt;
+        return WalkSetup{m_document.spec(), robotSource().toStdString(), m_evolutionPanel->params(),
+                         m_evolutionPanel->method(), m_evolutionPanel->pattern()};
+      },
+      [this] { return !m_controller.busy(); }, this);
+  connect(m_walkCost, &WalkCostProbe::measured, m_evolutionPanel, &EvolutionPanel::setWalkCost);
+  connect(&m_document, &RobotDocument::changed, m_walkCost, [this] { m_walkCost->request(); });
+  connect(m_evolutionPanel, &EvolutionPanel::settingsChanged, m_walkCost, [this] { m_walkCost->request(); });
+  connect(&m_controller, &EvolutionController::stateChanged, m_walkCost, [this] {
+    if (!m_controller.busy()) m_walkCost->request();  // what could not be measured during the run
+  });
 
   resize(1280, 800);
   readSettings();
+  QSettings settings;
+  const bool restoring = settings.contains("evolution/params");
+  const QString problem = m_evolutionPanel->restoreSettings(settings);
+  m_walkCost->request();
   updateTitle();
   updateActions();
-  statusBar()->showMessage(tr("TetraL3J with the paper's parameters: press Start (F5) to evolve a gait."));
+  statusBar()->showMessage(
+      !problem.isEmpty()
+          ? tr("The last session's evolution settings were not restored (%1): the paper's are used.")
+                .arg(problem)
+      : restoring
+          ? tr("TetraL3J with the last session's evolution settings: press Start (F5) to evolve a gait.")
+          : tr("TetraL3J with the paper's parameters: press Start (F5) to evolve a gait."));
 }
 
 MainWindow::~MainWindow() { m_controller.stopAndWait(); }
@@ -264,8 +290,10 @@ void MainWindow::createActions() {
          "choosing a batch folder that already exists continues it"));
   connect(m_runBatch, &QAction::triggered, this, [this] {
     // A dialog of its own: the folder dialog refuses a folder that does not exist yet.
-    BatchDialog dialog(QDir(m_runsDir).filePath("../experiments"), m_runsDir, this);
-    if (dialog.exec() == QDialog::Accepted) startBatch(dialog.setFile(), dialog.folder());
+    BatchDialog dialog(QDir(m_runsDir).filePath("../experiments"), m_runsDir, m_evolutionPanel->workers(),
+                       this);
+    if (dialog.exec() == QDialog::Accepted)
+      startBatch(dialog.setFile(), dialog.folder(), dialog.seeds(), dialog.overrides(), dialog.workers());
   });
   m_evolutionPanel->setRunActions({m_start, m_pause, m_stop});
 
@@ -324,6 +352,22 @@ void MainWindow::createActions() {
     const QSignalBlocker block(m_maximiseViewport);
     m_maximiseViewport->setChecked(on);
   });
+  m_saveViewportImage = new QAction(tr("Save viewport &image…"), this);
+  m_saveViewportImage->setObjectName("saveViewportImageAction");
+  m_saveViewportImage->setShortcut(Qt::Key_F12);
+  m_saveViewportImage->setShortcutContext(Qt::WindowShortcut);
+  m_saveViewportImage->setToolTip(tr("The 3D view as it is now, as a PNG file (F12)"));
+  addAction(m_saveViewportImage);
+  connect(m_saveViewportImage, &QAction::triggered, this, [this] {
+    QSettings settings;
+    const QString base =
+        settings.value("paths/images", m_chartsDir.isEmpty() ? QDir::homePath() : m_chartsDir).toString();
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save viewport image"), base + "/viewport.png",
+                                                      tr("PNG images (*.png)"));
+    if (path.isEmpty()) return;
+    settings.setValue("paths/images", QFileInfo(path).absolutePath());
+    saveViewportImage(path);
+  });
   m_resetLayout = new QAction(tr("&Reset layout"), this);
   m_resetLayout->setObjectName("resetLayoutAction");
   m_resetLayout->setToolTip(tr("Every panel and the tool bar back where they were at first"));
@@ -339,6 +383,16 @@ void MainWindow::createMenus() {
   file->addSeparator();
   file->addAction(m_openRun);
   file->addAction(m_openGait);
+  file->addSeparator();
+  auto paramsFolder = [this] {
+    return QSettings().value("paths/params", QDir(m_runsDir).filePath("../resources/params")).toString();
+  };
+  file->addAction(tr("&Load parameters…"), this,
+                  [this, paramsFolder] { m_evolutionPanel->chooseAndLoadParameters(paramsFolder()); })
+      ->setObjectName("loadParametersAction");
+  file->addAction(tr("Save &parameters as…"), this,
+                  [this, paramsFolder] { m_evolutionPanel->chooseAndSaveParameters(paramsFolder()); })
+      ->setObjectName("saveParametersAction");
   QMenu* exportMenu = file->addMenu(tr("&Export chart"));
   exportMenu->addAction(tr("&Fitness per generation…"), this, [this] { exportChart(true); });
   exportMenu->addAction(tr("&Instability against distance…"), this, [this] { exportChart(false); });
@@ -382,6 +436,7 @@ void MainWindow::createMenus() {
   replay->addActions(m_replayKeys);
   m_viewMenu->addSeparator();
   m_viewMenu->addAction(m_maximiseViewport);
+  m_viewMenu->addAction(m_saveViewportImage);
   m_viewMenu->addAction(m_resetLayout);
   m_viewMenu->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) m_viewMenu->addAction(d->toggleViewAction());
@@ -882,13 +937,17 @@ bool MainWindow::showBatch(const QString& dir) {
   }
 }
 
-bool MainWindow::startBatch(const QString& setFile, const QString& dir) {
+bool MainWindow::startBatch(const QString& setFile, const QString& dir,
+                            const std::vector<std::uint64_t>& seeds,
+                            const std::vector<std::string>& overrides, int workers) {
   if (m_controller.busy()) {
     showError(tr("Cannot start"), tr("The batch cannot start: a run is already going"));
     return false;
   }
   m_chartsPanel->clear(1, QString());
-  if (!m_controller.startBatch(setFile, dir, m_evolutionPanel->workers())) return false;
+  if (!m_controller.startBatch(setFile, dir, workers > 0 ? workers : m_evolutionPanel->workers(), seeds,
+                               overrides))
+    return false;
   m_batchDir = QDir(dir).absolutePath();
   return true;
 }
@@ -982,6 +1041,7 @@ void MainWindow::writeSettings() const {
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
   settings.setValue("window/state", saveState(kWindowStateVersion));
+  m_evolutionPanel->saveSettings(settings);
 }
 
 }  // namespace leggen::ui
@@ -1067,8 +1127,12 @@ bool MainWindow::exportVideo(const VideoSettings& settings) {
       progress.setValue(done);
       return !progress.wasCanceled();
     });
-    m_lastMessage = tr("Exported %1 frames to %2%3")
+    const double end = settings.end < 0 ? recording->duration() : settings.end;
+    m_lastMessage = tr("Exported %1 frames of %2 (%3 to %4 s) to %5%6")
                         .arg(r.frames)
+                        .arg(label.isEmpty() ? tr("the replay") : label)
+                        .arg(settings.start, 0, 'f', 2)
+                        .arg(end, 0, 'f', 2)
                         .arg(r.written, r.note.isEmpty() ? QString() : " (" + r.note + ")");
     statusBar()->showMessage(m_lastMessage, 10000);
     return true;
@@ -1088,7 +1152,10 @@ void MainWindow::exportVideoInteractively() {
   const QString base =
       settings.value("paths/videos", m_chartsDir.isEmpty() ? QDir::homePath() : m_chartsDir).toString();
   QString problem;
-  std::optional<VideoSettings> video = askForVideo(this, base, &problem);
+  const auto request = m_viewportPanel->replayRequest();
+  std::optional<VideoSettings> video =
+      askForVideo(this, base, request ? QString::fromStdString(request->label) : QString(),
+                  m_viewportPanel->recording()->duration(), &problem);
   if (!problem.isEmpty()) showError(tr("Cannot export video"), problem);
   if (!video) return;
   settings.setValue("paths/videos", QFileInfo(video->output).absolutePath());
@@ -1099,6 +1166,23 @@ void MainWindow::exportVideoInteractively() {
     video->contacts = v->showContacts();
   }
   exportVideo(*video);
+}
+
+bool MainWindow::saveViewportImage(const QString& path) {
+  ViewportWidget* view = m_viewportPanel->viewport();
+  const QImage image = view ? view->grabFramebuffer() : QImage();
+  if (image.isNull()) {
+    showError(tr("Cannot save the image"), tr("The 3D view is not available (no OpenGL)."));
+    return false;
+  }
+  QSaveFile file(path);  // written beside, renamed into place: a failure leaves no broken file
+  if (!file.open(QIODevice::WriteOnly) || !image.save(&file, "PNG") || !file.commit()) {
+    showError(tr("Cannot save the image"), tr("%1: %2").arg(path, file.errorString()));
+    return false;
+  }
+  m_lastMessage = tr("Saved the viewport (%1×%2) to %3").arg(image.width()).arg(image.height()).arg(path);
+  statusBar()->showMessage(m_lastMessage, 10000);
+  return true;
 }
 
 }  // namespace leggen::ui

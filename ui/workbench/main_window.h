@@ -27,6 +27,7 @@ class EvolutionPanel;
 class RobotPanel;
 class RunsPanel;
 class RunStatusBar;
+class WalkCostProbe;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -83,9 +84,11 @@ class MainWindow : public QMainWindow {
   bool openGait(const QString& path);
   /// Opens a run folder, or a batch folder (its F box plots and champions in the charts).
   bool openRunFolder(const QString& dir);
-  /// Runs (or continues) the experiment set `setFile` into the batch folder `dir` with the
-  /// Evolution panel's number of workers; false (with the reason shown) if refused.
-  bool startBatch(const QString& setFile, const QString& dir);
+  /// Runs (or continues) the experiment set `setFile` into the batch folder `dir`, with `seeds`
+  /// instead of the file's (unless empty), `overrides` for every experiment, and `workers` worker
+  /// processes (0: the Evolution panel's); false (with the reason shown) if refused.
+  bool startBatch(const QString& setFile, const QString& dir, const std::vector<std::uint64_t>& seeds = {},
+                  const std::vector<std::string>& overrides = {}, int workers = 0);
   void loadPreset(const QString& name);
   /// Where the robot of a run started now comes from: its file, or the preset's file.
   QString robotSource() const;
@@ -102,6 +105,8 @@ class MainWindow : public QMainWindow {
   bool exportBestGait(const QString& genomePath);
   /// Renders the replay on screen to a video (or PNG frames) with `settings`.
   bool exportVideo(const VideoSettings& settings);
+  /// Writes the 3D view as it is now to a PNG file (through a temporary file + rename).
+  bool saveViewportImage(const QString& path);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -161,12 +166,14 @@ class MainWindow : public QMainWindow {
   QAction* m_quit = nullptr;
   QAction* m_maximiseViewport = nullptr;
   QAction* m_resetLayout = nullptr;
+  QAction* m_saveViewportImage = nullptr;
   DockLayout* m_layout = nullptr;
   std::function<bool(const QUrl&)> m_openUrl;
   QMenu* m_recentMenu = nullptr;
   QMenu* m_viewMenu = nullptr;
 
   RunStatusBar* m_runStatus = nullptr;
+  WalkCostProbe* m_walkCost = nullptr;
 
   QString m_presetName;  // preset the document came from (while it has no file)
   QString m_runsDir;

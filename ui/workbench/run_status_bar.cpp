@@ -120,6 +120,14 @@ void RunStatusBar::update() {
   }
 }
 
+QString RunStatusBar::formatEstimate(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return QStringLiteral("–");
+  if (seconds < 59.5) return tr("%1 s").arg(std::max(1.0, std::round(seconds)));
+  if (seconds < 90 * 60) return tr("%1 min").arg(std::round(seconds / 60));
+  if (seconds < 48 * 3600) return tr("%1 h").arg(seconds / 3600, 0, 'f', 1);
+  return tr("%1 days").arg(seconds / 86400, 0, 'f', 1);
+}
+
 QString RunStatusBar::formatDuration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return QStringLiteral("–");
   const qint64 s = static_cast<qint64>(seconds + 0.5);

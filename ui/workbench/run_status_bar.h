@@ -47,6 +47,8 @@ class RunStatusBar : public QObject {
 
   /// "1 h 5 min", "3 min 20 s", "42 s"; "–" for an unknown time.
   static QString formatDuration(double seconds);
+  /// A duration as an estimate says it, to two figures: "45 s", "22 min", "2.5 h", "4.2 days".
+  static QString formatEstimate(double seconds);
 
  private:
   void update();

@@ -130,6 +130,16 @@ ExperimentSet loadExperimentSet(const std::string& path) {
   return set;
 }
 
+void adjustExperimentSet(ExperimentSet& set, const std::vector<std::uint64_t>& seeds,
+                         const std::vector<std::string>& overrides) {
+  for (const std::string& assignment : overrides) {
+    Params check = defaultParams();
+    applyOverride(check, assignment);  // a bad key or value stops here
+  }
+  if (!seeds.empty()) set.seeds = seeds;
+  set.overrides.insert(set.overrides.end(), overrides.begin(), overrides.end());
+}
+
 std::string experimentSetToJsonText(const ExperimentSet& set) {
   auto overrides = [](const std::vector<std::string>& list) {
     Json o = Json::object();

@@ -3,3 +3,5 @@ leg_add_test(run_test SOURCES evaluator_test.cpp evolution_run_test.cpp referenc
   champion_file_test.cpp worker_protocol_test.cpp
   LIBS GTest::gmock)
 add_dependencies(run_test leggen-cli)
+# What a run or batch will cost, and seeds as typed (the workbench's estimates and batch dialog).
+leg_add_test(run_planning_test SOURCES seed_list_test.cpp run_estimate_test.cpp LIBS GTest::gmock)

@@ -74,5 +74,20 @@ TEST(ExperimentSetTest, AnAbsurdSeedCountIsRefusedAtOnce) {
   EXPECT_EQ(loadExperimentSet(setFile("five", "5", "a")).seeds.size(), 5u);
 }
 
+// Seeds and overrides chosen for one batch (the command line's --seeds and --set, the workbench's
+// batch dialog) become part of the set, after the file's own overrides.
+TEST(ExperimentSetTest, ABatchsSeedsAndOverridesBecomePartOfTheSet) {
+  ExperimentSet set = loadExperimentSet(setFile("adjusted", "3", "a"));
+  set.overrides = {"walk.time=20"};
+  adjustExperimentSet(set, {7, 9}, {"ga.population=12", "walk.time=5"});
+  EXPECT_EQ(set.seeds, (std::vector<std::uint64_t>{7, 9}));
+  EXPECT_EQ(set.overrides, (std::vector<std::string>{"walk.time=20", "ga.population=12", "walk.time=5"}));
+  adjustExperimentSet(set, {}, {});  // nothing chosen: the set stays
+  EXPECT_EQ(set.seeds, (std::vector<std::uint64_t>{7, 9}));
+  EXPECT_THAT(testing::inputErrorOf([&] { adjustExperimentSet(set, {1}, {"walk.tme=5"}); }),
+              HasSubstr("walk.tme"));
+  EXPECT_EQ(set.seeds, (std::vector<std::uint64_t>{7, 9}));  // a refused override changes nothing
+}
+
 }  // namespace
 }  // namespace leggen

@@ -9,7 +9,9 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QGuiApplication>
+#include <QImage>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
@@ -321,6 +323,28 @@ TEST(ViewportGlTest, TheWindowPreviewsTheDesignReplaysRunsAndExports) {
   ASSERT_TRUE(window.exportVideo(video)) << window.lastMessage().toStdString();
   qunsetenv("LEGGEN_FFMPEG");
   EXPECT_EQ(QDir(tmp.filePath("walk_frames")).entryList({"*.png"}, QDir::Files).size(), 21);
+  // A part of the walk: 0.5 s to 1.5 s at 10 frames/s is floor(1.0 × 10) + 1 frames, and the
+  // message names the walk and the range.
+  video.output = tmp.filePath("part");
+  video.start = 0.5;
+  video.end = 1.5;
+  qputenv("LEGGEN_FFMPEG", "");
+  ASSERT_TRUE(window.exportVideo(video)) << window.lastMessage().toStdString();
+  qunsetenv("LEGGEN_FFMPEG");
+  EXPECT_EQ(QDir(tmp.filePath("part")).entryList({"*.png"}, QDir::Files).size(), 11);
+  EXPECT_THAT(window.lastMessage().toStdString(),
+              ::testing::HasSubstr("frames of " + panel->replayRequest()->label + " (0.50 to 1.50 s)"));
+
+  // The viewport as an image: the PNG holds exactly the view's pixels; a folder that does not
+  // exist is refused and leaves nothing.
+  ASSERT_TRUE(window.saveViewportImage(tmp.filePath("view.png"))) << window.lastMessage().toStdString();
+  const QImage saved(tmp.filePath("view.png"));
+  const QImage shown = panel->viewport()->grabFramebuffer();
+  ASSERT_FALSE(saved.isNull());
+  EXPECT_EQ(saved.size(), shown.size());
+  EXPECT_EQ(saved.convertToFormat(QImage::Format_RGB32), shown.convertToFormat(QImage::Format_RGB32));
+  EXPECT_FALSE(window.saveViewportImage(tmp.filePath("no/such/view.png")));
+  EXPECT_FALSE(QFileInfo::exists(tmp.filePath("no/such/view.png")));
 
   // Editing the robot goes back to the design preview.
   window.document()->replaceSpec(wider, "again");

@@ -8,3 +8,8 @@ add_test(NAME WorkbenchTest.FitsAt1280By800OnAnyScale/scale2
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(WorkbenchTest.FitsAt1280By800OnAnyScale/scale2 PROPERTIES
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2;TEST_TMPDIR=${LEG_TEST_TMPDIR}")
+# Planning a run or a batch in the workbench: the estimate before Start, the batch dialog's seeds
+# and overrides, parameter files and the settings kept between sessions, the video range.
+leg_add_test(workbench_planning_test SOURCES planning_test.cpp workbench_test_main.cpp
+             LIBS leggen::ui Qt6::Test GTest::gmock OWN_MAIN)
+add_dependencies(workbench_planning_test leggen-cli)

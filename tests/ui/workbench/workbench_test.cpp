@@ -867,6 +867,7 @@ TEST(BatchDialogTest, TakesATypedNewFolderAndSaysWhatItWillDo) {
   EXPECT_FALSE(dialog.okButton()->isEnabled());
   QTest::keyClicks(setField, set);
   QTest::keyClicks(folder, "my-new-batch");
+  dialog.checkNow();  // (else a moment after the typing)
   EXPECT_TRUE(dialog.okButton()->isEnabled()) << dialog.note().toStdString();
   EXPECT_EQ(dialog.folder(), runs + "/my-new-batch");
   EXPECT_THAT(dialog.note().toStdString(), ::testing::HasSubstr("A new batch folder"));
@@ -877,10 +878,12 @@ TEST(BatchDialogTest, TakesATypedNewFolderAndSaysWhatItWillDo) {
   QFile(other + "/notes.txt").open(QIODevice::WriteOnly);
   folder->clear();
   QTest::keyClicks(folder, other);
+  dialog.checkNow();
   EXPECT_FALSE(dialog.okButton()->isEnabled());
   EXPECT_THAT(dialog.note().toStdString(), ::testing::HasSubstr("holds files but no batch"));
   QFile(other + "/batch.json").open(QIODevice::WriteOnly);
   folder->setText(other + "/");  // the same folder, retyped
+  dialog.checkNow();
   EXPECT_TRUE(dialog.okButton()->isEnabled());
   EXPECT_THAT(dialog.note().toStdString(), ::testing::HasSubstr("Continues the batch"));
 

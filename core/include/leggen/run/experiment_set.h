@@ -40,6 +40,12 @@ struct ExperimentSet {
 /// @throws InputError naming the file and the field.
 ExperimentSet loadExperimentSet(const std::string& path);
 
+/// Replaces the set's seeds (unless `seeds` is empty) and appends `overrides` to its shared ones,
+/// as `leggen-cli batch --seeds/--set` do, so that the batch folder's copy of the set records what
+/// was run. @throws InputError on a bad override (before anything runs).
+void adjustExperimentSet(ExperimentSet& set, const std::vector<std::uint64_t>& seeds,
+                         const std::vector<std::string>& overrides);
+
 /// The set as JSON text with its paths resolved (the copy a batch folder keeps).
 std::string experimentSetToJsonText(const ExperimentSet& set);
 
