@@ -50,7 +50,11 @@ add_library(leggen_ui STATIC
   workbench/form_panel.cpp
   workbench/genome_replay.cpp
   workbench/main_window.cpp
+  workbench/main_window_actions.cpp
+  workbench/main_window_replay.cpp
+  workbench/main_window_runs.cpp
   workbench/published_batch.cpp
+  workbench/recent_files.cpp
   workbench/robot_document.cpp
   workbench/robot_panel.cpp
   workbench/robot_presets.cpp

@@ -26,6 +26,7 @@ struct VideoSettings;
 class EvolutionPanel;
 class RobotPanel;
 class RunsPanel;
+class RecentFiles;
 class RunStatusBar;
 class WalkCostProbe;
 
@@ -131,15 +132,12 @@ class MainWindow : public QMainWindow {
   bool saveRobot();
   bool saveRobotAs();
   void exportChart(bool fitness);
-  void addRecentRobot(const QString& path);
-  void rebuildRecentMenu();
   void showRunCharts(const QString& dir);
   /// Lists the batch going in the Runs panel, or brings its entry up to date.
   void listBatchInRuns();
   /// Why Champion or Walk has nothing to replay now.
   QString nothingToReplay() const;
   bool showBatch(const QString& dir);
-  void addRecentRun(const QString& dir);
   void readSettings();
   void writeSettings() const;
   void exportVideoInteractively();
@@ -169,7 +167,7 @@ class MainWindow : public QMainWindow {
   QAction* m_saveViewportImage = nullptr;
   DockLayout* m_layout = nullptr;
   std::function<bool(const QUrl&)> m_openUrl;
-  QMenu* m_recentMenu = nullptr;
+  RecentFiles* m_recent = nullptr;
   QMenu* m_viewMenu = nullptr;
 
   RunStatusBar* m_runStatus = nullptr;
@@ -188,7 +186,6 @@ class MainWindow : public QMainWindow {
   QString m_lastMessage;
   QString m_referenceNote;      // the finished run's reference check, for the status bar
   int m_runGenerationSize = 0;  // individuals per generation of the run going
-  QStringList m_recentRobots;
   bool m_askOnClose = true;
   bool m_columnsSized = false;  // the side columns have their first widths (or the saved ones)
 };

@@ -29,9 +29,9 @@ void WalkCostProbe::measure() {
     emit measured(-1.0);
     return;
   }
-  const QString key = QString::fromStdString(robotToJsonText(setup->robot) + '\n' + toString(setup->method) +
-                                             '\n' + toString(setup->pattern) + '\n' +
-                                             paramsToJsonText(setup->params));
+  const QString key =
+      QString::fromStdString(robotToJsonText(setup->robot) + '\n' + toString(setup->method) + '\n' +
+                             toString(setup->pattern) + '\n' + paramsToJsonText(setup->params));
   if (!m_costs.contains(key)) {
     if (!m_idle()) return;  // measured once the run has ended
     try {

@@ -23,7 +23,8 @@ std::uint64_t seedOf(const std::string& word) {
   const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
   if (word.empty() || error != std::errc() || end != word.data() + word.size())
     throw InputError("seeds: '" + word + "' is not a whole number");
-  if (value > kLargestSeed) throw InputError("seeds: at most " + std::to_string(kLargestSeed) + ", got " + word);
+  if (value > kLargestSeed)
+    throw InputError("seeds: at most " + std::to_string(kLargestSeed) + ", got " + word);
   return value;
 }
 

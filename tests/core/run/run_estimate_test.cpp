@@ -55,9 +55,9 @@ TEST(RunEstimateTest, ABatchCountsTheRunsThatCanStart) {
   set.source = "set.json";
   set.seeds = {1, 2, 3};
   set.overrides = {"ga.population=10", "ga.generations=4"};
-  set.experiments = {{"good", testing::repoPath("robots/tetra_l2j.json"), GaitMethod::Angles, GaitPattern::Trot, {}},
-                     {"bad", testing::repoPath("robots/no_such_robot.json"), GaitMethod::Angles,
-                      GaitPattern::Trot, {}}};
+  set.experiments = {
+      {"good", testing::repoPath("robots/tetra_l2j.json"), GaitMethod::Angles, GaitPattern::Trot, {}},
+      {"bad", testing::repoPath("robots/no_such_robot.json"), GaitMethod::Angles, GaitPattern::Trot, {}}};
   const std::vector<BatchRun> plan = planBatch(set, ::testing::TempDir() + "/leggen_estimate_batch", {});
   int measured = 0;
   const BatchEstimate estimate = estimateBatch(plan, [&](const WalkSetup& setup) {

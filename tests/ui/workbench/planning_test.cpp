@@ -43,9 +43,10 @@ using ::testing::HasSubstr;
 // An experiment set of one experiment, "A", with the paper's parameters and the given seeds (JSON).
 QString writeSet(const QTemporaryDir& tmp, const std::string& seeds) {
   const QString set = tmp.filePath("set.json");
-  std::ofstream(set.toStdString()) << R"({"schema": "leggen.experiments/1", "name": "plan", "seeds": )" << seeds
-                                   << R"(, "experiments": [{"label": "A", "robot": ")"
-                                   << testing::repoPath("robots/tetra_l2j.json") << R"(", "method": "angles"}]})";
+  std::ofstream(set.toStdString()) << R"({"schema": "leggen.experiments/1", "name": "plan", "seeds": )"
+                                   << seeds << R"(, "experiments": [{"label": "A", "robot": ")"
+                                   << testing::repoPath("robots/tetra_l2j.json")
+                                   << R"(", "method": "angles"}]})";
   return set;
 }
 
@@ -89,9 +90,11 @@ TEST(BatchPlanTest, SeedsOverridesAndWorkersMakeThePlanAndTheCommandLine) {
   dialog.checkNow();
   ASSERT_TRUE(dialog.okButton()->isEnabled()) << dialog.note().toStdString();
   EXPECT_EQ(dialog.seeds(), (std::vector<std::uint64_t>{2, 5}));
-  EXPECT_EQ(dialog.overrides(), (std::vector<std::string>{"ga.population=6", "ga.generations=2", "walk.time=0.5"}));
+  EXPECT_EQ(dialog.overrides(),
+            (std::vector<std::string>{"ga.population=6", "ga.generations=2", "walk.time=0.5"}));
   EXPECT_EQ(dialog.workers(), 3);
-  EXPECT_THAT(dialog.plan().toStdString(), HasSubstr("1 experiment × 2 seeds = 2 runs: at most 36 walks, about "));
+  EXPECT_THAT(dialog.plan().toStdString(),
+              HasSubstr("1 experiment × 2 seeds = 2 runs: at most 36 walks, about "));
   EXPECT_THAT(dialog.plan().toStdString(), HasSubstr(" on 3 workers."));
   // (A picture of the dialog, to look at: the test folder's batch-dialog.png.)
   dialog.resize(dialog.sizeHint().expandedTo(QSize(620, 0)));
@@ -139,7 +142,8 @@ TEST(BatchPlanTest, ABatchRunsTheChosenSeedsWithTheOverrides) {
   EvolutionController controller;
   controller.setWorkerProgram(QStringLiteral(LEG_CLI_PATH));
   QSignalSpy ended(&controller, &EvolutionController::batchEnded);
-  ASSERT_TRUE(controller.startBatch(set, dir, 2, {2, 5}, {"ga.population=4", "ga.generations=1", "walk.time=0.5"}));
+  ASSERT_TRUE(
+      controller.startBatch(set, dir, 2, {2, 5}, {"ga.population=4", "ga.generations=1", "walk.time=0.5"}));
   ASSERT_TRUE(ended.wait(120000));
   const BatchStatus status = ended.at(0).at(0).value<BatchStatus>();
   EXPECT_EQ(status.runs, 2);
@@ -152,7 +156,8 @@ TEST(BatchPlanTest, ABatchRunsTheChosenSeedsWithTheOverrides) {
   }
   const ExperimentSet recorded = loadExperimentSet((dir + "/batch.json").toStdString());
   EXPECT_EQ(recorded.seeds, (std::vector<std::uint64_t>{2, 5}));
-  EXPECT_EQ(recorded.overrides, (std::vector<std::string>{"ga.population=4", "ga.generations=1", "walk.time=0.5"}));
+  EXPECT_EQ(recorded.overrides,
+            (std::vector<std::string>{"ga.population=4", "ga.generations=1", "walk.time=0.5"}));
 }
 
 // An estimate is said to two figures, in the unit that reads best.
@@ -175,7 +180,8 @@ TEST(EvolutionEstimateTest, ThePanelSaysTheWalksAndAboutHowLong) {
   panel.setWorkers(1);
   EXPECT_THAT(panel.status().toStdString(), HasSubstr("Ready: at most 120 walks. Press Start"));
   panel.setWalkCost(0.5);  // 1 s of CPU per 2 s walk
-  EXPECT_THAT(panel.status().toStdString(), HasSubstr("at most 120 walks, " + aboutOn(120.0, 1).toStdString()));
+  EXPECT_THAT(panel.status().toStdString(),
+              HasSubstr("at most 120 walks, " + aboutOn(120.0, 1).toStdString()));
   panel.setWorkers(2);
   EXPECT_THAT(panel.status().toStdString(), HasSubstr(aboutOn(120.0, 2).toStdString()));
   panel.findChild<QDoubleSpinBox*>("walk.time")->setValue(4.0);  // twice as long a walk
@@ -281,7 +287,8 @@ TEST(EvolutionSettingsTest, TheWindowRestoresTheLastSessionsSettings) {
   MainWindow next;
   EXPECT_EQ(next.evolutionPanel()->params().optimizer.ga.population, 24);
   EXPECT_EQ(next.evolutionPanel()->seed(), 9u);
-  EXPECT_THAT(next.statusBar()->currentMessage().toStdString(), HasSubstr("the last session's evolution settings"));
+  EXPECT_THAT(next.statusBar()->currentMessage().toStdString(),
+              HasSubstr("the last session's evolution settings"));
   QSettings().clear();
 }
 

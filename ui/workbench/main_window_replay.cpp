@@ -1,0 +1,203 @@
+// The main window's replays and exports: the champion or any walk replayed in the viewport, the
+// best gait, a video of the replay, the viewport as an image, and the charts as figures.
+#include "workbench/main_window.h"
+
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QProgressDialog>
+#include <QSaveFile>
+#include <QSettings>
+#include <QStatusBar>
+
+#include <algorithm>
+#include <cmath>
+
+#include "charts/chart_export.h"
+#include "leggen/common/error.h"
+#include "leggen/common/version.h"
+#include "leggen/replay/gait_export.h"
+#include "leggen/replay/replay_source.h"
+#include "leggen/run/batch_report.h"
+#include "leggen/run/champion_file.h"
+#include "viewport/replay_bar.h"
+#include "viewport/video_export.h"
+#include "viewport/viewport_panel.h"
+#include "viewport/viewport_widget.h"
+#include "workbench/batch_dialog.h"
+#include "workbench/charts_panel.h"
+#include "workbench/dock_layout.h"
+#include "workbench/documentation.h"
+#include "workbench/evolution_panel.h"
+#include "workbench/file_kind.h"
+#include "workbench/genome_replay.h"
+#include "workbench/published_batch.h"
+#include "workbench/recent_files.h"
+#include "workbench/robot_panel.h"
+#include "workbench/robot_presets.h"
+#include "workbench/run_status_bar.h"
+#include "workbench/runs_panel.h"
+#include "workbench/shortcuts_dialog.h"
+#include "workbench/video_dialog.h"
+#include "workbench/walk_cost_probe.h"
+
+namespace leggen::ui {
+
+QString MainWindow::nothingToReplay() const {
+  if (m_shownBatch.isEmpty()) return tr("No run yet: start one (F5) or open a run folder.");
+  if (m_batchChampionDir.isEmpty())
+    return tr("The batch %1 has no run folders here (a published summary): there is nothing to replay.")
+        .arg(QFileInfo(m_shownBatch).fileName());
+  return tr("The charts show the batch %1: pick one of its runs in the Runs panel to replay its walks.")
+      .arg(QFileInfo(m_shownBatch).fileName());
+}
+
+bool MainWindow::replayChampion() {
+  // A batch shown: its best champion.
+  const QString dir = m_chartsDir.isEmpty() ? m_batchChampionDir : m_chartsDir;
+  if (dir.isEmpty()) {
+    showError(tr("Cannot replay"), nothingToReplay());
+    return false;
+  }
+  try {
+    ReplayRequest request = championReplay(QDir(dir).filePath(run_files::kChampion).toStdString());
+    m_followedGeneration = request.generation;
+    m_followedIndex = request.index;
+    m_viewportPanel->startReplay(std::move(request));
+    return true;
+  } catch (const InputError& e) {
+    showError(tr("Cannot replay the champion"), QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::replayIndividual(int generation, int index) {
+  if (m_chartsDir.isEmpty()) {
+    showError(tr("Cannot replay"), nothingToReplay());
+    return false;
+  }
+  try {
+    m_viewportPanel->startReplay(individualReplay(m_chartsDir.toStdString(), generation, index));
+    return true;
+  } catch (const InputError& e) {
+    showError(tr("Cannot replay"), QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::exportBestGait(const QString& genomePath) {
+  const QString csvPath =
+      QFileInfo(genomePath).dir().filePath(QFileInfo(genomePath).completeBaseName() + ".csv");
+  try {
+    if (m_chartsDir.isEmpty()) throw InputError("no run yet: start one (F5) or open a run folder");
+    const ReplayRequest best = championReplay(QDir(m_chartsDir).filePath(run_files::kChampion).toStdString());
+    const GaitExport written = exportGait(best, {genomePath.toStdString(), csvPath.toStdString()});
+    m_lastMessage = tr("Exported the best gait: %1 and %2 (%3 rows)")
+                        .arg(genomePath, csvPath)
+                        .arg(written.trajectoryRows);
+    statusBar()->showMessage(m_lastMessage, 8000);
+    return true;
+  } catch (const std::exception& e) {
+    showError(tr("Cannot export the best gait"), QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::exportVideo(const VideoSettings& settings) {
+  const auto recording = m_viewportPanel->recording();
+  if (!recording) {
+    showError(tr("Cannot export video"),
+              tr("Nothing is being replayed: replay the champion or pick a walk in the scatter first."));
+    return false;
+  }
+  const QString label = m_viewportPanel->replayRequest()
+                            ? QString::fromStdString(m_viewportPanel->replayRequest()->label)
+                            : QString();
+  QProgressDialog progress(tr("Rendering video frames…"), tr("Cancel"), 0, 1, this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(300);
+  try {
+    const VideoResult r = leggen::ui::exportVideo(*recording, label, settings, [&](int done, int total) {
+      progress.setMaximum(total);
+      progress.setValue(done);
+      return !progress.wasCanceled();
+    });
+    const double end = settings.end < 0 ? recording->duration() : settings.end;
+    m_lastMessage = tr("Exported %1 frames of %2 (%3 to %4 s) to %5%6")
+                        .arg(r.frames)
+                        .arg(label.isEmpty() ? tr("the replay") : label)
+                        .arg(settings.start, 0, 'f', 2)
+                        .arg(end, 0, 'f', 2)
+                        .arg(r.written, r.note.isEmpty() ? QString() : " (" + r.note + ")");
+    statusBar()->showMessage(m_lastMessage, 10000);
+    return true;
+  } catch (const std::exception& e) {
+    showError(tr("Cannot export video"), QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::exportVideoInteractively() {
+  if (!m_viewportPanel->recording()) {
+    showError(tr("Cannot export video"),
+              tr("Nothing is being replayed: replay the champion or pick a walk in the scatter first."));
+    return;
+  }
+  QSettings settings;
+  const QString base =
+      settings.value("paths/videos", m_chartsDir.isEmpty() ? QDir::homePath() : m_chartsDir).toString();
+  QString problem;
+  const auto request = m_viewportPanel->replayRequest();
+  std::optional<VideoSettings> video =
+      askForVideo(this, base, request ? QString::fromStdString(request->label) : QString(),
+                  m_viewportPanel->recording()->duration(), &problem);
+  if (!problem.isEmpty()) showError(tr("Cannot export video"), problem);
+  if (!video) return;
+  settings.setValue("paths/videos", QFileInfo(video->output).absolutePath());
+  if (ViewportWidget* v = m_viewportPanel->viewport()) {
+    video->camera = v->camera();
+    video->follow = v->follow();
+    video->trails = v->showTrails();
+    video->contacts = v->showContacts();
+  }
+  exportVideo(*video);
+}
+
+bool MainWindow::saveViewportImage(const QString& path) {
+  ViewportWidget* view = m_viewportPanel->viewport();
+  const QImage image = view ? view->grabFramebuffer() : QImage();
+  if (image.isNull()) {
+    showError(tr("Cannot save the image"), tr("The 3D view is not available (no OpenGL)."));
+    return false;
+  }
+  QSaveFile file(path);  // written beside, renamed into place: a failure leaves no broken file
+  if (!file.open(QIODevice::WriteOnly) || !image.save(&file, "PNG") || !file.commit()) {
+    showError(tr("Cannot save the image"), tr("%1: %2").arg(path, file.errorString()));
+    return false;
+  }
+  m_lastMessage = tr("Saved the viewport (%1×%2) to %3").arg(image.width()).arg(image.height()).arg(path);
+  statusBar()->showMessage(m_lastMessage, 10000);
+  return true;
+}
+
+void MainWindow::exportChart(bool fitness) {
+  QSettings settings;
+  const QString base =
+      settings.value("paths/charts", m_runDir.isEmpty() ? QDir::homePath() : m_runDir).toString();
+  const QString suggested = base + (fitness ? "/fitness.png" : "/scatter.png");
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export chart"), suggested,
+                                                    tr("PNG image (*.png);;SVG drawing (*.svg)"));
+  if (path.isEmpty()) return;
+  settings.setValue("paths/charts", QFileInfo(path).absolutePath());
+  const bool svg = path.endsWith(".svg", Qt::CaseInsensitive);
+  try {
+    leggen::ui::exportChart(
+        fitness ? m_chartsPanel->createFitnessFigure() : m_chartsPanel->createScatterFigure(),
+        defaultFigureSize(), svg ? QString() : path, svg ? path : QString());
+    statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
+  } catch (const std::exception& e) {
+    showError(tr("Cannot export chart"), QString::fromUtf8(e.what()));
+  }
+}
+
+}  // namespace leggen::ui
