@@ -26,6 +26,7 @@ struct VideoSettings;
 class EvolutionPanel;
 class RobotPanel;
 class RunsPanel;
+class FolderFollower;
 class RecentFiles;
 class RunStatusBar;
 class WalkCostProbe;
@@ -43,6 +44,7 @@ class MainWindow : public QMainWindow {
   EvolutionPanel* evolutionPanel() { return m_evolutionPanel; }
   ChartsPanel* chartsPanel() { return m_chartsPanel; }
   RunsPanel* runsPanel() { return m_runsPanel; }
+  FolderFollower* folderFollower() { return m_follower; }
   ViewportPanel* viewportPanel() { return m_viewportPanel; }
   QAction* startAction() { return m_start; }
   QAction* pauseAction() { return m_pause; }
@@ -168,6 +170,7 @@ class MainWindow : public QMainWindow {
   DockLayout* m_layout = nullptr;
   std::function<bool(const QUrl&)> m_openUrl;
   RecentFiles* m_recent = nullptr;
+  FolderFollower* m_follower = nullptr;
   QMenu* m_viewMenu = nullptr;
 
   RunStatusBar* m_runStatus = nullptr;

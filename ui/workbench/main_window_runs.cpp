@@ -31,6 +31,7 @@
 #include "workbench/documentation.h"
 #include "workbench/evolution_panel.h"
 #include "workbench/file_kind.h"
+#include "workbench/folder_follower.h"
 #include "workbench/genome_replay.h"
 #include "workbench/published_batch.h"
 #include "workbench/recent_files.h"
@@ -45,6 +46,18 @@
 namespace leggen::ui {
 
 void MainWindow::connectController() {
+  // Folders another process writes (a command-line batch, a cluster job) follow on screen as their
+  // generations land; the window's own run and batch are followed through the controller instead.
+  m_follower = new FolderFollower(this);
+  connect(m_follower, &FolderFollower::changed, this, [this](const QString& dir, bool finished) {
+    if (m_controller.busy() && (dir == m_batchDir || dir == m_runDir)) return;
+    m_runsPanel->refreshEntry(dir);
+    if (dir == m_shownBatch)
+      showBatch(dir);
+    else if (dir == m_chartsDir)
+      showRunCharts(dir);
+    if (finished) statusBar()->showMessage(tr("%1 has finished.").arg(QDir::toNativeSeparators(dir)), 10000);
+  });
   connect(&m_controller, &EvolutionController::stateChanged, this, [this](EvolutionController::State st) {
     m_runStatus->showState(st);
     if (st == EvolutionController::State::Idle) {
@@ -224,6 +237,7 @@ bool MainWindow::openRunFolder(const QString& dir) {
   else
     showRunCharts(QDir(dir).absolutePath());
   m_recent->addRun(QDir(dir).absolutePath());
+  m_follower->follow(dir);  // (unless it is finished)
   return true;
 }
 
@@ -264,6 +278,7 @@ bool MainWindow::startBatch(const QString& setFile, const QString& dir,
                                overrides))
     return false;
   m_batchDir = QDir(dir).absolutePath();
+  m_follower->unfollow(m_batchDir);  // the controller reports it from now on
   return true;
 }
 

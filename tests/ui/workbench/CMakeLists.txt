@@ -13,3 +13,7 @@ set_tests_properties(WorkbenchTest.FitsAt1280By800OnAnyScale/scale2 PROPERTIES
 leg_add_test(workbench_planning_test SOURCES planning_test.cpp workbench_test_main.cpp
              LIBS leggen::ui Qt6::Test GTest::gmock OWN_MAIN)
 add_dependencies(workbench_planning_test leggen-cli)
+# Following folders another process writes (a command-line batch or run beside the window).
+leg_add_test(workbench_follow_test SOURCES follow_test.cpp workbench_test_main.cpp
+             LIBS leggen::ui Qt6::Test GTest::gmock OWN_MAIN)
+add_dependencies(workbench_follow_test leggen-cli)
