@@ -1,26 +1,129 @@
 #include <cstdio>
 #include <iostream>
+#include <map>
 
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "cli/worker_pool.h"
 #include "leggen/common/error.h"
 #include "leggen/run/batch.h"
+#include "leggen/run/batch_queue.h"
+#include "leggen/run/process_walk_pool.h"
 
 namespace leggen::cli {
+
+namespace {
+
+using RunName = std::function<std::string(std::size_t, const BatchRun&)>;
+
+// All runs through one queue of walks on `workers` worker processes.
+int runQueued(const ExperimentSet& set, const std::vector<BatchRun>& plan, const std::string& dir,
+              int workers, ProgressDisplay& display, const RunName& runName) {
+  ProcessWalkPool pool(workerArgv(), workers);
+  std::map<std::size_t, long> walksOfRun;  // evaluations recorded so far, of each run in flight
+  long walksOfEndedRuns = 0;
+  std::size_t inFlight = 0;
+  const auto showDone = [&] {
+    long done = walksOfEndedRuns;
+    for (const auto& [run, walks] : walksOfRun) done += walks;
+    display.setDone(done);
+  };
+  BatchQueueProgress progress;
+  progress.onRunStart = [&](std::size_t i, const BatchRun& run, bool finished) {
+    if (finished) display.note(runName(i, run) + ": finished before, skipped");
+    if (run.error.empty() && !finished) {
+      walksOfRun[i] = 0;
+      ++inFlight;
+    }
+    display.setLabel(std::to_string(inFlight) + " run" + (inFlight == 1 ? "" : "s") + " in flight");
+  };
+  progress.onWalk = [&](std::size_t, const WalkDone& w) { display.walk(w.generation, w.done, w.total); };
+  progress.onGeneration = [&](std::size_t i, const GenerationDone& g) {
+    walksOfRun[i] = static_cast<long>(g.stats.evaluations);
+    showDone();
+  };
+  progress.onReferenceCheckStart = [&](std::size_t i, const std::vector<double>& steps) {
+    display.note(runName(i, plan[i]) + ": " + referenceCheckNote(steps));
+  };
+  progress.onRunEnd = [&](std::size_t i, const BatchRun& run, const std::string& error) {
+    if (run.error.empty())
+      walksOfEndedRuns += static_cast<long>(evaluationBudget(run.config.setup.params.optimizer));
+    if (walksOfRun.erase(i) > 0) {
+      --inFlight;
+      display.note(error.empty() ? runName(i, run) + ": done (" + run.dir + ")"
+                                 : runName(i, run) + ": FAILED: " + error);
+    } else if (!error.empty()) {
+      display.note(runName(i, run) + ": FAILED: " + error);
+    }
+    showDone();
+  };
+  const int failed = runBatchQueued(set, plan, dir, pool, progress);
+  if (pool.restarts() > 0)
+    std::printf(
+        "%d walk worker%s died and were restarted; their walks are scored as failed "
+        "(see individuals.csv, outcome 'crashed')\n",
+        pool.restarts(), pool.restarts() == 1 ? "" : "s");
+  return failed;
+}
+
+// One run after another, each with its own worker processes and a barrier every generation.
+int runSequentially(const ExperimentSet& set, const std::vector<BatchRun>& plan, const std::string& dir,
+                    int workers, ProgressDisplay& display) {
+  long walksBeforeRun = 0, runWalks = 0;
+  bool skipped = false;  // the current run was finished before
+  BatchProgress progress;
+  progress.onRunStart = [&](std::size_t i, const BatchRun& run, bool finished) {
+    skipped = finished;
+    display.setLabel("run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) + " " + run.label +
+                     " seed " + std::to_string(run.seed));
+    if (finished)
+      display.note("run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) + " " + run.label +
+                   " seed " + std::to_string(run.seed) + ": finished before, skipped");
+  };
+  progress.run.onWalk = [&](const WalkDone& w) { display.walk(w.generation, w.done, w.total); };
+  progress.run.onGeneration = [&](const GenerationDone& g) {
+    runWalks = static_cast<long>(g.stats.evaluations);
+    display.setDone(walksBeforeRun + runWalks);
+  };
+  progress.run.onReferenceCheckStart = [&](const std::vector<double>& steps) {
+    display.note(referenceCheckNote(steps));
+  };
+  progress.onRunEnd = [&](std::size_t i, const BatchRun& run, const std::string& error) {
+    if (run.error.empty())
+      walksBeforeRun += static_cast<long>(evaluationBudget(run.config.setup.params.optimizer));
+    runWalks = 0;
+    display.setDone(walksBeforeRun);
+    const std::string name = "run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) + " " +
+                             run.label + " seed " + std::to_string(run.seed);
+    if (!skipped || !error.empty())
+      display.note(error.empty() ? name + ": done (" + run.dir + ")" : name + ": FAILED: " + error);
+  };
+  return runBatch(
+      set, plan, dir,
+      [&](const WalkSetup& setup) {
+        return std::unique_ptr<Evaluator>(new ProcessPoolEvaluator(setup, workerArgv(), workers));
+      },
+      progress);
+}
+
+}  // namespace
 
 int batchCommand(const Args& rawArgs) {
   ArgParser parser("batch", "FILE --out DIR [--seeds N] [--workers N] [--set KEY=VALUE ...]",
                    "Runs every experiment of an experiment-set file (e.g. experiments/paper.json)\n"
                    "with every seed, one run folder each under DIR/<label>/seed-<n>, then writes\n"
                    "the report (summary.csv, summary.md, figures/). Run it again on the same DIR to\n"
-                   "continue: finished runs are skipped, an interrupted one resumes exactly.");
+                   "continue: finished runs are skipped, interrupted ones resume exactly. The runs\n"
+                   "share one queue of walks: free workers take the next walk of any run.");
   parser.positional("FILE", "The experiment-set file.");
   parser.option("out", "DIR", "Batch folder (required).");
   parser.option("seeds", "N", "Use seeds 1..N instead of the file's seeds.");
   parser.option("workers", "N", "Walk worker processes (default: all cores).");
   parser.option("set", "KEY=VALUE", "Override a parameter of every experiment, e.g. walk.time=10.", true);
   parser.flag("no-report", "Do not write the report at the end.");
+  parser.flag("sequential",
+              "Run the runs one after another, each with its own workers (the former way; the\n"
+              "same results, slower: for comparison).");
   if (ArgParser::wantsHelp(rawArgs)) {
     std::cout << parser.help();
     return 0;
@@ -52,41 +155,12 @@ int batchCommand(const Args& rawArgs) {
                set.source.c_str(), set.experiments.size(), set.seeds.size(), plan.size(), budget, workers,
                workers == 1 ? "" : "s", dir.c_str());
   ProgressDisplay display(budget, 0);
-  long walksBeforeRun = 0, runWalks = 0;
-  bool skipped = false;  // the current run was finished before
-  BatchProgress progress;
-  progress.onRunStart = [&](std::size_t i, const BatchRun& run, bool finished) {
-    skipped = finished;
-    display.setLabel("run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) + " " + run.label +
-                     " seed " + std::to_string(run.seed));
-    if (finished)
-      display.note("run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) + " " + run.label +
-                   " seed " + std::to_string(run.seed) + ": finished before, skipped");
+  const auto runName = [&](std::size_t i, const BatchRun& run) {
+    return "run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) + " " + run.label + " seed " +
+           std::to_string(run.seed);
   };
-  progress.run.onWalk = [&](const WalkDone& w) { display.walk(w.generation, w.done, w.total); };
-  progress.run.onGeneration = [&](const GenerationDone& g) {
-    runWalks = static_cast<long>(g.stats.evaluations);
-    display.setDone(walksBeforeRun + runWalks);
-  };
-  progress.run.onReferenceCheckStart = [&](const std::vector<double>& steps) {
-    display.note(referenceCheckNote(steps));
-  };
-  progress.onRunEnd = [&](std::size_t i, const BatchRun& run, const std::string& error) {
-    if (run.error.empty())
-      walksBeforeRun += static_cast<long>(evaluationBudget(run.config.setup.params.optimizer));
-    runWalks = 0;
-    display.setDone(walksBeforeRun);
-    const std::string name = "run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) + " " +
-                             run.label + " seed " + std::to_string(run.seed);
-    if (!skipped || !error.empty())
-      display.note(error.empty() ? name + ": done (" + run.dir + ")" : name + ": FAILED: " + error);
-  };
-  const int failed = runBatch(
-      set, plan, dir,
-      [&](const WalkSetup& setup) {
-        return std::unique_ptr<Evaluator>(new ProcessPoolEvaluator(setup, workerArgv(), workers));
-      },
-      progress);
+  const int failed = args.has("sequential") ? runSequentially(set, plan, dir, workers, display)
+                                            : runQueued(set, plan, dir, workers, display, runName);
   display.finish();
   std::printf("Batch folder: %s (%zu runs, %d failed)\n", dir.c_str(), plan.size(), failed);
   int status = failed > 0 ? 1 : 0;

@@ -41,13 +41,18 @@ std::vector<BatchRun> planBatch(const ExperimentSet& set, const std::string& dir
   return plan;
 }
 
-int runBatch(const ExperimentSet& set, const std::vector<BatchRun>& plan, const std::string& dir,
-             const EvaluatorFactory& makeEvaluator, const BatchProgress& progress) {
+std::unique_ptr<FolderLock> holdBatchFolder(const ExperimentSet& set, const std::string& dir) {
   std::error_code error;
   fs::create_directories(dir, error);
   if (error) throw InputError(dir + ": cannot create the batch folder: " + error.message());
-  const FolderLock batchLock(dir);  // one batch writes a batch folder at a time
+  auto lock = std::make_unique<FolderLock>(dir);  // one batch writes a batch folder at a time
   writeFileAtomically((fs::path(dir) / "batch.json").string(), experimentSetToJsonText(set));
+  return lock;
+}
+
+int runBatch(const ExperimentSet& set, const std::vector<BatchRun>& plan, const std::string& dir,
+             const EvaluatorFactory& makeEvaluator, const BatchProgress& progress) {
+  const auto batchLock = holdBatchFolder(set, dir);
   int failed = 0;
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const BatchRun& run = plan[i];

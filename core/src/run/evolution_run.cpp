@@ -154,35 +154,53 @@ void EvolutionRun::appendRows(const std::string& file, const std::string& rows) 
   appendFileDurably(path(m_dir, file.c_str()), rows);
 }
 
+std::vector<std::pair<std::size_t, std::vector<double>>> EvolutionRun::pendingWalks() const {
+  LEG_DEMAND(!m_finished, "pendingWalks() on a finished run");
+  std::vector<std::pair<std::size_t, std::vector<double>>> walks;
+  for (std::size_t i : m_optimizer->pendingEvaluations())
+    walks.emplace_back(i, m_optimizer->population()[i].genes);
+  return walks;
+}
+
 GenerationStats EvolutionRun::step(Evaluator& evaluator, const RunProgress& progress) {
   LEG_DEMAND(!m_finished, "step() on a finished run");
   const int generation = m_optimizer->generation();
   const double failure = m_config.setup.params.walk.failureFitness;
 
   // Walk every genome of the generation that needs a score.
-  const std::vector<std::size_t> pending = m_optimizer->pendingEvaluations();
+  const auto pending = pendingWalks();
   std::vector<std::vector<double>> genomes;
-  for (std::size_t i : pending) genomes.push_back(m_optimizer->population()[i].genes);
+  for (const auto& walk : pending) genomes.push_back(walk.second);
   WalkProgress onWalk;
   if (progress.onWalk)
     onWalk = [&](std::size_t k, const WalkResult& r, std::size_t done, std::size_t total) {
       WalkResult scored = r;
       if (!std::isfinite(scored.fitness)) scored.fitness = failure;
-      progress.onWalk(WalkDone{generation, pending[k], scored, done, total});
+      progress.onWalk(WalkDone{generation, pending[k].first, scored, done, total});
     };
-  const std::vector<WalkResult> results = evaluator.evaluate(genomes, onWalk);
+  return recordGeneration(evaluator.evaluate(genomes, onWalk), progress);
+}
+
+GenerationStats EvolutionRun::recordGeneration(const std::vector<WalkResult>& results,
+                                               const RunProgress& progress) {
+  LEG_DEMAND(!m_finished, "recordGeneration() on a finished run");
+  const int generation = m_optimizer->generation();
+  const double failure = m_config.setup.params.walk.failureFitness;
+  const std::vector<std::size_t> pending = m_optimizer->pendingEvaluations();
+  LEG_DEMAND(results.size() == pending.size(), "recordGeneration() with a result per pending walk");
 
   // Score them in index order, record every walk, and keep the champion (first best found).
   std::vector<WalkRow> rows;
   std::string individuals;
   bool newChampion = false;
   for (std::size_t k = 0; k < pending.size(); ++k) {
-    WalkRow row{generation, pending[k], results[k], genomes[k]};
+    const std::vector<double>& genes = m_optimizer->population()[pending[k]].genes;
+    WalkRow row{generation, pending[k], results[k], genes};
     if (!std::isfinite(row.walk.fitness)) row.walk.fitness = failure;
     m_optimizer->setFitness(pending[k], row.walk.fitness);
     individuals += formatWalkRow(row);
     if (!m_champion || row.walk.fitness > m_champion->walk.fitness) {
-      m_champion = Champion{generation, pending[k], genomes[k], row.walk};
+      m_champion = Champion{generation, pending[k], row.genes, row.walk};
       newChampion = true;
     }
     rows.push_back(std::move(row));
@@ -209,18 +227,32 @@ void EvolutionRun::run(Evaluator& evaluator, const RunProgress& progress, const 
   if (m_finished) checkChampion(progress);
 }
 
+std::vector<double> EvolutionRun::referenceStepsToWalk() const {
+  LEG_DEMAND(m_finished, "referenceStepsToWalk() on a run that has not finished");
+  const VerifyParams& verify = m_config.setup.params.verify;
+  if (verify.timeStep <= 0.0 || !m_champion) return {};
+  std::vector<double> steps = referenceTimeSteps(verify);
+  if (m_reference && sameTimeSteps(*m_reference, steps)) return {};  // done before
+  return steps;
+}
+
 bool EvolutionRun::checkChampion(const RunProgress& progress) {
   LEG_DEMAND(m_finished, "checkChampion() on a run that has not finished");
-  const VerifyParams& verify = m_config.setup.params.verify;
-  if (verify.timeStep <= 0.0 || !m_champion) return false;
-  const std::vector<double> steps = referenceTimeSteps(verify);
-  if (m_reference && sameTimeSteps(*m_reference, steps)) return false;  // done before
+  const std::vector<double> steps = referenceStepsToWalk();
+  if (steps.empty()) return false;
   if (progress.onReferenceCheckStart) progress.onReferenceCheckStart(steps);
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   m_reference = checkAtReference(m_config.setup, m_champion->genes, steps, threads);
   writeChampion();
   if (progress.onReferenceCheck) progress.onReferenceCheck(*m_reference);
   return true;
+}
+
+void EvolutionRun::recordReferenceCheck(std::vector<ReferenceWalk> walks, const RunProgress& progress) {
+  LEG_DEMAND(m_finished && m_champion, "recordReferenceCheck() on a run without a final champion");
+  m_reference = referenceCheckOf(std::move(walks));
+  writeChampion();
+  if (progress.onReferenceCheck) progress.onReferenceCheck(*m_reference);
 }
 
 void EvolutionRun::writeChampion() const {

@@ -56,6 +56,12 @@ ReferenceCheck checkAtReference(const WalkSetup& setup, std::span<const double> 
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
 
+  return referenceCheckOf(std::move(check.walks));
+}
+
+ReferenceCheck referenceCheckOf(std::vector<ReferenceWalk> walks) {
+  ReferenceCheck check;
+  check.walks = std::move(walks);
   std::vector<std::size_t> order(check.walks.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {

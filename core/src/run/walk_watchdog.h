@@ -18,6 +18,8 @@ class WalkWatchdog {
  public:
   WalkWatchdog(double walkTime, WatchdogLimits limits = {});
 
+  /// The walks to come last `walkTime` simulated seconds (a worker may walk for several runs).
+  void setWalkTime(double walkTime) { m_walkTime = walkTime; }
   /// The worker `pid` began a walk at `now`.
   void started(pid_t pid, double now);
   /// Why the walk in progress counts as hung, if it does.

@@ -38,10 +38,40 @@ WalkSetup decodeSetup(const std::string& line) {
   return setup;
 }
 
+std::string encodeSetup(const WalkSetup& setup, std::size_t id) {
+  if (id == 0) return encodeSetup(setup);
+  std::string line = encodeSetup(setup);
+  line.pop_back();  // the newline, then the closing brace: the id goes last
+  line.pop_back();
+  return line + ",\"setup_id\":" + std::to_string(id) + "}\n";
+}
+
+std::size_t setupIdOf(const std::string& line) {
+  // The id is the last key when there is one: look there before parsing anything.
+  const auto at = line.rfind("\"setup_id\":");
+  if (at == std::string::npos) return 0;
+  std::size_t id = 0, digits = 0;
+  for (std::size_t i = at + 11; i < line.size() && line[i] >= '0' && line[i] <= '9'; ++i, ++digits)
+    id = id * 10 + static_cast<std::size_t>(line[i] - '0');
+  if (digits == 0 || digits > 12) throw std::runtime_error("not a setup id: " + line.substr(at, 40));
+  return id;
+}
+
+// Every setup holds a robot; a job holds numbers only.
+bool isJobLine(const std::string& line) { return line.find("\"robot\"") == std::string::npos; }
+
 std::string encodeJob(const std::vector<double>& genes) {
   Json j;
   j["genes"] = genes;
   return j.dump() + "\n";
+}
+
+std::string encodeJob(const std::vector<double>& genes, std::size_t setupId) {
+  std::string line = encodeJob(genes);
+  if (setupId == 0) return line;
+  line.pop_back();
+  line.pop_back();
+  return line + ",\"setup_id\":" + std::to_string(setupId) + "}\n";
 }
 
 std::vector<double> decodeJob(const std::string& line) {

@@ -56,6 +56,20 @@ TEST(WorkerProtocolTest, MessagesRoundTripExactly) {
   setup.pattern = GaitPattern::Walk;
   const std::string line = run::encodeSetup(setup);
   EXPECT_EQ(run::encodeSetup(decodeSetup(line)), line);
+
+  // A worker of a batch keeps setups by id: the id travels with the setup and with each job.
+  const std::string third = run::encodeSetup(setup, 3);
+  EXPECT_EQ(run::setupIdOf(third), 3u);
+  EXPECT_FALSE(run::isJobLine(third));
+  EXPECT_EQ(run::encodeSetup(decodeSetup(third)), line);
+  EXPECT_EQ(run::setupIdOf(line), 0u);
+  EXPECT_EQ(run::encodeSetup(setup, 0), line);
+  const std::string job = run::encodeJob({0.25, -1e-300}, 12);
+  EXPECT_TRUE(run::isJobLine(job));
+  EXPECT_EQ(run::setupIdOf(job), 12u);
+  EXPECT_EQ(decodeJob(job), (std::vector<double>{0.25, -1e-300}));
+  EXPECT_EQ(run::setupIdOf(run::encodeJob({1.0})), 0u);
+  EXPECT_THROW(run::setupIdOf("{\"genes\":[1],\"setup_id\":x}"), std::runtime_error);
 }
 
 // Found by fuzz/worker_protocol_fuzzer: nlohmann/json's exceptions escaped instead of the

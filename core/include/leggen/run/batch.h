@@ -12,6 +12,7 @@
 
 #include "leggen/run/evolution_run.h"
 #include "leggen/run/experiment_set.h"
+#include "leggen/run/folder_lock.h"
 
 namespace leggen {
 
@@ -39,8 +40,13 @@ struct BatchProgress {
 /// Makes the evaluator for one run's setup (worker processes in the CLI, serial in tests).
 using EvaluatorFactory = std::function<std::unique_ptr<Evaluator>(const WalkSetup&)>;
 
-/// Runs (or continues) every run of the plan. Writes DIR/batch.json first. Returns the number of
-/// runs that failed.
+/// Creates the batch folder, holds it (one batch writes a batch folder at a time) and writes
+/// DIR/batch.json. @throws InputError if the folder cannot be made or is held.
+std::unique_ptr<FolderLock> holdBatchFolder(const ExperimentSet& set, const std::string& dir);
+
+/// Runs (or continues) every run of the plan, one after another (batch_queue.h runs them
+/// together through one queue of walks, with the same results). Writes DIR/batch.json first. Returns the
+/// number of runs that failed.
 int runBatch(const ExperimentSet& set, const std::vector<BatchRun>& plan, const std::string& dir,
              const EvaluatorFactory& makeEvaluator, const BatchProgress& progress = {});
 

@@ -60,9 +60,7 @@ class SerialEvaluator final : public Evaluator {
   RobotModel m_model;
 };
 
-namespace run {
-class WalkWatchdog;  // src/run/walk_watchdog.h
-}
+class ProcessWalkPool;  // process_walk_pool.h: the workers, shared with the batch queue
 
 /// When a walk worker counts as hung (ProcessPoolEvaluator kills it; the walk is crashed). By
 /// CPU time, never wall-clock time, so a loaded or niced machine never makes a walk look hung.
@@ -89,43 +87,28 @@ class ProcessPoolEvaluator final : public Evaluator {
 
   std::vector<WalkResult> evaluate(const std::vector<std::vector<double>>& genomes,
                                    const WalkProgress& progress = {}) override;
-  int parallelism() const override { return static_cast<int>(m_workers.size()); }
+  int parallelism() const override;
 
   /// Thread-safe: makes the evaluate() in progress (or the next one) call the interrupt handler
   /// in its own thread at once, without waiting for a walk to finish. The handler may throw to
   /// abandon the walks in progress; the pool is then to be destroyed, which ends them. Without a
   /// handler, or if it returns, the walks go on and the results are as without interrupt().
   void interrupt();
-  void setInterruptHandler(std::function<void()> handler) { m_onInterrupt = std::move(handler); }
+  void setInterruptHandler(std::function<void()> handler);
 
   /// Process ids of the workers (for tests that kill one); restarted workers get new ids. A
   /// worker that hangs (WatchdogLimits) is killed, its walk scored as crashed with the reason.
   std::vector<pid_t> workerPids() const;
   /// Workers restarted after dying, since the pool started.
-  int restarts() const { return m_restarts; }
+  int restarts() const;
 
  private:
-  struct Worker {
-    pid_t pid = -1;
-    int toWorker = -1;    // its stdin
-    int fromWorker = -1;  // its stdout
-    std::string pending;  // bytes read, not yet a whole line
-  };
-  void start(Worker& w);
-  void stop(Worker& w);
-
-  std::string m_setupLine;
-  std::vector<std::string> m_command;
-  std::vector<Worker> m_workers;
-  std::vector<run::WalkWatchdog> m_watchdogs;  // one per worker
-  int m_restarts = 0;
-  double m_failureFitness;
-  int m_interruptFd = -1;  // an eventfd: interrupt() writes, evaluate() polls it with the workers
-  std::function<void()> m_onInterrupt;
+  std::unique_ptr<ProcessWalkPool> m_pool;  // with this run's setup as its only one (id 0)
 };
 
-/// The worker side: reads the setup line, then one genome per line, and answers each with one
-/// result line, until end of input. Returns the process exit status.
+/// The worker side (worker_protocol.h): answers each setup line with "ready" (keeping the setup
+/// under its id) and each walk line with one result line, until end of input. Returns the
+/// process exit status.
 int runWorkerLoop(int inFd, int outFd);
 
 }  // namespace leggen

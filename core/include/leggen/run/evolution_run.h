@@ -89,8 +89,18 @@ class EvolutionRun {
   std::size_t evaluationsUsed() const;
 
   /// Walks the current generation, records it, writes the checkpoint and breeds the next one.
-  /// Returns the generation's statistics. Precondition: !finished().
+  /// Returns the generation's statistics. Precondition: !finished(). The same as walking
+  /// pendingWalks() anywhere and handing the results to recordGeneration().
   GenerationStats step(Evaluator& evaluator, const RunProgress& progress = {});
+
+  /// The genomes of the current generation that need a walk, in index order (their index in the
+  /// population, and their genes). Precondition: !finished().
+  std::vector<std::pair<std::size_t, std::vector<double>>> pendingWalks() const;
+  /// Records the current generation from the results of its pendingWalks() (result k belongs
+  /// to walk k; non-finite fitness becomes the failure fitness), writes the checkpoint and
+  /// breeds the next generation. Calls progress.onGeneration only (onWalk is the walker's).
+  /// Precondition: !finished(), results.size() == pendingWalks().size().
+  GenerationStats recordGeneration(const std::vector<WalkResult>& results, const RunProgress& progress = {});
 
   /// Steps until finished, or until `stop` becomes true (checked between generations); once
   /// finished, checks the champion (checkChampion).
@@ -100,6 +110,12 @@ class EvolutionRun {
   /// records the check in champion.json. Does nothing when the parameters ask for no check or
   /// the champion file already holds one. Returns whether it walked. Precondition: finished().
   bool checkChampion(const RunProgress& progress = {});
+  /// The time steps checkChampion() would walk the champion at; empty when it would not walk.
+  /// Precondition: finished().
+  std::vector<double> referenceStepsToWalk() const;
+  /// Records a reference check walked elsewhere: `walks` at referenceStepsToWalk(), in that
+  /// order (what checkChampion() does after walking them). Precondition: finished().
+  void recordReferenceCheck(std::vector<ReferenceWalk> walks, const RunProgress& progress = {});
 
  private:
   EvolutionRun() = default;

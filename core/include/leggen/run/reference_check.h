@@ -39,6 +39,10 @@ std::vector<double> referenceTimeSteps(const VerifyParams& verify);
 ReferenceCheck checkAtReference(const WalkSetup& setup, std::span<const double> genes,
                                 const std::vector<double>& timeSteps, int threads = 2);
 
+/// The check of `walks` (coarsest step first): the walk of the median distance picked as in
+/// checkAtReference. Precondition: `walks` is not empty.
+ReferenceCheck referenceCheckOf(std::vector<ReferenceWalk> walks);
+
 /// Whether `check` walked exactly at `timeSteps`.
 bool sameTimeSteps(const ReferenceCheck& check, const std::vector<double>& timeSteps);
 

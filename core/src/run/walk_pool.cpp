@@ -1,0 +1,28 @@
+#include "leggen/run/walk_pool.h"
+
+#include "leggen/common/assert.h"
+#include "run/worker_protocol.h"
+
+namespace leggen {
+
+std::size_t WalkPool::addSetup(const WalkSetup& setup) {
+  std::string text = run::encodeSetup(setup);
+  if (const auto known = m_idOfText.find(text); known != m_idOfText.end()) return known->second;
+  const std::size_t id = m_setups.size();
+  m_setups.push_back(std::make_unique<WalkSetup>(setup));
+  m_idOfText.emplace(text, id);
+  m_setupTexts.push_back(std::move(text));
+  return id;
+}
+
+FinishedWalk SerialWalkPool::next() {
+  LEG_DEMAND(!m_queue.empty(), "next() with no walk submitted");
+  const QueuedWalk walk = std::move(m_queue.front());
+  m_queue.pop_front();
+  const WalkSetup& s = setup(walk.setup);
+  std::unique_ptr<RobotModel>& model = m_models[walk.setup];
+  if (!model) model = std::make_unique<RobotModel>(buildRobotModel(s.robot, s.robotSource));
+  return {walk.ticket, runWalk(*model, s.params, s.method, s.pattern, walk.genes)};
+}
+
+}  // namespace leggen
