@@ -31,6 +31,13 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
+# Open MPI (optional): leggen-cli then also runs as the ranks of an MPI job (docs/cluster.md).
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  message(STATUS "MPI found: leggen-cli runs under mpirun and srun")
+else()
+  message(STATUS "MPI not found: leggen-cli without its MPI back end (install libopenmpi-dev)")
+endif()
 
 if(LEG_BUILD_UI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Svg Test OpenGL OpenGLWidgets Concurrent)

@@ -5,6 +5,7 @@ add_library(leggen_cli_commands STATIC
   cli/args.cpp
   cli/batch_command.cpp
   cli/bench_command.cpp
+  cli/cluster.cpp
   cli/evolve_command.cpp
   cli/genome_command.cpp
   cli/params_command.cpp
@@ -28,6 +29,15 @@ add_executable(leggen-cli cli/main.cpp)
 target_link_libraries(leggen-cli PRIVATE leggen_cli_commands)
 set_target_properties(leggen-cli PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
 leg_set_warnings(leggen-cli)
+# Under mpirun or srun, leggen-cli's ranks walk for rank 0 (cli/mpi_job.h): only where Open MPI
+# was found; without it leggen-cli is the same program minus that.
+if(MPI_CXX_FOUND)
+  target_sources(leggen-cli PRIVATE cli/mpi_job.cpp)
+  target_link_libraries(leggen-cli PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(leggen-cli PRIVATE LEG_HAS_MPI=1)
+else()
+  target_compile_definitions(leggen-cli PRIVATE LEG_HAS_MPI=0)
+endif()
 
 if(LEG_BUILD_UI)
   # leggen-render: report figures with the workbench's chart code (Qt Charts, offscreen) and

@@ -2,12 +2,14 @@
 #include <iostream>
 #include <map>
 
+#include "cli/cluster.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "cli/worker_pool.h"
 #include "leggen/common/error.h"
 #include "leggen/run/batch.h"
 #include "leggen/run/batch_queue.h"
+#include "leggen/run/pool_evaluator.h"
 #include "leggen/run/process_walk_pool.h"
 
 namespace leggen::cli {
@@ -19,7 +21,11 @@ using RunName = std::function<std::string(std::size_t, const BatchRun&)>;
 // All runs through one queue of walks on `workers` worker processes.
 int runQueued(const ExperimentSet& set, const std::vector<BatchRun>& plan, const std::string& dir,
               int workers, ProgressDisplay& display, const RunName& runName) {
-  ProcessWalkPool pool(workerArgv(), workers);
+  // The walkers: the other ranks of an MPI job, or worker processes here.
+  std::unique_ptr<ProcessWalkPool> local;
+  WalkPool* cluster = clusterWalkPool();
+  if (!cluster) local = std::make_unique<ProcessWalkPool>(workerArgv(), workers);
+  WalkPool& pool = cluster ? *cluster : *local;
   std::map<std::size_t, long> walksOfRun;  // evaluations recorded so far, of each run in flight
   long walksOfEndedRuns = 0;
   std::size_t inFlight = 0;
@@ -58,11 +64,11 @@ int runQueued(const ExperimentSet& set, const std::vector<BatchRun>& plan, const
     showDone();
   };
   const int failed = runBatchQueued(set, plan, dir, pool, progress);
-  if (pool.restarts() > 0)
+  if (local && local->restarts() > 0)
     std::printf(
         "%d walk worker%s died and were restarted; their walks are scored as failed "
         "(see individuals.csv, outcome 'crashed')\n",
-        pool.restarts(), pool.restarts() == 1 ? "" : "s");
+        local->restarts(), local->restarts() == 1 ? "" : "s");
   return failed;
 }
 
@@ -100,8 +106,9 @@ int runSequentially(const ExperimentSet& set, const std::vector<BatchRun>& plan,
   };
   return runBatch(
       set, plan, dir,
-      [&](const WalkSetup& setup) {
-        return std::unique_ptr<Evaluator>(new ProcessPoolEvaluator(setup, workerArgv(), workers));
+      [&](const WalkSetup& setup) -> std::unique_ptr<Evaluator> {
+        if (WalkPool* cluster = clusterWalkPool()) return std::make_unique<PoolEvaluator>(*cluster, setup);
+        return std::make_unique<ProcessPoolEvaluator>(setup, workerArgv(), workers);
       },
       progress);
 }
@@ -150,10 +157,9 @@ int batchCommand(const Args& rawArgs) {
   long budget = 0;
   for (const BatchRun& run : plan)
     if (run.error.empty()) budget += static_cast<long>(evaluationBudget(run.config.setup.params.optimizer));
-  std::fprintf(stderr,
-               "Batch %s: %zu experiments × %zu seeds = %zu runs, up to %ld walks, %d worker%s -> %s\n",
-               set.source.c_str(), set.experiments.size(), set.seeds.size(), plan.size(), budget, workers,
-               workers == 1 ? "" : "s", dir.c_str());
+  std::fprintf(stderr, "Batch %s: %zu experiments × %zu seeds = %zu runs, up to %ld walks, %s -> %s\n",
+               set.source.c_str(), set.experiments.size(), set.seeds.size(), plan.size(), budget,
+               walkersDescription(workers).c_str(), dir.c_str());
   ProgressDisplay display(budget, 0);
   const auto runName = [&](std::size_t i, const BatchRun& run) {
     return "run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) + " " + run.label + " seed " +

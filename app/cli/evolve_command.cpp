@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "cli/cluster.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "cli/setup.h"
 #include "cli/worker_pool.h"
 #include "leggen/common/error.h"
 #include "leggen/run/evolution_run.h"
+#include "leggen/run/pool_evaluator.h"
 #include "leggen/run/reference_check.h"
 
 namespace leggen::cli {
@@ -37,12 +39,19 @@ void printChampion(const EvolutionRun& run) {
 
 // Runs `run` to its end with a progress display, then says where the results are.
 int runToEnd(EvolutionRun& run, int workers) {
-  ProcessPoolEvaluator evaluator(run.config().setup, workerArgv(), workers);
+  // The walkers: the other ranks of an MPI job, or worker processes here.
+  std::unique_ptr<ProcessPoolEvaluator> local;
+  std::unique_ptr<PoolEvaluator> onCluster;
+  if (WalkPool* cluster = clusterWalkPool())
+    onCluster = std::make_unique<PoolEvaluator>(*cluster, run.config().setup);
+  else
+    local = std::make_unique<ProcessPoolEvaluator>(run.config().setup, workerArgv(), workers);
+  Evaluator& evaluator = local ? static_cast<Evaluator&>(*local) : *onCluster;
   const auto& setup = run.config().setup;
-  std::fprintf(stderr, "Evolving %s, %s %s, %s, seed %llu, %d worker%s: %s\n", run.model().name().c_str(),
+  std::fprintf(stderr, "Evolving %s, %s %s, %s, seed %llu, %s: %s\n", run.model().name().c_str(),
                toString(setup.method).c_str(), toString(setup.pattern).c_str(),
                std::string(optimizerKindName(setup.params.optimizer.kind)).c_str(),
-               static_cast<unsigned long long>(run.config().seed), workers, workers == 1 ? "" : "s",
+               static_cast<unsigned long long>(run.config().seed), walkersDescription(workers).c_str(),
                run.dir().c_str());
   ProgressDisplay display(static_cast<long>(run.evaluationBudget()),
                           static_cast<long>(run.evaluationsUsed()));
@@ -60,11 +69,11 @@ int runToEnd(EvolutionRun& run, int workers) {
   run.run(evaluator, progress);
   display.finish();
   printChampion(run);
-  if (evaluator.restarts() > 0)
+  if (local && local->restarts() > 0)
     std::printf(
         "  %d walk worker%s died and were restarted; their walks are scored as failed "
         "(see individuals.csv, outcome 'crashed')\n",
-        evaluator.restarts(), evaluator.restarts() == 1 ? "" : "s");
+        local->restarts(), local->restarts() == 1 ? "" : "s");
   return 0;
 }
 

@@ -2,10 +2,15 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "cli/cluster.h"
 #include "cli/commands.h"
+#if LEG_HAS_MPI
+#include "cli/mpi_job.h"
+#endif
 #include "leggen/common/error.h"
 #include "leggen/common/version.h"
 
@@ -52,6 +57,15 @@ void printUsage() {
 }  // namespace
 
 int main(int argc, char** argv) {
+#if LEG_HAS_MPI
+  // Under mpirun or srun, rank 0 runs the command and the other ranks walk for it.
+  std::unique_ptr<leggen::cli::MpiJob> job;
+  if (argc > 1 && leggen::cli::MpiJob::wanted(argv[1])) {
+    job = std::make_unique<leggen::cli::MpiJob>(argc, argv);
+    if (job->rank() > 0) return job->serveWalks();
+    leggen::cli::setClusterWalkPool(job->pool());
+  }
+#endif
   const std::vector<std::string> all(argv + 1, argv + argc);
   if (all.empty() || all[0] == "--help" || all[0] == "-h" || all[0] == "help") {
     printUsage();

@@ -1,6 +1,7 @@
 #include <memory>
 
 #include "leggen/run/evaluator.h"
+#include "leggen/run/pool_evaluator.h"
 #include "leggen/run/process_walk_pool.h"
 
 namespace leggen {
@@ -23,15 +24,7 @@ int ProcessPoolEvaluator::restarts() const { return m_pool->restarts(); }
 
 std::vector<WalkResult> ProcessPoolEvaluator::evaluate(const std::vector<std::vector<double>>& genomes,
                                                        const WalkProgress& progress) {
-  const std::size_t total = genomes.size();
-  for (std::size_t i = 0; i < total; ++i) m_pool->submit({i, 0, genomes[i], "genome " + std::to_string(i)});
-  std::vector<WalkResult> results(total);
-  for (std::size_t done = 1; done <= total; ++done) {
-    FinishedWalk walk = m_pool->next();
-    results[walk.ticket] = std::move(walk.result);
-    if (progress) progress(walk.ticket, results[walk.ticket], done, total);
-  }
-  return results;
+  return evaluateOnPool(*m_pool, 0, genomes, progress);
 }
 
 }  // namespace leggen

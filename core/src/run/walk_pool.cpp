@@ -1,6 +1,7 @@
 #include "leggen/run/walk_pool.h"
 
 #include "leggen/common/assert.h"
+#include "leggen/run/pool_evaluator.h"
 #include "run/worker_protocol.h"
 
 namespace leggen {
@@ -23,6 +24,21 @@ FinishedWalk SerialWalkPool::next() {
   std::unique_ptr<RobotModel>& model = m_models[walk.setup];
   if (!model) model = std::make_unique<RobotModel>(buildRobotModel(s.robot, s.robotSource));
   return {walk.ticket, runWalk(*model, s.params, s.method, s.pattern, walk.genes)};
+}
+
+std::vector<WalkResult> evaluateOnPool(WalkPool& pool, std::size_t setupId,
+                                       const std::vector<std::vector<double>>& genomes,
+                                       const WalkProgress& progress) {
+  const std::size_t total = genomes.size();
+  for (std::size_t i = 0; i < total; ++i)
+    pool.submit({i, setupId, genomes[i], "genome " + std::to_string(i)});
+  std::vector<WalkResult> results(total);
+  for (std::size_t done = 1; done <= total; ++done) {
+    FinishedWalk walk = pool.next();
+    results[walk.ticket] = std::move(walk.result);
+    if (progress) progress(walk.ticket, results[walk.ticket], done, total);
+  }
+  return results;
 }
 
 }  // namespace leggen
