@@ -32,7 +32,11 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
 # Open MPI (optional): leggen-cli then also runs as the ranks of an MPI job (docs/cluster.md).
-find_package(MPI COMPONENTS CXX QUIET)
+# The sanitizer presets leave it out: Open MPI's own allocations at exit are not ours to judge.
+option(LEG_WITH_MPI "Build leggen-cli's MPI back end when Open MPI is found" ON)
+if(LEG_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
 if(MPI_CXX_FOUND)
   message(STATUS "MPI found: leggen-cli runs under mpirun and srun")
 else()

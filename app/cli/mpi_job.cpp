@@ -1,6 +1,5 @@
 #include "cli/mpi_job.h"
 
-#include <fcntl.h>
 #include <mpi.h>
 #include <signal.h>
 #include <unistd.h>
@@ -70,36 +69,17 @@ std::string hostName() {
 // and mpirun or srun stops the others, or the job was cancelled): every walk in flight. Kept in
 // fixed buffers, written with write(2), since a signal handler may do nothing else.
 constexpr std::size_t kNoteSize = 200;
-char* g_inFlight = nullptr;   // one note per walker rank
-char* g_statPaths = nullptr;  // "/proc/<pid>/stat" of each walker on this host, else empty
+char* g_inFlight = nullptr;  // one note per walker rank
 int g_walkers = 0;
-
-// Whether the process whose stat file is `path` has ended (gone, or a zombie): read with
-// open/read, which a signal handler may call.
-bool endedBySignalSafeLook(const char* path) {
-  const int fd = ::open(path, O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return true;
-  char stat[256];
-  const ssize_t n = ::read(fd, stat, sizeof stat - 1);
-  ::close(fd);
-  if (n <= 0) return true;
-  stat[n] = '\0';
-  const char* end = std::strrchr(stat, ')');  // the state follows the name, in parentheses
-  return end && (end[1] == ' ') && (end[2] == 'Z' || end[2] == 'X');
-}
 
 void onTerminate(int signal) {
   constexpr char head[] =
       "\nleggen-cli: the MPI job is being ended (a rank died, or the job was cancelled or hit its "
-      "time limit).\nWalks in flight:\n";
+      "time limit;\nthe launcher's message names the rank). Walks in flight, by rank:\n";
   [[maybe_unused]] ssize_t n = ::write(STDERR_FILENO, head, sizeof head - 1);
   for (int r = 0; r < g_walkers; ++r) {
     const char* note = g_inFlight + static_cast<std::size_t>(r) * kNoteSize;
-    if (note[0] == '\0') continue;
-    const char* path = g_statPaths + static_cast<std::size_t>(r) * kNoteSize;
-    constexpr char died[] = "  DIED:";
-    if (path[0] != '\0' && endedBySignalSafeLook(path)) n = ::write(STDERR_FILENO, died, sizeof died - 1);
-    n = ::write(STDERR_FILENO, note, std::strlen(note));
+    if (note[0] != '\0') n = ::write(STDERR_FILENO, note, std::strlen(note));
   }
   constexpr char tail[] = "Run the same command again: every run resumes from its last checkpoint.\n";
   n = ::write(STDERR_FILENO, tail, sizeof tail - 1);
@@ -120,12 +100,7 @@ class MpiWalkPool final : public WalkPool {
       m_walkers[w].local = space != std::string::npos && hello.substr(space + 1) == here;
     }
     m_notes.assign(m_walkers.size() * kNoteSize, '\0');
-    m_statPaths.assign(m_walkers.size() * kNoteSize, '\0');
-    for (std::size_t w = 0; w < m_walkers.size(); ++w)
-      if (m_walkers[w].local)
-        std::snprintf(&m_statPaths[w * kNoteSize], kNoteSize, "/proc/%ld/stat", m_walkers[w].pid);
     g_inFlight = m_notes.data();
-    g_statPaths = m_statPaths.data();
     g_walkers = static_cast<int>(m_walkers.size());
     ::signal(SIGTERM, onTerminate);
   }
@@ -223,8 +198,7 @@ class MpiWalkPool final : public WalkPool {
   std::vector<Walker> m_walkers;  // rank w + 1
   std::deque<QueuedWalk> m_queue;
   std::size_t m_unfinished = 0;
-  std::vector<char> m_notes;      // g_inFlight
-  std::vector<char> m_statPaths;  // g_statPaths
+  std::vector<char> m_notes;  // g_inFlight
 };
 
 struct KnownSetup {
