@@ -47,6 +47,7 @@ add_library(leggen_ui STATIC
   workbench/evolution_worker.cpp
   workbench/figure_view.cpp
   workbench/file_kind.cpp
+  workbench/folder_trash.cpp
   workbench/form_panel.cpp
   workbench/genome_replay.cpp
   workbench/main_window.cpp

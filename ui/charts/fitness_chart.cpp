@@ -2,6 +2,8 @@
 
 #include <QtCharts/QAreaSeries>
 #include <QtCharts/QChart>
+#include <QtCharts/QLegend>
+#include <QtCharts/QLegendMarker>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 
@@ -106,6 +108,37 @@ QChart* createSeedsFitnessChart(const std::vector<std::vector<GenerationStats>>&
   chart->addSeries(best);
   attachAxes(chart, generations > 0 ? static_cast<double>(generations - 1) : 1, lo, hi);
   styleChart(chart, title);
+  return chart;
+}
+
+QChart* createComparisonFitnessChart(const std::vector<std::vector<GenerationStats>>& runs,
+                                     const std::vector<QString>& names, const QString& title) {
+  auto* chart = new QChart;
+  std::vector<QLineSeries*> means;
+  double lo = 0.0, hi = 0.0, maxGeneration = 1.0;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const QColor color = seriesColor(static_cast<int>(r));
+    auto* best = createLineSeries(names[r], color, 2.5);
+    auto* mean = createLineSeries(names[r] + " mean", color, 1.5);
+    QPen dashed = mean->pen();
+    dashed.setStyle(Qt::DashLine);
+    mean->setPen(dashed);
+    for (const GenerationStats& s : runs[r]) {
+      best->append(s.generation, s.best);
+      mean->append(s.generation, s.mean);
+      lo = std::min({lo, s.best, s.mean});
+      hi = std::max({hi, s.best, s.mean});
+      maxGeneration = std::max(maxGeneration, static_cast<double>(s.generation));
+    }
+    chart->addSeries(best);
+    chart->addSeries(mean);
+    means.push_back(mean);
+  }
+  attachAxes(chart, maxGeneration, lo, hi);
+  styleChart(chart, title);
+  // Two entries for two runs: the mean lines are told apart by their dashes (the title says so).
+  for (QLineSeries* mean : means)
+    for (QLegendMarker* m : chart->legend()->markers(mean)) m->setVisible(false);
   return chart;
 }
 

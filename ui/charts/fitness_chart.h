@@ -26,4 +26,10 @@ QChart* createFitnessChart(const std::vector<GenerationStats>& log, const QStrin
 /// Generations missing from shorter runs are left out of their means.
 QChart* createSeedsFitnessChart(const std::vector<std::vector<GenerationStats>>& runs, const QString& title);
 
+/// Runs compared: per run its best so far per generation (solid, named `names[i]`, with a legend
+/// entry) and its mean F (dashed, the same colour, named "`names[i]` mean", no legend entry: the
+/// title says which is which), a colour per run (seriesColor(i)).
+QChart* createComparisonFitnessChart(const std::vector<std::vector<GenerationStats>>& runs,
+                                     const std::vector<QString>& names, const QString& title);
+
 }  // namespace leggen::ui

@@ -54,6 +54,13 @@ QString walkText(const WalkRecord& w) {
 
 }  // namespace
 
+struct ChartsPanel::Comparison {
+  std::vector<std::vector<GenerationStats>> logs;
+  std::vector<QString> names;
+  std::vector<WalkPoint> walks;  // group: the run's index
+  QString fitnessTitle, scatterTitle;
+};
+
 ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   m_plotTimer = new QTimer(this);
   m_plotTimer->setSingleShot(true);
@@ -151,14 +158,54 @@ ChartsPanel::~ChartsPanel() {
 
 void ChartsPanel::showRunCharts() {
   m_pages->setCurrentIndex(0);
-  if (!m_batchFitness) return;
-  // setChart deletes nothing; the batch charts go with their report.
+  if (!m_batchFitness && !m_compareFitness) return;
+  // setChart deletes nothing; the batch's (or comparison's) charts go with their data.
   m_fitnessView->setChart(m_fitness);
   m_scatterView->setChart(m_scatter);
   delete m_batchFitness;
   delete m_batchChampions;
-  m_batchFitness = m_batchChampions = nullptr;
+  delete m_compareFitness;
+  delete m_compareScatter;
+  m_batchFitness = m_batchChampions = m_compareFitness = m_compareScatter = nullptr;
   m_batch.reset();
+  m_comparison.reset();
+}
+
+bool ChartsPanel::showComparison(const QStringList& dirs, const QStringList& names, QString* error) {
+  auto c = std::make_unique<Comparison>();
+  try {
+    for (qsizetype r = 0; r < dirs.size(); ++r) {
+      const std::string folder = dirs[r].toStdString();
+      readRunFolderInfo(folder);  // (a run folder, or the reason it is none)
+      if (!QFileInfo::exists(QDir(dirs[r]).filePath(run_files::kGenerations)))
+        throw InputError(folder + ": no " + run_files::kGenerations + " (nothing to compare)");
+      std::vector<GenerationStats> log;
+      for (const GenerationRow& row : readGenerationLog(folder)) log.push_back(row.stats);
+      c->logs.push_back(std::move(log));
+      c->names.push_back(names.value(r, QFileInfo(dirs[r]).fileName()));
+      // (A published run leaves its walk log out: its walks are not drawn.)
+      if (QFileInfo::exists(QDir(dirs[r]).filePath(run_files::kIndividuals)))
+        for (const WalkRow& row : readWalkLog(folder)) {
+          const WalkRecord w = walkRecordOf(row);
+          c->walks.push_back({w.distance, w.instability, static_cast<int>(r)});
+        }
+    }
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  showRunCharts();
+  const QString both = QStringList(c->names.begin(), c->names.end()).join(tr(" vs "));
+  c->fitnessTitle = tr("Fitness: best so far (solid), mean (dashed) — %1").arg(both);
+  c->scatterTitle = tr("Instability against distance — %1").arg(both);
+  m_compareFitness = createComparisonFitnessChart(c->logs, c->names, c->fitnessTitle);
+  m_compareScatter = createCategoryScatterChart(c->walks, c->names, c->scatterTitle);
+  // Below the plot: the panel is narrow, and two names fit in a row.
+  m_compareScatter->legend()->setAlignment(Qt::AlignBottom);
+  m_comparison = std::move(c);
+  m_fitnessView->setChart(m_compareFitness);
+  m_scatterView->setChart(m_compareScatter);
+  return true;
 }
 
 void ChartsPanel::showBatch(const BatchReport& report) {
@@ -269,8 +316,29 @@ void ChartsPanel::styleGenerations() {
     s->setName(bucket.first == bucket.last
                    ? QStringLiteral("generation %1").arg(bucket.first)
                    : QStringLiteral("generation %1–%2").arg(bucket.first).arg(bucket.last));
-    for (QLegendMarker* m : m_scatter->legend()->markers(s)) m->setVisible(g == bucket.first);
+    // (The legend's label is short, "gen 3–4": the series keeps the exported figure's name.)
+    const QString label = bucket.first == bucket.last ? tr("gen %1").arg(bucket.first)
+                                                      : tr("gen %1–%2").arg(bucket.first).arg(bucket.last);
+    for (QLegendMarker* m : m_scatter->legend()->markers(s)) {
+      m->setVisible(g == bucket.first);
+      m->setLabel(label);
+    }
   }
+}
+
+void ChartsPanel::updateLegends() {
+  const auto show = [](QChart* chart, QAbstractSeries* s, bool on, const QString& label) {
+    for (QLegendMarker* m : chart->legend()->markers(s)) {
+      if (m->isVisible() != on) m->setVisible(on);
+      if (!label.isEmpty() && m->label() != label) m->setLabel(label);
+    }
+  };
+  const bool fitness = m_best->count() > 0;
+  for (QAbstractSeries* s : m_fitness->series()) show(m_fitness, s, fitness, {});
+  // Short: the champion's F and the reference step are in the series' names, the hover tip and
+  // the status bar; a long entry here took half the scatter's width at 1280 px.
+  show(m_scatter, m_championSeries, m_championSeries->count() > 0, tr("champion"));
+  show(m_scatter, m_referenceSeries, m_referenceSeries->count() > 0, tr("reference"));
 }
 
 bool ChartsPanel::eventFilter(QObject* watched, QEvent* event) {
@@ -456,14 +524,19 @@ void ChartsPanel::fitAxes() {
   const double mx = x1 > x0 ? 0.05 * (x1 - x0) : 0.5;
   setRoundTicks(m_dAxis, x0 - mx, x1 + mx);
   setRoundTicks(m_gAxis, 0.0, y1 > 0 ? 1.05 * y1 : 1.0);
+  updateLegends();  // (every change of the data comes through here)
 }
 
 QChart* ChartsPanel::createFitnessFigure() const {
+  if (m_comparison)
+    return createComparisonFitnessChart(m_comparison->logs, m_comparison->names, m_comparison->fitnessTitle);
   if (m_batch) return createFitnessBoxPlotChart(m_batch->experiments, m_batchFitness->title());
   return createFitnessChart(m_log, m_fitness->title());
 }
 
 QChart* ChartsPanel::createScatterFigure() const {
+  if (m_comparison)
+    return createCategoryScatterChart(m_comparison->walks, m_comparison->names, m_comparison->scatterTitle);
   if (m_batch) return createChampionsChart(*m_batch, m_batchChampions->title());
   std::vector<WalkPoint> points;
   for (const WalkRecord& w : m_walks) points.push_back({w.distance, w.instability, w.generation});

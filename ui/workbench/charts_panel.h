@@ -2,7 +2,8 @@
 // against distance D of every walk, coloured by generation, with the champion marked. Both grow
 // live from the controller's signals, or fill from a run folder. Hover shows a walk's figures;
 // a click selects it (for the replay viewport). For a batch folder it shows the batch instead:
-// box plots of the champions' F per experiment and the champions' G against D.
+// box plots of the champions' F per experiment and the champions' G against D. Two runs can be
+// compared: their fitness curves overlaid and their walks side by side, a colour per run.
 #pragma once
 
 #include <QWidget>
@@ -75,6 +76,14 @@ class ChartsPanel : public QWidget {
 
   /// Shows a batch (read by readBatchReport) in place of a run's charts, until the next clear().
   void showBatch(const BatchReport& report);
+  /// Compares the run folders `dirs`, named `names`, in place of the charts: their fitness per
+  /// generation from generations.csv overlaid (a run's best so far solid, its mean dashed, a
+  /// colour per run, a legend entry per run) and their walks' G against D in the runs' colours,
+  /// until the next clear(), showBatch() or showRunFolder(). False, with the reason in `error`
+  /// and the charts unchanged, when a folder cannot be read or has no generation log.
+  bool showComparison(const QStringList& dirs, const QStringList& names, QString* error);
+  bool comparing() const { return m_compareFitness != nullptr; }
+
   /// Shows a published batch's figures (drawn when it was reported) in place of the charts,
   /// until the next clear() or showBatch().
   void showBatchFigures(const PublishedBatch& batch);
@@ -113,6 +122,9 @@ class ChartsPanel : public QWidget {
   void showWalkTip(const QPoint& pos);
 
   void showRunCharts();
+  /// Legend entries only for what is drawn: empty charts (no run yet) list nothing, and the
+  /// scatter's entries are short, so that its plot keeps its width in a narrow panel.
+  void updateLegends();
 
   QSplitter* m_splitter = nullptr;
   QStackedWidget* m_pages = nullptr;  // the charts, or a published batch's figures
@@ -121,6 +133,10 @@ class ChartsPanel : public QWidget {
   std::unique_ptr<BatchReport> m_batch;  // shown when set
   QChart* m_batchFitness = nullptr;      // owned by their views while shown
   QChart* m_batchChampions = nullptr;
+  struct Comparison;
+  std::unique_ptr<Comparison> m_comparison;  // the runs compared, for the exported figures
+  QChart* m_compareFitness = nullptr;        // owned by their views while shown
+  QChart* m_compareScatter = nullptr;
   QChart* m_fitness = nullptr;
   QChart* m_scatter = nullptr;
   QChartView* m_fitnessView = nullptr;

@@ -172,6 +172,40 @@ void MainWindow::createDocks() {
     showRunCharts(dir);
     m_controller.resumeRun(dir, m_evolutionPanel->workers());
   });
+  // Two runs compared in the charts; an entry removed (the charts and the recent runs forget it);
+  // never the run or the batch going.
+  connect(m_runsPanel, &RunsPanel::compareRequested, this,
+          [this](const QStringList& dirs, const QStringList& names) {
+            QString error;
+            if (!m_controller.busy() && !m_chartsPanel->showComparison(dirs, names, &error))
+              showError(tr("Cannot compare the runs"), error);
+          });
+  connect(m_runsPanel, &RunsPanel::removed, this, [this](const QString& dir) {
+    const auto under = [&](const QString& path) { return path == dir || path.startsWith(dir + '/'); };
+    QSettings settings;
+    QStringList recent = settings.value("recent/runs").toStringList();
+    recent.removeIf(under);
+    settings.setValue("recent/runs", recent);
+    if (!m_controller.busy() && (under(m_chartsDir) || under(m_shownBatch))) {
+      m_chartsDir.clear();
+      m_shownBatch.clear();
+      m_batchChampionDir.clear();
+      m_chartsPanel->clear(1, {});
+    }
+  });
+  m_runsPanel->setRemovalGuard([this](const QString& dir) -> QString {
+    const auto related = [&](const QString& going) {
+      return !going.isEmpty() && (going == dir || going.startsWith(dir + '/') || dir.startsWith(going + '/'));
+    };
+    if (m_controller.busy() && related(m_batchDir))
+      return tr("%1 is in the batch being run: stop the batch first").arg(dir);
+    const QString run = m_runDir.isEmpty() ? QString() : QDir(m_runDir).absolutePath();
+    if (m_controller.busy() && related(run))
+      return (run == dir ? tr("%1 is the run in progress: stop it first")
+                         : tr("%1 and the run in progress are one inside the other: stop the run first"))
+          .arg(dir);
+    return {};
+  });
   connect(m_chartsPanel, &ChartsPanel::walkSelected, this, [this](int generation, int index) {
     // A walk of the generation being walked has no row in the run folder yet: it replays as
     // soon as its generation is recorded.

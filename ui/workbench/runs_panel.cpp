@@ -1,14 +1,19 @@
 #include "workbench/runs_panel.h"
 
+#include <QAction>
+#include <QDesktopServices>
 #include <QDir>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMenu>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QTreeWidget>
 #include <QTreeWidgetItemIterator>
+#include <QUrl>
 #include <QVBoxLayout>
 
 #include <optional>
@@ -16,6 +21,7 @@
 #include "leggen/ga/optimizer_settings.h"
 #include "leggen/run/batch_report.h"
 #include "leggen/run/run_folder.h"
+#include "workbench/folder_trash.h"
 #include "workbench/published_batch.h"
 
 namespace leggen::ui {
@@ -25,6 +31,13 @@ constexpr int kDirRole = Qt::UserRole;
 constexpr int kFinishedRole = Qt::UserRole + 1;
 constexpr int kBatchRole = Qt::UserRole + 2;
 constexpr int kPublishedRole = Qt::UserRole + 3;
+constexpr int kNameRole = Qt::UserRole + 4;
+constexpr int kSummaryRole = Qt::UserRole + 5;  // the whole description (the entry may be elided)
+
+// Whether `path` is `dir` or inside it.
+bool within(const QString& path, const QString& dir) {
+  return !dir.isEmpty() && (path == dir || path.startsWith(dir + '/'));
+}
 
 QString stateText(const RunFolderInfo& info, bool inProgress) {
   if (inProgress)
@@ -44,18 +57,26 @@ std::optional<RunFolderInfo> runFolderInfo(const QString& dir, QString* error = 
   }
 }
 
+// What matters first, so that an entry cut at the panel's edge still says it: the name, the seed
+// and the state; then the robot and how it was evolved. A batch's runs take one line each.
 void describeRun(QTreeWidgetItem* item, const RunFolderInfo& info, const QString& dir, const QString& name,
-                 bool inProgress) {
+                 bool inProgress, bool inBatch) {
   const WalkSetup& setup = info.config.setup;
-  item->setText(0, QStringLiteral("%1\n  %2 · %3 %4 · %5 · seed %6 · %7")
-                       .arg(name, QString::fromStdString(setup.robot.name),
-                            QString::fromStdString(toString(setup.method)),
-                            QString::fromStdString(toString(setup.pattern)),
-                            QString::fromUtf8(optimizerKindName(setup.params.optimizer.kind)))
-                       .arg(info.config.seed)
-                       .arg(stateText(info, inProgress)));
+  const QString what =
+      QStringLiteral("%1 · %2 %3 · %4")
+          .arg(QString::fromStdString(setup.robot.name), QString::fromStdString(toString(setup.method)),
+               QString::fromStdString(toString(setup.pattern)),
+               QString::fromUtf8(optimizerKindName(setup.params.optimizer.kind)));
+  const QString state = stateText(info, inProgress);
+  const QString summary = inBatch
+                              ? QStringLiteral("%1 · %2").arg(state, what)
+                              : QStringLiteral("seed %1 · %2 · %3").arg(info.config.seed).arg(state, what);
+  item->setText(0, inBatch ? QStringLiteral("%1 · %2").arg(name, summary)
+                           : QStringLiteral("%1\n  %2").arg(name, summary));
   item->setToolTip(0, dir);
   item->setData(0, kDirRole, dir);
+  item->setData(0, kNameRole, name);
+  item->setData(0, kSummaryRole, summary);
   item->setData(0, kFinishedRole, info.finished);
   item->setData(0, kBatchRole, false);
 }
@@ -80,23 +101,48 @@ RunsPanel::RunsPanel(QWidget* parent) : QWidget(parent) {
   m_list->setHeaderHidden(true);
   m_list->setAlternatingRowColors(true);
   m_list->setRootIsDecorated(true);
+  // Ctrl+click a second run to compare the two.
+  m_list->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  m_list->setContextMenuPolicy(Qt::CustomContextMenu);
   layout->addWidget(m_list, 1);
   m_details = new QLabel(tr("Runs and batches started here or opened from disk are listed here."));
   m_details->setWordWrap(true);
+  m_details->setTextInteractionFlags(Qt::TextSelectableByMouse);  // (paths to copy)
   layout->addWidget(m_details);
+
+  // Delete, while the list has the focus: the selected entry's folder to the trash (asking).
+  m_trash = new QAction(tr("Move run folder to trash…"), this);
+  m_trash->setObjectName("trashRunAction");
+  m_trash->setShortcut(QKeySequence::Delete);
+  m_trash->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  m_list->addAction(m_trash);
+  connect(m_trash, &QAction::triggered, this, [this] {
+    if (!selectedRun().isEmpty()) moveToTrash(selectedRun());
+  });
+
+  m_openUrl = [](const QUrl& url) { return QDesktopServices::openUrl(url); };
+  m_ask = [this](const QString& title, const QString& question) {
+    return QMessageBox::question(this, title, question, QMessageBox::Yes | QMessageBox::No,
+                                 QMessageBox::No) == QMessageBox::Yes;
+  };
+  m_tell = [this](const QString& title, const QString& message) {
+    QMessageBox::warning(this, title, message);
+  };
 
   connect(open, &QPushButton::clicked, this, &RunsPanel::openRequested);
   connect(m_resume, &QPushButton::clicked, this, [this] {
     if (!selectedRun().isEmpty() && !selectedIsBatch()) emit resumeRequested(selectedRun());
   });
-  connect(m_list, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
-    updateButtons();
+  connect(m_list, &QTreeWidget::currentItemChanged, this, [this] { updateButtons(); });
+  connect(m_list, &QTreeWidget::itemSelectionChanged, this, &RunsPanel::announceSelection);
+  connect(m_list, &QWidget::customContextMenuRequested, this, [this](const QPoint& pos) {
+    QTreeWidgetItem* item = m_list->itemAt(pos);
     if (!item) return;
-    const QString dir = item->data(0, kDirRole).toString();
-    if (item->data(0, kBatchRole).toBool())
-      emit batchSelected(dir);
-    else
-      emit runSelected(dir);
+    // A right click outside the selection acts on the entry clicked (as a file manager does).
+    if (!item->isSelected()) m_list->setCurrentItem(item);
+    QMenu* menu = createContextMenu(item->data(0, kDirRole).toString());
+    menu->setAttribute(Qt::WA_DeleteOnClose);
+    menu->popup(m_list->viewport()->mapToGlobal(pos));
   });
   updateButtons();
 }
@@ -127,19 +173,18 @@ bool RunsPanel::describeBatch(QTreeWidgetItem* item, const QString& dir, QString
   }
   // Without run folders but with a summary: a batch kept for its results (published).
   const std::optional<PublishedBatch> published = started == 0 ? readPublishedBatch(dir) : std::nullopt;
-  if (published)
-    item->setText(0,
-                  tr("%1\n  batch · %2 experiments · published summary of %3 runs (run folders not included)")
-                      .arg(QFileInfo(dir).fileName())
+  const QString summary =
+      published ? tr("batch · %1 experiments · published summary of %2 runs (run folders not included)")
                       .arg(report.experiments.size())
-                      .arg(published->runs));
-  else
-    item->setText(0, tr("%1\n  batch · %2 experiments · %3 of %4 runs finished%5")
-                         .arg(QFileInfo(dir).fileName())
-                         .arg(report.experiments.size())
-                         .arg(finished)
-                         .arg(planned)
-                         .arg(started > finished ? tr(", %1 under way").arg(started - finished) : QString()));
+                      .arg(published->runs)
+                : tr("batch · %1 experiments · %2 of %3 runs finished%4")
+                      .arg(report.experiments.size())
+                      .arg(finished)
+                      .arg(planned)
+                      .arg(started > finished ? tr(", %1 under way").arg(started - finished) : QString());
+  item->setText(0, QStringLiteral("%1\n  %2").arg(QFileInfo(dir).fileName(), summary));
+  item->setData(0, kNameRole, QFileInfo(dir).fileName());
+  item->setData(0, kSummaryRole, summary);
   item->setToolTip(0, dir);
   item->setData(0, kDirRole, dir);
   item->setData(0, kFinishedRole, finished == planned);
@@ -154,7 +199,7 @@ bool RunsPanel::describeBatch(QTreeWidgetItem* item, const QString& dir, QString
       if (!info) continue;
       auto* child = new QTreeWidgetItem(item);
       describeRun(child, *info, runDir, tr("%1 seed %2").arg(QString::fromStdString(e.label)).arg(r.seed),
-                  runDir == m_inProgress);
+                  runDir == m_inProgress, true);
     }
   return true;
 }
@@ -176,7 +221,7 @@ bool RunsPanel::addRun(const QString& dirIn, QString* error) {
       return false;
     }
   } else {
-    describeRun(item, *info, dir, QFileInfo(dir).fileName(), dir == m_inProgress);
+    describeRun(item, *info, dir, QFileInfo(dir).fileName(), dir == m_inProgress, false);
   }
   if (isNew) m_list->insertTopLevelItem(0, item);
   m_list->setCurrentItem(item);
@@ -226,8 +271,10 @@ void RunsPanel::setRunInProgress(const QString& dir) {
 }
 
 void RunsPanel::refreshWhere(const std::function<bool(const QString&)>& wanted) {
-  // Rebuilding a batch's children must not move the selection (nor announce a new one).
-  const QString selected = selectedRun();
+  // Rebuilding a batch's children must not move the selection (nor announce a new one): the
+  // entries selected (two when comparing) and the current one come back as they were.
+  const QString current = selectedRun();
+  const QStringList selected = selectedRuns();
   const QSignalBlocker quiet(m_list);
   for (int i = 0; i < m_list->topLevelItemCount(); ++i) {
     QTreeWidgetItem* item = m_list->topLevelItem(i);
@@ -241,10 +288,12 @@ void RunsPanel::refreshWhere(const std::function<bool(const QString&)>& wanted) 
     }
     if (!wanted(dir)) continue;
     if (const std::optional<RunFolderInfo> info = runFolderInfo(dir))
-      describeRun(item, *info, dir, QFileInfo(dir).fileName(), dir == m_inProgress);
+      describeRun(item, *info, dir, QFileInfo(dir).fileName(), dir == m_inProgress, false);
   }
-  for (QTreeWidgetItemIterator it(m_list); *it; ++it)
-    if ((*it)->data(0, kDirRole).toString() == selected) m_list->setCurrentItem(*it);
+  if (QTreeWidgetItem* item = itemOf(current)) m_list->setCurrentItem(item, 0, QItemSelectionModel::NoUpdate);
+  m_list->clearSelection();
+  for (const QString& dir : selected)
+    if (QTreeWidgetItem* item = itemOf(dir)) item->setSelected(true);
   updateButtons();
 }
 
@@ -253,14 +302,209 @@ void RunsPanel::setBusy(bool busy) {
   updateButtons();
 }
 
+QTreeWidgetItem* RunsPanel::itemOf(const QString& dir) const {
+  if (dir.isEmpty()) return nullptr;
+  for (QTreeWidgetItemIterator it(m_list); *it; ++it)
+    if ((*it)->data(0, kDirRole).toString() == dir) return *it;
+  return nullptr;
+}
+
+QStringList RunsPanel::selectedRuns() const {
+  QStringList out;
+  for (QTreeWidgetItemIterator it(m_list, QTreeWidgetItemIterator::Selected); *it; ++it)
+    out << (*it)->data(0, kDirRole).toString();
+  return out;
+}
+
+QString RunsPanel::entryName(const QString& dir) const {
+  const QTreeWidgetItem* item = itemOf(QDir(dir).absolutePath());
+  return item ? item->data(0, kNameRole).toString() : QString();
+}
+
+void RunsPanel::announceSelection() {
+  updateButtons();
+  QList<QTreeWidgetItem*> items;
+  for (QTreeWidgetItemIterator it(m_list, QTreeWidgetItemIterator::Selected); *it; ++it) items << *it;
+  const auto isBatch = [](const QTreeWidgetItem* i) { return i->data(0, kBatchRole).toBool(); };
+  if (items.size() == 2 && !isBatch(items[0]) && !isBatch(items[1])) {
+    const QString a = items[0]->data(0, kDirRole).toString(), b = items[1]->data(0, kDirRole).toString();
+    QString nameA = items[0]->data(0, kNameRole).toString(), nameB = items[1]->data(0, kNameRole).toString();
+    // Two runs of the same name (e.g. two "ga" folders): named with their parent folders.
+    if (nameA == nameB) {
+      nameA = QDir(a).dirName().prepend(QFileInfo(a).dir().dirName() + '/');
+      nameB = QDir(b).dirName().prepend(QFileInfo(b).dir().dirName() + '/');
+    }
+    emit compareRequested({a, b}, {nameA, nameB});
+    return;
+  }
+  if (items.size() != 1) return;
+  const QString dir = items[0]->data(0, kDirRole).toString();
+  if (isBatch(items[0]))
+    emit batchSelected(dir);
+  else
+    emit runSelected(dir);
+}
+
+bool RunsPanel::compare(const QString& a, const QString& b) {
+  QTreeWidgetItem* first = itemOf(QDir(a).absolutePath());
+  QTreeWidgetItem* second = itemOf(QDir(b).absolutePath());
+  if (!first || !second || first == second || first->data(0, kBatchRole).toBool() ||
+      second->data(0, kBatchRole).toBool())
+    return false;
+  {
+    const QSignalBlocker quiet(m_list);  // one announcement, of the two
+    m_list->setCurrentItem(first);
+  }
+  m_list->setCurrentItem(second, 0, QItemSelectionModel::Select);
+  return true;
+}
+
+QString RunsPanel::removalRefusal(const QString& dir) const {
+  if (!itemOf(dir)) return tr("%1 is not listed").arg(dir);
+  // The run going, or a folder holding it (its batch), or a folder inside it.
+  if (!m_inProgress.isEmpty() && (within(m_inProgress, dir) || within(dir, m_inProgress)))
+    return tr("%1 is being walked now (the run in progress%2): stop it first")
+        .arg(dir, m_inProgress == dir ? QString() : tr(" is in it"));
+  return m_guard ? m_guard(dir) : QString();
+}
+
+void RunsPanel::tell(const QString& title, const QString& message) {
+  m_lastMessage = message;
+  if (m_tell) m_tell(title, message);
+}
+
+bool RunsPanel::moveToTrash(const QString& dirIn) {
+  const QString dir = QDir(dirIn).absolutePath();
+  if (const QString why = removalRefusal(dir); !why.isEmpty()) {
+    tell(tr("Cannot move to the trash"), tr("The folder stays: %1.").arg(why));
+    return false;
+  }
+  const QTreeWidgetItem* item = itemOf(dir);
+  const bool batch = item->data(0, kBatchRole).toBool();
+  const QString what =
+      batch ? tr("the batch %1 with all its runs").arg(item->data(0, kNameRole).toString())
+            : tr("the run %1 (%2)")
+                  .arg(item->data(0, kNameRole).toString(), item->data(0, kSummaryRole).toString());
+  const QString question = tr("Move this folder to the trash?\n\n%1\n\nIt holds %2: %3.\n\n"
+                              "It can be put back from the desktop's trash.")
+                               .arg(dir, what, folderContents(dir));
+  if (!m_ask || !m_ask(tr("Move to trash"), question)) {
+    m_lastMessage = tr("Not moved to the trash: %1").arg(dir);
+    return false;
+  }
+  QString error;
+  if (!moveFolderToTrash(dir, &error)) {
+    tell(tr("Cannot move to the trash"), error);
+    return false;
+  }
+  m_lastMessage = tr("Moved to the trash: %1").arg(dir);
+  {
+    const QSignalBlocker quiet(m_list);
+    // A batch's run: the batch's entry follows (its run is gone from it) and is selected.
+    if (QTreeWidgetItem* parent = item->parent()) {
+      describeBatch(parent, parent->data(0, kDirRole).toString(), nullptr);
+      m_list->setCurrentItem(parent);
+    }
+    dropEntriesUnder(dir);
+  }
+  selectCurrentAlone();
+  emit removed(dir);
+  return true;
+}
+
+bool RunsPanel::removeFromList(const QString& dirIn) {
+  const QString dir = QDir(dirIn).absolutePath();
+  if (!topLevelItem(dir)) return false;
+  {
+    const QSignalBlocker quiet(m_list);
+    delete topLevelItem(dir);
+  }
+  m_lastMessage = tr("Taken off the list (the folder stays): %1").arg(dir);
+  selectCurrentAlone();
+  emit removed(dir);
+  return true;
+}
+
+void RunsPanel::dropEntriesUnder(const QString& dir) {
+  for (int i = m_list->topLevelItemCount() - 1; i >= 0; --i)
+    if (within(m_list->topLevelItem(i)->data(0, kDirRole).toString(), dir)) delete m_list->topLevelItem(i);
+}
+
+void RunsPanel::selectCurrentAlone() {
+  {
+    const QSignalBlocker quiet(m_list);
+    m_list->clearSelection();
+    if (QTreeWidgetItem* item = m_list->currentItem()) item->setSelected(true);
+  }
+  announceSelection();  // (the charts follow the entry now selected; none: they stay)
+}
+
+bool RunsPanel::reveal(const QString& dir) {
+  if (m_openUrl && m_openUrl(QUrl::fromLocalFile(dir))) return true;
+  tell(tr("Cannot show the folder"), tr("No file manager could show the folder: %1").arg(dir));
+  return false;
+}
+
+QMenu* RunsPanel::createContextMenu(const QString& dirIn) {
+  const QString dir = QDir(dirIn).absolutePath();
+  const QTreeWidgetItem* item = itemOf(dir);
+  if (!item) return nullptr;
+  auto* menu = new QMenu(this);
+  menu->setObjectName("runContextMenu");
+  const bool batch = item->data(0, kBatchRole).toBool();
+  if (!batch && !m_busy && !item->data(0, kFinishedRole).toBool())
+    menu->addAction(tr("Resume"), this, [this, dir] { emit resumeRequested(dir); });
+  QAction* show = menu->addAction(tr("Show in file manager"), this, [this, dir] { reveal(dir); });
+  show->setObjectName("revealRunAction");
+  if (!batch) {
+    // Compare with any other run listed (at the top or in a batch).
+    QMenu* with = menu->addMenu(tr("Compare with"));
+    with->menuAction()->setObjectName("compareWithMenu");
+    for (QTreeWidgetItemIterator it(m_list); *it; ++it) {
+      const QString other = (*it)->data(0, kDirRole).toString();
+      if (other == dir || (*it)->data(0, kBatchRole).toBool()) continue;
+      QAction* a = with->addAction((*it)->data(0, kNameRole).toString(), this,
+                                   [this, dir, other] { compare(dir, other); });
+      a->setToolTip(other);
+      a->setData(other);
+    }
+    with->setEnabled(!with->isEmpty());
+  }
+  menu->addSeparator();
+  QAction* trash =
+      menu->addAction(batch ? tr("Move batch folder to trash…") : tr("Move run folder to trash…"), this,
+                      [this, dir] { moveToTrash(dir); });
+  trash->setObjectName("trashRunMenuAction");
+  trash->setShortcut(m_trash->shortcut());  // (shown; the key itself is the list's action)
+  trash->setShortcutContext(Qt::WidgetShortcut);
+  const QString refusal = removalRefusal(dir);
+  trash->setEnabled(refusal.isEmpty());
+  if (!refusal.isEmpty()) trash->setToolTip(refusal);
+  if (!item->parent()) {
+    QAction* forget = menu->addAction(tr("Remove from list"), this, [this, dir] { removeFromList(dir); });
+    forget->setObjectName("forgetRunAction");
+    forget->setToolTip(tr("Forget the entry; the folder stays on disk"));
+  }
+  menu->setToolTipsVisible(true);
+  return menu;
+}
+
 void RunsPanel::updateButtons() {
   const QTreeWidgetItem* item = m_list->currentItem();
   const bool batch = item && item->data(0, kBatchRole).toBool();
   m_resume->setEnabled(!m_busy && item && !batch && !item->data(0, kFinishedRole).toBool());
+  m_trash->setEnabled(item != nullptr);
+  const QStringList selected = selectedRuns();
+  if (selected.size() == 2 && !batch) {
+    m_details->setText(tr("Comparing %1 and %2 in the charts (Ctrl+click one to leave).")
+                           .arg(entryName(selected[0]), entryName(selected[1])));
+    return;
+  }
   if (!item) return;
   const QString dir = item->data(0, kDirRole).toString();
+  const QString hint = tr("Right-click for more; Ctrl+click a second run to compare.");
   if (!batch)
-    m_details->setText(dir);
+    m_details->setText(QStringLiteral("%1\n%2\n%3").arg(dir, item->data(0, kSummaryRole).toString(), hint));
   else if (item->data(0, kPublishedRole).toBool())
     m_details->setText(tr("%1\nA published batch: its summary and figures, without its run folders (nothing "
                           "to continue or replay here).")

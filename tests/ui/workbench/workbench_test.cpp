@@ -1019,6 +1019,39 @@ TEST_F(WorkbenchTest, TheRunsPanelShowsTheRunInProgress) {
   EXPECT_THAT(runsEntry(m_window->runsPanel(), dir).toStdString(), ::testing::HasSubstr("· finished"));
 }
 
+// The run going cannot be moved to the trash from the Runs panel (nor asked about): the window's
+// guard and the panel refuse it, with the reason; the folder stays. Stopped, it could be.
+TEST_F(WorkbenchTest, TheRunInProgressCannotBeMovedToTheTrash) {
+  setTinyRun(4, 3);
+  QStringList questions, told;
+  m_window->runsPanel()->setAsker([&](const QString&, const QString& q) {
+    questions << q;
+    return false;
+  });
+  m_window->runsPanel()->setTeller([&](const QString&, const QString& m) { told << m; });
+  QSignalSpy ended(m_window->controller(), &EvolutionController::ended);
+  QSignalSpy generations(m_window->controller(), &EvolutionController::generationFinished);
+  ASSERT_TRUE(m_window->startRun());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return generations.count() >= 1; }, 60000));
+  const QString dir = QDir(m_window->currentRunDir()).absolutePath();
+  EXPECT_FALSE(m_window->runsPanel()->moveToTrash(dir));
+  EXPECT_TRUE(QFileInfo(dir + "/config.json").isFile());
+  EXPECT_TRUE(questions.isEmpty());
+  ASSERT_EQ(told.size(), 1);
+  EXPECT_THAT(told[0].toStdString(), ::testing::HasSubstr("the run in progress"));
+  m_window->runsPanel()->setRunInProgress({});  // (as if the panel had lost track: the guard still knows)
+  EXPECT_FALSE(m_window->runsPanel()->moveToTrash(dir));
+  EXPECT_THAT(m_window->runsPanel()->lastMessage().toStdString(),
+              ::testing::HasSubstr("is the run in progress: stop it first"));
+  EXPECT_TRUE(questions.isEmpty());
+  m_window->controller()->stop();
+  ASSERT_TRUE(ended.wait(30000));
+  // Stopped: asked (and answered No, so it stays).
+  EXPECT_FALSE(m_window->runsPanel()->moveToTrash(dir));
+  EXPECT_EQ(questions.size(), 1);
+  EXPECT_TRUE(QFileInfo(dir).isDir());
+}
+
 TEST_F(WorkbenchTest, PauseHoldsTheRunAndResumeGoesOn) {
   setTinyRun(6, 2);
   QSignalSpy state(m_window->controller(), &EvolutionController::stateChanged);
