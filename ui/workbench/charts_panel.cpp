@@ -329,7 +329,7 @@ void ChartsPanel::styleGenerations() {
 void ChartsPanel::updateLegends() {
   const auto show = [](QChart* chart, QAbstractSeries* s, bool on, const QString& label) {
     for (QLegendMarker* m : chart->legend()->markers(s)) {
-      if (m->isVisible() != on) m->setVisible(on);
+      m->setVisible(on);  // (isVisible() is false in a hidden chart whatever was asked: no test here)
       if (!label.isEmpty() && m->label() != label) m->setLabel(label);
     }
   };

@@ -34,6 +34,10 @@ constexpr int kPublishedRole = Qt::UserRole + 3;
 constexpr int kNameRole = Qt::UserRole + 4;
 constexpr int kSummaryRole = Qt::UserRole + 5;  // the whole description (the entry may be elided)
 
+QString emptyText() {
+  return QObject::tr("Runs and batches started here or opened from disk are listed here.");
+}
+
 // Whether `path` is `dir` or inside it.
 bool within(const QString& path, const QString& dir) {
   return !dir.isEmpty() && (path == dir || path.startsWith(dir + '/'));
@@ -105,7 +109,7 @@ RunsPanel::RunsPanel(QWidget* parent) : QWidget(parent) {
   m_list->setSelectionMode(QAbstractItemView::ExtendedSelection);
   m_list->setContextMenuPolicy(Qt::CustomContextMenu);
   layout->addWidget(m_list, 1);
-  m_details = new QLabel(tr("Runs and batches started here or opened from disk are listed here."));
+  m_details = new QLabel(emptyText());
   m_details->setWordWrap(true);
   m_details->setTextInteractionFlags(Qt::TextSelectableByMouse);  // (paths to copy)
   layout->addWidget(m_details);
@@ -495,12 +499,20 @@ void RunsPanel::updateButtons() {
   m_resume->setEnabled(!m_busy && item && !batch && !item->data(0, kFinishedRole).toBool());
   m_trash->setEnabled(item != nullptr);
   const QStringList selected = selectedRuns();
-  if (selected.size() == 2 && !batch) {
+  const auto isRun = [this](const QString& d) { return !itemOf(d)->data(0, kBatchRole).toBool(); };
+  if (selected.size() == 2 && isRun(selected[0]) && isRun(selected[1])) {
     m_details->setText(tr("Comparing %1 and %2 in the charts (Ctrl+click one to leave).")
                            .arg(entryName(selected[0]), entryName(selected[1])));
     return;
   }
-  if (!item) return;
+  if (selected.size() > 2) {
+    m_details->setText(tr("%1 entries selected: select two runs to compare them.").arg(selected.size()));
+    return;
+  }
+  if (!item) {
+    m_details->setText(emptyText());
+    return;
+  }
   const QString dir = item->data(0, kDirRole).toString();
   const QString hint = tr("Right-click for more; Ctrl+click a second run to compare.");
   if (!batch)
