@@ -136,6 +136,10 @@ QChart* createComparisonFitnessChart(const std::vector<std::vector<GenerationSta
   }
   attachAxes(chart, maxGeneration, lo, hi);
   styleChart(chart, title);
+  // Round ticks, as the panel's own fitness chart has ("−0.00" came out of the nice numbers).
+  const double margin = hi > lo ? 0.05 * (hi - lo) : 0.5;
+  for (QAbstractAxis* axis : chart->axes(Qt::Vertical))
+    if (auto* values = qobject_cast<QValueAxis*>(axis)) setRoundTicks(values, lo - margin, hi + margin);
   // Two entries for two runs: the mean lines are told apart by their dashes (the title says so).
   for (QLineSeries* mean : means)
     for (QLegendMarker* m : chart->legend()->markers(mean)) m->setVisible(false);

@@ -52,6 +52,31 @@ QString walkText(const WalkRecord& w) {
       .arg(w.contacts, 0, 'f', 3);
 }
 
+// The legend's labels of runs compared: what tells their names apart. Names sharing a long
+// beginning ("…-seed1", "…-seed2" of two long folder names) lose it, cut after a separator, so
+// that both fit side by side in the narrow panel (the series keep the whole names).
+QStringList distinguishingLabels(const QStringList& names) {
+  qsizetype common = names.isEmpty() ? 0 : names[0].size();
+  for (const QString& n : names) {
+    qsizetype i = 0;
+    while (i < common && i < n.size() && n[i] == names[0][i]) ++i;
+    common = i;
+  }
+  qsizetype cut = 0;  // just after the last separator of the common beginning
+  for (qsizetype i = 0; i < common; ++i)
+    if (QStringLiteral("-_ /.").contains(names[0][i])) cut = i + 1;
+  constexpr qsizetype kWorthCutting = 6;
+  if (cut < kWorthCutting) return names;
+  QStringList out;
+  for (const QString& n : names) out << QStringLiteral("…") + n.mid(cut);
+  return out;
+}
+
+void labelMarkers(QChart* chart, const QStringList& names, const QStringList& labels) {
+  for (QLegendMarker* m : chart->legend()->markers())
+    if (const qsizetype i = names.indexOf(m->series()->name()); i >= 0) m->setLabel(labels[i]);
+}
+
 }  // namespace
 
 struct ChartsPanel::Comparison {
@@ -195,13 +220,17 @@ bool ChartsPanel::showComparison(const QStringList& dirs, const QStringList& nam
     return false;
   }
   showRunCharts();
-  const QString both = QStringList(c->names.begin(), c->names.end()).join(tr(" vs "));
-  c->fitnessTitle = tr("Fitness: best so far (solid), mean (dashed) — %1").arg(both);
-  c->scatterTitle = tr("Instability against distance — %1").arg(both);
+  // Short titles (the panel is narrow): the runs' names are in the legends and the Runs panel.
+  c->fitnessTitle = tr("Fitness: best (solid), mean (dashed)");
+  c->scatterTitle = tr("Instability against distance: %1 runs").arg(c->names.size());
   m_compareFitness = createComparisonFitnessChart(c->logs, c->names, c->fitnessTitle);
   m_compareScatter = createCategoryScatterChart(c->walks, c->names, c->scatterTitle);
   // Below the plot: the panel is narrow, and two names fit in a row.
   m_compareScatter->legend()->setAlignment(Qt::AlignBottom);
+  const QStringList all(c->names.begin(), c->names.end());
+  const QStringList labels = distinguishingLabels(all);
+  labelMarkers(m_compareFitness, all, labels);
+  labelMarkers(m_compareScatter, all, labels);
   m_comparison = std::move(c);
   m_fitnessView->setChart(m_compareFitness);
   m_scatterView->setChart(m_compareScatter);

@@ -22,6 +22,7 @@
 #include <QtCharts/QLegend>
 #include <QtCharts/QLegendMarker>
 #include <QtCharts/QLineSeries>
+#include <QtCharts/QXYSeries>
 
 #include <fstream>
 #include <map>
@@ -365,7 +366,7 @@ TEST(RunsPanelTest, TwoRunsSelectedAreComparedInTheCharts) {
   EXPECT_EQ(runs.selectedRuns(), (QStringList{b, a}));
   ASSERT_TRUE(charts.comparing());
 
-  QChart* fitness = chartTitled(charts, "Fitness: best so far (solid), mean (dashed)");
+  QChart* fitness = chartTitled(charts, "Fitness: best (solid), mean (dashed)");
   ASSERT_NE(fitness, nullptr);
   QStringList names;
   for (QAbstractSeries* s : fitness->series()) names << s->name();
@@ -383,11 +384,20 @@ TEST(RunsPanelTest, TwoRunsSelectedAreComparedInTheCharts) {
   EXPECT_EQ(lineNamed(fitness, nameA + " mean")->pen().color(), lineNamed(fitness, nameA)->pen().color());
   EXPECT_EQ(lineNamed(fitness, nameA + " mean")->pen().style(), Qt::DashLine);
   EXPECT_EQ(lineNamed(fitness, nameA)->pen().style(), Qt::SolidLine);
-  EXPECT_EQ(visibleLegend(fitness), (QStringList{nameB, nameA}));
-  // The scatter: both runs' walks (4 + 4 each: two generations), a series per run.
-  QChart* scatter = chartTitled(charts, "Instability against distance");
+  // The legend: an entry per run, labelled by what tells the names apart (their common
+  // beginning "leggen_runs_compare_" cut, so that both fit side by side).
+  EXPECT_EQ(visibleLegend(fitness), (QStringList{"…b", "…a"}));
+  // The scatter: both runs' walks, as many as their individuals.csv has rows, a series per run.
+  const auto rows = [](const QString& dir) {
+    return static_cast<int>(testing::readCsvCells((dir + "/individuals.csv").toStdString()).size()) - 1;
+  };
+  ASSERT_GE(rows(a), 4);
+  QChart* scatter = chartTitled(charts, "Instability against distance: 2 runs");
   ASSERT_NE(scatter, nullptr);
-  EXPECT_EQ(visibleLegend(scatter), (QStringList{nameB, nameA}));
+  EXPECT_EQ(visibleLegend(scatter), (QStringList{"…b", "…a"}));
+  std::map<QString, int> walks;
+  for (QAbstractSeries* s : scatter->series()) walks[s->name()] = qobject_cast<QXYSeries*>(s)->count();
+  EXPECT_EQ(walks, (std::map<QString, int>{{nameA, rows(a)}, {nameB, rows(b)}}));
 
   // Leaving: one run clicked alone.
   auto* tree = runs.findChild<QTreeWidget*>("runList");
