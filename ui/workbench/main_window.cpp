@@ -198,7 +198,9 @@ void MainWindow::createDocks() {
       return !going.isEmpty() && (going == dir || going.startsWith(dir + '/') || dir.startsWith(going + '/'));
     };
     if (m_controller.busy() && related(m_batchDir))
-      return tr("%1 is in the batch being run: stop the batch first").arg(dir);
+      return (dir == m_batchDir ? tr("%1 is the batch being run: stop the batch first")
+                                : tr("%1 is part of the batch being run: stop the batch first"))
+          .arg(dir);
     const QString run = m_runDir.isEmpty() ? QString() : QDir(m_runDir).absolutePath();
     if (m_controller.busy() && related(run))
       return (run == dir ? tr("%1 is the run in progress: stop it first")

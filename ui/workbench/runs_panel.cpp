@@ -365,11 +365,13 @@ bool RunsPanel::compare(const QString& a, const QString& b) {
 
 QString RunsPanel::removalRefusal(const QString& dir) const {
   if (!itemOf(dir)) return tr("%1 is not listed").arg(dir);
-  // The run going, or a folder holding it (its batch), or a folder inside it.
+  // The window's reason first (it knows the batch going too), then the run marked going here:
+  // it, a folder holding it (its batch), or a folder inside it.
+  if (const QString why = m_guard ? m_guard(dir) : QString(); !why.isEmpty()) return why;
   if (!m_inProgress.isEmpty() && (within(m_inProgress, dir) || within(dir, m_inProgress)))
     return tr("%1 is being walked now (the run in progress%2): stop it first")
         .arg(dir, m_inProgress == dir ? QString() : tr(" is in it"));
-  return m_guard ? m_guard(dir) : QString();
+  return {};
 }
 
 void RunsPanel::tell(const QString& title, const QString& message) {

@@ -815,6 +815,36 @@ TEST(BatchInWorkbenchTest, ControllerBatchStoppedAndContinuedEqualsTheCliBatch) 
   EXPECT_THAT(failed.at(0).at(0).toString().toStdString(), ::testing::HasSubstr("missing.json"));
 }
 
+// While a batch runs from the window, neither it nor any of its runs (a finished one included)
+// can be moved to the trash: refused with the reason, nothing asked, the folders stay.
+TEST_F(WorkbenchTest, TheBatchBeingRunCannotBeMovedToTheTrash) {
+  QTemporaryDir tmp;
+  const QString set = writeTinySet(tmp, 1);
+  const QString dir = QDir(tmp.filePath("batch")).absolutePath();
+  QStringList questions;
+  m_window->runsPanel()->setAsker([&](const QString&, const QString& q) {
+    questions << q;
+    return false;
+  });
+  m_window->runsPanel()->setTeller([](const QString&, const QString&) {});
+  QSignalSpy ended(m_window->controller(), &EvolutionController::batchEnded);
+  QSignalSpy runStarted(m_window->controller(), &EvolutionController::batchRunStarted);
+  ASSERT_TRUE(m_window->startBatch(set, dir));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return runStarted.count() >= 2; }, 60000));  // A seed 1 done
+  ASSERT_TRUE(m_window->runsPanel()->runs().contains(dir));
+  ASSERT_TRUE(m_window->runsPanel()->batchRuns(dir).contains(dir + "/A/seed-1"));
+  EXPECT_FALSE(m_window->runsPanel()->moveToTrash(dir + "/A/seed-1"));
+  EXPECT_THAT(m_window->runsPanel()->lastMessage().toStdString(),
+              ::testing::HasSubstr("is part of the batch being run"));
+  EXPECT_FALSE(m_window->runsPanel()->moveToTrash(dir));
+  EXPECT_THAT(m_window->runsPanel()->lastMessage().toStdString(),
+              ::testing::HasSubstr("is the batch being run"));
+  EXPECT_TRUE(questions.isEmpty());
+  EXPECT_TRUE(QFileInfo(dir + "/A/seed-1/champion.json").isFile());
+  m_window->controller()->stop();
+  ASSERT_TRUE(ended.wait(30000));
+}
+
 // A batch run from the window: Runs lists it with its runs, the charts show its F box plots and
 // champions; a new window opening the same folder shows the same.
 TEST_F(WorkbenchTest, ABatchFromTheWindowEndsInTheRunsPanelAndTheCharts) {
