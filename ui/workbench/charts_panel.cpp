@@ -144,6 +144,10 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   for (QLegendMarker* m : m_scatter->legend()->markers(m_selectedSeries)) m->setVisible(false);
   styleChart(m_scatter, tr("Instability against distance"));
   m_scatter->legend()->setAlignment(Qt::AlignRight);
+  // A point smaller than the figures' legend: on screen the panel is narrow (400 px at 1280).
+  QFont legendFont = m_scatter->legend()->font();
+  legendFont.setPointSize(9);
+  m_scatter->legend()->setFont(legendFont);
 
   m_fitnessView = new QChartView(m_fitness);
   m_fitnessView->setRenderHint(QPainter::Antialiasing);
