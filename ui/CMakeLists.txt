@@ -49,6 +49,7 @@ add_library(leggen_ui STATIC
   workbench/file_kind.cpp
   workbench/folder_trash.cpp
   workbench/form_panel.cpp
+  workbench/legend_strip.cpp
   workbench/genome_replay.cpp
   workbench/main_window.cpp
   workbench/published_batch.cpp

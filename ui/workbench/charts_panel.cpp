@@ -31,6 +31,7 @@
 #include "leggen/run/champion_file.h"
 #include "leggen/run/run_folder.h"
 #include "workbench/figure_view.h"
+#include "workbench/legend_strip.h"
 #include "workbench/published_batch.h"
 
 namespace leggen::ui {
@@ -159,8 +160,16 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   m_scatterView->viewport()->installEventFilter(this);
   // Both charts at once, one above the other: watching both grow is the point.
   m_splitter = new QSplitter(Qt::Vertical);
+  m_scatterView->installEventFilter(this);  // (its width places the legend)
+  m_legendStrip = new LegendStrip;
+  auto* scatterBox = new QWidget;
+  auto* scatterLayout = new QVBoxLayout(scatterBox);
+  scatterLayout->setContentsMargins(0, 0, 0, 0);
+  scatterLayout->setSpacing(0);
+  scatterLayout->addWidget(m_scatterView, 1);
+  scatterLayout->addWidget(m_legendStrip);
   m_splitter->addWidget(m_fitnessView);
-  m_splitter->addWidget(m_scatterView);
+  m_splitter->addWidget(scatterBox);
   m_splitter->setChildrenCollapsible(false);
   // A published batch's figures take the charts' place (figures from its files, no data).
   auto* figures = new QSplitter(Qt::Vertical);
@@ -178,6 +187,7 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(m_pages);
   clear(1, {});
+  placeLegend();
 }
 
 ChartsPanel::~ChartsPanel() {
@@ -198,6 +208,7 @@ void ChartsPanel::showRunCharts() {
   m_batchFitness = m_batchChampions = m_compareFitness = m_compareScatter = nullptr;
   m_batch.reset();
   m_comparison.reset();
+  placeLegend();
 }
 
 bool ChartsPanel::showComparison(const QStringList& dirs, const QStringList& names, QString* error) {
@@ -238,6 +249,7 @@ bool ChartsPanel::showComparison(const QStringList& dirs, const QStringList& nam
   m_comparison = std::move(c);
   m_fitnessView->setChart(m_compareFitness);
   m_scatterView->setChart(m_compareScatter);
+  placeLegend();  // (the comparison's own legend, under its plot)
   return true;
 }
 
@@ -254,6 +266,7 @@ void ChartsPanel::showBatch(const BatchReport& report) {
       createChampionsChart(report, tr("Champions: instability against distance — %1").arg(name));
   m_fitnessView->setChart(m_batchFitness);
   m_scatterView->setChart(m_batchChampions);
+  placeLegend();
 }
 
 void ChartsPanel::showBatchFigures(const PublishedBatch& batch) {
@@ -372,9 +385,28 @@ void ChartsPanel::updateLegends() {
   // the status bar; a long entry here took half the scatter's width at 1280 px.
   show(m_scatter, m_championSeries, m_championSeries->count() > 0, tr("champion"));
   show(m_scatter, m_referenceSeries, m_referenceSeries->count() > 0, tr("reference"));
+  // The same entries for the legend in rows: a bunch's first generation carries its entry.
+  QList<LegendStrip::Entry> entries;
+  const int groups = static_cast<int>(m_generationSeries.size());
+  const int buckets = std::min(groups, 8);
+  for (int g = 0; g < groups; ++g)
+    if (const GroupBucket bucket = groupBucket(g, groups, buckets); g == bucket.first)
+      for (QLegendMarker* m : m_scatter->legend()->markers(m_generationSeries[static_cast<std::size_t>(g)]))
+        entries.append({m->label(), rampColor(bucket.index, buckets), false, false});
+  const QColor champion(220, 20, 60);
+  if (m_championSeries->count() > 0) entries.append({tr("champion"), champion, true, false});
+  if (m_referenceSeries->count() > 0) entries.append({tr("reference"), champion, true, true});
+  m_legendStrip->setEntries(entries);
+}
+
+void ChartsPanel::placeLegend() {
+  const bool rows = m_scatterView->chart() == m_scatter && m_scatterView->width() < kSideLegendMinWidth;
+  m_scatter->legend()->setVisible(!rows);
+  m_legendStrip->setVisible(rows);
 }
 
 bool ChartsPanel::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == m_scatterView && event->type() == QEvent::Resize) placeLegend();
   if (watched == m_scatterView->viewport()) {
     if (event->type() == QEvent::MouseMove)
       showWalkTip(static_cast<QMouseEvent*>(event)->position().toPoint());

@@ -30,6 +30,7 @@ struct BatchReport;
 namespace leggen::ui {
 
 class FigureView;
+class LegendStrip;
 struct PublishedBatch;
 
 class ChartsPanel : public QWidget {
@@ -104,6 +105,10 @@ class ChartsPanel : public QWidget {
   void selectNearest(double distance, double instability);
   /// Hovering the scatter within this many pixels of a walk's point shows its figures.
   static constexpr int kHoverRadiusPx = 8;
+  /// Narrower than this (px), the scatter's legend is in rows under it (legendStrip()), so that
+  /// the plot keeps its width; wider, at its right as in the exported figure.
+  static constexpr int kSideLegendMinWidth = 520;
+  const LegendStrip* legendStrip() const { return m_legendStrip; }
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -125,6 +130,8 @@ class ChartsPanel : public QWidget {
   /// Legend entries only for what is drawn: empty charts (no run yet) list nothing, and the
   /// scatter's entries are short, so that its plot keeps its width in a narrow panel.
   void updateLegends();
+  /// The scatter's legend at its side or in rows under it, for the width it has now.
+  void placeLegend();
 
   QSplitter* m_splitter = nullptr;
   QStackedWidget* m_pages = nullptr;  // the charts, or a published batch's figures
@@ -141,6 +148,7 @@ class ChartsPanel : public QWidget {
   QChart* m_scatter = nullptr;
   QChartView* m_fitnessView = nullptr;
   QChartView* m_scatterView = nullptr;
+  LegendStrip* m_legendStrip = nullptr;  // the scatter's legend when it is narrow
   QLineSeries* m_best = nullptr;
   QLineSeries* m_mean = nullptr;
   QLineSeries* m_lower = nullptr;

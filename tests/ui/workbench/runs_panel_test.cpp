@@ -34,6 +34,7 @@
 #include "test_support.h"
 #include "tiny_run.h"
 #include "workbench/charts_panel.h"
+#include "workbench/legend_strip.h"
 #include "workbench/main_window.h"
 #include "workbench/runs_panel.h"
 
@@ -449,9 +450,15 @@ TEST(RunsPanelTest, TheWindowComparesRunsAndForgetsRemovedOnes) {
 
 // Empty charts (no run yet) list nothing in their legends; the entries come with the data, and
 // the scatter's are short (the plot keeps its width in the 1280-px window's narrow panel).
+QStringList stripLabels(const ChartsPanel& panel) {
+  QStringList out;
+  for (const LegendStrip::Entry& e : panel.legendStrip()->entries()) out << e.label;
+  return out;
+}
+
 TEST(ChartsPanelTest, EmptyChartsHaveNoLegendEntries) {
   ChartsPanel panel;
-  panel.resize(400, 800);
+  panel.resize(700, 800);  // (the scatter's legend at its side)
   panel.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
   QChart* fitness = chartTitled(panel, "Fitness per generation");
@@ -459,6 +466,8 @@ TEST(ChartsPanelTest, EmptyChartsHaveNoLegendEntries) {
   ASSERT_TRUE(fitness && scatter);
   EXPECT_EQ(visibleLegend(fitness), QStringList{});
   EXPECT_EQ(visibleLegend(scatter), QStringList{});
+  EXPECT_FALSE(panel.legendStrip()->isVisible());
+  EXPECT_EQ(stripLabels(panel), QStringList{});
 
   GenerationStats g;
   g.min = -0.1;
@@ -471,11 +480,13 @@ TEST(ChartsPanelTest, EmptyChartsHaveNoLegendEntries) {
   EXPECT_EQ(visibleLegend(scatter), (QStringList{"gen 0", "champion"}));
   panel.setReferenceCheck(0.002, {-1, -1, 0.29, 0.5, 0.21, 2.0});
   EXPECT_EQ(visibleLegend(scatter), (QStringList{"gen 0", "champion", "reference"}));
+  EXPECT_EQ(stripLabels(panel), (QStringList{"gen 0", "champion", "reference"}));
   EXPECT_THAT(panel.referenceName().toStdString(), ::testing::HasSubstr("F 0.290"));  // (in the name)
 
   panel.clear(1, {});
   EXPECT_EQ(visibleLegend(fitness), QStringList{});
   EXPECT_EQ(visibleLegend(scatter), QStringList{});
+  EXPECT_EQ(stripLabels(panel), QStringList{});
 }
 
 }  // namespace

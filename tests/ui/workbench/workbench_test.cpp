@@ -80,6 +80,7 @@
 #include "workbench/evolution_controller.h"
 #include "workbench/evolution_panel.h"
 #include "workbench/figure_view.h"
+#include "workbench/legend_strip.h"
 #include "workbench/main_window.h"
 #include "workbench/robot_panel.h"
 #include "workbench/robot_presets.h"
@@ -1339,6 +1340,43 @@ TEST_F(WorkbenchTest, FitsAt1280By800OnAnyScale) {
   }
   const QImage image = m_window->grab().toImage();
   EXPECT_EQ(image.size(), (QSizeF(1280, 800) * dpr).toSize());
+}
+
+// At the default 1280 × 800 the scatter's plot keeps most of its chart's width: the charts panel
+// is narrow (400 px), so the legend (12 generations in 8 bunches, champion, reference) is in rows
+// under the plot, every entry in its colour. At its side, entries such as "generation 9–10" and
+// "champion (F 0.481)" took 150 of the chart's 400 px, leaving the plot 40 %.
+TEST_F(WorkbenchTest, AtTheDefaultSizeTheScattersLegendLeavesThePlotItsWidth) {
+  m_window->resize(1280, 800);
+  m_window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+  ChartsPanel* charts = m_window->chartsPanel();
+  charts->clear(12, "TetraL3J (a run)");
+  for (int generation = 0; generation < 12; ++generation)
+    charts->addWalks({{generation, 0, 0.1 * generation, 0.05 * generation, 0.5, 2.0},
+                      {generation, 1, 0.2, 0.3, 0.4, 2.0}});
+  charts->setChampion({11, 0, 1.1, 0.55, 0.5, 2.0});
+  charts->setReferenceCheck(0.002, {-1, -1, 1.0, 0.5, 0.6, 2.0});
+  QApplication::processEvents();
+  QChart* scatter = chartTitled(*charts, "Instability against distance");
+  ASSERT_NE(scatter, nullptr);
+  EXPECT_FALSE(scatter->legend()->isVisible());
+  const LegendStrip* strip = charts->legendStrip();
+  ASSERT_TRUE(strip->isVisible());
+  QStringList labels;
+  for (const LegendStrip::Entry& e : strip->entries()) labels << e.label;
+  // 12 generations in 8 bunches (⌊8g / 12⌋), the champion and where it lands at the reference step.
+  EXPECT_EQ(labels, (QStringList{"gen 0–1", "gen 2", "gen 3–4", "gen 5", "gen 6–7", "gen 8", "gen 9–10",
+                                 "gen 11", "champion", "reference"}));
+  EXPECT_EQ(strip->entries().at(3).color, rampColor(3, 8));
+  EXPECT_TRUE(strip->entries().at(9).hollow);
+  // Every entry inside the strip (the rows wrap, none is cut off at the panel's edge).
+  for (const QLabel* label : strip->findChildren<QLabel*>("legendLabel"))
+    EXPECT_TRUE(strip->rect().contains(QRect(label->mapTo(strip, QPoint(0, 0)), label->size())))
+        << label->text().toStdString();
+  const double share = scatter->plotArea().width() / scatter->size().width();
+  std::printf("[ plot           ] %.0f of %.0f px\n", scatter->plotArea().width(), scatter->size().width());
+  EXPECT_GE(share, 0.7);
 }
 
 // At the default 1280 × 800 the viewport has the room — the widest column, at least 40 % of the
