@@ -1379,6 +1379,33 @@ TEST_F(WorkbenchTest, AtTheDefaultSizeTheScattersLegendLeavesThePlotItsWidth) {
   EXPECT_GE(share, 0.7);
 }
 
+// At the default 1280 × 800 the Runs list shows a batch's runs one line each: the 36 runs of
+// docs/results/paper-small/first-method under their batch fit the list at once, each entry one
+// text line high (at two lines each, as before, about 17 fitted its 594 px).
+TEST_F(WorkbenchTest, AtTheDefaultSizeTheRunsListShowsABatchsRunsOneLineEach) {
+  m_window->resize(1280, 800);
+  m_window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+  const QString dir = QString::fromStdString(testing::repoPath("docs/results/paper-small/first-method"));
+  ASSERT_TRUE(m_window->openRunFolder(dir)) << m_window->lastMessage().toStdString();
+  auto* tree = m_window->runsPanel()->findChild<QTreeWidget*>("runList");
+  ASSERT_NE(tree, nullptr);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return tree->isVisible(); }));
+  QTreeWidgetItem* batch = tree->topLevelItem(0);
+  ASSERT_EQ(batch->childCount(), 36);
+  batch->setExpanded(true);
+  QApplication::processEvents();
+  const int line = tree->fontMetrics().height();
+  int shown = 0;
+  for (int i = 0; i < batch->childCount(); ++i) {
+    const QRect rect = tree->visualItemRect(batch->child(i));
+    EXPECT_LT(rect.height(), 2 * line) << batch->child(i)->text(0).toStdString();
+    shown += tree->viewport()->rect().contains(rect) ? 1 : 0;
+  }
+  std::printf("[ rows           ] %d of 36 runs in a %d-px list\n", shown, tree->viewport()->height());
+  EXPECT_EQ(shown, 36);
+}
+
 // At the default 1280 × 800 the viewport has the room — the widest column, at least 40 % of the
 // window's width and 60 % of its height — and every control is on screen: each button, box and
 // slider of the replay bar inside the bar (no » menu anywhere), a replay's whole readout inside
