@@ -16,6 +16,7 @@
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QScatterSeries>
 #include <QtCharts/QValueAxis>
+#include <QtCharts/QXYSeries>
 
 #include <algorithm>
 #include <cmath>
@@ -246,6 +247,10 @@ bool ChartsPanel::showComparison(const QStringList& dirs, const QStringList& nam
   const QStringList labels = distinguishingLabels(all);
   labelMarkers(m_compareFitness, all, labels);
   labelMarkers(m_compareScatter, all, labels);
+  // A published run has no walk log: no entry for its walks (none are drawn).
+  for (QAbstractSeries* s : m_compareScatter->series())
+    if (auto* xy = qobject_cast<QXYSeries*>(s); xy && xy->count() == 0)
+      for (QLegendMarker* m : m_compareScatter->legend()->markers(xy)) m->setVisible(false);
   m_comparison = std::move(c);
   m_fitnessView->setChart(m_compareFitness);
   m_scatterView->setChart(m_compareScatter);

@@ -23,6 +23,7 @@
 #include "leggen/run/run_folder.h"
 #include "workbench/folder_trash.h"
 #include "workbench/published_batch.h"
+#include "workbench/shortcuts_dialog.h"
 
 namespace leggen::ui {
 namespace {
@@ -119,6 +120,7 @@ RunsPanel::RunsPanel(QWidget* parent) : QWidget(parent) {
   m_trash->setObjectName("trashRunAction");
   m_trash->setShortcut(QKeySequence::Delete);
   m_trash->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  m_trash->setProperty(ShortcutsDialog::kShortcutPlace, tr("Runs panel (its list focused)"));
   m_list->addAction(m_trash);
   connect(m_trash, &QAction::triggered, this, [this] {
     if (!selectedRun().isEmpty()) moveToTrash(selectedRun());

@@ -41,10 +41,11 @@ QList<QAction*> collect(QWidget* window, std::map<QAction*, QString>* where) {
   if (auto* main = qobject_cast<QMainWindow*>(window))
     for (QAction* top : main->menuBar()->actions())
       if (top->menu()) collectMenu(top->menu(), plainText(top->text()), &out, where);
+  // (An action of a panel names where its key works in its kShortcutPlace property.)
   for (QAction* a : window->findChildren<QAction*>())
     if (!a->shortcuts().isEmpty() && !where->count(a)) {
       out.append(a);
-      (*where)[a] = QString();
+      (*where)[a] = a->property(ShortcutsDialog::kShortcutPlace).toString();
     }
   return out;
 }
@@ -61,7 +62,7 @@ ShortcutsDialog::ShortcutsDialog(QWidget* window) : QDialog(window), m_list(new 
   setWindowTitle(tr("Keyboard shortcuts"));
   m_list->setObjectName("shortcutList");
   m_list->setColumnCount(3);
-  m_list->setHeaderLabels({tr("Action"), tr("Keys"), tr("Menu")});
+  m_list->setHeaderLabels({tr("Action"), tr("Keys"), tr("Menu or place")});
   m_list->setRootIsDecorated(false);
   m_list->setAlternatingRowColors(true);
   std::map<QAction*, QString> where;

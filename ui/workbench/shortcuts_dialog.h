@@ -20,6 +20,9 @@ class ShortcutsDialog : public QDialog {
  public:
   /// Role of the first column that holds the row's QAction* (as a QObject*).
   static constexpr int kActionRole = Qt::UserRole + 1;
+  /// The property of an action outside the menus that says where its key works (e.g. "Runs
+  /// panel"), shown in the third column.
+  static constexpr const char* kShortcutPlace = "shortcutPlace";
 
   explicit ShortcutsDialog(QWidget* window);
   QTreeWidget* list() { return m_list; }

@@ -37,6 +37,7 @@
 #include "workbench/legend_strip.h"
 #include "workbench/main_window.h"
 #include "workbench/runs_panel.h"
+#include "workbench/shortcuts_dialog.h"
 
 namespace leggen::ui {
 namespace {
@@ -431,6 +432,15 @@ TEST(RunsPanelTest, TheWindowComparesRunsAndForgetsRemovedOnes) {
   ASSERT_EQ(recent(), (QStringList{b, a}));
   ASSERT_TRUE(window.runsPanel()->compare(a, b));
   EXPECT_TRUE(window.chartsPanel()->comparing());
+  // Help → Keyboard shortcuts lists the Runs panel's Delete, saying where it works.
+  ShortcutsDialog shortcuts(&window);
+  QStringList rows;
+  for (int i = 0; i < shortcuts.list()->topLevelItemCount(); ++i)
+    if (const QTreeWidgetItem* item = shortcuts.list()->topLevelItem(i); item->text(0).contains("trash"))
+      rows << item->text(0) + " | " + item->text(1) + " | " + item->text(2);
+  EXPECT_EQ(rows, QStringList{"Move run folder to trash… | " +
+                              QKeySequence(QKeySequence::Delete).toString(QKeySequence::NativeText) +
+                              " | Runs panel (its list focused)"});
 
   window.runsPanel()->setAsker([](const QString&, const QString&) { return true; });
   ASSERT_TRUE(window.runsPanel()->moveToTrash(b)) << window.runsPanel()->lastMessage().toStdString();
@@ -446,6 +456,27 @@ TEST(RunsPanelTest, TheWindowComparesRunsAndForgetsRemovedOnes) {
   EXPECT_EQ(window.chartsRunDir(), QString());
   EXPECT_EQ(window.chartsPanel()->fitnessPointCount(), 0);
   EXPECT_EQ(recent(), QStringList{});
+}
+
+// Published runs (config, champion and generation log, as in docs/results/) compare by their
+// fitness; without walk logs their scatter draws nothing and lists nothing.
+TEST(ChartsPanelTest, PublishedRunsCompareByTheirFitnessOnly) {
+  const QString dir = QString::fromStdString(testing::repoPath("docs/results/tetra_l3j_angles_seed1"));
+  ChartsPanel charts;
+  charts.resize(700, 800);
+  charts.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&charts));
+  QString error;
+  ASSERT_TRUE(charts.showComparison({dir + "/ga", dir + "/cmaes"}, {"ga", "cmaes"}, &error))
+      << error.toStdString();
+  QChart* fitness = chartTitled(charts, "Fitness: best (solid), mean (dashed)");
+  QChart* scatter = chartTitled(charts, "Instability against distance: 2 runs");
+  ASSERT_TRUE(fitness && scatter);
+  EXPECT_EQ(visibleLegend(fitness), (QStringList{"ga", "cmaes"}));
+  EXPECT_EQ(seriesValues(fitness, "cmaes").size(), generationColumn(dir + "/cmaes", "best_fitness").size());
+  EXPECT_DOUBLE_EQ(seriesValues(fitness, "cmaes").back(),
+                   generationColumn(dir + "/cmaes", "best_fitness").back());
+  EXPECT_EQ(visibleLegend(scatter), QStringList{});
 }
 
 // Empty charts (no run yet) list nothing in their legends; the entries come with the data, and
