@@ -509,8 +509,9 @@ void RunsPanel::updateButtons() {
                            .arg(entryName(selected[0]), entryName(selected[1])));
     return;
   }
-  if (selected.size() > 2) {
-    m_details->setText(tr("%1 entries selected: select two runs to compare them.").arg(selected.size()));
+  if (selected.size() >= 2) {
+    m_details->setText(
+        tr("%1 entries selected: select two runs (not batches) to compare them.").arg(selected.size()));
     return;
   }
   if (!item) {
