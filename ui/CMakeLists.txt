@@ -48,7 +48,9 @@ add_library(leggen_ui STATIC
   workbench/figure_view.cpp
   workbench/file_kind.cpp
   workbench/folder_follower.cpp
+  workbench/folder_trash.cpp
   workbench/form_panel.cpp
+  workbench/legend_strip.cpp
   workbench/genome_replay.cpp
   workbench/main_window.cpp
   workbench/main_window_actions.cpp

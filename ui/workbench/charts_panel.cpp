@@ -16,6 +16,7 @@
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QScatterSeries>
 #include <QtCharts/QValueAxis>
+#include <QtCharts/QXYSeries>
 
 #include <algorithm>
 #include <cmath>
@@ -31,6 +32,7 @@
 #include "leggen/run/champion_file.h"
 #include "leggen/run/run_folder.h"
 #include "workbench/figure_view.h"
+#include "workbench/legend_strip.h"
 #include "workbench/published_batch.h"
 
 namespace leggen::ui {
@@ -52,7 +54,39 @@ QString walkText(const WalkRecord& w) {
       .arg(w.contacts, 0, 'f', 3);
 }
 
+// The legend's labels of runs compared: what tells their names apart. Names sharing a long
+// beginning ("…-seed1", "…-seed2" of two long folder names) lose it, cut after a separator, so
+// that both fit side by side in the narrow panel (the series keep the whole names).
+QStringList distinguishingLabels(const QStringList& names) {
+  qsizetype common = names.isEmpty() ? 0 : names[0].size();
+  for (const QString& n : names) {
+    qsizetype i = 0;
+    while (i < common && i < n.size() && n[i] == names[0][i]) ++i;
+    common = i;
+  }
+  qsizetype cut = 0;  // just after the last separator of the common beginning
+  for (qsizetype i = 0; i < common; ++i)
+    if (QStringLiteral("-_ /.").contains(names[0][i])) cut = i + 1;
+  constexpr qsizetype kWorthCutting = 6;
+  if (cut < kWorthCutting) return names;
+  QStringList out;
+  for (const QString& n : names) out << QStringLiteral("…") + n.mid(cut);
+  return out;
+}
+
+void labelMarkers(QChart* chart, const QStringList& names, const QStringList& labels) {
+  for (QLegendMarker* m : chart->legend()->markers())
+    if (const qsizetype i = names.indexOf(m->series()->name()); i >= 0) m->setLabel(labels[i]);
+}
+
 }  // namespace
+
+struct ChartsPanel::Comparison {
+  std::vector<std::vector<GenerationStats>> logs;
+  std::vector<QString> names;
+  std::vector<WalkPoint> walks;  // group: the run's index
+  QString fitnessTitle, scatterTitle;
+};
 
 ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   m_plotTimer = new QTimer(this);
@@ -112,6 +146,10 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   for (QLegendMarker* m : m_scatter->legend()->markers(m_selectedSeries)) m->setVisible(false);
   styleChart(m_scatter, tr("Instability against distance"));
   m_scatter->legend()->setAlignment(Qt::AlignRight);
+  // A point smaller than the figures' legend: on screen the panel is narrow (400 px at 1280).
+  QFont legendFont = m_scatter->legend()->font();
+  legendFont.setPointSize(9);
+  m_scatter->legend()->setFont(legendFont);
 
   m_fitnessView = new QChartView(m_fitness);
   m_fitnessView->setRenderHint(QPainter::Antialiasing);
@@ -123,8 +161,16 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   m_scatterView->viewport()->installEventFilter(this);
   // Both charts at once, one above the other: watching both grow is the point.
   m_splitter = new QSplitter(Qt::Vertical);
+  m_scatterView->installEventFilter(this);  // (its width places the legend)
+  m_legendStrip = new LegendStrip;
+  auto* scatterBox = new QWidget;
+  auto* scatterLayout = new QVBoxLayout(scatterBox);
+  scatterLayout->setContentsMargins(0, 0, 0, 0);
+  scatterLayout->setSpacing(0);
+  scatterLayout->addWidget(m_scatterView, 1);
+  scatterLayout->addWidget(m_legendStrip);
   m_splitter->addWidget(m_fitnessView);
-  m_splitter->addWidget(m_scatterView);
+  m_splitter->addWidget(scatterBox);
   m_splitter->setChildrenCollapsible(false);
   // A published batch's figures take the charts' place (figures from its files, no data).
   auto* figures = new QSplitter(Qt::Vertical);
@@ -142,6 +188,7 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(m_pages);
   clear(1, {});
+  placeLegend();
 }
 
 ChartsPanel::~ChartsPanel() {
@@ -151,14 +198,64 @@ ChartsPanel::~ChartsPanel() {
 
 void ChartsPanel::showRunCharts() {
   m_pages->setCurrentIndex(0);
-  if (!m_batchFitness) return;
-  // setChart deletes nothing; the batch charts go with their report.
+  if (!m_batchFitness && !m_compareFitness) return;
+  // setChart deletes nothing; the batch's (or comparison's) charts go with their data.
   m_fitnessView->setChart(m_fitness);
   m_scatterView->setChart(m_scatter);
   delete m_batchFitness;
   delete m_batchChampions;
-  m_batchFitness = m_batchChampions = nullptr;
+  delete m_compareFitness;
+  delete m_compareScatter;
+  m_batchFitness = m_batchChampions = m_compareFitness = m_compareScatter = nullptr;
   m_batch.reset();
+  m_comparison.reset();
+  placeLegend();
+}
+
+bool ChartsPanel::showComparison(const QStringList& dirs, const QStringList& names, QString* error) {
+  auto c = std::make_unique<Comparison>();
+  try {
+    for (qsizetype r = 0; r < dirs.size(); ++r) {
+      const std::string folder = dirs[r].toStdString();
+      readRunFolderInfo(folder);  // (a run folder, or the reason it is none)
+      if (!QFileInfo::exists(QDir(dirs[r]).filePath(run_files::kGenerations)))
+        throw InputError(folder + ": no " + run_files::kGenerations + " (nothing to compare)");
+      std::vector<GenerationStats> log;
+      for (const GenerationRow& row : readGenerationLog(folder)) log.push_back(row.stats);
+      c->logs.push_back(std::move(log));
+      c->names.push_back(names.value(r, QFileInfo(dirs[r]).fileName()));
+      // (A published run leaves its walk log out: its walks are not drawn.)
+      if (QFileInfo::exists(QDir(dirs[r]).filePath(run_files::kIndividuals)))
+        for (const WalkRow& row : readWalkLog(folder)) {
+          const WalkRecord w = walkRecordOf(row);
+          c->walks.push_back({w.distance, w.instability, static_cast<int>(r)});
+        }
+    }
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  showRunCharts();
+  // Short titles (the panel is narrow): the runs' names are in the legends and the Runs panel.
+  c->fitnessTitle = tr("Fitness: best (solid), mean (dashed)");
+  c->scatterTitle = tr("Instability against distance: %1 runs").arg(c->names.size());
+  m_compareFitness = createComparisonFitnessChart(c->logs, c->names, c->fitnessTitle);
+  m_compareScatter = createCategoryScatterChart(c->walks, c->names, c->scatterTitle);
+  // Below the plot: the panel is narrow, and two names fit in a row.
+  m_compareScatter->legend()->setAlignment(Qt::AlignBottom);
+  const QStringList all(c->names.begin(), c->names.end());
+  const QStringList labels = distinguishingLabels(all);
+  labelMarkers(m_compareFitness, all, labels);
+  labelMarkers(m_compareScatter, all, labels);
+  // A published run has no walk log: no entry for its walks (none are drawn).
+  for (QAbstractSeries* s : m_compareScatter->series())
+    if (auto* xy = qobject_cast<QXYSeries*>(s); xy && xy->count() == 0)
+      for (QLegendMarker* m : m_compareScatter->legend()->markers(xy)) m->setVisible(false);
+  m_comparison = std::move(c);
+  m_fitnessView->setChart(m_compareFitness);
+  m_scatterView->setChart(m_compareScatter);
+  placeLegend();  // (the comparison's own legend, under its plot)
+  return true;
 }
 
 void ChartsPanel::showBatch(const BatchReport& report) {
@@ -174,6 +271,7 @@ void ChartsPanel::showBatch(const BatchReport& report) {
       createChampionsChart(report, tr("Champions: instability against distance — %1").arg(name));
   m_fitnessView->setChart(m_batchFitness);
   m_scatterView->setChart(m_batchChampions);
+  placeLegend();
 }
 
 void ChartsPanel::showBatchFigures(const PublishedBatch& batch) {
@@ -269,11 +367,51 @@ void ChartsPanel::styleGenerations() {
     s->setName(bucket.first == bucket.last
                    ? QStringLiteral("generation %1").arg(bucket.first)
                    : QStringLiteral("generation %1–%2").arg(bucket.first).arg(bucket.last));
-    for (QLegendMarker* m : m_scatter->legend()->markers(s)) m->setVisible(g == bucket.first);
+    // (The legend's label is short, "gen 3–4": the series keeps the exported figure's name.)
+    const QString label = bucket.first == bucket.last ? tr("gen %1").arg(bucket.first)
+                                                      : tr("gen %1–%2").arg(bucket.first).arg(bucket.last);
+    for (QLegendMarker* m : m_scatter->legend()->markers(s)) {
+      m->setVisible(g == bucket.first);
+      m->setLabel(label);
+    }
   }
 }
 
+void ChartsPanel::updateLegends() {
+  const auto show = [](QChart* chart, QAbstractSeries* s, bool on, const QString& label) {
+    for (QLegendMarker* m : chart->legend()->markers(s)) {
+      m->setVisible(on);  // (isVisible() is false in a hidden chart whatever was asked: no test here)
+      if (!label.isEmpty() && m->label() != label) m->setLabel(label);
+    }
+  };
+  const bool fitness = m_best->count() > 0;
+  for (QAbstractSeries* s : m_fitness->series()) show(m_fitness, s, fitness, {});
+  // Short: the champion's F and the reference step are in the series' names, the hover tip and
+  // the status bar; a long entry here took half the scatter's width at 1280 px.
+  show(m_scatter, m_championSeries, m_championSeries->count() > 0, tr("champion"));
+  show(m_scatter, m_referenceSeries, m_referenceSeries->count() > 0, tr("reference"));
+  // The same entries for the legend in rows: a bunch's first generation carries its entry.
+  QList<LegendStrip::Entry> entries;
+  const int groups = static_cast<int>(m_generationSeries.size());
+  const int buckets = std::min(groups, 8);
+  for (int g = 0; g < groups; ++g)
+    if (const GroupBucket bucket = groupBucket(g, groups, buckets); g == bucket.first)
+      for (QLegendMarker* m : m_scatter->legend()->markers(m_generationSeries[static_cast<std::size_t>(g)]))
+        entries.append({m->label(), rampColor(bucket.index, buckets), false, false});
+  const QColor champion(220, 20, 60);
+  if (m_championSeries->count() > 0) entries.append({tr("champion"), champion, true, false});
+  if (m_referenceSeries->count() > 0) entries.append({tr("reference"), champion, true, true});
+  m_legendStrip->setEntries(entries);
+}
+
+void ChartsPanel::placeLegend() {
+  const bool rows = m_scatterView->chart() == m_scatter && m_scatterView->width() < kSideLegendMinWidth;
+  m_scatter->legend()->setVisible(!rows);
+  m_legendStrip->setVisible(rows);
+}
+
 bool ChartsPanel::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == m_scatterView && event->type() == QEvent::Resize) placeLegend();
   if (watched == m_scatterView->viewport()) {
     if (event->type() == QEvent::MouseMove)
       showWalkTip(static_cast<QMouseEvent*>(event)->position().toPoint());
@@ -456,14 +594,19 @@ void ChartsPanel::fitAxes() {
   const double mx = x1 > x0 ? 0.05 * (x1 - x0) : 0.5;
   setRoundTicks(m_dAxis, x0 - mx, x1 + mx);
   setRoundTicks(m_gAxis, 0.0, y1 > 0 ? 1.05 * y1 : 1.0);
+  updateLegends();  // (every change of the data comes through here)
 }
 
 QChart* ChartsPanel::createFitnessFigure() const {
+  if (m_comparison)
+    return createComparisonFitnessChart(m_comparison->logs, m_comparison->names, m_comparison->fitnessTitle);
   if (m_batch) return createFitnessBoxPlotChart(m_batch->experiments, m_batchFitness->title());
   return createFitnessChart(m_log, m_fitness->title());
 }
 
 QChart* ChartsPanel::createScatterFigure() const {
+  if (m_comparison)
+    return createCategoryScatterChart(m_comparison->walks, m_comparison->names, m_comparison->scatterTitle);
   if (m_batch) return createChampionsChart(*m_batch, m_batchChampions->title());
   std::vector<WalkPoint> points;
   for (const WalkRecord& w : m_walks) points.push_back({w.distance, w.instability, w.generation});

@@ -80,6 +80,7 @@
 #include "workbench/evolution_controller.h"
 #include "workbench/evolution_panel.h"
 #include "workbench/figure_view.h"
+#include "workbench/legend_strip.h"
 #include "workbench/main_window.h"
 #include "workbench/robot_panel.h"
 #include "workbench/robot_presets.h"
@@ -815,6 +816,36 @@ TEST(BatchInWorkbenchTest, ControllerBatchStoppedAndContinuedEqualsTheCliBatch) 
   EXPECT_THAT(failed.at(0).at(0).toString().toStdString(), ::testing::HasSubstr("missing.json"));
 }
 
+// While a batch runs from the window, neither it nor any of its runs (a finished one included)
+// can be moved to the trash: refused with the reason, nothing asked, the folders stay.
+TEST_F(WorkbenchTest, TheBatchBeingRunCannotBeMovedToTheTrash) {
+  QTemporaryDir tmp;
+  const QString set = writeTinySet(tmp, 1);
+  const QString dir = QDir(tmp.filePath("batch")).absolutePath();
+  QStringList questions;
+  m_window->runsPanel()->setAsker([&](const QString&, const QString& q) {
+    questions << q;
+    return false;
+  });
+  m_window->runsPanel()->setTeller([](const QString&, const QString&) {});
+  QSignalSpy ended(m_window->controller(), &EvolutionController::batchEnded);
+  QSignalSpy runStarted(m_window->controller(), &EvolutionController::batchRunStarted);
+  ASSERT_TRUE(m_window->startBatch(set, dir));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return runStarted.count() >= 2; }, 60000));  // A seed 1 done
+  ASSERT_TRUE(m_window->runsPanel()->runs().contains(dir));
+  ASSERT_TRUE(m_window->runsPanel()->batchRuns(dir).contains(dir + "/A/seed-1"));
+  EXPECT_FALSE(m_window->runsPanel()->moveToTrash(dir + "/A/seed-1"));
+  EXPECT_THAT(m_window->runsPanel()->lastMessage().toStdString(),
+              ::testing::HasSubstr("is part of the batch being run"));
+  EXPECT_FALSE(m_window->runsPanel()->moveToTrash(dir));
+  EXPECT_THAT(m_window->runsPanel()->lastMessage().toStdString(),
+              ::testing::HasSubstr("is the batch being run"));
+  EXPECT_TRUE(questions.isEmpty());
+  EXPECT_TRUE(QFileInfo(dir + "/A/seed-1/champion.json").isFile());
+  m_window->controller()->stop();
+  ASSERT_TRUE(ended.wait(30000));
+}
+
 // A batch run from the window: Runs lists it with its runs, the charts show its F box plots and
 // champions; a new window opening the same folder shows the same.
 TEST_F(WorkbenchTest, ABatchFromTheWindowEndsInTheRunsPanelAndTheCharts) {
@@ -1020,6 +1051,39 @@ TEST_F(WorkbenchTest, TheRunsPanelShowsTheRunInProgress) {
   EXPECT_THAT(atGeneration.back().toStdString(),
               ::testing::HasSubstr("running: the champion walked at the reference steps"));
   EXPECT_THAT(runsEntry(m_window->runsPanel(), dir).toStdString(), ::testing::HasSubstr("· finished"));
+}
+
+// The run going cannot be moved to the trash from the Runs panel (nor asked about): the window's
+// guard and the panel refuse it, with the reason; the folder stays. Stopped, it could be.
+TEST_F(WorkbenchTest, TheRunInProgressCannotBeMovedToTheTrash) {
+  setTinyRun(4, 3);
+  QStringList questions, told;
+  m_window->runsPanel()->setAsker([&](const QString&, const QString& q) {
+    questions << q;
+    return false;
+  });
+  m_window->runsPanel()->setTeller([&](const QString&, const QString& m) { told << m; });
+  QSignalSpy ended(m_window->controller(), &EvolutionController::ended);
+  QSignalSpy generations(m_window->controller(), &EvolutionController::generationFinished);
+  ASSERT_TRUE(m_window->startRun());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return generations.count() >= 1; }, 60000));
+  const QString dir = QDir(m_window->currentRunDir()).absolutePath();
+  EXPECT_FALSE(m_window->runsPanel()->moveToTrash(dir));
+  EXPECT_TRUE(QFileInfo(dir + "/config.json").isFile());
+  EXPECT_TRUE(questions.isEmpty());
+  ASSERT_EQ(told.size(), 1);
+  EXPECT_THAT(told[0].toStdString(), ::testing::HasSubstr("the run in progress"));
+  m_window->runsPanel()->setRunInProgress({});  // (as if the panel had lost track: the guard still knows)
+  EXPECT_FALSE(m_window->runsPanel()->moveToTrash(dir));
+  EXPECT_THAT(m_window->runsPanel()->lastMessage().toStdString(),
+              ::testing::HasSubstr("is the run in progress: stop it first"));
+  EXPECT_TRUE(questions.isEmpty());
+  m_window->controller()->stop();
+  ASSERT_TRUE(ended.wait(30000));
+  // Stopped: asked (and answered No, so it stays).
+  EXPECT_FALSE(m_window->runsPanel()->moveToTrash(dir));
+  EXPECT_EQ(questions.size(), 1);
+  EXPECT_TRUE(QFileInfo(dir).isDir());
 }
 
 TEST_F(WorkbenchTest, PauseHoldsTheRunAndResumeGoesOn) {
@@ -1279,6 +1343,70 @@ TEST_F(WorkbenchTest, FitsAt1280By800OnAnyScale) {
   }
   const QImage image = m_window->grab().toImage();
   EXPECT_EQ(image.size(), (QSizeF(1280, 800) * dpr).toSize());
+}
+
+// At the default 1280 × 800 the scatter's plot keeps most of its chart's width: the charts panel
+// is narrow (400 px), so the legend (12 generations in 8 bunches, champion, reference) is in rows
+// under the plot, every entry in its colour. At its side, entries such as "generation 9–10" and
+// "champion (F 0.481)" took 150 of the chart's 400 px, leaving the plot 40 %.
+TEST_F(WorkbenchTest, AtTheDefaultSizeTheScattersLegendLeavesThePlotItsWidth) {
+  m_window->resize(1280, 800);
+  m_window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+  ChartsPanel* charts = m_window->chartsPanel();
+  charts->clear(12, "TetraL3J (a run)");
+  for (int generation = 0; generation < 12; ++generation)
+    charts->addWalks({{generation, 0, 0.1 * generation, 0.05 * generation, 0.5, 2.0},
+                      {generation, 1, 0.2, 0.3, 0.4, 2.0}});
+  charts->setChampion({11, 0, 1.1, 0.55, 0.5, 2.0});
+  charts->setReferenceCheck(0.002, {-1, -1, 1.0, 0.5, 0.6, 2.0});
+  QApplication::processEvents();
+  QChart* scatter = chartTitled(*charts, "Instability against distance");
+  ASSERT_NE(scatter, nullptr);
+  EXPECT_FALSE(scatter->legend()->isVisible());
+  const LegendStrip* strip = charts->legendStrip();
+  ASSERT_TRUE(strip->isVisible());
+  QStringList labels;
+  for (const LegendStrip::Entry& e : strip->entries()) labels << e.label;
+  // 12 generations in 8 bunches (⌊8g / 12⌋), the champion and where it lands at the reference step.
+  EXPECT_EQ(labels, (QStringList{"gen 0–1", "gen 2", "gen 3–4", "gen 5", "gen 6–7", "gen 8", "gen 9–10",
+                                 "gen 11", "champion", "reference"}));
+  EXPECT_EQ(strip->entries().at(3).color, rampColor(3, 8));
+  EXPECT_TRUE(strip->entries().at(9).hollow);
+  // Every entry inside the strip (the rows wrap, none is cut off at the panel's edge).
+  for (const QLabel* label : strip->findChildren<QLabel*>("legendLabel"))
+    EXPECT_TRUE(strip->rect().contains(QRect(label->mapTo(strip, QPoint(0, 0)), label->size())))
+        << label->text().toStdString();
+  const double share = scatter->plotArea().width() / scatter->size().width();
+  std::printf("[ plot           ] %.0f of %.0f px\n", scatter->plotArea().width(), scatter->size().width());
+  EXPECT_GE(share, 0.7);
+}
+
+// At the default 1280 × 800 the Runs list shows a batch's runs one line each: the 36 runs of
+// docs/results/paper-small/first-method under their batch fit the list at once, each entry one
+// text line high (at two lines each, as before, about 17 fitted its 594 px).
+TEST_F(WorkbenchTest, AtTheDefaultSizeTheRunsListShowsABatchsRunsOneLineEach) {
+  m_window->resize(1280, 800);
+  m_window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+  const QString dir = QString::fromStdString(testing::repoPath("docs/results/paper-small/first-method"));
+  ASSERT_TRUE(m_window->openRunFolder(dir)) << m_window->lastMessage().toStdString();
+  auto* tree = m_window->runsPanel()->findChild<QTreeWidget*>("runList");
+  ASSERT_NE(tree, nullptr);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return tree->isVisible(); }));
+  QTreeWidgetItem* batch = tree->topLevelItem(0);
+  ASSERT_EQ(batch->childCount(), 36);
+  batch->setExpanded(true);
+  QApplication::processEvents();
+  const int line = tree->fontMetrics().height();
+  int shown = 0;
+  for (int i = 0; i < batch->childCount(); ++i) {
+    const QRect rect = tree->visualItemRect(batch->child(i));
+    EXPECT_LT(rect.height(), 2 * line) << batch->child(i)->text(0).toStdString();
+    shown += tree->viewport()->rect().contains(rect) ? 1 : 0;
+  }
+  std::printf("[ rows           ] %d of 36 runs in a %d-px list\n", shown, tree->viewport()->height());
+  EXPECT_EQ(shown, 36);
 }
 
 // At the default 1280 × 800 the viewport has the room — the widest column, at least 40 % of the
