@@ -28,6 +28,7 @@ EvolutionController::EvolutionController(QObject* parent)
           Qt::QueuedConnection);
   connect(m_worker, &EvolutionWorker::batchRunStarted, this, &EvolutionController::batchRunStarted);
   connect(m_worker, &EvolutionWorker::batchRunEnded, this, &EvolutionController::batchRunEnded);
+  connect(m_worker, &EvolutionWorker::batchRunProgressed, this, &EvolutionController::batchRunProgressed);
   connect(m_worker, &EvolutionWorker::batchEnded, this, [this](const BatchStatus& s) {
     setState(State::Idle);
     emit batchEnded(s);

@@ -68,6 +68,8 @@ class EvolutionController : public QObject {
   void batchRunStarted(int index, int runs, const QString& label, qint64 seed, const QString& dir,
                        bool alreadyFinished);
   void batchRunEnded(int index, const QString& dir, const QString& error);
+  /// A run of the batch other than the one reported recorded a generation.
+  void batchRunProgressed(const QString& dir);
   void batchEnded(const leggen::ui::BatchStatus& status);
 
  private:

@@ -1,10 +1,15 @@
 #include "workbench/evolution_worker.h"
 
 #include <filesystem>
+#include <optional>
+#include <set>
 
 #include "leggen/common/error.h"
 #include "leggen/run/batch.h"
+#include "leggen/run/batch_queue.h"
+#include "leggen/run/champion_file.h"
 #include "leggen/run/experiment_set.h"
+#include "leggen/run/process_walk_pool.h"
 
 namespace leggen::ui {
 namespace {
@@ -83,11 +88,11 @@ class EvolutionWorker::StoppablePool final : public Evaluator {
       if (worker->m_stopRequested) throw StopRequested{};
     });
     std::lock_guard lock(worker->m_poolMutex);
-    worker->m_pool = &m_pool;
+    worker->m_interruptWalks = [this] { m_pool.interrupt(); };
   }
   ~StoppablePool() override {
     std::lock_guard lock(m_worker->m_poolMutex);
-    m_worker->m_pool = nullptr;
+    m_worker->m_interruptWalks = nullptr;
   }
   std::vector<WalkResult> evaluate(const std::vector<std::vector<double>>& genomes,
                                    const WalkProgress& progress) override {
@@ -100,11 +105,129 @@ class EvolutionWorker::StoppablePool final : public Evaluator {
   ProcessPoolEvaluator m_pool;
 };
 
+// The walk workers of a batch's queue, which a stop reaches at once in the same way.
+class EvolutionWorker::StoppableWalkPool {
+ public:
+  StoppableWalkPool(EvolutionWorker* worker, const QString& program, int workers)
+      : m_worker(worker), m_pool(workerCommand(program), std::max(1, workers)) {
+    m_pool.setInterruptHandler([worker] {
+      if (worker->m_stopRequested) throw StopRequested{};
+    });
+    std::lock_guard lock(worker->m_poolMutex);
+    worker->m_interruptWalks = [this] { m_pool.interrupt(); };
+  }
+  ~StoppableWalkPool() {
+    std::lock_guard lock(m_worker->m_poolMutex);
+    m_worker->m_interruptWalks = nullptr;
+  }
+  WalkPool& pool() { return m_pool; }
+
+ private:
+  EvolutionWorker* m_worker;
+  ProcessWalkPool m_pool;
+};
+
+// Which run of a queued batch the window is shown: the earliest in flight. It is reported as a
+// single run is (its generations so far read from its folder when it gets the focus, then each
+// walk and generation as they come); the others only say when they record a generation.
+class EvolutionWorker::BatchFocus {
+ public:
+  BatchFocus(EvolutionWorker* worker, const std::vector<BatchRun>& plan) : m_worker(worker), m_plan(plan) {}
+
+  void runStarted(std::size_t i, bool alreadyFinished) {
+    const BatchRun& run = m_plan[i];
+    if (!run.error.empty() || alreadyFinished) {
+      emit m_worker->batchRunStarted(static_cast<int>(i), static_cast<int>(m_plan.size()),
+                                     QString::fromStdString(run.label), static_cast<qint64>(run.seed),
+                                     QString::fromStdString(run.dir), alreadyFinished);
+      return;
+    }
+    m_inFlight.insert(i);
+    if (!m_focus) focusOn(i);
+  }
+  void walk(std::size_t i, const WalkDone& w) {
+    if (m_focus == i)
+      m_progress.onWalk(w);
+    else if (!m_worker->waitWhilePaused())
+      throw StopRequested{};
+  }
+  void generation(std::size_t i, const GenerationDone& g) {
+    if (m_focus == i)
+      m_progress.onGeneration(g);
+    else
+      emit m_worker->batchRunProgressed(QString::fromStdString(m_plan[i].dir));
+  }
+  void referenceCheckStarted(std::size_t i, const std::vector<double>& steps) {
+    if (m_focus == i) m_progress.onReferenceCheckStart(steps);
+  }
+  void runEnded(std::size_t i, const std::string& error) {
+    m_inFlight.erase(i);
+    const QString dir = QString::fromStdString(m_plan[i].dir);
+    if (m_focus == i && error.empty()) {
+      // Its champion walked at the reference steps (the check went through the queue).
+      const std::string champion = m_plan[i].dir + "/" + run_files::kChampion;
+      if (fs::exists(champion))
+        if (const auto check = readChampionFile(champion).reference)
+          emit m_worker->championChecked(check->reference().timeStep,
+                                         walkRecordOf(-1, -1, check->reference().result));
+    }
+    emit m_worker->batchRunEnded(static_cast<int>(i), dir, QString::fromStdString(error));
+    if (m_focus != i) return;
+    m_focus.reset();
+    m_reporter.reset();
+    if (!m_inFlight.empty()) focusOn(*m_inFlight.begin());
+  }
+
+ private:
+  void focusOn(std::size_t i) {
+    const BatchRun& run = m_plan[i];
+    const QString dir = QString::fromStdString(run.dir);
+    m_focus = i;
+    emit m_worker->batchRunStarted(static_cast<int>(i), static_cast<int>(m_plan.size()),
+                                   QString::fromStdString(run.label), static_cast<qint64>(run.seed), dir,
+                                   false);
+    // What the run has recorded so far, read in the thread that writes it (so nothing is missed or
+    // sent twice), then sent as its generations would have been.
+    const bool begun = fs::exists(fs::path(run.dir) / run_files::kGenerations);
+    const std::vector<WalkRow> walks = begun ? readWalkLog(run.dir) : std::vector<WalkRow>{};
+    const std::vector<GenerationRow> generations =
+        begun ? readGenerationLog(run.dir) : std::vector<GenerationRow>{};
+    RunStatus s;
+    s.dir = dir;
+    s.nextGeneration = static_cast<int>(generations.size());
+    s.evaluationsUsed = static_cast<std::int64_t>(walks.size());
+    s.evaluationBudget = evaluationBudget(run.config.setup.params.optimizer);
+    s.generationSize = generationSize(run.config.setup);
+    emit m_worker->started(s);
+    std::size_t next = 0;
+    std::vector<WalkRow> upTo;
+    for (const GenerationRow& g : generations) {
+      QVector<WalkRecord> rows;
+      for (; next < walks.size() && walks[next].generation <= g.stats.generation; ++next) {
+        rows.push_back(walkRecordOf(walks[next]));
+        upTo.push_back(walks[next]);
+      }
+      emit m_worker->walksRecorded(rows);
+      const std::optional<WalkRow> champion = championOf(upTo);
+      emit m_worker->generationFinished(g.stats, champion ? walkRecordOf(*champion) : WalkRecord{});
+    }
+    m_reporter = std::make_unique<RunReporter>(m_worker, dir, s.evaluationsUsed);
+    m_progress = m_reporter->progress();
+  }
+
+  EvolutionWorker* m_worker;
+  const std::vector<BatchRun>& m_plan;
+  std::set<std::size_t> m_inFlight;
+  std::optional<std::size_t> m_focus;
+  std::unique_ptr<RunReporter> m_reporter;
+  RunProgress m_progress;
+};
+
 void EvolutionWorker::requestStop() {
   m_stopRequested = true;
   {
     std::lock_guard lock(m_poolMutex);
-    if (m_pool) m_pool->interrupt();
+    if (m_interruptWalks) m_interruptWalks();
   }
   std::lock_guard lock(m_mutex);
   m_wake.notify_all();
@@ -174,38 +297,22 @@ void EvolutionWorker::runBatch(const BatchRequest& request) {
     const std::string dir = request.dir.toStdString();
     const std::vector<BatchRun> plan = planBatch(set, dir, {});
     status.runs = static_cast<int>(plan.size());
-    std::unique_ptr<RunReporter> reporter;
-    BatchProgress progress;
-    progress.onRunStart = [&](std::size_t i, const BatchRun& run, bool finished) {
-      const QString runDir = QString::fromStdString(run.dir);
-      emit batchRunStarted(static_cast<int>(i), status.runs, QString::fromStdString(run.label),
-                           static_cast<qint64>(run.seed), runDir, finished);
-      if (!run.error.empty() || finished) return;
-      // individuals.csv has one row per walk: its rows are the run's evaluations so far.
-      const auto before = static_cast<std::int64_t>(
-          fs::exists(fs::path(run.dir) / run_files::kIndividuals) ? readWalkLog(run.dir).size() : 0);
-      RunStatus s;
-      s.dir = runDir;
-      s.evaluationsUsed = before;
-      s.evaluationBudget = evaluationBudget(run.config.setup.params.optimizer);
-      s.generationSize = generationSize(run.config.setup);
-      emit started(s);
-      reporter = std::make_unique<RunReporter>(this, runDir, before);
-      progress.run = reporter->progress();
+    BatchFocus focus(this, plan);
+    BatchQueueProgress progress;
+    progress.onRunStart = [&](std::size_t i, const BatchRun&, bool finished) {
+      focus.runStarted(i, finished);
     };
-    progress.run = RunProgress{};
-    progress.onRunEnd = [&](std::size_t i, const BatchRun& run, const std::string& error) {
-      emit batchRunEnded(static_cast<int>(i), QString::fromStdString(run.dir), QString::fromStdString(error));
+    progress.onWalk = [&](std::size_t i, const WalkDone& w) { focus.walk(i, w); };
+    progress.onGeneration = [&](std::size_t i, const GenerationDone& g) { focus.generation(i, g); };
+    progress.onReferenceCheckStart = [&](std::size_t i, const std::vector<double>& steps) {
+      focus.referenceCheckStarted(i, steps);
     };
-    // onRunStart replaces progress.run before each run starts; runBatch reads it afterwards.
+    progress.onRunEnd = [&](std::size_t i, const BatchRun&, const std::string& error) {
+      focus.runEnded(i, error);
+    };
     try {
-      status.failed = leggen::runBatch(
-          set, plan, dir,
-          [&](const WalkSetup& setup) {
-            return std::unique_ptr<Evaluator>(
-                new StoppablePool(this, setup, request.workerProgram, request.workers));
-          },
-          progress);
+      StoppableWalkPool pool(this, request.workerProgram, request.workers);
+      status.failed = runBatchQueued(set, plan, dir, pool.pool(), progress);
     } catch (const StopRequested&) {
       status.stopped = true;
     }

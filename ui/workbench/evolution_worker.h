@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 
 #include "leggen/run/evaluator.h"
@@ -32,9 +33,13 @@ class EvolutionWorker : public QObject {
  public slots:
   /// Runs the request to its end, to a stop, or to a failure (never throws).
   void run(const leggen::ui::RunRequest& request);
-  /// Runs (or continues) a batch: every run in turn, each reported like a single run (started,
-  /// walkDone, walksRecorded, generationFinished) between batchRunStarted and batchRunEnded;
-  /// batchEnded at the end or after a stop (never throws; failed() if the set cannot be read).
+  /// Runs (or continues) a batch on one queue of walks (leggen/run/batch_queue.h): several runs
+  /// are in flight at once, and one of them, the earliest in flight, is reported like a single
+  /// run (batchRunStarted, started, then its generations so far and walkDone, walksRecorded,
+  /// generationFinished as they come), until it ends (batchRunEnded) and the next earliest is
+  /// reported. Every other run says batchRunProgressed after each of its generations, and
+  /// batchRunEnded; batchEnded at the end or after a stop (never throws; failed() if the set
+  /// cannot be read).
   void runBatch(const leggen::ui::BatchRequest& request);
 
  signals:
@@ -58,11 +63,15 @@ class EvolutionWorker : public QObject {
   void batchRunStarted(int index, int runs, const QString& label, qint64 seed, const QString& dir,
                        bool alreadyFinished);
   void batchRunEnded(int index, const QString& dir, const QString& error);
+  /// A run of the batch that is not the one reported recorded a generation.
+  void batchRunProgressed(const QString& dir);
   void batchEnded(const leggen::ui::BatchStatus& status);
 
  private:
   struct RunReporter;
   class StoppablePool;
+  class StoppableWalkPool;
+  class BatchFocus;
   // Blocks while paused; returns false if a stop was requested.
   bool waitWhilePaused();
 
@@ -71,7 +80,7 @@ class EvolutionWorker : public QObject {
   std::condition_variable m_wake;
   bool m_paused = false;  // guarded by m_mutex
   std::mutex m_poolMutex;
-  ProcessPoolEvaluator* m_pool = nullptr;  // the walks of the run going, guarded by m_poolMutex
+  std::function<void()> m_interruptWalks;  // of the run or batch going, guarded by m_poolMutex
 };
 
 }  // namespace leggen::ui

@@ -54,7 +54,8 @@ void FolderFollower::watchFoldersOf(const QString& dir) {
   if (RunsPanel::isBatchFolder(dir))
     for (const QFileInfo& experiment : QDir(dir).entryInfoList(QDir::Dirs | QDir::NoDotAndDotDot)) {
       paths << experiment.absoluteFilePath();
-      for (const QFileInfo& run : QDir(experiment.absoluteFilePath()).entryInfoList(QDir::Dirs | QDir::NoDotAndDotDot))
+      for (const QFileInfo& run :
+           QDir(experiment.absoluteFilePath()).entryInfoList(QDir::Dirs | QDir::NoDotAndDotDot))
         paths << run.absoluteFilePath();
     }
   const QStringList watched = m_watcher->directories();

@@ -8,6 +8,7 @@
 #include <QFileInfo>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 
 #include <algorithm>
 #include <cmath>
@@ -147,6 +148,15 @@ void MainWindow::connectController() {
             m_pendingReplay.reset();
             m_chartsPanel->clear(1, QStringLiteral("%1 seed %2").arg(label).arg(seed));
           });
+  // The batch's other runs in flight: their entries follow the generations they record, read
+  // again at most once a second (a batch of hundreds of runs records many a second).
+  auto* batchRefresh = new QTimer(this);
+  batchRefresh->setSingleShot(true);
+  batchRefresh->setInterval(1000);
+  connect(batchRefresh, &QTimer::timeout, this, &MainWindow::listBatchInRuns);
+  connect(&m_controller, &EvolutionController::batchRunProgressed, batchRefresh, [batchRefresh] {
+    if (!batchRefresh->isActive()) batchRefresh->start();
+  });
   connect(&m_controller, &EvolutionController::batchEnded, this, [this](const BatchStatus& s) {
     m_chartsPanel->discardProvisionalWalks();
     m_runStatus->batchEnded();

@@ -34,7 +34,8 @@ QString writeSet(const QTemporaryDir& tmp) {
   const QString set = tmp.filePath("set.json");
   const std::string robot = testing::repoPath("robots/tetra_l2j.json");
   std::ofstream(set.toStdString()) << R"({"schema": "leggen.experiments/1", "name": "followed", "seeds": 2,
-    "set": {)" << kSlowTinyParameters << R"(},
+    "set": {)" << kSlowTinyParameters
+                                   << R"(},
     "experiments": [{"label": "A", "robot": ")"
                                    << robot << R"(", "method": "angles"},
                     {"label": "B", "robot": ")"

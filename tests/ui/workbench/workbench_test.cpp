@@ -853,15 +853,28 @@ TEST_F(WorkbenchTest, ABatchFromTheWindowEndsInTheRunsPanelAndTheCharts) {
   const QString set = writeTinySet(tmp, 1);
   const QString dir = tmp.filePath("batch");
   QSignalSpy ended(m_window->controller(), &EvolutionController::batchEnded);
-  // The entry of each run when each of its generations is recorded: listed under the batch, running.
+  // The entry of the run shown when each of its generations is recorded: listed under the batch,
+  // running. The runs share one queue of walks: the window shows the earliest in flight, every
+  // generation of it (those it recorded before it was shown too, read from its folder), and the
+  // next earliest when it ends; a run that ends before its turn is not shown (it is listed).
   QStringList atGeneration;
+  QStringList shown;
+  std::vector<int> generations;
   QObject::connect(m_window->controller(), &EvolutionController::generationFinished, m_window.get(),
-                   [&] { atGeneration << runsEntry(m_window->runsPanel(), m_window->currentRunDir()); });
+                   [&](const GenerationStats& stats, const WalkRecord&) {
+                     atGeneration << runsEntry(m_window->runsPanel(), m_window->currentRunDir());
+                     generations.push_back(stats.generation);
+                     if (!shown.contains(m_window->currentRunDir())) shown << m_window->currentRunDir();
+                   });
   ASSERT_TRUE(m_window->startBatch(set, dir));
   ASSERT_TRUE(ended.wait(120000)) << m_window->lastMessage().toStdString();
   EXPECT_FALSE(ended.at(0).at(0).value<BatchStatus>().stopped);
-  ASSERT_EQ(atGeneration.size(), 8);  // 4 runs × generations 0 and 1
+  ASSERT_FALSE(shown.isEmpty());
+  EXPECT_EQ(shown.front(), dir + "/A/seed-1");       // the first run is shown first
+  ASSERT_EQ(atGeneration.size(), 2 * shown.size());  // each run shown: generations 0 and 1
   for (int i = 0; i < atGeneration.size(); i += 2) {
+    EXPECT_EQ(generations[i], 0);
+    EXPECT_EQ(generations[i + 1], 1);
     EXPECT_TRUE(saysRunning(atGeneration[i], 1)) << atGeneration[i].toStdString();
     EXPECT_THAT(atGeneration[i + 1].toStdString(),
                 ::testing::HasSubstr("running: the champion walked at the reference steps"));
