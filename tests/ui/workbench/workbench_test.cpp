@@ -1934,19 +1934,3 @@ TEST_F(WorkbenchTest, HelpDocumentationOpensTheDocsFolderOrSaysWhereItIs) {
 
 }  // namespace
 }  // namespace leggen::ui
-
-int main(int argc, char** argv) {
-  // No display needed: also when CTest lists the tests, before TEST_ENVIRONMENT applies.
-  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  QStandardPaths::setTestModeEnabled(true);  // runs folders and data away from the user's
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("LegGenTest");
-  QApplication::setApplicationName("workbench_test");
-  // The window's settings in a folder of this process: CTest runs tests in parallel processes,
-  // and one clearing or writing them must not change what another reads back.
-  QTemporaryDir settings;
-  QSettings::setDefaultFormat(QSettings::IniFormat);
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings.path());
-  ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}
