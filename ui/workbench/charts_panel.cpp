@@ -172,6 +172,11 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   m_splitter->addWidget(m_fitnessView);
   m_splitter->addWidget(scatterBox);
   m_splitter->setChildrenCollapsible(false);
+  // Half the height each: the scatter's box (its legend under it) would otherwise ask for more
+  // and squeeze the fitness chart to a strip at 1280 × 800.
+  m_splitter->setStretchFactor(0, 1);
+  m_splitter->setStretchFactor(1, 1);
+  m_splitter->setSizes({1, 1});
   // A published batch's figures take the charts' place (figures from its files, no data).
   auto* figures = new QSplitter(Qt::Vertical);
   m_fitnessFigure = new FigureView;

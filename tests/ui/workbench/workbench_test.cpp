@@ -1393,6 +1393,13 @@ TEST_F(WorkbenchTest, AtTheDefaultSizeTheScattersLegendLeavesThePlotItsWidth) {
   const double share = scatter->plotArea().width() / scatter->size().width();
   std::printf("[ plot           ] %.0f of %.0f px\n", scatter->plotArea().width(), scatter->size().width());
   EXPECT_GE(share, 0.7);
+  // And neither chart is squeezed: the fitness chart and the scatter's box (its legend under it)
+  // share the column's height about evenly, each at least 40 % of it.
+  QChart* fitness = chartTitled(*charts, "Fitness per generation");
+  ASSERT_NE(fitness, nullptr);
+  const double column = charts->height();
+  EXPECT_GE(fitness->size().height(), 0.4 * column) << fitness->size().height() << " of " << column;
+  EXPECT_GE(scatter->size().height() + strip->height(), 0.4 * column);
 }
 
 // At the default 1280 × 800 the Runs list shows a batch's runs one line each: the 36 runs of
