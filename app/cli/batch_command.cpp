@@ -1,6 +1,11 @@
+#include <sys/resource.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <map>
+#include <memory>
 
 #include "cli/cluster.h"
 #include "cli/commands.h"
@@ -20,7 +25,16 @@ using RunName = std::function<std::string(std::size_t, const BatchRun&)>;
 
 // All runs through one queue of walks on `workers` worker processes.
 int runQueued(const ExperimentSet& set, const std::vector<BatchRun>& plan, const std::string& dir,
-              int workers, ProgressDisplay& display, const RunName& runName) {
+              int workers, ProgressDisplay& display, const RunName& runName, const std::string& costFile) {
+  // --walk-costs: one row per walk, for the queue model of docs/cluster.md.
+  std::FILE* costs = nullptr;
+  if (!costFile.empty()) {
+    costs = std::fopen(costFile.c_str(), "w");
+    if (!costs) throw InputError(costFile + ": cannot write the walk costs: " + std::strerror(errno));
+    std::fprintf(costs, "label,seed,generation,index,outcome,simulated_s,cpu_s\n");
+  }
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> closeCosts(
+      costs, [](std::FILE* f) { return f ? std::fclose(f) : 0; });
   // The walkers: the other ranks of an MPI job, or worker processes here.
   std::unique_ptr<ProcessWalkPool> local;
   WalkPool* cluster = clusterWalkPool();
@@ -43,7 +57,13 @@ int runQueued(const ExperimentSet& set, const std::vector<BatchRun>& plan, const
     }
     display.setLabel(std::to_string(inFlight) + " run" + (inFlight == 1 ? "" : "s") + " in flight");
   };
-  progress.onWalk = [&](std::size_t, const WalkDone& w) { display.walk(w.generation, w.done, w.total); };
+  progress.onWalk = [&](std::size_t i, const WalkDone& w, double cpuSeconds) {
+    display.walk(w.generation, w.done, w.total);
+    if (costs)
+      std::fprintf(costs, "%s,%llu,%d,%zu,%s,%.17g,%.6f\n", plan[i].label.c_str(),
+                   static_cast<unsigned long long>(plan[i].seed), w.generation, w.index,
+                   toString(w.walk.outcome).c_str(), w.walk.simulatedTime, cpuSeconds);
+  };
   progress.onGeneration = [&](std::size_t i, const GenerationDone& g) {
     walksOfRun[i] = static_cast<long>(g.stats.evaluations);
     showDone();
@@ -128,6 +148,9 @@ int batchCommand(const Args& rawArgs) {
   parser.option("workers", "N", "Walk worker processes (default: all cores).");
   parser.option("set", "KEY=VALUE", "Override a parameter of every experiment, e.g. walk.time=10.", true);
   parser.flag("no-report", "Do not write the report at the end.");
+  parser.option("walk-costs", "FILE",
+                "Write each walk's CPU seconds (as its worker measured them) to FILE, a CSV (for\n"
+                "the queue model of docs/cluster.md; not with MPI or --sequential).");
   parser.flag("sequential",
               "Run the runs one after another, each with its own workers (the former way; the\n"
               "same results, slower: for comparison).");
@@ -165,8 +188,17 @@ int batchCommand(const Args& rawArgs) {
     return "run " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) + " " + run.label + " seed " +
            std::to_string(run.seed);
   };
-  const int failed = args.has("sequential") ? runSequentially(set, plan, dir, workers, display)
-                                            : runQueued(set, plan, dir, workers, display, runName);
+  const int failed = args.has("sequential")
+                         ? runSequentially(set, plan, dir, workers, display)
+                         : runQueued(set, plan, dir, workers, display, runName,
+                                     args.has("walk-costs") ? args.value("walk-costs") : "");
+  // What coordinating cost this process (walks run elsewhere; with --sequential it also walks
+  // the reference checks): for docs/cluster.md's figures.
+  rusage self{};
+  ::getrusage(RUSAGE_SELF, &self);
+  const double cpu = static_cast<double>(self.ru_utime.tv_sec + self.ru_stime.tv_sec) +
+                     1e-6 * static_cast<double>(self.ru_utime.tv_usec + self.ru_stime.tv_usec);
+  std::fprintf(stderr, "Coordinator: %.2f s of CPU; %.1f walks/s\n", cpu, display.walksPerSecond());
   display.finish();
   std::printf("Batch folder: %s (%zu runs, %d failed)\n", dir.c_str(), plan.size(), failed);
   int status = failed > 0 ? 1 : 0;

@@ -88,7 +88,8 @@ class BatchScheduler {
       const double failure = r.run->config().setup.params.walk.failureFitness;
       if (!std::isfinite(scored.fitness)) scored.fitness = failure;
       const std::size_t total = r.indices.size();
-      m_progress.onWalk(i, WalkDone{r.run->generation(), r.indices[k], scored, total - r.outstanding, total});
+      m_progress.onWalk(i, WalkDone{r.run->generation(), r.indices[k], scored, total - r.outstanding, total},
+                        walk.cpuSeconds);
     }
     if (r.outstanding > 0) return;
     try {

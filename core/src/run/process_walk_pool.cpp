@@ -144,8 +144,8 @@ void ProcessWalkPool::submit(QueuedWalk walk) {
   ++m_unfinished;
 }
 
-void ProcessWalkPool::walkEnded(std::size_t w, WalkResult result) {
-  m_finished.push_back({m_workers[w].walk->ticket, std::move(result)});
+void ProcessWalkPool::walkEnded(std::size_t w, WalkResult result, double cpuSeconds) {
+  m_finished.push_back({m_workers[w].walk->ticket, std::move(result), cpuSeconds});
   m_workers[w].walk.reset();
 }
 
@@ -156,8 +156,10 @@ void ProcessWalkPool::workerEnded(std::size_t w, const std::string& reason) {
   m_workers[w].walk.reset();
   m_workers[w].pid = -1;
   stop(m_workers[w]);
-  m_finished.push_back({walk.ticket, run::crashedWalk(reason + " while walking " + walk.what,
-                                                      setup(walk.setup).params.walk.failureFitness)});
+  m_finished.push_back(
+      {walk.ticket,
+       run::crashedWalk(reason + " while walking " + walk.what, setup(walk.setup).params.walk.failureFitness),
+       -1.0});
   start(m_workers[w]);
   ++m_restarts;
 }
@@ -225,8 +227,8 @@ void ProcessWalkPool::waitForWorkers() {
       result = run::crashedWalk(std::string("the walk worker answered nonsense: ") + e.what(),
                                 setup(worker.walk->setup).params.walk.failureFitness);
     }
-    m_watchdogs[w].finished(result.simulatedTime);
-    walkEnded(w, std::move(result));
+    const double cpu = m_watchdogs[w].finished(result.simulatedTime);
+    walkEnded(w, std::move(result), cpu);
   }
   const double now = monotonicSeconds();
   // A gap far beyond the poll's timeout means this process was not running: stopped with its

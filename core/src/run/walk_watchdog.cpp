@@ -48,11 +48,12 @@ std::optional<std::string> WalkWatchdog::check(double now) {
   return std::nullopt;
 }
 
-void WalkWatchdog::finished(double simulatedTime) {
+double WalkWatchdog::finished(double simulatedTime) {
   const double cpu = cpuSeconds();
   if (cpu >= 0.0 && simulatedTime > 0.0)
     m_costPerSimulatedSecond = std::max(m_costPerSimulatedSecond, (cpu - m_cpuAtStart) / simulatedTime);
   m_pid = -1;
+  return cpu >= 0.0 ? cpu - m_cpuAtStart : -1.0;
 }
 
 }  // namespace leggen::run

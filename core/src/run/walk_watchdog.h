@@ -29,7 +29,8 @@ class WalkWatchdog {
   void excuse(double now) { m_lastProgress = now; }
   /// The walk ended after `simulatedTime` seconds of simulated time: its cost per simulated
   /// second raises the expected cost of the walks to come (never lowers it).
-  void finished(double simulatedTime);
+  /// Returns the walk's CPU seconds (negative if unknown).
+  double finished(double simulatedTime);
 
   /// The CPU seconds a whole walk may take before it is hung.
   double cpuBudget() const;

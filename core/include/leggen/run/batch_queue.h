@@ -30,7 +30,9 @@ struct BatchQueueProgress {
   std::function<void(std::size_t index, const BatchRun& run, bool alreadyFinished)> onRunStart;
   /// A run is done (error empty) or failed.
   std::function<void(std::size_t index, const BatchRun& run, const std::string& error)> onRunEnd;
-  std::function<void(std::size_t index, const WalkDone& walk)> onWalk;
+  /// A walk of a generation is in; `cpuSeconds` is its walker's CPU time where the pool measures
+  /// it (local worker processes), else negative.
+  std::function<void(std::size_t index, const WalkDone& walk, double cpuSeconds)> onWalk;
   std::function<void(std::size_t index, const GenerationDone& generation)> onGeneration;
   std::function<void(std::size_t index, const std::vector<double>& timeSteps)> onReferenceCheckStart;
 };

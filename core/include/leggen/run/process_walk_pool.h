@@ -62,7 +62,7 @@ class ProcessWalkPool final : public WalkPool {
   void stop(Worker& w);
   void sendSetup(Worker& w, std::size_t id);
   void dispatch(std::size_t w);
-  void walkEnded(std::size_t w, WalkResult result);
+  void walkEnded(std::size_t w, WalkResult result, double cpuSeconds);
   void workerEnded(std::size_t w, const std::string& reason);
   void waitForWorkers();
 

@@ -31,6 +31,7 @@ struct QueuedWalk {
 struct FinishedWalk {
   std::uint64_t ticket = 0;
   WalkResult result;
+  double cpuSeconds = -1.0;  ///< the walker's CPU time for the walk, where the pool measures it
 };
 
 class WalkPool {
