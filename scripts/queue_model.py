@@ -15,8 +15,9 @@ measured costs of its experiment) and schedules it as core/src/run/batch_queue.c
 - the coordinator (rank 0) handles the results one at a time, `coordinator-ms` each (what it
   does per walk: the message, the CSV rows and checkpoint of a generation shared over its walks);
   a walker gets its next walk when its result has been handled.
-Prints a Markdown table: per core count, the makespan, the ideal (total CPU ÷ cores) and the
-efficiency (ideal ÷ makespan). The reference checks (a few walks per run) are left out.
+Prints a Markdown table: per core count (one walker a core, the coordinator on top: it needs
+little CPU), the makespan, the ideal (total CPU ÷ cores), the efficiency (ideal ÷ makespan) and
+how busy the coordinator was. The reference checks (a few walks per run) are left out.
 Standard library only.
 """
 import argparse
@@ -50,6 +51,7 @@ def simulate(runs, walkers, coordinator_s):
     coordinator_free = 0.0
     now = 0.0
     free_walkers = list(range(walkers))
+    handled_total = 0.0
 
     def queue_generation(r):
         walks = runs[r][generation_of[r]]
@@ -76,6 +78,7 @@ def simulate(runs, walkers, coordinator_s):
         end, w, r = heapq.heappop(events)
         # The coordinator handles the result when it is free, then the walker takes the next walk.
         handled = max(end, coordinator_free) + coordinator_s
+        handled_total += coordinator_s
         coordinator_free = handled
         now = handled
         outstanding[r] -= 1
@@ -88,7 +91,7 @@ def simulate(runs, walkers, coordinator_s):
         free_walkers.append(w)
         admit()
         dispatch(now)
-    return now
+    return now, handled_total
 
 
 def main():
@@ -112,14 +115,14 @@ def main():
     print(f"{len(runs)} runs × {args.generations} generations × {args.walks} walks = {walks} walks, "
           f"{total / 3600:.1f} CPU-hours (costs of {sum(len(v) for v in costs.values())} measured walks, "
           f"{len(costs)} experiments); coordinator {args.coordinator_ms} ms a walk\n")
-    print("| cores | walkers | makespan | ideal (CPU ÷ cores) | efficiency |")
+    print("| cores | makespan | ideal (CPU ÷ cores) | efficiency | coordinator busy |")
     print("|---|---|---|---|---|")
     for cores in args.cores:
-        walkers = max(1, cores - 1) if cores > 1 else 1  # one core coordinates
-        makespan = simulate(runs, walkers, args.coordinator_ms / 1000.0)
+        walkers = cores  # the coordinator shares a core: it sleeps while it waits (docs/cluster.md)
+        makespan, busy = simulate(runs, walkers, args.coordinator_ms / 1000.0)
         ideal = total / cores
-        print(f"| {cores} | {walkers} | {makespan / 3600:.2f} h ({makespan / 60:.0f} min) | "
-              f"{ideal / 3600:.2f} h | {ideal / makespan:.2f} |")
+        print(f"| {cores} | {makespan / 3600:.2f} h ({makespan / 60:.0f} min) | "
+              f"{ideal / 3600:.2f} h ({ideal / 60:.0f} min) | {ideal / makespan:.2f} | {busy / makespan:.0%} |")
 
 
 if __name__ == "__main__":

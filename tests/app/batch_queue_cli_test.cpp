@@ -46,6 +46,26 @@ TEST(BatchQueueCliTest, QueuedBatchWritesTheSequentialFoldersForOneTwoAndThreeWo
     SCOPED_TRACE(std::string(workers) + " workers");
     testing::expectSameBatchFolders(expected, dir);
   }
+  // --walk-costs: a row per walk of every run (the runs' individuals.csv rows), each walk's CPU
+  // time as its worker measured it.
+  const std::string dir = freshDir("queue_costs", FreshDir::Absent);
+  const std::string costs = dir + ".csv";
+  const testing::ShellRun batch =
+      cli("batch " + set + " --out " + dir + " --workers 2 --no-report --walk-costs " + costs);
+  ASSERT_EQ(batch.status, 0) << batch.output;
+  EXPECT_NE(batch.output.find("Coordinator: "), std::string::npos) << batch.output;
+  const auto rows = testing::readCsvCells(costs);
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"label", "seed", "generation", "index", "outcome",
+                                               "simulated_s", "cpu_s"}));
+  std::size_t walks = 0;
+  for (const char* run : {"angles/seed-1", "angles/seed-2", "ellipse/seed-1", "ellipse/seed-2"})
+    walks += testing::readCsvCells(dir + "/" + run + "/individuals.csv").size() - 1;
+  EXPECT_EQ(rows.size() - 1, walks);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), 7u);
+    EXPECT_GE(std::stod(rows[i][6]), 0.0) << i;
+  }
 }
 
 // The number of rows of the longest generations.csv under `dir` (0 if none yet).
