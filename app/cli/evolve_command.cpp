@@ -139,9 +139,10 @@ int resumeCommand(const Args& rawArgs) {
 
 int workerCommand(const Args& rawArgs) {
   ArgParser parser("worker", "[--nice N]",
-                   "Runs walks for an evolving run: reads a setup line and then one genome per line\n"
-                   "on standard input, answers one result per line on standard output (started by\n"
-                   "evolve, resume, batch and the workbench; not for people).");
+                   "Runs walks for evolving runs: reads setup lines (kept by their id) and walk lines\n"
+                   "(a genome and its setup's id) on standard input, answers each with one line on\n"
+                   "standard output (started by evolve, resume, batch and the workbench; not for\n"
+                   "people).");
   parser.option("nice", "N", "Run at this nice value, 0-19 (the workbench's workers yield to its window).");
   if (ArgParser::wantsHelp(rawArgs)) {
     std::cout << parser.help();

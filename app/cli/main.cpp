@@ -38,7 +38,7 @@ constexpr Command kCommands[] = {
     {"bench", "measure walks per second, overhead against bare ODE, workers, IK, GA",
      leggen::cli::benchCommand},
     {"soak", "walk many random genomes and check every end and the memory", leggen::cli::soakCommand},
-    {"worker", "(internal) run walks for evolve and resume", leggen::cli::workerCommand},
+    {"worker", "(internal) run walks for evolve, resume and batch", leggen::cli::workerCommand},
 };
 
 void printUsage() {

@@ -13,9 +13,9 @@
 #   LEGGEN_CLI   the program               (default build/release/app/leggen-cli)
 #   LEGGEN_ARGS  more batch options, e.g. "--seeds 3 --set walk.time=30"
 #
-# 129 tasks: 128 walkers (the paper set keeps about 120 × 50 walks a generation going, so more
-# walkers than that idle at the barriers) and the coordinator, which needs little CPU. About 57
-# CPU-hours of walks: 30 to 40 minutes on 128 cores.
+# 129 tasks: 128 walkers and the coordinator (rank 0, which needs little CPU). About 57 CPU-hours
+# of walks: about half an hour on 128 cores; past about 256 walkers rank 0 becomes the limit
+# (docs/cluster.md, "Figures").
 #SBATCH --job-name=leggen-paper
 #SBATCH --ntasks=129
 #SBATCH --cpus-per-task=1

@@ -5,7 +5,6 @@
 #include <map>
 #include <memory>
 
-#include "leggen/common/assert.h"
 #include "leggen/run/reference_check.h"
 
 namespace leggen {
