@@ -57,6 +57,13 @@ void printUsage() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && (std::string(argv[1]) == "batch" || std::string(argv[1]) == "evolve" ||
+                   std::string(argv[1]) == "resume")) {
+    if (const std::string problem = leggen::cli::srunWithoutMpiProblem(LEG_HAS_MPI); !problem.empty()) {
+      std::cerr << "error: " << problem << "\n";
+      return 2;
+    }
+  }
 #if LEG_HAS_MPI
   // Under mpirun or srun, rank 0 runs the command and the other ranks walk for it.
   std::unique_ptr<leggen::cli::MpiJob> job;

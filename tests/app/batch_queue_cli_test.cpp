@@ -102,5 +102,23 @@ TEST(BatchQueueCliTest, KilledQueuedBatchRerunEndsWithTheSequentialFolders) {
   testing::expectSameBatchFolders(expected, killed);
 }
 
+// srun without an MPI plugin starts every task as a whole leggen-cli: refused at once, saying how.
+TEST(BatchQueueCliTest, SrunTasksThatAreNotAnMpiJobAreRefused) {
+  const std::string set = testing::writeTinyBatchSet("queue_srun_set", 1);
+  const std::string dir = freshDir("queue_srun", FreshDir::Absent);
+  const testing::ShellRun batch = testing::runInShell("SLURM_STEP_NUM_TASKS=4 " + std::string(LEG_CLI_PATH) +
+                                                      " batch " + set + " --out " + dir);
+  EXPECT_EQ(batch.status, 2) << batch.output;
+  EXPECT_NE(batch.output.find("error: srun started this as one of 4 tasks, but not as an MPI job"),
+            std::string::npos)
+      << batch.output;
+  EXPECT_FALSE(std::filesystem::exists(dir));
+  // One task of a step is an ordinary run.
+  const testing::ShellRun one =
+      testing::runInShell("SLURM_STEP_NUM_TASKS=1 " + std::string(LEG_CLI_PATH) + " batch " + set +
+                          " --out " + dir + " --workers 1 --no-report");
+  EXPECT_EQ(one.status, 0) << one.output;
+}
+
 }  // namespace
 }  // namespace leggen
