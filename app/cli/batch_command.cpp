@@ -57,13 +57,14 @@ int runQueued(const ExperimentSet& set, const std::vector<BatchRun>& plan, const
     }
     display.setLabel(std::to_string(inFlight) + " run" + (inFlight == 1 ? "" : "s") + " in flight");
   };
-  progress.onWalk = [&](std::size_t i, const WalkDone& w, double cpuSeconds) {
-    display.walk(w.generation, w.done, w.total);
-    if (costs)
+  progress.onWalk = [&](std::size_t, const WalkDone& w) { display.walk(w.generation, w.done, w.total); };
+  if (costs)
+    progress.onWalkCost = [&](std::size_t i, const WalkDone& w, double cpuSeconds) {
       std::fprintf(costs, "%s,%llu,%d,%zu,%s,%.17g,%.6f\n", plan[i].label.c_str(),
                    static_cast<unsigned long long>(plan[i].seed), w.generation, w.index,
                    toString(w.walk.outcome).c_str(), w.walk.simulatedTime, cpuSeconds);
-  };
+    };
+
   progress.onGeneration = [&](std::size_t i, const GenerationDone& g) {
     walksOfRun[i] = static_cast<long>(g.stats.evaluations);
     showDone();

@@ -82,13 +82,14 @@ class BatchScheduler {
     WalkResult& result = r.results.at(k);
     result = std::move(walk.result);
     --r.outstanding;
-    if (r.referenceSteps.empty() && m_progress.onWalk) {
+    if (r.referenceSteps.empty() && (m_progress.onWalk || m_progress.onWalkCost)) {
       WalkResult scored = result;
       const double failure = r.run->config().setup.params.walk.failureFitness;
       if (!std::isfinite(scored.fitness)) scored.fitness = failure;
       const std::size_t total = r.indices.size();
-      m_progress.onWalk(i, WalkDone{r.run->generation(), r.indices[k], scored, total - r.outstanding, total},
-                        walk.cpuSeconds);
+      const WalkDone done{r.run->generation(), r.indices[k], scored, total - r.outstanding, total};
+      if (m_progress.onWalk) m_progress.onWalk(i, done);
+      if (m_progress.onWalkCost) m_progress.onWalkCost(i, done, walk.cpuSeconds);
     }
     if (r.outstanding > 0) return;
     try {

@@ -52,7 +52,7 @@ TEST(BatchQueueTest, OneQueueInThisProcessGivesTheSequentialFolders) {
     EXPECT_EQ(error, "");
     ended.push_back(i);
   };
-  progress.onWalk = [&](std::size_t, const WalkDone&, double) { ++walks; };
+  progress.onWalk = [&](std::size_t, const WalkDone&) { ++walks; };
   progress.onGeneration = [&](std::size_t, const GenerationDone&) { ++generations; };
   progress.onReferenceCheckStart = [&](std::size_t, const std::vector<double>& steps) {
     EXPECT_EQ(steps.size(), 2u);

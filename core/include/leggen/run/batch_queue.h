@@ -30,9 +30,10 @@ struct BatchQueueProgress {
   std::function<void(std::size_t index, const BatchRun& run, bool alreadyFinished)> onRunStart;
   /// A run is done (error empty) or failed.
   std::function<void(std::size_t index, const BatchRun& run, const std::string& error)> onRunEnd;
-  /// A walk of a generation is in; `cpuSeconds` is its walker's CPU time where the pool measures
-  /// it (local worker processes), else negative.
-  std::function<void(std::size_t index, const WalkDone& walk, double cpuSeconds)> onWalk;
+  std::function<void(std::size_t index, const WalkDone& walk)> onWalk;
+  /// With onWalk: the walk's CPU seconds as its walker measured them (local worker processes;
+  /// negative where the pool does not measure them), for the queue model of docs/cluster.md.
+  std::function<void(std::size_t index, const WalkDone& walk, double cpuSeconds)> onWalkCost;
   std::function<void(std::size_t index, const GenerationDone& generation)> onGeneration;
   std::function<void(std::size_t index, const std::vector<double>& timeSteps)> onReferenceCheckStart;
 };
