@@ -31,6 +31,9 @@ struct BatchQueueProgress {
   /// A run is done (error empty) or failed.
   std::function<void(std::size_t index, const BatchRun& run, const std::string& error)> onRunEnd;
   std::function<void(std::size_t index, const WalkDone& walk)> onWalk;
+  /// With onWalk: the walk's CPU seconds as its walker measured them (local worker processes;
+  /// negative where the pool does not measure them), for the queue model of docs/cluster.md.
+  std::function<void(std::size_t index, const WalkDone& walk, double cpuSeconds)> onWalkCost;
   std::function<void(std::size_t index, const GenerationDone& generation)> onGeneration;
   std::function<void(std::size_t index, const std::vector<double>& timeSteps)> onReferenceCheckStart;
 };
