@@ -16,6 +16,7 @@
 #include "leggen/run/batch_queue.h"
 #include "leggen/run/pool_evaluator.h"
 #include "leggen/run/process_walk_pool.h"
+#include "leggen/run/seed_list.h"
 
 namespace leggen::cli {
 
@@ -137,7 +138,7 @@ int runSequentially(const ExperimentSet& set, const std::vector<BatchRun>& plan,
 }  // namespace
 
 int batchCommand(const Args& rawArgs) {
-  ArgParser parser("batch", "FILE --out DIR [--seeds N] [--workers N] [--set KEY=VALUE ...]",
+  ArgParser parser("batch", "FILE --out DIR [--seeds N|LIST] [--workers N] [--set KEY=VALUE ...]",
                    "Runs every experiment of an experiment-set file (e.g. experiments/paper.json)\n"
                    "with every seed, one run folder each under DIR/<label>/seed-<n>, then writes\n"
                    "the report (summary.csv, summary.md, figures/). Run it again on the same DIR to\n"
@@ -145,7 +146,8 @@ int batchCommand(const Args& rawArgs) {
                    "share one queue of walks: free workers take the next walk of any run.");
   parser.positional("FILE", "The experiment-set file.");
   parser.option("out", "DIR", "Batch folder (required).");
-  parser.option("seeds", "N", "Use seeds 1..N instead of the file's seeds.");
+  parser.option("seeds", "N|LIST",
+                "Seeds instead of the file's: N is seeds 1..N; a list names them, e.g. 3,7,11-15.");
   parser.option("workers", "N", "Walk worker processes (default: all cores).");
   parser.option("set", "KEY=VALUE", "Override a parameter of every experiment, e.g. walk.time=10.", true);
   parser.flag("no-report", "Do not write the report at the end.");
@@ -162,18 +164,15 @@ int batchCommand(const Args& rawArgs) {
   const ParsedArgs args = parser.parse(rawArgs);
   if (!args.has("out")) throw InputError("--out: required (the batch folder)");
   ExperimentSet set = loadExperimentSet(args.positional().at(0));
-  if (args.has("seeds")) {
-    const long n = args.integer("seeds", 0);
-    if (n < 1) throw InputError("--seeds: must be >= 1, got " + args.value("seeds"));
-    set.seeds.clear();
-    for (long s = 1; s <= n; ++s) set.seeds.push_back(static_cast<std::uint64_t>(s));
-  }
-  // Command-line overrides become part of the set, so batch.json records what was run.
-  for (const std::string& a : args.all("set")) {
-    Params check = defaultParams();
-    applyOverride(check, a);  // a bad key or value stops here, before anything runs
-    set.overrides.push_back(a);
-  }
+  std::vector<std::uint64_t> seeds;
+  if (args.has("seeds")) try {
+      seeds = parseSeedList(args.value("seeds"));
+    } catch (const InputError& e) {
+      throw InputError(std::string("--") + e.what());
+    }
+  // The seeds and overrides become part of the set, so batch.json records what was run; a bad
+  // key or value stops here, before anything runs.
+  adjustExperimentSet(set, seeds, args.all("set"));
   const std::string dir = args.value("out");
   const int workers = workerCountFrom(args);
   const std::vector<BatchRun> plan = planBatch(set, dir, {});

@@ -177,5 +177,29 @@ TEST(BatchCliTest, BadExperimentIsReportedAndOthersRun) {
             2);
 }
 
+// --seeds takes a count or a list: the batch runs exactly the seeds named, and batch.json says so;
+// a list that does not read is refused before anything runs, naming the flag.
+TEST(BatchCliTest, SeedsAreACountOrAList) {
+  const std::string set = writeTinySet("seeds_list", 0);
+  const std::string dir = freshDir("batch_seed_list", FreshDir::Absent);
+  const testing::ShellRun listed =
+      run("batch " + set + " --out " + dir + " --seeds 3,7-8 --set walk.time=0.5 --no-report");
+  ASSERT_EQ(listed.status, 0) << listed.output;
+  for (const char* seed : {"seed-3", "seed-7", "seed-8"})
+    EXPECT_TRUE(fs::exists(fs::path(dir) / "angles" / seed / "champion.json")) << seed;
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "angles" / "seed-1"));
+  const nlohmann::json recorded = nlohmann::json::parse(readFile(fs::path(dir) / "batch.json"));
+  EXPECT_EQ(recorded.at("seeds"), nlohmann::json::parse("[3, 7, 8]"));
+
+  const std::string bad = freshDir("batch_seed_bad", FreshDir::Absent);
+  const testing::ShellRun refused = run("batch " + set + " --out " + bad + " --seeds 5-3");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.output, HasSubstr("--seeds: the range 5-3 runs backwards"));
+  EXPECT_FALSE(fs::exists(bad));
+  const testing::ShellRun zero = run("batch " + set + " --out " + bad + " --seeds 0");
+  EXPECT_EQ(zero.status, 2);
+  EXPECT_THAT(zero.output, HasSubstr("--seeds: a count of seeds is 1 or more"));
+}
+
 }  // namespace
 }  // namespace leggen

@@ -19,7 +19,8 @@ TEST(RecentFilesTest, NewestFirstEachOnceWholePathsKeptForTheNextSession) {
   {
     RecentFiles recent(&menu);
     EXPECT_FALSE(menu.isEnabled());  // nothing yet
-    for (int i = 0; i < RecentFiles::kMost + 2; ++i) recent.addRobot(QStringLiteral("/robots/r%1.json").arg(i));
+    for (int i = 0; i < RecentFiles::kMost + 2; ++i)
+      recent.addRobot(QStringLiteral("/robots/r%1.json").arg(i));
     recent.addRobot("/robots/r3.json");  // again: it moves to the top, once
     ASSERT_EQ(recent.robots().size(), RecentFiles::kMost);
     EXPECT_EQ(recent.robots().front(), "/robots/r3.json");
