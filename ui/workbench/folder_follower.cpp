@@ -1,6 +1,8 @@
 #include "workbench/folder_follower.h"
 
+#include <QDateTime>
 #include <QDir>
+#include <QFileInfo>
 #include <QFileSystemWatcher>
 #include <QTimer>
 
@@ -16,11 +18,17 @@
 namespace leggen::ui {
 
 FolderFollower::FolderFollower(QObject* parent)
-    : QObject(parent), m_watcher(new QFileSystemWatcher(this)), m_pause(new QTimer(this)) {
+    : QObject(parent),
+      m_watcher(new QFileSystemWatcher(this)),
+      m_pause(new QTimer(this)),
+      m_look(new QTimer(this)) {
   m_pause->setSingleShot(true);
   m_pause->setInterval(500);
   connect(m_pause, &QTimer::timeout, this, &FolderFollower::report);
+  m_look->setInterval(5000);
+  connect(m_look, &QTimer::timeout, this, &FolderFollower::look);
   connect(m_watcher, &QFileSystemWatcher::directoryChanged, this, [this](const QString& path) {
+    if (!m_notifications) return;
     // The followed folder this one belongs to: itself, or the batch above it.
     for (const QString& dir : std::as_const(m_followed))
       if (path == dir || path.startsWith(dir + '/')) m_changed.insert(dir);
@@ -32,7 +40,9 @@ bool FolderFollower::follow(const QString& dirIn) {
   const QString dir = QDir(dirIn).absolutePath();
   if (isFinished(dir)) return false;
   m_followed.insert(dir);
+  m_state[dir] = stateOf(dir);
   watchFoldersOf(dir);
+  if (m_look->interval() > 0) m_look->start();
   return true;
 }
 
@@ -40,6 +50,8 @@ void FolderFollower::unfollow(const QString& dirIn) {
   const QString dir = QDir(dirIn).absolutePath();
   m_followed.remove(dir);
   m_changed.remove(dir);
+  m_state.remove(dir);
+  if (m_followed.isEmpty()) m_look->stop();
   for (const QString& path : m_watcher->directories())
     if (path == dir || path.startsWith(dir + '/')) m_watcher->removePath(path);
 }
@@ -47,6 +59,45 @@ void FolderFollower::unfollow(const QString& dirIn) {
 QStringList FolderFollower::followed() const { return QStringList(m_followed.begin(), m_followed.end()); }
 
 void FolderFollower::setPause(int ms) { m_pause->setInterval(ms); }
+
+void FolderFollower::setLookInterval(int ms) {
+  m_look->setInterval(ms);
+  if (ms <= 0)
+    m_look->stop();
+  else if (!m_followed.isEmpty())
+    m_look->start();
+}
+
+void FolderFollower::look() {
+  for (const QString& dir : std::as_const(m_followed)) {
+    QString now = stateOf(dir);
+    if (now == m_state.value(dir)) continue;
+    m_state[dir] = std::move(now);
+    m_changed.insert(dir);
+    m_pause->start();
+  }
+}
+
+QString FolderFollower::stateOf(const QString& dir) {
+  QStringList runs{dir};
+  if (RunsPanel::isBatchFolder(dir)) {
+    runs.clear();
+    for (const QFileInfo& experiment : QDir(dir).entryInfoList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name))
+      for (const QFileInfo& run :
+           QDir(experiment.absoluteFilePath()).entryInfoList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name))
+        runs << run.absoluteFilePath();
+  }
+  QString state;
+  for (const QString& run : runs)
+    for (const char* file : {run_files::kCheckpoint, run_files::kChampion}) {
+      const QFileInfo info(run + '/' + file);
+      state += QStringLiteral("%1:%2:%3;")
+                   .arg(info.filePath())
+                   .arg(info.exists() ? info.lastModified().toMSecsSinceEpoch() : -1)
+                   .arg(info.exists() ? info.size() : -1);
+    }
+  return state;
+}
 
 void FolderFollower::watchFoldersOf(const QString& dir) {
   // A run: its folder. A batch: its folder, each experiment's and each run's (two levels down).
@@ -68,10 +119,12 @@ void FolderFollower::report() {
   for (const QString& dir : dirs) {
     if (!m_followed.contains(dir)) continue;
     const bool finished = isFinished(dir);
-    if (finished)
+    if (finished) {
       unfollow(dir);
-    else
+    } else {
       watchFoldersOf(dir);  // new experiments and runs
+      m_state[dir] = stateOf(dir);
+    }
     emit changed(dir, finished);
   }
 }
