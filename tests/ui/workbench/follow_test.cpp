@@ -63,6 +63,31 @@ class FollowTest : public ::testing::Test {
     ASSERT_EQ(m_writer.exitStatus(), QProcess::NormalExit);
     ASSERT_EQ(m_writer.exitCode(), 0);
   }
+  // A run of 4 generations (0 to 3) that `leggen-cli evolve` writes while the window follows it:
+  // the fitness chart only grows, is seen part-way, and ends with every generation.
+  void followARunToItsEnd(int seed) {
+    QTemporaryDir tmp;
+    const QString dir = tmp.filePath("run");
+    startWriter({"evolve", "--robot", QString::fromStdString(testing::repoPath("robots/tetra_l2j.json")),
+                 "--out", dir, "--seed", QString::number(seed), "--workers", "1", "--set", "ga.population=4",
+                 "--set", "ga.generations=3", "--set", "walk.time=5", "--set", "physics.time_step=0.001",
+                 "--set", "verify.time_step=0"});
+    ASSERT_TRUE(QTest::qWaitFor([&] { return QFileInfo::exists(dir + "/config.json"); }, 30000));
+    ASSERT_TRUE(m_window->openRunFolder(dir)) << m_window->lastMessage().toStdString();
+    std::vector<int> generations;
+    bool finished = false;
+    QObject::connect(m_window->folderFollower(), &FolderFollower::changed, m_window.get(),
+                     [&](const QString&, bool done) {
+                       generations.push_back(m_window->chartsPanel()->fitnessPointCount());
+                       finished = finished || done;
+                     });
+    waitForTheWriter();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return finished; }, 30000));
+    ASSERT_FALSE(generations.empty());
+    EXPECT_TRUE(std::is_sorted(generations.begin(), generations.end()));
+    EXPECT_EQ(generations.back(), 4);
+    EXPECT_LT(generations.front(), 4) << "the run was over before the window saw it grow";
+  }
   // Starts `leggen-cli ARGS` beside the window.
   void startWriter(const QStringList& args) {
     m_writer.setProgram(QStringLiteral(LEG_CLI_PATH));
@@ -119,56 +144,14 @@ TEST_F(FollowTest, ABatchAnotherProcessWritesGrowsInTheWindowUntilItIsFinished) 
 
 // A run written by another process: its fitness chart gains a generation each time one lands,
 // up to the last one.
-TEST_F(FollowTest, ARunAnotherProcessWritesGainsItsGenerationsInTheCharts) {
-  QTemporaryDir tmp;
-  const QString dir = tmp.filePath("run");
-  startWriter({"evolve", "--robot", QString::fromStdString(testing::repoPath("robots/tetra_l2j.json")),
-               "--out", dir, "--seed", "3", "--workers", "1", "--set", "ga.population=4", "--set",
-               "ga.generations=3", "--set", "walk.time=5", "--set", "physics.time_step=0.001", "--set",
-               "verify.time_step=0"});
-  ASSERT_TRUE(QTest::qWaitFor([&] { return QFileInfo::exists(dir + "/config.json"); }, 30000));
-  ASSERT_TRUE(m_window->openRunFolder(dir)) << m_window->lastMessage().toStdString();
-  std::vector<int> generations;
-  bool finished = false;
-  QObject::connect(m_window->folderFollower(), &FolderFollower::changed, m_window.get(),
-                   [&](const QString&, bool done) {
-                     generations.push_back(m_window->chartsPanel()->fitnessPointCount());
-                     finished = finished || done;
-                   });
-  waitForTheWriter();
-  ASSERT_TRUE(QTest::qWaitFor([&] { return finished; }, 30000));
-  ASSERT_FALSE(generations.empty());
-  EXPECT_TRUE(std::is_sorted(generations.begin(), generations.end()));
-  EXPECT_EQ(generations.back(), 4);  // generations 0 to 3
-  EXPECT_LT(generations.front(), 4) << "the run was over before the window saw it grow";
-}
+TEST_F(FollowTest, ARunAnotherProcessWritesGainsItsGenerationsInTheCharts) { followARunToItsEnd(3); }
 
 // On a file system that passes on no notifications (a network disk written by other hosts), a look
 // at the folder's files every so often sees the generations land all the same.
 TEST_F(FollowTest, WithoutNotificationsALookAtTheFilesSeesTheGenerationsLand) {
   m_window->folderFollower()->setNotifications(false);
   m_window->folderFollower()->setLookInterval(150);
-  QTemporaryDir tmp;
-  const QString dir = tmp.filePath("run");
-  startWriter({"evolve", "--robot", QString::fromStdString(testing::repoPath("robots/tetra_l2j.json")),
-               "--out", dir, "--seed", "4", "--workers", "1", "--set", "ga.population=4", "--set",
-               "ga.generations=3", "--set", "walk.time=5", "--set", "physics.time_step=0.001", "--set",
-               "verify.time_step=0"});
-  ASSERT_TRUE(QTest::qWaitFor([&] { return QFileInfo::exists(dir + "/config.json"); }, 30000));
-  ASSERT_TRUE(m_window->openRunFolder(dir)) << m_window->lastMessage().toStdString();
-  std::vector<int> generations;
-  bool finished = false;
-  QObject::connect(m_window->folderFollower(), &FolderFollower::changed, m_window.get(),
-                   [&](const QString&, bool done) {
-                     generations.push_back(m_window->chartsPanel()->fitnessPointCount());
-                     finished = finished || done;
-                   });
-  waitForTheWriter();
-  ASSERT_TRUE(QTest::qWaitFor([&] { return finished; }, 30000));
-  ASSERT_FALSE(generations.empty());
-  EXPECT_TRUE(std::is_sorted(generations.begin(), generations.end()));
-  EXPECT_EQ(generations.back(), 4);
-  EXPECT_LT(generations.front(), 4) << "the run was over before the window saw it grow";
+  followARunToItsEnd(4);
 }
 
 }  // namespace
