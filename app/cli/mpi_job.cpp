@@ -75,7 +75,7 @@ int g_walkers = 0;
 void onTerminate(int signal) {
   constexpr char head[] =
       "\nleggen-cli: the MPI job is being ended (a rank died, or the job was cancelled or hit its "
-      "time limit;\nthe launcher's message names the rank). Walks in flight, by rank:\n";
+      "time limit;\nthe launcher's message names the rank). The walkers' walks, by rank:\n";
   [[maybe_unused]] ssize_t n = ::write(STDERR_FILENO, head, sizeof head - 1);
   for (int r = 0; r < g_walkers; ++r) {
     const char* note = g_inFlight + static_cast<std::size_t>(r) * kNoteSize;
@@ -100,6 +100,7 @@ class MpiWalkPool final : public WalkPool {
       m_walkers[w].local = space != std::string::npos && hello.substr(space + 1) == here;
     }
     m_notes.assign(m_walkers.size() * kNoteSize, '\0');
+    for (std::size_t w = 0; w < m_walkers.size(); ++w) note(w);
     g_inFlight = m_notes.data();
     g_walkers = static_cast<int>(m_walkers.size());
     ::signal(SIGTERM, onTerminate);
@@ -133,7 +134,7 @@ class MpiWalkPool final : public WalkPool {
     const std::string bytes = receive(status);
     QueuedWalk walk = std::move(*m_walkers[w].walk);
     m_walkers[w].walk.reset();
-    m_notes[w * kNoteSize] = '\0';
+    note(w);
     --m_unfinished;
     FinishedWalk done{walk.ticket, {}};
     try {
@@ -170,26 +171,33 @@ class MpiWalkPool final : public WalkPool {
       send(message + setupText(id), rank, kSetup);
       walker.knows[id] = true;
     }
-    std::snprintf(&m_notes[w * kNoteSize], kNoteSize, "  rank %d (pid %ld): %s\n", rank, walker.pid,
-                  walker.walk->what.c_str());
+    note(w);
     send(encodeWalkMessage(id, walker.walk->genes), rank, kWalk);
   }
 
+  // What onTerminate says of walker `w`: its walk, or that it is between two.
+  void note(std::size_t w) {
+    const Walker& walker = m_walkers[w];
+    std::snprintf(&m_notes[w * kNoteSize], kNoteSize, "  rank %zu (pid %ld): %s\n", w + 1, walker.pid,
+                  walker.walk ? walker.walk->what.c_str() : "between walks");
+  }
+
   // A walker rank on this host that has ended (gone, or a zombie its launcher has not reaped)
-  // ends the job at once, naming it and its walk; a rank elsewhere is seen by mpirun or srun,
-  // which ends the job (onTerminate then names the walks in flight).
+  // ends the job at once, naming it and its walk (if it was on one); a rank elsewhere is seen by mpirun or
+  // srun, which ends the job (onTerminate then names the walks in flight).
   void lookForDeadWalkers() {
     for (std::size_t w = 0; w < m_walkers.size(); ++w) {
       const Walker& walker = m_walkers[w];
-      if (!walker.local || !walker.walk) continue;
+      if (!walker.local) continue;
       std::ifstream stat("/proc/" + std::to_string(walker.pid) + "/stat");
       std::string pid, name, state;
       const bool alive = static_cast<bool>(stat >> pid >> name >> state) && state != "Z" && state != "X";
       if (alive) continue;
+      const std::string what = walker.walk ? "while walking " + walker.walk->what : "between walks";
       std::fprintf(stderr,
-                   "\nerror: MPI rank %zu (pid %ld) died while walking %s; the job stops. Run the same "
-                   "command again: every run resumes from its last checkpoint.\n",
-                   w + 1, walker.pid, walker.walk->what.c_str());
+                   "\nerror: MPI rank %zu (pid %ld) died %s; the job stops. Run the same command again: "
+                   "every run resumes from its last checkpoint.\n",
+                   w + 1, walker.pid, what.c_str());
       std::fflush(stderr);
       MPI_Abort(MPI_COMM_WORLD, 1);
     }

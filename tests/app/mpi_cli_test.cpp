@@ -124,7 +124,11 @@ TEST(MpiCliTest, AKilledRankEndsTheJobAndTheSameCommandResumesToTheUninterrupted
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) != 0) << "the job did not fail: " << status;
   const std::string said = testing::readFile(log);
   EXPECT_THAT(said, HasSubstr("rank 2 (pid " + std::to_string(victim) + ")")) << said;
-  EXPECT_THAT(said, HasSubstr("generation ")) << said;  // the walk it was on
+  // The walk it was on (or that it was between two, when the kill came as rank 0 recorded).
+  EXPECT_THAT(said,
+              ::testing::ContainsRegex("rank 2 \\(pid [0-9]+\\):? (died )?(while walking )?"
+                                       "([a-z]+/seed-[0-9] generation [0-9]+ genome [0-9]|between walks)"))
+      << said;
   EXPECT_THAT(said, HasSubstr("Run the same command again")) << said;
   const testing::ShellRun rerun = mpi(command);
   ASSERT_EQ(rerun.status, 0) << rerun.output;
