@@ -53,6 +53,7 @@ if(LEG_BUILD_UI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+add_subdirectory(packaging)
 
 if(LEG_BUILD_UI)
   # The workbench window's throughput against headless (docs/benchmark.md).

@@ -37,15 +37,19 @@ std::string renderProgram() {
   std::error_code error;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
   if (error) return {};
-  const std::filesystem::path render = self.parent_path() / "leggen-render";
-  return std::filesystem::exists(render, error) ? render.string() : std::string();
+  // Next to this program in a build folder; in an installed tree, among the private programs
+  // (libexec/leggen: it is run by leggen-cli, not by people).
+  for (const std::filesystem::path& render :
+       {self.parent_path() / "leggen-render", self.parent_path() / "../libexec/leggen/leggen-render"})
+    if (std::filesystem::exists(render, error)) return render.lexically_normal().string();
+  return {};
 }
 
 void execRenderProgram(const std::string& command, const Args& args, const std::string& what) {
   const std::string program = renderProgram();
   if (program.empty())
     throw InputError(what +
-                     " needs leggen-render (the Qt part of leggen-cli) next to this program; "
+                     " needs leggen-render (the Qt part of leggen-cli) next to this program or in ../libexec/leggen; "
                      "this build has none (it was configured with -DLEG_BUILD_UI=OFF)");
   CommandLine line(program, command, args);
   execv(line.argv[0], line.argv.data());

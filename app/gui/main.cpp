@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName("LegGen");
   QApplication::setApplicationName("LegGen Workbench");
   QApplication::setApplicationVersion(QString::fromUtf8(leggen::versionString()));
-  QApplication::setDesktopFileName("leggen");
+  QApplication::setDesktopFileName("io.github.leggen.Workbench");  // its installed menu entry
   const QString file = leggen::ui::fileArgument(QApplication::arguments());
   leggen::ui::MainWindow window;
   QApplication::setWindowIcon(window.windowIcon());
