@@ -48,9 +48,10 @@ std::string renderProgram() {
 void execRenderProgram(const std::string& command, const Args& args, const std::string& what) {
   const std::string program = renderProgram();
   if (program.empty())
-    throw InputError(what +
-                     " needs leggen-render (the Qt part of leggen-cli) next to this program or in ../libexec/leggen; "
-                     "this build has none (it was configured with -DLEG_BUILD_UI=OFF)");
+    throw InputError(
+        what +
+        " needs leggen-render (the Qt part of leggen-cli) next to this program or in ../libexec/leggen; "
+        "this build has none (it was configured with -DLEG_BUILD_UI=OFF)");
   CommandLine line(program, command, args);
   execv(line.argv[0], line.argv.data());
   throw std::runtime_error("cannot run " + program);
