@@ -2,10 +2,10 @@
 # bin/ and their data in share/ (the same tree under /usr from the .deb); `cpack -G DEB` in the
 # build folder (scripts/package.sh) makes leggen_<version>_amd64.deb.
 include(GNUInstallDirs)
-# Sanitizer builds are for tests, not for installing: they make no man pages (a program run under
+# Sanitizer and fuzzing builds are for tests, not for installing: they make no man pages (a program run under
 # LeakSanitizer at build time would fail the build on its libraries' leaks at exit).
 set(leg_for_install TRUE)
-if(NOT (LEG_SANITIZE STREQUAL "OFF" OR LEG_SANITIZE STREQUAL ""))
+if(NOT (LEG_SANITIZE STREQUAL "OFF" OR LEG_SANITIZE STREQUAL "") OR LEG_BUILD_FUZZERS)
   set(leg_for_install FALSE)
 endif()
 
