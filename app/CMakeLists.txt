@@ -14,6 +14,7 @@ add_library(leggen_cli_commands STATIC
   cli/qt_part.cpp
   cli/replay_command.cpp
   cli/report_command.cpp
+  cli/robot_argument.cpp
   cli/setup.cpp
   cli/simulate_command.cpp
   cli/validate_command.cpp

@@ -2,7 +2,7 @@
 # Builds the Debian package (build/release/leggen_<version>_amd64.deb: packaging/CMakeLists.txt)
 # and checks it with the real tools: desktop-file-validate, appstreamcli, man, lintian. With
 # --install-test it also installs the package on this machine (dpkg -i; root), runs the installed
-# programs from /usr/bin (validate, a tiny evolve, the window's --version under offscreen, a video
+# programs from /usr/bin (validate, a walk of a robot by name, a tiny evolve, the window's --version under offscreen, a video
 # through the Qt part), removes the package and checks that it left nothing behind.
 # The packaging tools it needs are in scripts/packages-packaging.txt (installed when missing).
 set -euo pipefail
@@ -47,6 +47,7 @@ find /usr /etc -xdev 2>/dev/null | sort > "$before"
 dpkg -i "$deb" > /dev/null || { apt-get install -y -qq -f > /dev/null; dpkg -i "$deb" > /dev/null; }
 /usr/bin/leggen-cli --version
 /usr/bin/leggen-cli validate /usr/share/leggen/robots/tetra_l3j.json
+(cd / && /usr/bin/leggen-cli simulate --robot hexa_l3j --random-genome --seed 1 --walk-time 1 | head -1)
 /usr/bin/leggen-cli evolve --robot /usr/share/leggen/robots/tetra_l2j.json --out "$scratch/run" --workers 2 \
   --set ga.population=4 --set ga.generations=1 --set walk.time=1 > /dev/null
 test -f "$scratch/run/champion.json" && echo "evolve: $scratch/run/champion.json written"

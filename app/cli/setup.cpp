@@ -1,5 +1,6 @@
 #include "cli/setup.h"
 
+#include "cli/robot_argument.h"
 #include "leggen/common/error.h"
 
 namespace leggen::cli {
@@ -19,7 +20,9 @@ nlohmann::ordered_json walkFiguresJson(const WalkResult& r) {
 }
 
 void addWalkOptions(ArgParser& p) {
-  p.option("robot", "FILE", "Robot file (required), e.g. robots/tetra_l3j.json.");
+  p.option("robot", "FILE",
+           "Robot file (required), e.g. robots/tetra_l3j.json, or the name of one that comes "
+           "with the program: tetra_l3j, tetra_l2j, hexa_l3j, hexa_l2j.");
   p.option("params", "FILE",
            "Parameter file; default: the built-in paper parameters (resources/params/paper.json).");
   p.option("method", "M", "Gait method: angles, locus or ellipse (default angles).");
@@ -30,8 +33,8 @@ void addWalkOptions(ArgParser& p) {
 
 WalkFromFlags loadWalkFromFlags(const ParsedArgs& args) {
   if (!args.has("robot")) throw InputError("--robot: required (a robot file, e.g. robots/tetra_l3j.json)");
-  WalkFromFlags setup{args.value("robot"), loadRobot(args.value("robot")), "built-in defaults",
-                      defaultParams()};
+  const std::string robot = robotArgument(args.value("robot"));
+  WalkFromFlags setup{robot, loadRobot(robot), "built-in defaults", defaultParams()};
   if (args.has("params")) {
     setup.paramsSource = args.value("params");
     setup.params = loadParams(setup.paramsSource);

@@ -452,5 +452,27 @@ TEST(CliTest, WorkersEndWithTheProgramThatStartedThem) {
   for (pid_t w : workers) EXPECT_FALSE(alive(w)) << "worker " << w << " outlived the program";
 }
 
+// --robot takes the name of a robot that comes with the program, from any working folder: it is
+// the robot of robots/<name>.json (the same walk to the last digit); a name that is none says
+// which there are.
+TEST(CliTest, ARobotByNameIsTheOneThatComesWithTheProgram) {
+  const std::string walk = " --random-genome --seed 3 --walk-time 1 --json";
+  const CliRun byName =
+      testing::runInShell("cd / && " + std::string(LEG_CLI_PATH) + " simulate --robot tetra_l3j" + walk);
+  const CliRun byPath = cli("simulate --robot " + repoPath("robots/tetra_l3j.json") + walk);
+  ASSERT_EQ(byName.status, 0) << byName.output;
+  ASSERT_EQ(byPath.status, 0) << byPath.output;
+  const auto figures = [](const std::string& out) {
+    const nlohmann::json j = nlohmann::json::parse(out.substr(out.find('{')));
+    return std::vector<double>{j.at("distance"), j.at("instability"), j.at("contacts"), j.at("fitness")};
+  };
+  EXPECT_EQ(figures(byName.output), figures(byPath.output));
+  const CliRun unknown = cli("simulate --robot tetra_x" + walk);
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_THAT(unknown.output,
+              HasSubstr("--robot tetra_x: no such file, and no robot of that name comes with the "
+                        "program (hexa_l2j, hexa_l3j, tetra_l2j, tetra_l3j)"));
+}
+
 }  // namespace
 }  // namespace leggen
