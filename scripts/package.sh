@@ -10,16 +10,7 @@ cd "$(dirname "$0")/.."
 install_test=0
 [ "${1:-}" = --install-test ] && install_test=1
 
-mapfile -t packages < <(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' scripts/packages-packaging.txt)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  as_root=()
-  [ "$(id -u)" -ne 0 ] && as_root=(sudo)
-  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+scripts/install_packages.sh scripts/packages-packaging.txt
 
 scripts/setup.sh > /dev/null
 cmake build/release > /dev/null  # (finds help2man and rsvg-convert if they came just now)

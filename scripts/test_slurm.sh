@@ -12,16 +12,7 @@ repo=$PWD
 cli=$(realpath "${1:-build/release/app/leggen-cli}")
 [ -x "$cli" ] || { echo "error: $cli: not built" >&2; exit 2; }
 
-mapfile -t packages < <(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' scripts/packages-slurm.txt)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "Installing missing packages: ${missing[*]}"
-  apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+scripts/install_packages.sh scripts/packages-slurm.txt
 
 work=$(mktemp -d /tmp/leggen-slurm.XXXXXX)
 mkdir -p "$work/state" "$work/spool" "$work/log"

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -16,6 +17,17 @@
 #include "test_support.h"
 
 namespace leggen::testing {
+
+/// The number of rows of the longest generations.csv under `dir` (0 if none yet): how far the
+/// furthest run of a batch being written has come (for tests that kill it part-way).
+inline std::size_t mostGenerations(const std::filesystem::path& dir) {
+  std::size_t most = 0;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir, error))
+    if (entry.path().filename() == "generations.csv")
+      most = std::max(most, readCsvCells(entry.path().string()).size());
+  return most;
+}
 
 /// The tiny experiment set of the batch tests: TetraL2J angles trot and ellipse walk (two setups
 /// a worker walks for, the second with walks of its own length), `seeds` seeds, `generations`

@@ -31,7 +31,8 @@ std::vector<fs::path> robotFolders() {
 
 std::string robotArgument(const std::string& given) {
   std::error_code error;
-  if (given.find('/') != std::string::npos || given.ends_with(".json") || fs::exists(given, error)) return given;
+  if (given.find('/') != std::string::npos || given.ends_with(".json") || fs::exists(given, error))
+    return given;
   std::vector<std::string> names;
   for (const fs::path& folder : robotFolders()) {
     const fs::path file = folder / (given + ".json");

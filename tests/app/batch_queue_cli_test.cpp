@@ -68,16 +68,6 @@ TEST(BatchQueueCliTest, QueuedBatchWritesTheSequentialFoldersForOneTwoAndThreeWo
   }
 }
 
-// The number of rows of the longest generations.csv under `dir` (0 if none yet).
-std::size_t mostGenerations(const fs::path& dir) {
-  std::size_t most = 0;
-  std::error_code error;
-  for (const auto& entry : fs::recursive_directory_iterator(dir, error))
-    if (entry.path().filename() == "generations.csv")
-      most = std::max(most, testing::readCsvCells(entry.path().string()).size());
-  return most;
-}
-
 TEST(BatchQueueCliTest, KilledQueuedBatchRerunEndsWithTheSequentialFolders) {
   const std::string set = testing::writeTinyBatchSet("queue_kill_set", 12);
   const std::string expected = sequentialBatch(set, "queue_kill_sequential");
@@ -91,7 +81,7 @@ TEST(BatchQueueCliTest, KilledQueuedBatchRerunEndsWithTheSequentialFolders) {
     ::_exit(127);
   }
   // Kill it (SIGKILL, as a time limit or a crash would) once some run is 5 generations in.
-  for (int i = 0; i < 3000 && mostGenerations(killed) < 6; ++i)
+  for (int i = 0; i < 3000 && testing::mostGenerations(killed) < 6; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ::kill(pid, SIGKILL);
   int status = 0;

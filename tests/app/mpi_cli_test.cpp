@@ -87,16 +87,6 @@ pid_t rankProcess(const std::string& out, int rank) {
   return -1;
 }
 
-// The number of rows of the longest generations.csv under `dir` (0 if none yet).
-std::size_t mostGenerations(const fs::path& dir) {
-  std::size_t most = 0;
-  std::error_code error;
-  for (const auto& entry : fs::recursive_directory_iterator(dir, error))
-    if (entry.path().filename() == "generations.csv")
-      most = std::max(most, testing::readCsvCells(entry.path().string()).size());
-  return most;
-}
-
 TEST(MpiCliTest, AKilledRankEndsTheJobAndTheSameCommandResumesToTheUninterruptedResult) {
   const std::string set = testing::writeTinyBatchSet("mpi_kill_set", 12);
   const std::string local = freshDir("mpi_kill_local", FreshDir::Absent);
@@ -114,7 +104,7 @@ TEST(MpiCliTest, AKilledRankEndsTheJobAndTheSameCommandResumesToTheUninterrupted
     ::_exit(127);
   }
   // Kill walker rank 2 (SIGKILL, as the machine or the kernel would) once a run is 4 generations in.
-  for (int i = 0; i < 3000 && mostGenerations(ranks) < 5; ++i)
+  for (int i = 0; i < 3000 && testing::mostGenerations(ranks) < 5; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   const pid_t victim = rankProcess(ranks, 2);
   ASSERT_GT(victim, 0) << "no rank 2 found";

@@ -17,6 +17,20 @@
 
 namespace leggen::ui {
 
+namespace {
+
+// A batch's experiment folders and run folders (<label>/ and <label>/seed-<n>/), in name order.
+void batchFolders(const QString& dir, QStringList* experiments, QStringList* runs) {
+  for (const QFileInfo& experiment : QDir(dir).entryInfoList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name)) {
+    if (experiments) *experiments << experiment.absoluteFilePath();
+    for (const QFileInfo& run :
+         QDir(experiment.absoluteFilePath()).entryInfoList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name))
+      *runs << run.absoluteFilePath();
+  }
+}
+
+}  // namespace
+
 FolderFollower::FolderFollower(QObject* parent)
     : QObject(parent),
       m_watcher(new QFileSystemWatcher(this)),
@@ -79,14 +93,11 @@ void FolderFollower::look() {
 }
 
 QString FolderFollower::stateOf(const QString& dir) {
-  QStringList runs{dir};
-  if (RunsPanel::isBatchFolder(dir)) {
-    runs.clear();
-    for (const QFileInfo& experiment : QDir(dir).entryInfoList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name))
-      for (const QFileInfo& run :
-           QDir(experiment.absoluteFilePath()).entryInfoList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name))
-        runs << run.absoluteFilePath();
-  }
+  QStringList runs;
+  if (RunsPanel::isBatchFolder(dir))
+    batchFolders(dir, nullptr, &runs);
+  else
+    runs << dir;
   QString state;
   for (const QString& run : runs)
     for (const char* file : {run_files::kCheckpoint, run_files::kChampion}) {
@@ -102,13 +113,7 @@ QString FolderFollower::stateOf(const QString& dir) {
 void FolderFollower::watchFoldersOf(const QString& dir) {
   // A run: its folder. A batch: its folder, each experiment's and each run's (two levels down).
   QStringList paths{dir};
-  if (RunsPanel::isBatchFolder(dir))
-    for (const QFileInfo& experiment : QDir(dir).entryInfoList(QDir::Dirs | QDir::NoDotAndDotDot)) {
-      paths << experiment.absoluteFilePath();
-      for (const QFileInfo& run :
-           QDir(experiment.absoluteFilePath()).entryInfoList(QDir::Dirs | QDir::NoDotAndDotDot))
-        paths << run.absoluteFilePath();
-    }
+  if (RunsPanel::isBatchFolder(dir)) batchFolders(dir, &paths, &paths);
   const QStringList watched = m_watcher->directories();
   for (const QString& p : paths)
     if (!watched.contains(p)) m_watcher->addPath(p);
