@@ -13,6 +13,7 @@ add_library(leggen_cli_commands STATIC
   cli/progress.cpp
   cli/qt_part.cpp
   cli/replay_command.cpp
+  cli/export_command.cpp
   cli/report_command.cpp
   cli/robot_argument.cpp
   cli/setup.cpp

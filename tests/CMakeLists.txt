@@ -32,6 +32,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(app)
+add_subdirectory(export)
 if(LEG_BUILD_UI)
   add_subdirectory(ui)
 endif()

@@ -22,5 +22,6 @@ int benchCommand(const Args& args);
 int verifyCommand(const Args& args);
 int paramsCommand(const Args& args);
 int soakCommand(const Args& args);
+int exportCommand(const Args& args);
 
 }  // namespace leggen::cli

@@ -35,6 +35,7 @@ constexpr Command kCommands[] = {
     {"verify", "re-walk champions at the reference steps and record both figures",
      leggen::cli::verifyCommand},
     {"replay", "re-walk a champion or genome and write its trajectory", leggen::cli::replayCommand},
+    {"export", "write a robot as URDF, SDF or MJCF for ROS, Gazebo or MuJoCo", leggen::cli::exportCommand},
     {"bench", "measure walks per second, overhead against bare ODE, workers, IK, GA",
      leggen::cli::benchCommand},
     {"soak", "walk many random genomes and check every end and the memory", leggen::cli::soakCommand},

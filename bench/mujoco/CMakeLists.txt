@@ -15,7 +15,7 @@ if(_leg_mujoco_includes)
   set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_leg_kept}")
 endif()
 
-add_library(leggen_mujoco_bench STATIC mujoco_walk.cpp)
+add_library(leggen_mujoco_bench STATIC export_cross_check.cpp mjcf_model.cpp mujoco_walk.cpp)
 target_include_directories(leggen_mujoco_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(leggen_mujoco_bench PUBLIC leggen::core mujoco::mujoco)
 leg_set_warnings(leggen_mujoco_bench)
@@ -25,3 +25,9 @@ add_executable(leggen-mujoco-bench main.cpp)
 target_link_libraries(leggen-mujoco-bench PRIVATE leggen_mujoco_bench nlohmann_json::nlohmann_json)
 leg_set_warnings(leggen-mujoco-bench)
 set_target_properties(leggen-mujoco-bench PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+
+# leggen-export-check: the MJCF export loaded in MuJoCo against our model and walk (docs/export.md).
+add_executable(leggen-export-check export_check_main.cpp)
+target_link_libraries(leggen-export-check PRIVATE leggen_mujoco_bench nlohmann_json::nlohmann_json)
+leg_set_warnings(leggen-export-check)
+set_target_properties(leggen-export-check PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)

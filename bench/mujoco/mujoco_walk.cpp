@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
 #include "leggen/sim/bench.h"
 #include "leggen/sim/robot_pose.h"
+#include "mjcf_model.h"
 
 namespace leggen::mujoco_bench {
 namespace {
@@ -107,17 +107,7 @@ MujocoRobot::MujocoRobot(const RobotModel& model, const Params& params, const Mu
     : m_robot(model), m_settings(settings) {
   const std::string xml = mujocoModelXml(model, params, settings);
   const double start = processCpuSeconds();
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* file = "leggen_robot.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), file, static_cast<int>(xml.size())) != 0)
-    throw std::runtime_error("MuJoCo: cannot make the model file in memory");
-  const int index = mj_findFileVFS(vfs.get(), file);
-  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
-  char error[1000] = "";
-  m_model = mj_loadXML(file, vfs.get(), error, sizeof error);
-  mj_deleteVFS(vfs.get());
-  if (!m_model) throw std::runtime_error(std::string("MuJoCo: the model did not compile: ") + error);
+  m_model = compileMjcf(xml);
   m_data = mj_makeData(m_model);
   m_compileSeconds = processCpuSeconds() - start;
   m_trunk = mj_name2id(m_model, mjOBJ_BODY, "body");
