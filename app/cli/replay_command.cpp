@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/qt_part.h"
+#include "cli/robot_argument.h"
 #include "cli/setup.h"
 #include "leggen/common/error.h"
 #include "leggen/control/genome_file.h"
@@ -18,20 +19,27 @@
 namespace leggen::cli {
 
 int replayCommand(const Args& rawArgs) {
-  ArgParser parser(
-      "replay",
-      "FILE.json [--csv OUT [--rate HZ]] [--save-genome OUT] [--video OUT [--size WxH] [--fps N]] [--json]",
-      "Re-walks a champion (champion.json of a run) or a genome file and prints its\n"
-      "figures. For a champion, the figures must equal the recorded ones exactly\n"
-      "(exit status 1 if they do not). --csv writes the joint angles, feet and\n"
-      "contacts over time. --video renders the walk (OUT.mp4 or OUT.webm with ffmpeg,\n"
-      "else PNG frames; a folder: PNG frames); without a display it runs under xvfb-run.");
+  ArgParser parser("replay",
+                   "FILE.json [--csv OUT] [--joint-trajectory OUT] [--rate HZ] [--save-genome OUT] [--video "
+                   "OUT [--size WxH] [--fps N]] [--json]",
+                   "Re-walks a champion (champion.json of a run) or a genome file and prints its\n"
+                   "figures. For a champion, the figures must equal the recorded ones exactly\n"
+                   "(exit status 1 if they do not). --csv writes the joint angles, feet and\n"
+                   "contacts over time; --joint-trajectory the joint schedule for a real robot's\n"
+                   "servos or a ROS JointTrajectory (JSON, joints named as in leggen-cli export). --video "
+                   "renders the walk (OUT.mp4 or OUT.webm with ffmpeg,\n"
+                   "else PNG frames; a folder: PNG frames); without a display it runs under xvfb-run.");
   parser.positional("FILE", "champion.json, or a genome file (then --robot is needed).");
-  parser.option("robot", "FILE", "For a genome file: the robot to walk.");
+  parser.option("robot", "ROBOT",
+                "For a genome file: the robot to walk (a file, or a name: tetra_l3j, ...).");
   parser.option("params", "FILE", "For a genome file: parameters (default: built-in).");
   parser.option("csv", "OUT", "Write the trajectory as CSV.");
   parser.option("save-genome", "OUT", "Write the walked genome as a genome file (leggen.genome/1).");
-  parser.option("rate", "HZ", "Rows per second of the CSV (default: every control period).");
+  parser.option(
+      "joint-trajectory", "OUT",
+      "Write the joint schedule as JSON (leggen.joint_trajectory/1: joint names, radians, seconds).");
+  parser.option("rate", "HZ",
+                "Rows (points) per second of the CSV and JSON (default: every control period).");
   parser.option("video", "OUT", "Render a video: OUT.mp4, OUT.webm, or a new folder for PNG frames.");
   parser.option("size", "WxH", "Video frame size in pixels, even (default 1280x720).");
   parser.option("fps", "N", "Video frames per second of walk time (default 30).");
@@ -53,8 +61,9 @@ int replayCommand(const Args& rawArgs) {
     champion = readChampionFile(file);
   } else {
     if (!args.has("robot")) throw InputError(file + ": a genome file: give the robot with --robot FILE");
-    const RobotModel robot = loadRobot(args.value("robot"));
-    champion.setup = {robot.spec(), args.value("robot"),
+    const std::string robotFile = robotArgument(args.value("robot"));
+    const RobotModel robot = loadRobot(robotFile);
+    champion.setup = {robot.spec(), robotFile,
                       args.has("params") ? loadParams(args.value("params")) : defaultParams()};
     const GenomeFile genome = readGenomeFile(file);
     champion.setup.method = genome.method;
@@ -90,7 +99,8 @@ int replayCommand(const Args& rawArgs) {
   request.setup = setup;
   request.genes = champion.genes;
   if (recorded) request.recorded = champion.figures;
-  const GaitExport walked = exportGait(request, {args.value("save-genome", ""), args.value("csv", ""), rate});
+  const GaitExport walked = exportGait(request, {args.value("save-genome", ""), args.value("csv", ""), rate,
+                                                 args.value("joint-trajectory", "")});
   const ReplayRecording& replay = walked.replay;
   const WalkResult& r = replay.result;
   VideoOutcome videoResult;
@@ -124,6 +134,9 @@ int replayCommand(const Args& rawArgs) {
                   want.contacts);
     if (args.has("csv"))
       std::printf("trajectory: %s (%zu rows)\n", args.value("csv").c_str(), walked.trajectoryRows);
+    if (args.has("joint-trajectory"))
+      std::printf("joint trajectory: %s (%zu points)\n", args.value("joint-trajectory").c_str(),
+                  walked.trajectoryRows);
     if (args.has("save-genome")) std::printf("genome: %s\n", args.value("save-genome").c_str());
     if (video)
       std::printf("video: %s (%d frames, %dx%d at %g frames/s%s%s)\n", videoResult.written.c_str(),

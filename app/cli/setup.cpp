@@ -54,10 +54,11 @@ WalkFromFlags loadWalkFromFlags(const ParsedArgs& args) {
 }
 
 std::vector<std::string> robotsToMeasure(const ParsedArgs& args) {
-  std::vector<std::string> robots = args.all("robot");
+  std::vector<std::string> robots;
+  for (const std::string& robot : args.all("robot")) robots.push_back(robotArgument(robot));
   if (robots.empty())
     for (const char* name : {"hexa_l3j", "hexa_l2j", "tetra_l3j", "tetra_l2j"})
-      robots.push_back(std::string("robots/") + name + ".json");
+      robots.push_back(robotArgument(name));
   return robots;
 }
 

@@ -36,7 +36,7 @@ void addWalkOptions(ArgParser& parser);
 WalkFromFlags loadWalkFromFlags(const ParsedArgs& args);
 
 /// The robots and methods a measurement covers: every --robot and --method given, or the four
-/// paper robots (robots/*.json) and the three methods.
+/// paper robots (from the installed data or the source tree: robot_argument.h) and the three methods.
 std::vector<std::string> robotsToMeasure(const ParsedArgs& args);
 std::vector<GaitMethod> methodsToMeasure(const ParsedArgs& args);
 

@@ -6,6 +6,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/robot_argument.h"
 #include "leggen/common/error.h"
 #include "leggen/control/genome_file.h"
 #include "leggen/robot/params.h"
@@ -37,7 +38,7 @@ int validateCommand(const Args& rawArgs) {
   ArgParser parser("validate", "FILE [--robot ROBOT]",
                    "Checks a robot, parameter or genome file and reports every problem with the\n"
                    "file, the field and what is wrong. Exit status 0 when valid, 2 when not.");
-  parser.positional("FILE", "The file to check (its kind is told by its \"schema\" key).");
+  parser.positional("FILE", "The file to check (its kind is told by its \"schema\" key), or a robot's name.");
   parser.option("robot", "ROBOT", "For a genome file: also check its genes against this robot.");
   parser.option("params", "FILE", "For a genome file: parameters that shape the genome (states).");
   if (ArgParser::wantsHelp(rawArgs)) {
@@ -45,7 +46,8 @@ int validateCommand(const Args& rawArgs) {
     return 0;
   }
   const ParsedArgs args = parser.parse(rawArgs);
-  const std::string path = args.positional().at(0);
+  // A bare name ("tetra_l3j") is a robot that comes with the program.
+  const std::string path = robotArgument(args.positional().at(0));
   switch (guessKind(path)) {
     case FileKind::Robot: {
       const RobotModel robot = loadRobot(path);
@@ -60,7 +62,7 @@ int validateCommand(const Args& rawArgs) {
     case FileKind::Genome: {
       const GenomeFile file = readGenomeFile(path);
       if (args.has("robot")) {
-        const RobotModel robot = loadRobot(args.value("robot"));
+        const RobotModel robot = loadRobot(robotArgument(args.value("robot")));
         const Params params = args.has("params") ? loadParams(args.value("params")) : defaultParams();
         genesInLayout(file, genomeLayout(file.method, file.pattern, robot, params), path);
       }

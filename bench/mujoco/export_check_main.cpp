@@ -29,7 +29,8 @@ double positive(const std::string& flag, const std::string& text) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != text.size() || !(value > 0.0)) throw leggen::InputError(flag + ": must be a number > 0, got " + text);
+  if (used != text.size() || !(value > 0.0))
+    throw leggen::InputError(flag + ": must be a number > 0, got " + text);
   return value;
 }
 
@@ -112,8 +113,8 @@ int main(int argc, char** argv) {
     line("open loop, in air", c.inAir);
     line("open loop, ground", c.onGround);
     line("  its first second", c.onGroundFirstSecond);
-    std::printf("  distance            ours %.3f m, MuJoCo %.3f m in %.2f s\n", c.distanceOurs, c.distanceMujoco,
-                c.walkTime);
+    std::printf("  distance            ours %.3f m, MuJoCo %.3f m in %.2f s\n", c.distanceOurs,
+                c.distanceMujoco, c.walkTime);
     return 0;
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

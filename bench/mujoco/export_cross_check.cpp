@@ -194,8 +194,8 @@ ExportCrossCheck crossCheckExport(const RobotModel& model, const Params& params,
   for (int j = 0; j < robot.joints(); ++j) {
     const ExportJoint& joint = tree.joints[static_cast<std::size_t>(j)];
     const mjtNum* range = robot.model()->jnt_range + 2 * robot.joint(j);
-    out.maxRangeDifference =
-        std::max({out.maxRangeDifference, std::abs(range[0] - joint.lower), std::abs(range[1] - joint.upper)});
+    out.maxRangeDifference = std::max(
+        {out.maxRangeDifference, std::abs(range[0] - joint.lower), std::abs(range[1] - joint.upper)});
   }
   out.standingHeightOurs = model.standingHeight();
   mj_resetData(robot.model(), robot.data());
@@ -241,7 +241,8 @@ ExportCrossCheck crossCheckExport(const RobotModel& model, const Params& params,
     DifferenceMeter excursion;
     if (!swung.empty())
       for (const Sample& s : swung)
-      for (std::size_t l = 0; l < s.feet.size(); ++l) excursion.add(minus(s.feet[l], s.body), minus(swung.front().feet[l], swung.front().body));
+        for (std::size_t l = 0; l < s.feet.size(); ++l)
+          excursion.add(minus(s.feet[l], s.body), minus(swung.front().feet[l], swung.front().body));
     out.inAirExcursion = excursion.result().rms;
   }
   return out;

@@ -38,9 +38,9 @@ struct ExportCrossCheck {
   /// that; in the air (no load but the legs' own) by next to nothing.
   PathDifference kinematics;
   PathDifference kinematicsInAir;
-  PathDifference inAir;       ///< open loop, body held: feet relative to the body
+  PathDifference inAir;         ///< open loop, body held: feet relative to the body
   double inAirExcursion = 0.0;  ///< RMS of our feet's distance from where they started, in the air, m
-  PathDifference onGround;    ///< open loop, free: feet in the world
+  PathDifference onGround;      ///< open loop, free: feet in the world
   PathDifference onGroundFirstSecond;
   double distanceOurs = 0.0, distanceMujoco = 0.0;  ///< body x at the end minus at the start, m
   double walkTime = 0.0;                            ///< s

@@ -51,7 +51,7 @@ TEST(CliTest, VersionAndHelp) {
   EXPECT_THAT(help.output, HasSubstr("validate"));
   // Every command the list names has its own help; a repeatable option says so once.
   for (const char* command : {"simulate", "validate", "params", "genome", "evolve", "resume", "batch",
-                              "report", "verify", "replay", "bench", "soak", "worker"}) {
+                              "report", "verify", "replay", "export", "bench", "soak", "worker"}) {
     EXPECT_THAT(help.output, HasSubstr(std::string("\n  ") + command + " ")) << command;
     const CliRun h = cli(std::string(command) + " --help");
     EXPECT_EQ(h.status, 0) << command;
@@ -146,21 +146,57 @@ TEST(CliTest, ReplayWritesTheChampionsGenomeAndTrajectory) {
   const std::string dir = ::testing::TempDir() + "/leggen_cli_replay_export";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  const CliRun r =
-      cli("replay " + champion + " --save-genome " + dir + "/gait.json --csv " + dir + "/gait.csv");
+  const CliRun r = cli("replay " + champion + " --save-genome " + dir + "/gait.json --csv " + dir +
+                       "/gait.csv --joint-trajectory " + dir + "/schedule.json");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("The figures equal the recorded ones exactly."));
   EXPECT_THAT(r.output, HasSubstr("trajectory: " + dir + "/gait.csv (6000 rows)"));
+  EXPECT_THAT(r.output, HasSubstr("joint trajectory: " + dir + "/schedule.json (6000 points)"));
   std::ifstream championIn(champion), genomeIn(dir + "/gait.json");
   const auto want = nlohmann::ordered_json::parse(championIn);
   const auto genome = nlohmann::ordered_json::parse(genomeIn);
   EXPECT_EQ(genome["schema"], "leggen.genome/1");
   EXPECT_EQ(genome["method"], want["method"]);
   EXPECT_EQ(genome["genes"], want["genes"]);
-  std::ifstream csv(dir + "/gait.csv");
-  int lines = 0;
-  for (std::string line; std::getline(csv, line);) ++lines;
-  EXPECT_EQ(lines, 6001);
+  const std::vector<std::vector<std::string>> csv = testing::readCsvCells(dir + "/gait.csv");
+  EXPECT_EQ(csv.size(), 6001u);
+  // The joint schedule holds the CSV's joint angles, point for row, under the exports' names.
+  std::ifstream scheduleIn(dir + "/schedule.json");
+  const auto schedule = nlohmann::json::parse(scheduleIn);
+  ASSERT_EQ(schedule["points"].size(), 6000u);
+  EXPECT_EQ(schedule["joint_names"][4], "FR_knee");
+  const auto hipColumn = std::find(csv[0].begin(), csv[0].end(), "FR.knee_rad") - csv[0].begin();
+  for (const std::size_t row : {1u, 2500u, 6000u}) {
+    EXPECT_EQ(schedule["points"][row - 1]["positions"][4].get<double>(),
+              std::stod(csv[row][static_cast<std::size_t>(hipColumn)]));
+    EXPECT_EQ(schedule["points"][row - 1]["time_s"].get<double>(), std::stod(csv[row][0]));
+  }
+}
+
+// export writes a robot for other tools (the files themselves are checked by check_urdf,
+// libsdformat and MuJoCo in tests/export and tests/bench); bad flags say what is wrong.
+TEST(CliTest, ExportWritesTheRobotInTheFormatAsked) {
+  const std::string dir = testing::freshDir("cli_export", testing::FreshDir::Empty);
+  const CliRun urdf = cli("export --robot tetra_l3j --format urdf --out " + dir + "/t.urdf");
+  ASSERT_EQ(urdf.status, 0) << urdf.output;
+  EXPECT_THAT(urdf.output, HasSubstr(dir + "/t.urdf: urdf of TetraL3J (13 links, 12 joints)"));
+  EXPECT_THAT(testing::readFile(dir + "/t.urdf"), HasSubstr("<robot name=\"TetraL3J\">"));
+  const CliRun mjcf =
+      cli("export --robot " + repoPath("robots/hexa_l2j.json") + " --format mjcf --servo-kp 90");
+  ASSERT_EQ(mjcf.status, 0) << mjcf.output;
+  EXPECT_THAT(mjcf.output, HasSubstr("<mujoco model=\"HexaL2J\">"));
+  EXPECT_THAT(mjcf.output, HasSubstr("gainprm=\"90\""));
+  const std::pair<std::string, std::string> bad[] = {
+      {"export --robot tetra_l3j --format stl", "unknown robot format 'stl' (use urdf, sdf or mjcf)"},
+      {"export --format urdf", "--robot: required"},
+      {"export --robot tetra_l3j", "--format: required"},
+      {"export --robot tetra_l3j --format mjcf --time-step 0", "--time-step: must be > 0, got 0"},
+      {"export --robot tetrapod --format urdf", "tetrapod"}};
+  for (const auto& [command, message] : bad) {
+    const CliRun r = cli(command);
+    EXPECT_EQ(r.status, 2) << command;
+    EXPECT_THAT(r.output, HasSubstr(message)) << command;
+  }
 }
 
 // `params` lists the catalog with the values a file and overrides give: here walk.time from

@@ -17,7 +17,9 @@
 namespace leggen::mujoco_bench {
 namespace {
 
-RobotModel paperRobot(const std::string& name) { return loadRobot(testing::repoPath("robots/" + name + ".json")); }
+RobotModel paperRobot(const std::string& name) {
+  return loadRobot(testing::repoPath("robots/" + name + ".json"));
+}
 
 class MjcfExportTest : public ::testing::TestWithParam<const char*> {
  protected:
@@ -70,8 +72,10 @@ TEST_P(MjcfExportTest, TheFeetAreWhereTheLegsKinematicsPutThem) {
   const double half = (robot->hasPaw() ? robot->pawHeight() : robot->shinLength()) / 2;
   const double lower[] = {p[0] - R[2] * half, p[1] - R[5] * half, p[2] - R[8] * half};
   const double thigh = robot->thighLength(), shin = robot->shinLength(), paw = robot->pawHeight();
-  const double x = thigh * std::sin(a) + shin * std::sin(a + b) + (robot->hasPaw() ? paw * std::sin(a + b + c) : 0);
-  const double z = -thigh * std::cos(a) - shin * std::cos(a + b) - (robot->hasPaw() ? paw * std::cos(a + b + c) : 0);
+  const double x =
+      thigh * std::sin(a) + shin * std::sin(a + b) + (robot->hasPaw() ? paw * std::sin(a + b + c) : 0);
+  const double z =
+      -thigh * std::cos(a) - shin * std::cos(a + b) - (robot->hasPaw() ? paw * std::cos(a + b + c) : 0);
   const Vec3 hip = robot->legs()[0].p_BHip;  // ours: x forward, y up, z right
   const double start = robot->standingHeight() + 0.001;
   EXPECT_NEAR(lower[0], hip[0] + x, 1e-12);
@@ -95,7 +99,8 @@ INSTANTIATE_TEST_SUITE_P(PaperRobots, MjcfExportTest, ::testing::ValuesIn(testin
 // walk's poses put the feet within ODE's own joint give of ours; replayed through the servos in
 // the air, the feet follow our paths to within a tenth of how far they move.
 TEST(MjcfCrossCheckTest, AChampionsTrajectoryMovesTheFeetAlongOurPaths) {
-  ReplayRequest champion = championReplay(testing::repoPath("docs/results/tetra_l3j_angles_seed1/ga/champion.json"));
+  ReplayRequest champion =
+      championReplay(testing::repoPath("docs/results/tetra_l3j_angles_seed1/ga/champion.json"));
   champion.setup.params.walk.time = 10.0;
   const RobotModel robot = buildRobotModel(champion.setup.robot, champion.setup.robotSource);
   const ExportCrossCheck c = crossCheckExport(robot, champion.setup.params, champion.setup.method,

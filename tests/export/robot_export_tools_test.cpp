@@ -16,12 +16,14 @@
 namespace leggen {
 namespace {
 
-RobotModel paperRobot(const std::string& name) { return loadRobot(testing::repoPath("robots/" + name + ".json")); }
+RobotModel paperRobot(const std::string& name) {
+  return loadRobot(testing::repoPath("robots/" + name + ".json"));
+}
 
 std::string exported(const RobotModel& robot, RobotFormat format) {
   const std::string path =
-      testing::freshDir("export_tools_" + toString(format) + "_" + robot.name(), testing::FreshDir::Empty) + "/" +
-      robot.name() + fileExtension(format);
+      testing::freshDir("export_tools_" + toString(format) + "_" + robot.name(), testing::FreshDir::Empty) +
+      "/" + robot.name() + fileExtension(format);
   exportRobot(robot, format, {}, path);
   return path;
 }
@@ -31,7 +33,8 @@ class RobotExportToolsTest : public ::testing::TestWithParam<const char*> {};
 #ifdef LEG_CHECK_URDF
 TEST_P(RobotExportToolsTest, CheckUrdfParsesTheTreeOfTheLegs) {
   const RobotModel robot = paperRobot(GetParam());
-  const testing::ShellRun run = testing::runInShell(std::string(LEG_CHECK_URDF) + " " + exported(robot, RobotFormat::Urdf));
+  const testing::ShellRun run =
+      testing::runInShell(std::string(LEG_CHECK_URDF) + " " + exported(robot, RobotFormat::Urdf));
   ASSERT_EQ(run.status, 0) << run.output;
   EXPECT_NE(run.output.find("Successfully Parsed XML"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("robot name is: " + robot.name()), std::string::npos) << run.output;
@@ -50,7 +53,8 @@ TEST_P(RobotExportToolsTest, CheckUrdfParsesTheTreeOfTheLegs) {
 #ifdef LEG_SDF_CHECK
 TEST_P(RobotExportToolsTest, LibsdformatLoadsTheModelWithItsMassesJointsAndHeights) {
   const RobotModel robot = paperRobot(GetParam());
-  const testing::ShellRun run = testing::runInShell(std::string(LEG_SDF_CHECK) + " " + exported(robot, RobotFormat::Sdf));
+  const testing::ShellRun run =
+      testing::runInShell(std::string(LEG_SDF_CHECK) + " " + exported(robot, RobotFormat::Sdf));
   ASSERT_EQ(run.status, 0) << run.output;
   std::istringstream lines(run.output);
   std::string kind, name, word;
@@ -67,8 +71,8 @@ TEST_P(RobotExportToolsTest, LibsdformatLoadsTheModelWithItsMassesJointsAndHeigh
     } else if (kind == "joint") {
       std::string parent, child;
       double x, y, z, lower, upper, effort, velocity;
-      lines >> word >> parent >> word >> child >> word >> x >> y >> z >> word >> lower >> word >> upper >> word >>
-          effort >> word >> velocity;
+      lines >> word >> parent >> word >> child >> word >> x >> y >> z >> word >> lower >> word >> upper >>
+          word >> effort >> word >> velocity;
       ++joints;
       // Every hinge turns about −y (our +z), within the file's limits, with the motor's bounds.
       EXPECT_EQ(x, 0.0);
@@ -97,7 +101,8 @@ TEST_P(RobotExportToolsTest, LibsdformatLoadsTheModelWithItsMassesJointsAndHeigh
   EXPECT_NEAR(linkZ[leg + "_thigh"], robot.spec().legs.attachY, 1e-12);
   EXPECT_NEAR(linkZ[leg + "_shin"], robot.spec().legs.attachY - robot.thighLength(), 1e-12);
   if (robot.hasPaw()) {
-    EXPECT_NEAR(linkZ[leg + "_paw"], robot.spec().legs.attachY - robot.thighLength() - robot.shinLength(), 1e-12);
+    EXPECT_NEAR(linkZ[leg + "_paw"], robot.spec().legs.attachY - robot.thighLength() - robot.shinLength(),
+                1e-12);
   }
 }
 #endif

@@ -3,7 +3,8 @@
 //   error: <each problem libsdformat reports>        (then exit status 1)
 //   model <name> links <n> joints <n> mass <kg> z <height of the model frame, m>
 //   link <name> mass <kg> z <height of its frame in the model, m>
-//   joint <name> parent <link> child <link> axis <x> <y> <z> lower <rad> upper <rad> effort <N·m> velocity <rad/s>
+//   joint <name> parent <link> child <link> axis <x> <y> <z> lower <rad> upper <rad> effort <N·m> velocity
+//   <rad/s>
 #include <cstdio>
 
 #include <sdf/Joint.hh>
@@ -23,10 +24,11 @@ int main(int argc, char** argv) {
   const sdf::Model* model = root.Model();
   if (!errors.empty() || !model) return 1;
   double mass = 0.0;
-  for (std::uint64_t i = 0; i < model->LinkCount(); ++i) mass += model->LinkByIndex(i)->Inertial().MassMatrix().Mass();
+  for (std::uint64_t i = 0; i < model->LinkCount(); ++i)
+    mass += model->LinkByIndex(i)->Inertial().MassMatrix().Mass();
   std::printf("model %s links %llu joints %llu mass %.17g z %.17g\n", model->Name().c_str(),
-              static_cast<unsigned long long>(model->LinkCount()), static_cast<unsigned long long>(model->JointCount()),
-              mass, model->RawPose().Pos().Z());
+              static_cast<unsigned long long>(model->LinkCount()),
+              static_cast<unsigned long long>(model->JointCount()), mass, model->RawPose().Pos().Z());
   for (std::uint64_t i = 0; i < model->LinkCount(); ++i) {
     const sdf::Link* link = model->LinkByIndex(i);
     ignition::math::Pose3d pose;
@@ -39,10 +41,12 @@ int main(int argc, char** argv) {
     const sdf::Joint* joint = model->JointByIndex(i);
     const sdf::JointAxis* axis = joint->Axis(0);
     if (!axis) return 1;
-    std::printf("joint %s parent %s child %s axis %.17g %.17g %.17g lower %.17g upper %.17g effort %.17g velocity %.17g\n",
-                joint->Name().c_str(), joint->ParentLinkName().c_str(), joint->ChildLinkName().c_str(),
-                axis->Xyz().X(), axis->Xyz().Y(), axis->Xyz().Z(), axis->Lower(), axis->Upper(), axis->Effort(),
-                axis->MaxVelocity());
+    std::printf(
+        "joint %s parent %s child %s axis %.17g %.17g %.17g lower %.17g upper %.17g effort %.17g velocity "
+        "%.17g\n",
+        joint->Name().c_str(), joint->ParentLinkName().c_str(), joint->ChildLinkName().c_str(),
+        axis->Xyz().X(), axis->Xyz().Y(), axis->Xyz().Z(), axis->Lower(), axis->Upper(), axis->Effort(),
+        axis->MaxVelocity());
   }
   return 0;
 }

@@ -10,6 +10,7 @@
 #include <optional>
 #include <utility>
 
+#include "leggen/export/robot_export.h"
 #include "workbench/evolution_controller.h"
 #include "workbench/robot_document.h"
 
@@ -104,8 +105,12 @@ class MainWindow : public QMainWindow {
   bool replayIndividual(int generation, int index);
   /// Writes the best gait of that run: its genome to `genomePath` (leggen.genome/1, as
   /// `leggen-cli genome`/`simulate --save-genome` write) and its joint trajectory next to it
-  /// (same name, .csv; as `leggen-cli replay --csv`). Both through a temporary file + rename.
+  /// (same name, .csv; as `leggen-cli replay --csv`) and joint schedule (.joint_trajectory.json;
+  /// as `replay --joint-trajectory`). Each through a temporary file + rename.
   bool exportBestGait(const QString& genomePath);
+  /// Writes the robot of the Robot panel as URDF, SDF or MJCF (as `leggen-cli export`), with the
+  /// Evolution panel's gravity for MJCF.
+  bool exportRobot(const QString& path, RobotFormat format);
   /// Renders the replay on screen to a video (or PNG frames) with `settings`.
   bool exportVideo(const VideoSettings& settings);
   /// Writes the 3D view as it is now to a PNG file (through a temporary file + rename).
@@ -143,6 +148,7 @@ class MainWindow : public QMainWindow {
   void readSettings();
   void writeSettings() const;
   void exportVideoInteractively();
+  void exportRobotInteractively();
 
   RobotDocument m_document;
   EvolutionController m_controller;

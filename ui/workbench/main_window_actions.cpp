@@ -234,20 +234,24 @@ void MainWindow::createMenus() {
   QMenu* exportMenu = file->addMenu(tr("&Export chart"));
   exportMenu->addAction(tr("&Fitness per generation…"), this, [this] { exportChart(true); });
   exportMenu->addAction(tr("&Instability against distance…"), this, [this] { exportChart(false); });
-  file->addAction(tr("Export &best gait…"), this,
-                  [this] {
-                    QSettings settings;
-                    const QString base =
-                        settings.value("paths/gaits", m_chartsDir.isEmpty() ? QDir::homePath() : m_chartsDir)
-                            .toString();
-                    const QString path = QFileDialog::getSaveFileName(
-                        this, tr("Export best gait (genome JSON; the trajectory CSV goes beside it)"),
-                        base + "/best_gait.json", tr("Genome files (*.json)"));
-                    if (path.isEmpty()) return;
-                    settings.setValue("paths/gaits", QFileInfo(path).absolutePath());
-                    exportBestGait(path);
-                  })
+  file->addAction(
+          tr("Export &best gait…"), this,
+          [this] {
+            QSettings settings;
+            const QString base =
+                settings.value("paths/gaits", m_chartsDir.isEmpty() ? QDir::homePath() : m_chartsDir)
+                    .toString();
+            const QString path = QFileDialog::getSaveFileName(
+                this,
+                tr("Export best gait (genome JSON; the trajectory CSV and joint schedule JSON go beside it)"),
+                base + "/best_gait.json", tr("Genome files (*.json)"));
+            if (path.isEmpty()) return;
+            settings.setValue("paths/gaits", QFileInfo(path).absolutePath());
+            exportBestGait(path);
+          })
       ->setObjectName("exportBestGaitAction");
+  file->addAction(tr("Export &robot (URDF, SDF, MJCF)…"), this, &MainWindow::exportRobotInteractively)
+      ->setObjectName("exportRobotAction");
   file->addAction(tr("Export &video…"), this, &MainWindow::exportVideoInteractively)
       ->setObjectName("exportVideoAction");
   file->addSeparator();

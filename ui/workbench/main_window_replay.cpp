@@ -16,6 +16,7 @@
 #include "charts/chart_export.h"
 #include "leggen/common/error.h"
 #include "leggen/common/version.h"
+#include "leggen/export/robot_export.h"
 #include "leggen/replay/gait_export.h"
 #include "leggen/replay/replay_source.h"
 #include "leggen/run/batch_report.h"
@@ -86,14 +87,16 @@ bool MainWindow::replayIndividual(int generation, int index) {
 }
 
 bool MainWindow::exportBestGait(const QString& genomePath) {
-  const QString csvPath =
-      QFileInfo(genomePath).dir().filePath(QFileInfo(genomePath).completeBaseName() + ".csv");
+  const QFileInfo genome(genomePath);
+  const QString csvPath = genome.dir().filePath(genome.completeBaseName() + ".csv");
+  const QString schedulePath = genome.dir().filePath(genome.completeBaseName() + ".joint_trajectory.json");
   try {
     if (m_chartsDir.isEmpty()) throw InputError("no run yet: start one (F5) or open a run folder");
     const ReplayRequest best = championReplay(QDir(m_chartsDir).filePath(run_files::kChampion).toStdString());
-    const GaitExport written = exportGait(best, {genomePath.toStdString(), csvPath.toStdString()});
-    m_lastMessage = tr("Exported the best gait: %1 and %2 (%3 rows)")
-                        .arg(genomePath, csvPath)
+    const GaitExport written =
+        exportGait(best, {genomePath.toStdString(), csvPath.toStdString(), 0.0, schedulePath.toStdString()});
+    m_lastMessage = tr("Exported the best gait: %1, %2 and %3 (%4 rows)")
+                        .arg(genomePath, csvPath, schedulePath)
                         .arg(written.trajectoryRows);
     statusBar()->showMessage(m_lastMessage, 8000);
     return true;
@@ -198,6 +201,44 @@ void MainWindow::exportChart(bool fitness) {
   } catch (const std::exception& e) {
     showError(tr("Cannot export chart"), QString::fromUtf8(e.what()));
   }
+}
+
+bool MainWindow::exportRobot(const QString& path, RobotFormat format) {
+  try {
+    const RobotModel model = buildRobotModel(m_document.spec(), robotSource().toStdString());
+    RobotExportOptions options;
+    options.gravity = m_evolutionPanel->params().physics.gravity;
+    leggen::exportRobot(model, format, options, path.toStdString());
+    m_lastMessage = tr("Exported %1 as %2: %3")
+                        .arg(QString::fromStdString(model.name()),
+                             QString::fromStdString(toString(format)).toUpper(), path);
+    statusBar()->showMessage(m_lastMessage, 8000);
+    return true;
+  } catch (const std::exception& e) {
+    showError(tr("Cannot export the robot"), QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::exportRobotInteractively() {
+  // The filter picks the format; a name typed with another format's ending wins over it.
+  const QList<std::pair<RobotFormat, QString>> formats{{RobotFormat::Urdf, tr("URDF for ROS (*.urdf)")},
+                                                       {RobotFormat::Sdf, tr("SDF for Gazebo (*.sdf)")},
+                                                       {RobotFormat::Mjcf, tr("MJCF for MuJoCo (*.xml)")}};
+  QStringList filters;
+  for (const auto& f : formats) filters << f.second;
+  QSettings settings;
+  const QString base = settings.value("paths/robot_exports", QDir::homePath()).toString();
+  const QString name = QString::fromStdString(m_document.spec().name).toLower().replace(' ', '_');
+  QString chosen = filters.first();
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export robot"), base + "/" + name + ".urdf",
+                                                    filters.join(";;"), &chosen);
+  if (path.isEmpty()) return;
+  settings.setValue("paths/robot_exports", QFileInfo(path).absolutePath());
+  RobotFormat format = formats[std::max<qsizetype>(0, filters.indexOf(chosen))].first;
+  for (const auto& f : formats)
+    if (path.endsWith(QString::fromStdString(fileExtension(f.first)), Qt::CaseInsensitive)) format = f.first;
+  exportRobot(path, format);
 }
 
 }  // namespace leggen::ui

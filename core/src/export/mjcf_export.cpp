@@ -59,9 +59,9 @@ std::string mjcfText(const RobotTree& tree, const RobotExportOptions& options) {
   for (const ExportJoint& joint : tree.joints)
     x << "    <general name=\"" << xmlEscape(joint.name) << "\" joint=\"" << xmlEscape(joint.name)
       << "\" gainprm=\"" << kp << "\" biastype=\"affine\" biasprm=\"0 -" << kp << " "
-      << xmlNumber(-options.servoKv) << "\" ctrllimited=\"true\" ctrlrange=\"" << xmlNumber(joint.lower) << " "
-      << xmlNumber(joint.upper) << "\" forcelimited=\"true\" forcerange=\"" << xmlNumber(-joint.effort) << " "
-      << xmlNumber(joint.effort) << "\"/>\n";
+      << xmlNumber(-options.servoKv) << "\" ctrllimited=\"true\" ctrlrange=\"" << xmlNumber(joint.lower)
+      << " " << xmlNumber(joint.upper) << "\" forcelimited=\"true\" forcerange=\"" << xmlNumber(-joint.effort)
+      << " " << xmlNumber(joint.effort) << "\"/>\n";
   x << "  </actuator>\n</mujoco>\n";
   return x.str();
 }

@@ -38,8 +38,10 @@ std::string detail::exportHeaderComment(const RobotTree& tree) {
   return "<!-- " + xmlEscape(tree.name) + ", written by LegGen Workbench " + versionString() +
          ".\n     Frame: x forward, y left, z up; base_link at the body centre, " +
          xmlNumber(tree.standingHeight) +
-         " m above flat ground when standing.\n     Hinges turn about -y: a positive angle swings the foot forward." +
-         (ankles ? "\n     An ankle keeps its paw parallel to the ground: ankle = -(hip + knee)." : "") + " -->\n";
+         " m above flat ground when standing.\n     Hinges turn about -y: a positive angle swings the foot "
+         "forward." +
+         (ankles ? "\n     An ankle keeps its paw parallel to the ground: ankle = -(hip + knee)." : "") +
+         " -->\n";
 }
 
 std::string robotExportText(const RobotModel& model, RobotFormat format, const RobotExportOptions& options) {

@@ -45,8 +45,7 @@ RobotTree robotTree(const RobotModel& model) {
     int parent = 0;
     for (int k = 0; k < model.jointsPerLeg(); ++k, ++j) {
       // The hip sits where the leg is attached; each lower joint at the end of the part above.
-      const ExportVec p_PJoint =
-          k == 0 ? toExportFrame(leg.p_BHip) : ExportVec{0.0, 0.0, -lengths[k - 1]};
+      const ExportVec p_PJoint = k == 0 ? toExportFrame(leg.p_BHip) : ExportVec{0.0, 0.0, -lengths[k - 1]};
       const bool foot = k == model.jointsPerLeg() - 1;
       tree.links.push_back(boxLink(leg.name + kParts[k], *boxes[k], {0.0, 0.0, -lengths[k] / 2}, foot));
       const int child = static_cast<int>(tree.links.size()) - 1;

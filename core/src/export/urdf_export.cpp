@@ -20,7 +20,8 @@ void writeBox(std::ostringstream& x, const char* element, const ExportLink& link
 
 std::string urdfText(const RobotTree& tree) {
   std::ostringstream x;
-  x << "<?xml version=\"1.0\"?>\n" << exportHeaderComment(tree) << "<robot name=\"" << xmlEscape(tree.name) << "\">\n"
+  x << "<?xml version=\"1.0\"?>\n"
+    << exportHeaderComment(tree) << "<robot name=\"" << xmlEscape(tree.name) << "\">\n"
     << "  <material name=\"leggen_part\"><color rgba=\"0.55 0.6 0.68 1\"/></material>\n";
   for (const ExportLink& link : tree.links) {
     x << "  <link name=\"" << xmlEscape(link.name) << "\">\n"
@@ -41,7 +42,8 @@ std::string urdfText(const RobotTree& tree) {
       << "    <origin xyz=\"" << xmlVector(joint.p_PJoint) << "\" rpy=\"0 0 0\"/>\n"
       << "    <axis xyz=\"" << xmlVector(joint.axis) << "\"/>\n"
       << "    <limit lower=\"" << xmlNumber(joint.lower) << "\" upper=\"" << xmlNumber(joint.upper)
-      << "\" effort=\"" << xmlNumber(joint.effort) << "\" velocity=\"" << xmlNumber(joint.velocity) << "\"/>\n"
+      << "\" effort=\"" << xmlNumber(joint.effort) << "\" velocity=\"" << xmlNumber(joint.velocity)
+      << "\"/>\n"
       << "  </joint>\n";
   }
   // Gazebo reads a link's friction from these; other URDF readers skip them.

@@ -13,6 +13,7 @@ TrajectoryRecorder::TrajectoryRecorder(const RobotModel& model, double rateHz)
   const char* joints[] = {"hip", "knee", "ankle"};
   for (const LegModel& leg : model.legs())
     for (int j = 0; j < model.jointsPerLeg(); ++j) m_columns.push_back(leg.name + "." + joints[j] + "_rad");
+  m_jointCount = m_columns.size() - kJointColumn;
   for (const LegModel& leg : model.legs())
     for (const char* c : {".foot_x_m", ".foot_y_m", ".foot_z_m", ".contact"})
       m_columns.push_back(leg.name + c);

@@ -7,7 +7,10 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "leggen/common/error.h"
+#include "leggen/export/joint_trajectory.h"
 #include "leggen/export/robot_export.h"
 #include "leggen/export/robot_tree.h"
 #include "leggen/robot/robot_model.h"
@@ -16,7 +19,9 @@
 namespace leggen {
 namespace {
 
-RobotModel paperRobot(const std::string& name) { return loadRobot(testing::repoPath("robots/" + name + ".json")); }
+RobotModel paperRobot(const std::string& name) {
+  return loadRobot(testing::repoPath("robots/" + name + ".json"));
+}
 
 TEST(RobotTreeTest, OurAxesBecomeForwardLeftUp) {
   // x forward stays; our y (up) is z; our z (the robot's right) is −y (left).
@@ -68,9 +73,9 @@ TEST(RobotTreeTest, JointsAreNamedAfterTheLegsInTheWalksOrder) {
 TEST(RobotTreeTest, TheFrontLeftHipIsForwardAndOnTheLeft) {
   // tetra_l3j: pairs at x ±0.175, legs at the body's sides (z ∓0.15 in our frame: left is −z).
   const RobotTree tree = robotTree(paperRobot("tetra_l3j"));
-  EXPECT_EQ(tree.joints[0].p_PJoint, (ExportVec{0.175, 0.15, 0.0}));     // FL
-  EXPECT_EQ(tree.joints[3].p_PJoint, (ExportVec{0.175, -0.15, 0.0}));    // FR
-  EXPECT_EQ(tree.joints[9].p_PJoint, (ExportVec{-0.175, -0.15, 0.0}));   // BR
+  EXPECT_EQ(tree.joints[0].p_PJoint, (ExportVec{0.175, 0.15, 0.0}));    // FL
+  EXPECT_EQ(tree.joints[3].p_PJoint, (ExportVec{0.175, -0.15, 0.0}));   // FR
+  EXPECT_EQ(tree.joints[9].p_PJoint, (ExportVec{-0.175, -0.15, 0.0}));  // BR
 }
 
 TEST(RobotTreeTest, EachLegsChainReachesTheGroundAtTheStandingHeight) {
@@ -145,6 +150,40 @@ TEST(RobotExportTest, AFileInAMissingFolderIsAClearErrorAndWritesNothing) {
       [&] { exportRobot(paperRobot("tetra_l2j"), RobotFormat::Sdf, {}, dir + "/robot.sdf"); });
   EXPECT_NE(message.find(dir + "/robot.sdf"), std::string::npos) << message;
   EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
+// Three samples of a TetraL2J (8 joints) with angles chosen by hand: joint j at sample k is
+// (k + 1) · (j + 1) / 10 rad at t = 0.5, 1.25 and 2 s.
+TEST(JointTrajectoryTest, PointsCarryRosDurationsRadiansAndCentralDifferences) {
+  const RobotModel robot = paperRobot("tetra_l2j");
+  TrajectoryRecorder recorder(robot, 0.0);
+  const double times[] = {0.5, 1.25, 2.0};
+  std::vector<double> joints(8);
+  std::vector<int> touching(4, 0);
+  std::vector<std::array<double, 3>> feet(4);
+  std::vector<PartPose> parts;
+  for (int k = 0; k < 3; ++k) {
+    for (int j = 0; j < 8; ++j) joints[static_cast<std::size_t>(j)] = (k + 1) * (j + 1) / 10.0;
+    recorder.record(WalkSample{times[k], {0, 0, 0}, {1, 0, 0, 0}, {0, 0, 0}, joints, touching, feet, parts});
+  }
+  const auto json = nlohmann::json::parse(jointTrajectoryJsonText(robot, recorder, 0.0));
+  EXPECT_EQ(json["schema"], "leggen.joint_trajectory/1");
+  EXPECT_EQ(json["robot"], "TetraL2J");
+  EXPECT_TRUE(json["rate_hz"].is_null());
+  EXPECT_EQ(json["joint_names"], nlohmann::json({"FL_hip", "FL_knee", "FR_hip", "FR_knee", "BL_hip",
+                                                 "BL_knee", "BR_hip", "BR_knee"}));
+  const auto& points = json["points"];
+  ASSERT_EQ(points.size(), 3u);
+  EXPECT_EQ(points[1]["time_s"], 1.25);
+  EXPECT_EQ(points[1]["time_from_start"]["sec"], 1);
+  EXPECT_EQ(points[1]["time_from_start"]["nanosec"], 250000000);
+  EXPECT_EQ(points[0]["time_from_start"]["sec"], 0);
+  EXPECT_EQ(points[0]["time_from_start"]["nanosec"], 500000000);
+  EXPECT_EQ(points[2]["positions"][7].get<double>(), 3 * 8 / 10.0);
+  // Joint 1 (FL_knee): 0.2, 0.4, 0.6 rad. Middle: (0.6 − 0.2) / 1.5 s; ends one-sided: 0.2 / 0.75.
+  EXPECT_NEAR(points[1]["velocities"][1].get<double>(), 0.4 / 1.5, 1e-15);
+  EXPECT_NEAR(points[0]["velocities"][1].get<double>(), 0.2 / 0.75, 1e-15);
+  EXPECT_NEAR(points[2]["velocities"][1].get<double>(), 0.2 / 0.75, 1e-15);
 }
 
 }  // namespace

@@ -31,6 +31,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "leggen/control/genome_file.h"
 #include "leggen/replay/replay_source.h"
 #include "leggen/robot/robot_model.h"
@@ -313,6 +315,19 @@ TEST(ViewportGlTest, TheWindowPreviewsTheDesignReplaysRunsAndExports) {
   int lines = 0;
   for (std::string line; std::getline(csv, line);) ++lines;
   EXPECT_EQ(lines, 201);
+  // And the joint schedule for a real robot beside them: a point per row.
+  std::ifstream schedule(tmp.filePath("best.joint_trajectory.json").toStdString());
+  EXPECT_EQ(nlohmann::json::parse(schedule)["points"].size(), 200u);
+
+  // File → Export robot: the Robot panel's robot in each format, by the file's ending.
+  ASSERT_TRUE(window.exportRobot(tmp.filePath("robot.urdf"), RobotFormat::Urdf))
+      << window.lastMessage().toStdString();
+  EXPECT_NE(testing::readFile(tmp.filePath("robot.urdf").toStdString()).find("<robot name=\""),
+            std::string::npos);
+  ASSERT_TRUE(window.exportRobot(tmp.filePath("robot.xml"), RobotFormat::Mjcf));
+  EXPECT_NE(testing::readFile(tmp.filePath("robot.xml").toStdString()).find("<mujoco model="),
+            std::string::npos);
+  EXPECT_TRUE(window.lastMessage().contains("as MJCF"));
 
   // Export a video of the replay (PNG frames: as if ffmpeg were missing).
   qputenv("LEGGEN_FFMPEG", "");

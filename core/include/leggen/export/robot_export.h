@@ -26,7 +26,7 @@ struct RobotExportOptions {
   /// speed, clamped to ± the motor's maximum torque; a model of a hobby servo, not the walk's
   /// motor (docs/export.md).
   double servoKp = 200.0;  ///< N·m/rad
-  double servoKv = 3.0;   ///< N·m·s/rad
+  double servoKv = 3.0;    ///< N·m·s/rad
 };
 
 /// The robot as text of `format`.

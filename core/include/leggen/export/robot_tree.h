@@ -30,14 +30,14 @@ struct ExportLink {
 
 /// The hinge from `parent` to `child` (indices into RobotTree::links).
 struct ExportJoint {
-  std::string name;     ///< the leg's name and the joint: "FL_hip", "FL_knee", "FL_ankle"
-  int parent;           ///< parent link
-  int child;            ///< child link
-  ExportVec p_PJoint;   ///< joint (and child link frame) origin in the parent link frame, m
-  ExportVec axis;       ///< unit axis, the same in both frames (every part is axis-aligned at rest)
-  double lower, upper;  ///< limits, rad
-  double effort;        ///< the motor's maximum torque, N·m
-  double velocity;      ///< the motor's maximum speed, rad/s
+  std::string name;        ///< the leg's name and the joint: "FL_hip", "FL_knee", "FL_ankle"
+  int parent;              ///< parent link
+  int child;               ///< child link
+  ExportVec p_PJoint;      ///< joint (and child link frame) origin in the parent link frame, m
+  ExportVec axis;          ///< unit axis, the same in both frames (every part is axis-aligned at rest)
+  double lower, upper;     ///< limits, rad
+  double effort;           ///< the motor's maximum torque, N·m
+  double velocity;         ///< the motor's maximum speed, rad/s
   bool followsHipAndKnee;  ///< an ankle kept parallel to the ground: angle = −(hip + knee)
 };
 

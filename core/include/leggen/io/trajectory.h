@@ -2,6 +2,7 @@
 // spreadsheet-friendly: a header row, comma-separated, '.' decimals, SI units in column names).
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,11 @@ class TrajectoryRecorder {
   /// A callback for WalkOptions::onSample that records into this recorder.
   void record(const WalkSample& sample);
   std::size_t rows() const { return m_rows.size(); }
+  /// Row `row`'s time, s, and its joint angles, rad, leg-major (hip, knee[, ankle]).
+  double time(std::size_t row) const { return m_rows[row][0]; }
+  std::span<const double> joints(std::size_t row) const {
+    return std::span<const double>(m_rows[row]).subspan(kJointColumn, m_jointCount);
+  }
 
   std::string header() const;
   std::string toCsv() const;
@@ -30,6 +36,8 @@ class TrajectoryRecorder {
   void save(const std::string& path) const;
 
  private:
+  static constexpr std::size_t kJointColumn = 11;  // after time, body pose and gyroscope
+  std::size_t m_jointCount = 0;
   std::vector<std::string> m_columns;
   std::vector<std::vector<double>> m_rows;
   double m_interval;

@@ -1,5 +1,6 @@
 // A gait written out for use elsewhere: its genome file (leggen.genome/1, docs/genome-file.md)
-// and its joint trajectory (CSV, leggen/io/trajectory.h), from one re-walk. `leggen-cli replay
+// its trajectory (CSV, leggen/io/trajectory.h) and its joint schedule for a real robot (JSON,
+// leggen/export/joint_trajectory.h), from one re-walk. `leggen-cli replay
 // --save-genome/--csv` and the workbench's File → Export best gait both use it.
 #pragma once
 
@@ -13,7 +14,9 @@ namespace leggen {
 struct GaitExportPaths {
   std::string genome;      ///< genome file to write; empty: none
   std::string trajectory;  ///< trajectory CSV to write; empty: none
-  double rateHz = 0.0;     ///< trajectory rows per second; 0: every control period
+  double rateHz = 0.0;  ///< trajectory rows (and joint-trajectory points) per second; 0: every control period
+  std::string
+      jointTrajectory;  ///< joint schedule JSON to write (leggen/export/joint_trajectory.h); empty: none
 };
 
 struct GaitExport {
