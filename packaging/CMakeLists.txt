@@ -86,6 +86,11 @@ add_custom_command(OUTPUT ${leg_changelog}
                    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/changelog)
 add_custom_target(leggen_changelog ALL DEPENDS ${leg_changelog})
 install(FILES ${leg_changelog} DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/leggen)
+# What Debian's policy asks of every package: its copyright and licence (packaging/copyright).
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/copyright DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/leggen)
+# What lintian is told to accept, each with its reason (packaging/lintian-overrides).
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/lintian-overrides DESTINATION ${CMAKE_INSTALL_DATADIR}/lintian/overrides
+        RENAME leggen)
 
 # The Debian package.
 set(CPACK_GENERATOR DEB)
@@ -101,7 +106,8 @@ set(CPACK_PACKAGE_DESCRIPTION
     "LegGen Workbench evolves gaits for simulated four- and six-legged\n"
     "robots with a genetic algorithm (or CMA-ES) in ODE: design a robot,\n"
     "watch evolution live, replay and export the best gaits, and run\n"
-    "whole experiment batches headless, on one machine or a cluster.")
+    "whole experiment batches headless, on one machine or a cluster;\n"
+    "robots leave as URDF, SDF or MJCF for ROS, Gazebo and MuJoCo.")
 string(REPLACE ";" "" CPACK_PACKAGE_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION}")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)

@@ -2,8 +2,8 @@
 # Builds the Debian package (build/release/leggen_<version>_amd64.deb: packaging/CMakeLists.txt)
 # and checks it with the real tools: desktop-file-validate, appstreamcli, man, lintian. With
 # --install-test it also installs the package on this machine (dpkg -i; root), runs the installed
-# programs from /usr/bin (validate, a walk of a robot by name, a tiny evolve, the window's --version under offscreen, a video
-# through the Qt part), removes the package and checks that it left nothing behind.
+# programs from /usr/bin (validate, a walk of a robot by name, a tiny evolve, a URDF export read by
+# check_urdf, the window's --version under offscreen, a video through the Qt part), removes the package and checks that it left nothing behind.
 # The packaging tools it needs are in scripts/packages-packaging.txt (installed when missing).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,7 +28,8 @@ for page in build/release/packaging/man/*.1.gz; do
   man -l "$page" > /dev/null && echo "$page: reads"
 done
 echo "== lintian"
-lintian --tag-display-limit 0 "$deb" || true  # (packaging/README.md says what is left and why)
+# Clean but for the overrides packaging/lintian-overrides explains: any error or warning fails.
+lintian --tag-display-limit 0 --fail-on error,warning --show-overrides "$deb"
 
 [ $install_test = 1 ] || exit 0
 echo "== installed from $deb"
@@ -42,6 +43,8 @@ dpkg -i "$deb" > /dev/null || { apt-get install -y -qq -f > /dev/null; dpkg -i "
 /usr/bin/leggen-cli evolve --robot /usr/share/leggen/robots/tetra_l2j.json --out "$scratch/run" --workers 2 \
   --set ga.population=4 --set ga.generations=1 --set walk.time=1 > /dev/null
 test -f "$scratch/run/champion.json" && echo "evolve: $scratch/run/champion.json written"
+(cd "$scratch" && /usr/bin/leggen-cli export --robot tetra_l3j --format urdf --out tetra_l3j.urdf)
+if command -v check_urdf > /dev/null; then check_urdf "$scratch/tetra_l3j.urdf" | grep "Successfully Parsed"; fi
 QT_QPA_PLATFORM=offscreen /usr/bin/leggen --version
 # The Qt part, found in /usr/libexec/leggen: a short video of the champion (PNG frames).
 LEGGEN_FFMPEG= /usr/bin/leggen-cli replay "$scratch/run/champion.json" --video "$scratch/video" --size 64x64 --fps 5 |
