@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "leggen/common/error.h"
+#include "leggen/robot/robot_model.h"
 
 namespace leggen::testing {
 
@@ -44,6 +45,9 @@ inline std::string readFile(const std::filesystem::path& path) {
 
 /// The paper robots, as file names under robots/.
 inline const char* const kPaperRobots[] = {"hexa_l3j", "hexa_l2j", "tetra_l3j", "tetra_l2j"};
+
+/// The robot robots/<name>.json of the repository.
+inline RobotModel paperRobot(const std::string& name) { return loadRobot(repoPath("robots/" + name + ".json")); }
 
 /// Runs `f`, expects an InputError, and returns its message (empty if none was thrown).
 inline std::string inputErrorOf(const std::function<void()>& f) {

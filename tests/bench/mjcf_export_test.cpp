@@ -17,14 +17,10 @@
 namespace leggen::mujoco_bench {
 namespace {
 
-RobotModel paperRobot(const std::string& name) {
-  return loadRobot(testing::repoPath("robots/" + name + ".json"));
-}
-
 class MjcfExportTest : public ::testing::TestWithParam<const char*> {
  protected:
   void SetUp() override {
-    robot = std::make_unique<RobotModel>(paperRobot(GetParam()));
+    robot = std::make_unique<RobotModel>(testing::paperRobot(GetParam()));
     model = compileMjcf(robotExportText(*robot, RobotFormat::Mjcf, {}));
     data = mj_makeData(model);
   }

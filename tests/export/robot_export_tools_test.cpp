@@ -16,10 +16,6 @@
 namespace leggen {
 namespace {
 
-RobotModel paperRobot(const std::string& name) {
-  return loadRobot(testing::repoPath("robots/" + name + ".json"));
-}
-
 std::string exported(const RobotModel& robot, RobotFormat format) {
   const std::string path =
       testing::freshDir("export_tools_" + toString(format) + "_" + robot.name(), testing::FreshDir::Empty) +
@@ -32,7 +28,7 @@ class RobotExportToolsTest : public ::testing::TestWithParam<const char*> {};
 
 #ifdef LEG_CHECK_URDF
 TEST_P(RobotExportToolsTest, CheckUrdfParsesTheTreeOfTheLegs) {
-  const RobotModel robot = paperRobot(GetParam());
+  const RobotModel robot = testing::paperRobot(GetParam());
   const testing::ShellRun run =
       testing::runInShell(std::string(LEG_CHECK_URDF) + " " + exported(robot, RobotFormat::Urdf));
   ASSERT_EQ(run.status, 0) << run.output;
@@ -52,7 +48,7 @@ TEST_P(RobotExportToolsTest, CheckUrdfParsesTheTreeOfTheLegs) {
 
 #ifdef LEG_SDF_CHECK
 TEST_P(RobotExportToolsTest, LibsdformatLoadsTheModelWithItsMassesJointsAndHeights) {
-  const RobotModel robot = paperRobot(GetParam());
+  const RobotModel robot = testing::paperRobot(GetParam());
   const testing::ShellRun run =
       testing::runInShell(std::string(LEG_SDF_CHECK) + " " + exported(robot, RobotFormat::Sdf));
   ASSERT_EQ(run.status, 0) << run.output;

@@ -19,10 +19,6 @@
 namespace leggen {
 namespace {
 
-RobotModel paperRobot(const std::string& name) {
-  return loadRobot(testing::repoPath("robots/" + name + ".json"));
-}
-
 TEST(RobotTreeTest, OurAxesBecomeForwardLeftUp) {
   // x forward stays; our y (up) is z; our z (the robot's right) is −y (left).
   EXPECT_EQ(toExportFrame({1, 0, 0}), (ExportVec{1, 0, 0}));
@@ -33,7 +29,7 @@ TEST(RobotTreeTest, OurAxesBecomeForwardLeftUp) {
 TEST(RobotTreeTest, TheBodyIsABoxWithItsInertiaWorkedOutByHand) {
   // tetra_l3j's body: 0.45 × 0.15 × 0.25 m (x, height, width), 4 kg. In the export frame the
   // extents are 0.45 (x), 0.25 (y, width), 0.15 (z, height); I = m/12 (b² + c²).
-  const RobotTree tree = robotTree(paperRobot("tetra_l3j"));
+  const RobotTree tree = robotTree(testing::paperRobot("tetra_l3j"));
   const ExportLink& body = tree.links.at(0);
   EXPECT_EQ(body.name, "base_link");
   EXPECT_EQ(body.size, (ExportVec{0.45, 0.25, 0.15}));
@@ -45,7 +41,7 @@ TEST(RobotTreeTest, TheBodyIsABoxWithItsInertiaWorkedOutByHand) {
 }
 
 TEST(RobotTreeTest, JointsAreNamedAfterTheLegsInTheWalksOrder) {
-  const RobotModel robot = paperRobot("tetra_l3j");
+  const RobotModel robot = testing::paperRobot("tetra_l3j");
   const std::vector<std::string> expected{"FL_hip", "FL_knee", "FL_ankle", "FR_hip", "FR_knee", "FR_ankle",
                                           "BL_hip", "BL_knee", "BL_ankle", "BR_hip", "BR_knee", "BR_ankle"};
   EXPECT_EQ(exportJointNames(robot), expected);
@@ -72,7 +68,7 @@ TEST(RobotTreeTest, JointsAreNamedAfterTheLegsInTheWalksOrder) {
 
 TEST(RobotTreeTest, TheFrontLeftHipIsForwardAndOnTheLeft) {
   // tetra_l3j: pairs at x ±0.175, legs at the body's sides (z ∓0.15 in our frame: left is −z).
-  const RobotTree tree = robotTree(paperRobot("tetra_l3j"));
+  const RobotTree tree = robotTree(testing::paperRobot("tetra_l3j"));
   EXPECT_EQ(tree.joints[0].p_PJoint, (ExportVec{0.175, 0.15, 0.0}));    // FL
   EXPECT_EQ(tree.joints[3].p_PJoint, (ExportVec{0.175, -0.15, 0.0}));   // FR
   EXPECT_EQ(tree.joints[9].p_PJoint, (ExportVec{-0.175, -0.15, 0.0}));  // BR
@@ -80,7 +76,7 @@ TEST(RobotTreeTest, TheFrontLeftHipIsForwardAndOnTheLeft) {
 
 TEST(RobotTreeTest, EachLegsChainReachesTheGroundAtTheStandingHeight) {
   for (const char* name : testing::kPaperRobots) {
-    const RobotModel robot = paperRobot(name);
+    const RobotModel robot = testing::paperRobot(name);
     const RobotTree tree = robotTree(robot);
     double mass = 0.0;
     for (const ExportLink& link : tree.links) mass += link.mass;
@@ -111,7 +107,7 @@ TEST(RobotExportTest, FormatsByNameAndAnUnknownOneListsThem) {
 }
 
 TEST(RobotExportTest, NamesAreEscapedAndNumbersExact) {
-  RobotSpec spec = paperRobot("tetra_l2j").spec();
+  RobotSpec spec = testing::paperRobot("tetra_l2j").spec();
   spec.name = "Rock & \"Roll\" <1>";
   spec.body.mass = 0.1;  // shortest exact text: 0.1, not 0.10000000000000001
   const RobotModel robot = buildRobotModel(spec, "test");
@@ -126,7 +122,7 @@ TEST(RobotExportTest, NamesAreEscapedAndNumbersExact) {
 }
 
 TEST(RobotExportTest, MjcfCarriesGravityTheStepAndTheServos) {
-  const RobotModel robot = paperRobot("tetra_l2j");
+  const RobotModel robot = testing::paperRobot("tetra_l2j");
   RobotExportOptions options;
   options.gravity = 3.71;
   options.timeStep = 0.002;
@@ -147,7 +143,7 @@ TEST(RobotExportTest, MjcfCarriesGravityTheStepAndTheServos) {
 TEST(RobotExportTest, AFileInAMissingFolderIsAClearErrorAndWritesNothing) {
   const std::string dir = testing::freshDir("export_missing", testing::FreshDir::Absent);
   const std::string message = testing::inputErrorOf(
-      [&] { exportRobot(paperRobot("tetra_l2j"), RobotFormat::Sdf, {}, dir + "/robot.sdf"); });
+      [&] { exportRobot(testing::paperRobot("tetra_l2j"), RobotFormat::Sdf, {}, dir + "/robot.sdf"); });
   EXPECT_NE(message.find(dir + "/robot.sdf"), std::string::npos) << message;
   EXPECT_FALSE(std::filesystem::exists(dir));
 }
@@ -155,7 +151,7 @@ TEST(RobotExportTest, AFileInAMissingFolderIsAClearErrorAndWritesNothing) {
 // Three samples of a TetraL2J (8 joints) with angles chosen by hand: joint j at sample k is
 // (k + 1) · (j + 1) / 10 rad at t = 0.5, 1.25 and 2 s.
 TEST(JointTrajectoryTest, PointsCarryRosDurationsRadiansAndCentralDifferences) {
-  const RobotModel robot = paperRobot("tetra_l2j");
+  const RobotModel robot = testing::paperRobot("tetra_l2j");
   TrajectoryRecorder recorder(robot, 0.0);
   const double times[] = {0.5, 1.25, 2.0};
   std::vector<double> joints(8);
