@@ -47,7 +47,9 @@ inline std::string readFile(const std::filesystem::path& path) {
 inline const char* const kPaperRobots[] = {"hexa_l3j", "hexa_l2j", "tetra_l3j", "tetra_l2j"};
 
 /// The robot robots/<name>.json of the repository.
-inline RobotModel paperRobot(const std::string& name) { return loadRobot(repoPath("robots/" + name + ".json")); }
+inline RobotModel paperRobot(const std::string& name) {
+  return loadRobot(repoPath("robots/" + name + ".json"));
+}
 
 /// Runs `f`, expects an InputError, and returns its message (empty if none was thrown).
 inline std::string inputErrorOf(const std::function<void()>& f) {

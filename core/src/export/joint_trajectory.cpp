@@ -9,7 +9,8 @@
 
 namespace leggen {
 
-std::string jointTrajectoryJsonText(const RobotModel& model, const TrajectoryRecorder& recorded, double rateHz) {
+std::string jointTrajectoryJsonText(const RobotModel& model, const TrajectoryRecorder& recorded,
+                                    double rateHz) {
   nlohmann::ordered_json out;
   out["schema"] = "leggen.joint_trajectory/1";
   out["robot"] = model.name();
@@ -25,14 +26,16 @@ std::string jointTrajectoryJsonText(const RobotModel& model, const TrajectoryRec
     std::vector<double> positions, velocities;
     for (std::size_t j = 0; j < recorded.joints(r).size(); ++j) {
       positions.push_back(recorded.joints(r)[j]);
-      velocities.push_back(span > 0.0 ? (recorded.joints(after)[j] - recorded.joints(before)[j]) / span : 0.0);
+      velocities.push_back(span > 0.0 ? (recorded.joints(after)[j] - recorded.joints(before)[j]) / span
+                                      : 0.0);
     }
     // ROS's Duration: whole seconds and nanoseconds, the time rounded to the nearest nanosecond.
     const long long nanoseconds = std::llround(t * 1e9);
-    points.push_back({{"time_s", t},
-                      {"time_from_start", {{"sec", nanoseconds / 1000000000}, {"nanosec", nanoseconds % 1000000000}}},
-                      {"positions", positions},
-                      {"velocities", velocities}});
+    points.push_back(
+        {{"time_s", t},
+         {"time_from_start", {{"sec", nanoseconds / 1000000000}, {"nanosec", nanoseconds % 1000000000}}},
+         {"positions", positions},
+         {"velocities", velocities}});
   }
   // One point a line: the file stays readable at thousands of points.
   out["points"] = nlohmann::ordered_json::array();

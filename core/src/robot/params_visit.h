@@ -121,6 +121,9 @@ void visit(A& a, PhysicsParams& s) {
   a.choice("friction_directions", s.frictionDirections, kOpt,
            {{"slip", FrictionDirections::Slip}, {"fixed", FrictionDirections::Fixed}},
            "Friction along the slip, the same in every direction (slip), or ODE's fixed directions (fixed)");
+  a.choice("joint_motor", s.jointMotor, kOpt, {{"hinge", JointMotor::Hinge}, {"amotor", JointMotor::AMotor}},
+           "The hinge's own motor, which ODE gives full torque for a step as a joint leaves a stop (hinge), "
+           "or a separate angular motor solved in every step (amotor)");
 }
 
 template <class A>

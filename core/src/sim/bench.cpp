@@ -31,20 +31,20 @@ double timeBareOdeWalk(const RobotModel& model, const Params& params, const std:
     sim::OdeWorld world(ph.gravity, ph.jointStiffness, ph.jointDamping, ph.timeStep);
     const dSurfaceParameters surface = sim::groundSurface(
         model.spec().materials.friction, ph.contactStiffness, ph.contactDamping, ph.timeStep);
-    const sim::RobotBodies robot =
-        sim::buildRobotBodies(world, model, {0.0, sim::startHeight(model), 0.0}, {1, 0, 0, 0, 1, 0, 0, 0, 1});
-    std::vector<dJointID> joints;
+    const sim::RobotBodies robot = sim::buildRobotBodies(world, model, {0.0, sim::startHeight(model), 0.0},
+                                                         {1, 0, 0, 0, 1, 0, 0, 0, 1}, ph.jointMotor);
+    std::vector<dJointID> motors;
     for (const sim::LegBodies& leg : robot.legs) {
-      joints.push_back(leg.hip);
-      joints.push_back(leg.knee);
-      if (leg.ankle) joints.push_back(leg.ankle);
+      motors.push_back(leg.hipMotor);
+      motors.push_back(leg.kneeMotor);
+      if (leg.ankle) motors.push_back(leg.ankleMotor);
     }
     dRandSetSeed(0);
     std::size_t next = 0;
     for (long s = 0; s < steps; ++s) {
       if (s % stepsPerControl == 0)
-        for (dJointID j : joints)
-          if (next < commands.size()) dJointSetHingeParam(j, dParamVel, commands[next++]);
+        for (dJointID m : motors)
+          if (next < commands.size()) sim::setMotorSpeed(m, commands[next++]);
       for (dGeomID g : robot.geoms)
         world.collideWithGround(g, surface, ph.maxContacts,
                                 ph.frictionDirections == FrictionDirections::Slip);

@@ -38,8 +38,10 @@ dBodyID makeBox(OdeWorld& world, const Placement& at, const V3& p_BCentre, const
   return b;
 }
 
+// A hinge with its stops, and its motor: the hinge's own, or an angular motor about the same axis
+// (returned in `motor`).
 dJointID makeHinge(OdeWorld& world, const Placement& at, dBodyID parent, dBodyID child, const V3& p_BAnchor,
-                   const JointLimits& limits, double maxTorque) {
+                   const JointLimits& limits, double maxTorque, JointMotor kind, dJointID& motor) {
   dJointID j = dJointCreateHinge(world.id(), nullptr);
   // Attached (child, parent): ODE measures the angle of the first body relative to the second,
   // so a positive angle is the child turning counter-clockwise about +z: the foot swings forward.
@@ -51,14 +53,28 @@ dJointID makeHinge(OdeWorld& world, const Placement& at, dBodyID parent, dBodyID
   // Stops first high then low is ODE's advice when narrowing from the default (±inf).
   dJointSetHingeParam(j, dParamHiStop, limits.hi);
   dJointSetHingeParam(j, dParamLoStop, limits.lo);
-  dJointSetHingeParam(j, dParamFMax, maxTorque);
-  dJointSetHingeParam(j, dParamVel, 0.0);
+  if (kind == JointMotor::Hinge) {
+    dJointSetHingeParam(j, dParamFMax, maxTorque);
+    dJointSetHingeParam(j, dParamVel, 0.0);
+    motor = j;
+    return j;
+  }
+  // The same bodies in the same order, so the motor's speed is the hinge angle's rate; its one
+  // axis fixed in the first body (rel 1), as the hinge's axis is.
+  motor = dJointCreateAMotor(world.id(), nullptr);
+  dJointAttach(motor, child, parent);
+  dJointSetAMotorMode(motor, dAMotorUser);
+  dJointSetAMotorNumAxes(motor, 1);
+  dJointSetAMotorAxis(motor, 0, 1, axis[0], axis[1], axis[2]);
+  dJointSetAMotorParam(motor, dParamFMax, maxTorque);
+  dJointSetAMotorParam(motor, dParamVel, 0.0);
   return j;
 }
 
 }  // namespace
 
-RobotBodies buildRobotBodies(OdeWorld& world, const RobotModel& model, const V3& p_WB, const M3& R_WB) {
+RobotBodies buildRobotBodies(OdeWorld& world, const RobotModel& model, const V3& p_WB, const M3& R_WB,
+                             JointMotor motor) {
   const RobotSpec& spec = model.spec();
   const LegsSpec& legs = spec.legs;
   const Placement at{p_WB, R_WB};
@@ -72,11 +88,12 @@ RobotBodies buildRobotBodies(OdeWorld& world, const RobotModel& model, const V3&
     LegBodies lb{};
     lb.thigh = makeBox(world, at, {hip[0], hip[1] - model.thighLength() / 2, hip[2]}, legs.thigh, out);
     lb.shin = makeBox(world, at, {hip[0], knee[1] - model.shinLength() / 2, hip[2]}, legs.shin, out);
-    lb.hip = makeHinge(world, at, out.body, lb.thigh, hip, model.hipLimits(), torque);
-    lb.knee = makeHinge(world, at, lb.thigh, lb.shin, knee, model.kneeLimits(), torque);
+    lb.hip = makeHinge(world, at, out.body, lb.thigh, hip, model.hipLimits(), torque, motor, lb.hipMotor);
+    lb.knee = makeHinge(world, at, lb.thigh, lb.shin, knee, model.kneeLimits(), torque, motor, lb.kneeMotor);
     if (model.hasPaw()) {
       lb.paw = makeBox(world, at, {hip[0], ankle[1] - model.pawHeight() / 2, hip[2]}, legs.paw, out);
-      lb.ankle = makeHinge(world, at, lb.shin, lb.paw, ankle, model.ankleLimits(), torque);
+      lb.ankle =
+          makeHinge(world, at, lb.shin, lb.paw, ankle, model.ankleLimits(), torque, motor, lb.ankleMotor);
     }
     lb.foot = out.geoms.back();
     lb.footHalfHeight = (model.hasPaw() ? legs.paw.size[1] : legs.shin.size[1]) / 2.0;

@@ -88,7 +88,7 @@ class Walk {
     const std::array<double, 9> identity{1, 0, 0, 0, 1, 0, 0, 0, 1};
     const std::array<double, 9> flippedAboutX{1, 0, 0, 0, -1, 0, 0, 0, -1};
     m_robot = sim::buildRobotBodies(m_world, model, {0.0, height, 0.0},
-                                    options.upsideDown ? flippedAboutX : identity);
+                                    options.upsideDown ? flippedAboutX : identity, params.physics.jointMotor);
     if (options.holdBodyInAir) {
       dJointID hold = dJointCreateFixed(m_world.id(), nullptr);
       dJointAttach(hold, m_robot.body, nullptr);
@@ -146,8 +146,8 @@ void Walk::control(GaitController& controller, double t) {
     const sim::LegBodies& leg = m_robot.legs[l];
     auto limit = [&](double v) { return std::isfinite(v) ? std::clamp(v, -maxSpeed, maxSpeed) : 0.0; };
     const double hip = limit(m_velocities[2 * l]), knee = limit(m_velocities[2 * l + 1]);
-    dJointSetHingeParam(leg.hip, dParamVel, hip);
-    dJointSetHingeParam(leg.knee, dParamVel, knee);
+    sim::setMotorSpeed(leg.hipMotor, hip);
+    sim::setMotorSpeed(leg.kneeMotor, knee);
     if (m_options.recordCommands)
       m_options.recordCommands->insert(m_options.recordCommands->end(), {hip, knee});
     if (leg.ankle) {
@@ -155,7 +155,7 @@ void Walk::control(GaitController& controller, double t) {
       const double target = m_model.ankleLimits().clamp(-(m_driven[2 * l] + m_driven[2 * l + 1]));
       const double error = target - m_joints[m_model.jointsPerLeg() * l + 2];
       const double ankle = servoVelocity(error, maxSpeed, period);
-      dJointSetHingeParam(leg.ankle, dParamVel, ankle);
+      sim::setMotorSpeed(leg.ankleMotor, ankle);
       if (m_options.recordCommands) m_options.recordCommands->push_back(ankle);
     }
   }

@@ -1,4 +1,4 @@
-leg_add_test(sim_test SOURCES fitness_test.cpp walk_test.cpp physics_soundness_test.cpp noise_envelope_test.cpp
+leg_add_test(sim_test SOURCES fitness_test.cpp walk_test.cpp physics_soundness_test.cpp noise_envelope_test.cpp joint_motor_test.cpp
              robot_pose_test.cpp
              LIBS PkgConfig::ODE)
 # The determinism test runs leggen-cli in separate processes.

@@ -14,6 +14,7 @@ namespace leggen {
 /// The joint angles `recorded` holds (one point per row, at its rate) as leggen.joint_trajectory/1
 /// JSON text. Velocities are the angles' differences between neighbouring points (central;
 /// one-sided at the ends), rad/s.
-std::string jointTrajectoryJsonText(const RobotModel& model, const TrajectoryRecorder& recorded, double rateHz);
+std::string jointTrajectoryJsonText(const RobotModel& model, const TrajectoryRecorder& recorded,
+                                    double rateHz);
 
 }  // namespace leggen

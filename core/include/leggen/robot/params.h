@@ -61,6 +61,17 @@ enum class FrictionDirections {
   Fixed,
 };
 
+/// What drives each joint (docs/physics.md, "A joint driven out of its stop").
+enum class JointMotor {
+  /// The hinge's own motor. When a joint rests beyond a stop and is commanded away from it, ODE
+  /// (0.16) does not solve this motor: it applies the full maximum torque for that step whatever
+  /// speed was asked, and a light part can leave its stop at tens of rad/s.
+  Hinge,
+  /// A separate angular motor (ODE's AMotor) about the hinge's axis, with the same maximum
+  /// torque; the hinge keeps only its stops, so the motor is solved in every step.
+  AMotor,
+};
+
 struct PhysicsParams {
   Stepper stepper = Stepper::Step;  ///< dWorldStep (exact, no random draws) or dWorldQuickStep
   int quickStepIterations = 20;     ///< only for QuickStep
@@ -73,6 +84,7 @@ struct PhysicsParams {
   double jointDamping = 8.0e4;
   int maxContacts = 4;  ///< contact points per part–ground pair, 1..8
   FrictionDirections frictionDirections = FrictionDirections::Slip;
+  JointMotor jointMotor = JointMotor::Hinge;
 };
 
 /// How a finished run checks its champion (docs/physics.md): it walks the champion again at
