@@ -18,10 +18,12 @@ if(TARGET leggen)
 endif()
 
 # The data, laid out as in the source tree so that the experiment sets' relative paths
-# (../robots/…, ../resources/params/…) hold: share/leggen/{robots,resources/params,experiments}.
+# (../robots/…, ../resources/params/…) hold: share/leggen/{robots,resources/{params,worlds},experiments}.
 set(LEG_DATA_DIR ${CMAKE_INSTALL_DATADIR}/leggen)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots/ DESTINATION ${LEG_DATA_DIR}/robots FILES_MATCHING PATTERN "*.json")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/params/ DESTINATION ${LEG_DATA_DIR}/resources/params
+        FILES_MATCHING PATTERN "*.json")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/worlds/ DESTINATION ${LEG_DATA_DIR}/resources/worlds
         FILES_MATCHING PATTERN "*.json")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/experiments/ DESTINATION ${LEG_DATA_DIR}/experiments
         FILES_MATCHING PATTERN "*.json")

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "cli/cluster.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "cli/setup.h"
 #include "cli/worker_pool.h"
 #include "leggen/common/error.h"
 #include "leggen/run/batch.h"
@@ -150,6 +152,9 @@ int batchCommand(const Args& rawArgs) {
                 "Seeds instead of the file's: N is seeds 1..N; a list names them, e.g. 3,7,11-15.");
   parser.option("workers", "N", "Walk worker processes (default: all cores).");
   parser.option("set", "KEY=VALUE", "Override a parameter of every experiment, e.g. walk.time=10.", true);
+  parser.option("world", "FILE",
+                "World file for every experiment instead of the set's (docs/world-file.md), or the\n"
+                "name of one that comes with the program (rough_1cm, slope_up_5, ...).");
   parser.flag("no-report", "Do not write the report at the end.");
   parser.option("walk-costs", "FILE",
                 "Write each walk's CPU seconds (as its worker measured them) to FILE, a CSV (for\n"
@@ -173,6 +178,11 @@ int batchCommand(const Args& rawArgs) {
   // The seeds and overrides become part of the set, so batch.json records what was run; a bad
   // key or value stops here, before anything runs.
   adjustExperimentSet(set, seeds, args.all("set"));
+  if (args.has("world")) {
+    set.world = std::filesystem::absolute(worldArgument(args.value("world"))).lexically_normal().string();
+    for (ExperimentSpec& e : set.experiments) e.world.clear();
+    readWorldSpec(set.world);  // a bad world file stops here, before anything runs
+  }
   const std::string dir = args.value("out");
   const int workers = workerCountFrom(args);
   const std::vector<BatchRun> plan = planBatch(set, dir, {});

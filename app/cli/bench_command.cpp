@@ -77,6 +77,69 @@ nlohmann::ordered_json fullRunFigure(const WalkSetup& setup, const RobotModel& r
   return f;
 }
 
+// The cost of a walk on each world against the flat ground: for each robot and method the same
+// random genomes walked on the flat ground and on every world, one core, the fastest of `repeats`
+// timings of each walk; the mean CPU seconds per walk and its ratio to the flat ground's.
+int worldCosts(const ParsedArgs& args, const std::vector<std::string>& robots,
+               const std::vector<GaitMethod>& methods, const Params& params, long walks, long repeats) {
+  std::vector<std::pair<std::string, WorldSpec>> worlds{{"flat (no world)", WorldSpec{}}};
+  for (const std::string& given : args.all("world")) {
+    const std::string file = worldArgument(given);
+    worlds.emplace_back(std::filesystem::path(file).stem().string(), readWorldSpec(file));
+  }
+  nlohmann::ordered_json out;
+  out["walk_time"] = params.walk.time;
+  out["overrides"] = args.all("set");
+  out["worlds"] = nlohmann::ordered_json::array();
+  if (!args.has("json"))
+    std::printf("%-9s %-8s %-5s %-20s %9s %8s %9s %9s\n", "robot", "method", "gait", "world", "walk CPU",
+                "vs flat", "walks/s", "mean D");
+  for (const std::string& robotPath : robots) {
+    const RobotModel robot = loadRobot(robotPath);
+    for (GaitMethod method : methods) {
+      const GaitPattern pattern =
+          method == GaitMethod::Ellipse && robot.legCount() == 4 ? GaitPattern::Walk : GaitPattern::Trot;
+      const GenomeLayout layout = genomeLayout(method, pattern, robot, params);
+      std::vector<std::vector<double>> genomes;
+      Rng rng(1);
+      for (long i = 0; i < walks; ++i) genomes.push_back(randomGenome(layout, rng));
+      double flat = 0.0;
+      for (const auto& [name, world] : worlds) {
+        WalkOptions options;
+        options.world = &world;
+        double cpu = 0.0, distance = 0.0;
+        for (const std::vector<double>& genome : genomes) {
+          double best = INFINITY;
+          for (long k = 0; k < repeats; ++k) {
+            const double t0 = processCpuSeconds();
+            distance += runWalk(robot, params, method, pattern, genome, options).distance / repeats;
+            best = std::min(best, processCpuSeconds() - t0);
+          }
+          cpu += best / walks;
+        }
+        distance /= walks;
+        if (flat == 0.0) flat = cpu;
+        nlohmann::ordered_json c;
+        c["robot"] = robot.name();
+        c["method"] = toString(method);
+        c["pattern"] = toString(pattern);
+        c["world"] = name;
+        c["cpu_seconds_per_walk"] = cpu;
+        c["ratio_to_flat"] = cpu / flat;
+        c["mean_distance"] = distance;
+        if (!args.has("json"))
+          std::printf("%-9s %-8s %-5s %-20s %8.3fs %8.2f %9.2f %8.3fm\n", robot.name().c_str(),
+                      toString(method).c_str(), toString(pattern).c_str(), name.c_str(), cpu, cpu / flat,
+                      1.0 / cpu, distance);
+        std::fflush(stdout);
+        out["worlds"].push_back(std::move(c));
+      }
+    }
+  }
+  if (args.has("json")) std::cout << out.dump(2) << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int benchCommand(const Args& rawArgs) {
@@ -105,7 +168,12 @@ int benchCommand(const Args& rawArgs) {
                 "Override a parameter, e.g. physics.time_step=0.005, to\n"
                 "measure what a setting costs.",
                 true);
-  parser.flag("json", "Print one JSON object with a list `configurations`.");
+  parser.option("world", "FILE",
+                "Instead of the figures above: the CPU time of a walk on this world against the\n"
+                "flat ground, for each robot and method (repeat for several worlds; a file or the\n"
+                "name of one that comes with the program, e.g. rough_1cm).",
+                true);
+  parser.flag("json", "Print one JSON object with a list `configurations` (with --world: `worlds`).");
   if (ArgParser::wantsHelp(rawArgs)) {
     std::cout << parser.help();
     return 0;
@@ -126,6 +194,7 @@ int benchCommand(const Args& rawArgs) {
   const int workers = workerCountFrom(args);
   const long parallelWalks = args.integer("parallel-walks", 50);
   if (parallelWalks < workers) throw InputError("--parallel-walks: must be >= the number of workers");
+  if (args.has("world")) return worldCosts(args, robots, methods, params, walks, repeats);
 
   nlohmann::ordered_json out;
   out["walk_time"] = walkTime;
@@ -141,7 +210,7 @@ int benchCommand(const Args& rawArgs) {
       // The paper's pattern: walk for the quadrupeds' ellipse, trot otherwise (docs/method.md).
       const GaitPattern pattern =
           method == GaitMethod::Ellipse && robot.legCount() == 4 ? GaitPattern::Walk : GaitPattern::Trot;
-      WalkSetup setup{robot.spec(), robotPath, params, method, pattern};
+      WalkSetup setup{robot.spec(), robotPath, params, method, pattern, WorldSpec{}};
       const GenomeLayout layout = genomeLayout(method, pattern, robot, setup.params);
       std::vector<std::vector<double>> genomes;
       Rng rng(1);

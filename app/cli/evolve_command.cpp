@@ -103,8 +103,9 @@ int evolveCommand(const Args& rawArgs) {
     setup.params.optimizer.kind = *kind;
   }
   const long seed = args.integer("seed", 1, 0, static_cast<long>(kMaxRunSeed));
-  RunConfig config{{setup.robot.spec(), setup.robotPath, setup.params, setup.method, setup.pattern},
-                   static_cast<std::uint64_t>(seed)};
+  RunConfig config{
+      {setup.robot.spec(), setup.robotPath, setup.params, setup.method, setup.pattern, setup.world},
+      static_cast<std::uint64_t>(seed)};
   const int workers = workerCountFrom(args);
   std::unique_ptr<EvolutionRun> run = EvolutionRun::create(args.value("out"), config);
   return runToEnd(*run, workers);

@@ -266,7 +266,8 @@ int MpiJob::serveWalks() {
       const auto known = setups.find(id);
       if (known == setups.end()) throw std::runtime_error("setup " + std::to_string(id) + " is unknown here");
       const KnownSetup& s = *known->second;
-      result = runWalk(s.model, s.setup.params, s.setup.method, s.setup.pattern, genes);
+      result =
+          runWalk(s.model, s.setup.params, s.setup.method, s.setup.pattern, genes, worldOptions(s.setup));
     } catch (const std::exception& e) {
       const auto known = setups.find(id);
       result =

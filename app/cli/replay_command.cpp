@@ -29,6 +29,7 @@ int replayCommand(const Args& rawArgs) {
   parser.positional("FILE", "champion.json, or a genome file (then --robot is needed).");
   parser.option("robot", "FILE", "For a genome file: the robot to walk.");
   parser.option("params", "FILE", "For a genome file: parameters (default: built-in).");
+  parser.option("world", "FILE", "For a genome file: the world to walk in (default: the flat ground).");
   parser.option("csv", "OUT", "Write the trajectory as CSV.");
   parser.option("save-genome", "OUT", "Write the walked genome as a genome file (leggen.genome/1).");
   parser.option("rate", "HZ", "Rows per second of the CSV (default: every control period).");
@@ -50,12 +51,18 @@ int replayCommand(const Args& rawArgs) {
   bool recorded = false;
   recorded = isChampionFile(file);
   if (recorded) {
+    if (args.has("world"))
+      throw InputError("--world: " + file + " is a champion file: it walks on the world it records");
     champion = readChampionFile(file);
   } else {
     if (!args.has("robot")) throw InputError(file + ": a genome file: give the robot with --robot FILE");
     const RobotModel robot = loadRobot(args.value("robot"));
-    champion.setup = {robot.spec(), args.value("robot"),
-                      args.has("params") ? loadParams(args.value("params")) : defaultParams()};
+    champion.setup = {robot.spec(),
+                      args.value("robot"),
+                      args.has("params") ? loadParams(args.value("params")) : defaultParams(),
+                      GaitMethod::Angles,
+                      GaitPattern::Trot,
+                      loadWorldFromFlag(args)};
     const GenomeFile genome = readGenomeFile(file);
     champion.setup.method = genome.method;
     champion.setup.pattern = genome.pattern;

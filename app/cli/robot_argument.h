@@ -11,4 +11,10 @@ namespace leggen::cli {
 /// robot of that name that comes with the program. @throws InputError naming the robots there are.
 std::string robotArgument(const std::string& given);
 
+/// The same for any data that comes with the program: `folder` (e.g. "resources/worlds") of the
+/// installed data (../share/leggen/<folder>) or of the source tree (found by `probe`, a file in
+/// it); `flag` and `what` name it in the message ("--world", "world").
+std::string dataFileArgument(const std::string& given, const std::string& folder, const std::string& probe,
+                             const std::string& flag, const std::string& what);
+
 }  // namespace leggen::cli

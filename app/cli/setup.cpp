@@ -29,12 +29,33 @@ void addWalkOptions(ArgParser& p) {
   p.option("pattern", "P", "Gait pattern: trot or walk (default trot).");
   p.option("set", "KEY=VALUE", "Override a parameter, e.g. walk.time=10 or physics.time_step=0.005.", true);
   p.option("walk-time", "S", "Walk time in seconds (same as --set walk.time=S).");
+  addWorldOption(p);
+}
+
+void addWorldOption(ArgParser& p) {
+  p.option("world", "FILE",
+           "World file to walk in (docs/world-file.md), or the name of one that comes with the "
+           "program: flat, slope_up_5, slope_down_5, steps_2cm, rough_1cm, obstacles, "
+           "low_friction_patch. Default: the flat ground.");
+}
+
+std::string worldArgument(const std::string& given) {
+  return dataFileArgument(given, "resources/worlds", "flat.json", "--world", "world");
+}
+
+WorldSpec loadWorldFromFlag(const ParsedArgs& args, std::string* path) {
+  if (!args.has("world")) return WorldSpec{};
+  const std::string file = worldArgument(args.value("world"));
+  if (path) *path = file;
+  return readWorldSpec(file);
 }
 
 WalkFromFlags loadWalkFromFlags(const ParsedArgs& args) {
   if (!args.has("robot")) throw InputError("--robot: required (a robot file, e.g. robots/tetra_l3j.json)");
   const std::string robot = robotArgument(args.value("robot"));
-  WalkFromFlags setup{robot, loadRobot(robot), "built-in defaults", defaultParams()};
+  WalkFromFlags setup{
+      robot, loadRobot(robot), "built-in defaults", defaultParams(), GaitMethod::Angles, GaitPattern::Trot,
+      "",    WorldSpec{}};
   if (args.has("params")) {
     setup.paramsSource = args.value("params");
     setup.params = loadParams(setup.paramsSource);
@@ -48,6 +69,7 @@ WalkFromFlags loadWalkFromFlags(const ParsedArgs& args) {
   checkParams(setup.params, setup.paramsSource + " with the command-line overrides");
   setup.method = parseGaitMethod(args.value("method", "angles"), "--method");
   setup.pattern = parseGaitPattern(args.value("pattern", "trot"), "--pattern");
+  setup.world = loadWorldFromFlag(args, &setup.worldPath);
   if (std::string why; !gaitCombinationAllowed(setup.method, setup.pattern, &why))
     throw InputError("--pattern " + toString(setup.pattern) + ": " + why + "; use --pattern trot");
   return setup;

@@ -24,16 +24,27 @@ struct WalkFromFlags {
   Params params;
   GaitMethod method = GaitMethod::Angles;
   GaitPattern pattern = GaitPattern::Trot;
+  std::string worldPath;  ///< empty: the flat ground
+  WorldSpec world;
 };
 
 /// The figures of a walk as the --json outputs print them: distance, instability, contacts,
 /// fitness, simulated_time, fell, outcome, reason, samples (doubles in shortest round-trip form).
 nlohmann::ordered_json walkFiguresJson(const WalkResult& result);
 
-/// Adds --robot, --params, --method, --pattern, --set and --walk-time to `parser`.
+/// Adds --robot, --params, --method, --pattern, --set, --walk-time and --world to `parser`.
 void addWalkOptions(ArgParser& parser);
+/// Adds --world alone (commands that take no robot flags).
+void addWorldOption(ArgParser& parser);
 /// Loads and checks them. @throws InputError (every message names its file or flag).
 WalkFromFlags loadWalkFromFlags(const ParsedArgs& args);
+/// The world file --world names (a path, or the name of a world that comes with the program:
+/// resources/worlds/NAME.json), read and checked; the flat world without --world.
+/// @throws InputError naming the file and the field.
+WorldSpec loadWorldFromFlag(const ParsedArgs& args, std::string* path = nullptr);
+/// The file a --world value names: itself when it is a path (has a '/', ends in .json, or
+/// exists), else the world of that name that comes with the program.
+std::string worldArgument(const std::string& given);
 
 /// The robots and methods a measurement covers: every --robot and --method given, or the four
 /// paper robots (robots/*.json) and the three methods.

@@ -85,6 +85,7 @@ int simulateCommand(const Args& rawArgs) {
     throw InputError("--rate: must be > 0 Hz, got " + args.value("rate"));
   TrajectoryRecorder trajectory(setup.robot, rate);
   WalkOptions options;
+  options.world = &setup.world;
   if (args.has("trajectory")) options.onSample = [&](const WalkSample& s) { trajectory.record(s); };
 
   const double cpu0 = cpuSeconds();

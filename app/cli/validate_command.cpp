@@ -10,11 +10,12 @@
 #include "leggen/control/genome_file.h"
 #include "leggen/robot/params.h"
 #include "leggen/robot/robot_model.h"
+#include "leggen/sim/world_spec.h"
 
 namespace leggen::cli {
 namespace {
 
-enum class FileKind { Robot, Params, Genome };
+enum class FileKind { Robot, Params, Genome, World };
 
 // The kind of a file: by its "schema" key, else by its keys (a robot has "legs", a genome
 // "genes"), else a parameter file. Unreadable or non-JSON files are reported by the loader.
@@ -28,6 +29,7 @@ FileKind guessKind(const std::string& path) {
   const std::string name = schema != j.end() && schema->is_string() ? schema->get<std::string>() : "";
   if (name.rfind("leggen.robot", 0) == 0 || (name.empty() && j.contains("legs"))) return FileKind::Robot;
   if (name.rfind("leggen.genome", 0) == 0 || (name.empty() && j.contains("genes"))) return FileKind::Genome;
+  if (name.rfind("leggen.world", 0) == 0) return FileKind::World;
   return FileKind::Params;
 }
 
@@ -35,7 +37,7 @@ FileKind guessKind(const std::string& path) {
 
 int validateCommand(const Args& rawArgs) {
   ArgParser parser("validate", "FILE [--robot ROBOT]",
-                   "Checks a robot, parameter or genome file and reports every problem with the\n"
+                   "Checks a robot, parameter, genome or world file and reports every problem with the\n"
                    "file, the field and what is wrong. Exit status 0 when valid, 2 when not.");
   parser.positional("FILE", "The file to check (its kind is told by its \"schema\" key).");
   parser.option("robot", "ROBOT", "For a genome file: also check its genes against this robot.");
@@ -66,6 +68,13 @@ int validateCommand(const Args& rawArgs) {
       }
       std::cout << path << ": valid genome file (" << toString(file.method) << ", " << file.genes.size()
                 << " genes" << (args.has("robot") ? ", matches " + args.value("robot") : "") << ")\n";
+      break;
+    }
+    case FileKind::World: {
+      const WorldSpec world = readWorldSpec(path);
+      std::cout << path << ": valid world file (" << world.name << ", " << toString(world.ground.kind)
+                << " ground, " << world.features.size() << " feature"
+                << (world.features.size() == 1 ? "" : "s") << ")\n";
       break;
     }
   }

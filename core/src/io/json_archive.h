@@ -72,6 +72,10 @@ class JsonReader {
   template <class T>
   void object(const char* key, T& value, Need need);
 
+  /// A list of objects, each read with visit(reader, item) (paths "key[0].field").
+  template <class T>
+  void list(const char* key, std::vector<T>& values, Need need);
+
   /// Whether `key` is present (marks it as known).
   bool has(const char* key);
 
@@ -120,6 +124,17 @@ class JsonWriter {
     JsonWriter writer(child);
     visit(writer, value);
     m_out[key] = std::move(child);
+  }
+  template <class T>
+  void list(const char* key, std::vector<T>& values, Need) {
+    Json items = Json::array();
+    for (T& value : values) {
+      Json child;
+      JsonWriter writer(child);
+      visit(writer, value);
+      items.push_back(std::move(child));
+    }
+    m_out[key] = std::move(items);
   }
   bool has(const char*) { return true; }
   void problem(const std::string&, const std::string&) {}
@@ -196,6 +211,23 @@ void JsonReader::object(const char* key, T& value, Need need) {
   JsonReader child(*j, m_file, pathOf(key), m_problems);
   visit(child, value);
   child.finish();
+}
+
+template <class T>
+void JsonReader::list(const char* key, std::vector<T>& values, Need need) {
+  const Json* j = find(key, need);
+  if (!j) return;
+  if (!j->is_array()) {
+    problem(key, "must be a list of objects");
+    return;
+  }
+  std::vector<T> read(j->size());
+  for (std::size_t i = 0; i < j->size(); ++i) {
+    JsonReader child((*j)[i], m_file, pathOf(key) + "[" + std::to_string(i) + "]", m_problems);
+    visit(child, read[i]);
+    child.finish();
+  }
+  values = std::move(read);
 }
 
 // The whole number at `key` of `j` as a T: nlohmann/json's get<T>() would take a fraction, a

@@ -50,7 +50,7 @@ ReplayRecording recordReplay(const ReplayRequest& request,
   // Every sample becomes a frame, with the sensors' running figures (the walk's own SensorLog
   // sees the same readings, so the last frame's G and B are the walk's).
   SensorLog sensors;
-  WalkOptions options;
+  WalkOptions options = worldOptions(request.setup);
   options.onSample = [&](const WalkSample& s) {
     SceneFrame f;
     f.time = s.time;

@@ -27,6 +27,8 @@ std::vector<BatchRun> planBatch(const ExperimentSet& set, const std::string& dir
       checkParams(config.setup.params, set.source + ": experiment " + e.label);
       config.setup.method = e.method;
       config.setup.pattern = e.pattern;
+      if (const std::string& world = e.world.empty() ? set.world : e.world; !world.empty())
+        config.setup.world = readWorldSpec(world);
       genomeLayout(e.method, e.pattern, robot, config.setup.params);  // the combination is possible
     } catch (const InputError& problem) {
       error = problem.what();

@@ -38,6 +38,7 @@ std::string championToJsonText(const ChampionFile& c, const GenomeLayout& layout
   j["genes"] = std::move(genes);
   j["robot"] = io::Json::parse(robotToJsonText(c.setup.robot));
   j["params"] = io::Json::parse(paramsToJsonText(c.setup.params));
+  if (!isFlat(c.setup.world)) j["world"] = io::Json::parse(worldToJsonText(c.setup.world));
   if (c.reference) {
     io::Json walks = io::Json::array();
     for (const ReferenceWalk& w : c.reference->walks)
@@ -74,6 +75,7 @@ ChampionFile championFromJson(const io::Json& j, const std::string& path) {
     c.setup.params = parseParams(j.at("params").dump(), path + ": params");
     c.setup.method = parseGaitMethod(j.at("method").get<std::string>(), path + ": method");
     c.setup.pattern = parseGaitPattern(j.at("pattern").get<std::string>(), path + ": pattern");
+    if (j.contains("world")) c.setup.world = parseWorld(j.at("world").dump(), path + ": world");
     c.seed = io::wholeNumber<std::uint64_t>(j, "seed");
     c.generation = io::wholeNumber<int>(j, "generation");
     c.index = io::wholeNumber<std::size_t>(j, "index");

@@ -94,6 +94,9 @@ ExperimentSet loadExperimentSet(const std::string& path) {
       reader.problem("params", "must be the path of a parameter file");
   }
   if (reader.has("set")) set.overrides = readOverrides(j.at("set"), path, "set", problems);
+  std::string world;
+  reader.field("world", world, io::Need::Optional);
+  if (!world.empty()) set.world = resolve(base, world);
   if (!reader.has("experiments") || !j.at("experiments").is_array() || j.at("experiments").empty()) {
     reader.problem("experiments", "must be a non-empty list of experiments");
   } else {
@@ -108,6 +111,9 @@ ExperimentSet loadExperimentSet(const std::string& path) {
       e.field("robot", robot, io::Need::Required);
       e.field("method", method, io::Need::Required);
       e.field("pattern", pattern, io::Need::Optional);
+      std::string experimentWorld;
+      e.field("world", experimentWorld, io::Need::Optional);
+      if (!experimentWorld.empty()) spec.world = resolve(base, experimentWorld);
       if (e.has("set")) spec.overrides = readOverrides(list[i].at("set"), path, at + ".set", problems);
       const bool hasLabel = e.has("label");
       e.finish();
@@ -156,13 +162,16 @@ std::string experimentSetToJsonText(const ExperimentSet& set) {
   j["seeds"] = set.seeds;
   if (!set.params.empty()) j["params"] = set.params;
   j["set"] = overrides(set.overrides);
+  if (!set.world.empty()) j["world"] = set.world;
   Json list = Json::array();
-  for (const ExperimentSpec& e : set.experiments)
+  for (const ExperimentSpec& e : set.experiments) {
     list.push_back({{"label", e.label},
                     {"robot", e.robot},
                     {"method", toString(e.method)},
                     {"pattern", toString(e.pattern)},
                     {"set", overrides(e.overrides)}});
+    if (!e.world.empty()) list.back()["world"] = e.world;
+  }
   j["experiments"] = std::move(list);
   return io::dumpJson(j);
 }

@@ -19,7 +19,7 @@ double measureWalkCpuSeconds(const WalkSetup& setup) {
   probe.walk.time = std::min({setup.params.walk.time, kProbeSeconds,
                               static_cast<double>(kProbeSteps) * setup.params.physics.timeStep});
   const double start = processCpuSeconds();
-  const WalkResult walk = runWalk(model, probe, setup.method, setup.pattern, genome);
+  const WalkResult walk = runWalk(model, probe, setup.method, setup.pattern, genome, worldOptions(setup));
   const double cpu = processCpuSeconds() - start;
   // A probe that fell at once still measured its steps; at least one step's worth is simulated.
   const double simulated = std::max(walk.simulatedTime, setup.params.physics.timeStep);

@@ -273,6 +273,8 @@ std::string runConfigJsonText(const RunConfig& c) {
   j["robot_source"] = c.setup.robotSource;
   j["robot"] = Json::parse(robotToJsonText(c.setup.robot));
   j["params"] = Json::parse(paramsToJsonText(c.setup.params));
+  // The world walked on, whole; left out when flat, so a flat run's file is what it always was.
+  if (!isFlat(c.setup.world)) j["world"] = Json::parse(worldToJsonText(c.setup.world));
   return io::dumpJson(j);
 }
 
@@ -290,6 +292,7 @@ RunConfig readRunConfig(const std::string& dir) {
     c.setup.params = parseParams(j.at("params").dump(), file + ": params");
     c.setup.method = parseGaitMethod(j.at("method").get<std::string>(), file + ": method");
     c.setup.pattern = parseGaitPattern(j.at("pattern").get<std::string>(), file + ": pattern");
+    if (j.contains("world")) c.setup.world = parseWorld(j.at("world").dump(), file + ": world");
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {

@@ -5,6 +5,7 @@ namespace leggen {
 SerialEvaluator::SerialEvaluator(const WalkSetup& setup)
     : m_setup(setup), m_model(buildRobotModel(setup.robot, setup.robotSource)) {
   checkParams(m_setup.params, m_setup.robotSource);
+  checkWorld(m_setup.world, m_setup.robotSource + " (world)");
 }
 
 std::vector<WalkResult> SerialEvaluator::evaluate(const std::vector<std::vector<double>>& genomes,
@@ -12,7 +13,8 @@ std::vector<WalkResult> SerialEvaluator::evaluate(const std::vector<std::vector<
   std::vector<WalkResult> results;
   results.reserve(genomes.size());
   for (const std::vector<double>& genes : genomes) {
-    results.push_back(runWalk(m_model, m_setup.params, m_setup.method, m_setup.pattern, genes));
+    results.push_back(
+        runWalk(m_model, m_setup.params, m_setup.method, m_setup.pattern, genes, worldOptions(m_setup)));
     if (progress) progress(results.size() - 1, results.back(), results.size(), genomes.size());
   }
   return results;

@@ -44,7 +44,8 @@ int runWorkerLoop(int inFd, int outFd) {
       if (known == setups.end())
         throw std::runtime_error("no setup " + std::to_string(id) + " was sent before the walk");
       const KnownSetup& s = *known->second;
-      result = runWalk(s.model, s.setup.params, s.setup.method, s.setup.pattern, run::decodeJob(line));
+      result = runWalk(s.model, s.setup.params, s.setup.method, s.setup.pattern, run::decodeJob(line),
+                       worldOptions(s.setup));
     } catch (const std::exception& e) {
       const auto known = setups.find(id);
       result =

@@ -19,6 +19,8 @@ std::string encodeSetup(const WalkSetup& setup) {
   j["params"] = Json::parse(paramsToJsonText(setup.params));
   j["method"] = toString(setup.method);
   j["pattern"] = toString(setup.pattern);
+  // A flat world is left out: the setup line is then what it was before worlds existed.
+  if (!isFlat(setup.world)) j["world"] = Json::parse(worldToJsonText(setup.world));
   return j.dump() + "\n";
 }
 
@@ -31,6 +33,7 @@ WalkSetup decodeSetup(const std::string& line) {
     setup.params = parseParams(j.at("params").dump(), setup.robotSource + " (parameters)");
     setup.method = parseGaitMethod(j.at("method").get<std::string>());
     setup.pattern = parseGaitPattern(j.at("pattern").get<std::string>());
+    if (j.contains("world")) setup.world = parseWorld(j.at("world").dump(), setup.robotSource + " (world)");
   } catch (const Json::exception& e) {
     // A key missing or of the wrong type (nlohmann/json's own exceptions).
     throw InputError(std::string("worker setup: not a complete setup: ") + io::describeJsonError(e));

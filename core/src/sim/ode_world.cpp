@@ -1,5 +1,6 @@
 #include "sim/ode_world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <mutex>
@@ -31,6 +32,8 @@ OdeWorld::OdeWorld(double gravity, double kp, double kd, double h,
 
 OdeWorld::~OdeWorld() {
   for (dGeomID g : m_geoms) dGeomDestroy(g);
+  for (const TerrainGeom& t : m_terrain) dGeomDestroy(t.geom);
+  if (m_heightfieldData) dGeomHeightfieldDataDestroy(m_heightfieldData);
   dGeomDestroy(m_ground);
   dJointGroupDestroy(m_contacts);
   dWorldSetStepThreadingImplementation(m_world, nullptr, nullptr);
@@ -85,22 +88,98 @@ bool tangentDirection(const double* v, const double* n, double minLength, double
 int OdeWorld::collideWithGround(dGeomID geom, const dSurfaceParameters& surface, int maxContacts,
                                 bool frictionAlongSlip) {
   LEG_ASSERT(maxContacts >= 1 && maxContacts <= kMaxContacts, "maxContacts must be 1..8");
+  return addContacts(geom, m_ground, surface, maxContacts, 0, frictionAlongSlip, false);
+}
+
+int OdeWorld::addContacts(dGeomID geom, dGeomID other, const dSurfaceParameters& surface, int room, int first,
+                          bool frictionAlongSlip, bool perPointFriction) {
   std::array<dContactGeom, kMaxContacts> points;
-  const int n = dCollide(geom, m_ground, maxContacts, points.data(), sizeof(dContactGeom));
+  const int n = dCollide(geom, other, room, points.data(), sizeof(dContactGeom));
   dBodyID body = dGeomGetBody(geom);
   GroundContacts& record = contactsOf(geom);
-  record.count = frictionAlongSlip ? n : 0;
+  record.count = frictionAlongSlip ? first + n : 0;
   for (int i = 0; i < n; ++i) {
     dContact contact{};
     contact.surface = surface;
     contact.geom = points[i];
+    if (perPointFriction) contact.surface.mu = frictionAt(points[i].pos[0], points[i].pos[2], surface.mu);
     if (frictionAlongSlip) alignFriction(contact, body, record);
     dJointID joint = dJointCreateContact(m_world, m_contacts, &contact);
     dJointAttach(joint, body, nullptr);
     if (frictionAlongSlip) {
       record.normal = {points[i].normal[0], points[i].normal[1], points[i].normal[2]};
-      dJointSetFeedback(joint, &record.feedback[i]);
+      dJointSetFeedback(joint, &record.feedback[first + i]);
     }
+  }
+  return n;
+}
+
+double OdeWorld::frictionAt(double x, double z, double mu) const {
+  for (const FrictionRegion& p : m_patches)
+    if (p.covers(x, z)) mu = p.friction;
+  return mu;
+}
+
+void OdeWorld::addTerrain(const Terrain& terrain, double frictionScale) {
+  LEG_ASSERT(m_terrain.empty() && !m_heightfieldData, "the terrain is added once");
+  if (const auto& hf = terrain.heightfield()) {
+    m_heightfieldData = dGeomHeightfieldDataCreate();
+    // Copied (ODE keeps its own heights), not wrapped; bounds given so ODE's box around it is tight.
+    dGeomHeightfieldDataBuildDouble(m_heightfieldData, hf->heights.data(), 1, hf->width(), hf->depth(),
+                                    hf->nx, hf->nz, 1.0, 0.0, Terrain::kHeightfieldThickness, 0);
+    dGeomHeightfieldDataSetBounds(m_heightfieldData, hf->minHeight, hf->maxHeight);
+    dGeomID g = dCreateHeightfield(nullptr, m_heightfieldData, 1);
+    // ODE puts a heightfield's centre at its position.
+    dGeomSetPosition(g, hf->x0 + hf->width() / 2.0, 0.0, hf->z0 + hf->depth() / 2.0);
+    m_terrain.push_back({g,
+                         {hf->x0, hf->x0 + hf->width(), hf->minHeight - Terrain::kHeightfieldThickness,
+                          hf->maxHeight, hf->z0, hf->z0 + hf->depth()}});
+  }
+  for (const TerrainBox& b : terrain.boxes()) {
+    dGeomID g = dCreateBox(nullptr, b.size[0], b.size[1], b.size[2]);
+    dGeomSetPosition(g, b.centre[0], b.centre[1], b.centre[2]);
+    dMatrix3 R;
+    dRFromAxisAndAngle(R, 0.0, 1.0, 0.0, b.yaw);
+    dGeomSetRotation(g, R);
+    // The footprint's box: the turned rectangle's half extents along x and z.
+    const double c = std::fabs(std::cos(b.yaw)), s = std::fabs(std::sin(b.yaw));
+    const double hx = (b.size[0] * c + b.size[2] * s) / 2.0, hz = (b.size[0] * s + b.size[2] * c) / 2.0;
+    m_terrain.push_back({g,
+                         {b.centre[0] - hx, b.centre[0] + hx, b.centre[1] - b.size[1] / 2.0,
+                          b.centre[1] + b.size[1] / 2.0, b.centre[2] - hz, b.centre[2] + hz}});
+  }
+  for (FrictionRegion p : terrain.frictionPatches()) {
+    p.friction *= frictionScale;
+    m_patches.push_back(p);
+  }
+}
+
+std::vector<dGeomID> OdeWorld::terrainGeoms() const {
+  std::vector<dGeomID> out;
+  for (const TerrainGeom& t : m_terrain) out.push_back(t.geom);
+  return out;
+}
+
+int OdeWorld::collideWithTerrain(dGeomID geom, const dSurfaceParameters& surface, int maxContacts,
+                                 bool frictionAlongSlip) {
+  LEG_ASSERT(maxContacts >= 1 && maxContacts <= kMaxContacts, "maxContacts must be 1..8");
+  const bool perPoint = !m_patches.empty();
+  int n = addContacts(geom, m_ground, surface, maxContacts, 0, frictionAlongSlip, perPoint);
+  if (m_terrain.empty()) return n;
+  // The part's bounding sphere: its centre and half its box's diagonal.
+  const dReal* p = dGeomGetPosition(geom);
+  dVector3 lengths;
+  dGeomBoxGetLengths(geom, lengths);
+  const double r =
+      0.5 * std::sqrt(lengths[0] * lengths[0] + lengths[1] * lengths[1] + lengths[2] * lengths[2]);
+  for (const TerrainGeom& t : m_terrain) {
+    if (n >= kMaxContacts) break;
+    const auto& b = t.aabb;
+    if (p[0] + r < b[0] || p[0] - r > b[1] || p[1] + r < b[2] || p[1] - r > b[3] || p[2] + r < b[4] ||
+        p[2] - r > b[5])
+      continue;
+    n += addContacts(geom, t.geom, surface, std::min(maxContacts, kMaxContacts - n), n, frictionAlongSlip,
+                     perPoint);
   }
   return n;
 }

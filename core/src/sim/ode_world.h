@@ -6,6 +6,7 @@
 #include <array>
 #include <vector>
 
+#include "leggen/sim/terrain.h"
 #include "sim/contact_model.h"
 
 namespace leggen::sim {
@@ -39,6 +40,21 @@ class OdeWorld {
   int collideWithGround(dGeomID geom, const dSurfaceParameters& surface, int maxContacts,
                         bool frictionAlongSlip);
 
+  /// Adds the terrain's static geoms (the rough ground's heightfield, every box) and its friction
+  /// patches (their μ times `frictionScale`, as the robot's is). The ground plane stays (its
+  /// normal is the constructor's: give it the terrain's groundNormal()). Call once, before the
+  /// first collideWithTerrain.
+  void addTerrain(const Terrain& terrain, double frictionScale);
+
+  /// collideWithGround against the plane and every terrain geom a part's bounding sphere can
+  /// reach, up to `maxContacts` contacts per pair and kMaxContacts in all. Each contact's μ is
+  /// the friction patch's where the contact point lies (the last patch covering it), else the
+  /// surface's.
+  int collideWithTerrain(dGeomID geom, const dSurfaceParameters& surface, int maxContacts,
+                         bool frictionAlongSlip);
+  /// The terrain's static geoms (for tests), in addTerrain's order: the heightfield, then the boxes.
+  std::vector<dGeomID> terrainGeoms() const;
+
   /// Steps the world by h seconds with dWorldStep or, if iterations > 0, dWorldQuickStep, then
   /// removes this step's contact joints. Throws OdeError if ODE fails inside the step; the world
   /// may then only be destroyed.
@@ -57,8 +73,17 @@ class OdeWorld {
     bool hasFriction = false;
   };
 
+  struct TerrainGeom {
+    dGeomID geom;
+    std::array<double, 6> aabb;  // min x, max x, min y, max y, min z, max z
+  };
+
   void alignFriction(dContact& contact, dBodyID body, const GroundContacts& record) const;
+  // Adds up to `room` contacts of `geom` (on `body`) with `other` after the `first` already made.
+  int addContacts(dGeomID geom, dGeomID other, const dSurfaceParameters& surface, int room, int first,
+                  bool frictionAlongSlip, bool perPointFriction);
   GroundContacts& contactsOf(dGeomID geom);
+  double frictionAt(double x, double z, double mu) const;  // a patch's μ, else mu
   void recordFriction();  // after a step: each part's friction direction, from the feedback
 
   dWorldID m_world = nullptr;
@@ -67,7 +92,10 @@ class OdeWorld {
   dGeomID m_ground = nullptr;
   std::vector<dGeomID> m_geoms;
   std::vector<GroundContacts> m_groundContacts;  // per geom, in m_geoms' order
-  bool m_stepFailed = false;                     // ODE broke a step off: see ~OdeWorld
+  std::vector<TerrainGeom> m_terrain;            // static geoms besides the plane
+  dHeightfieldDataID m_heightfieldData = nullptr;
+  std::vector<FrictionRegion> m_patches;  // μ already scaled
+  bool m_stepFailed = false;              // ODE broke a step off: see ~OdeWorld
 };
 
 }  // namespace leggen::sim

@@ -11,6 +11,7 @@
 #include "leggen/common/assert.h"
 #include "leggen/sim/fitness.h"
 #include "leggen/sim/noise_envelope.h"
+#include "leggen/sim/terrain.h"
 #include "sim/ode_runtime.h"
 #include "sim/ode_world.h"
 #include "sim/robot_body.h"
@@ -70,6 +71,22 @@ std::array<double, 3> readGyro(dBodyID body, GyroFrame frame) {
   return {b[0], b[1], b[2]};
 }
 
+// The terrain of a world that is not flat; none for the flat world (the plane alone).
+std::optional<Terrain> terrainOf(const WalkOptions& options) {
+  if (!options.world || isFlat(*options.world)) return std::nullopt;
+  return Terrain(*options.world);
+}
+
+// The highest terrain under the robot standing at the origin in its rest pose: its body and legs'
+// footprint, with a margin of a paw's size around it.
+double terrainUnderRobot(const Terrain& terrain, const RobotModel& model) {
+  const RobotSpec& spec = model.spec();
+  const BoxSpec& foot = model.hasPaw() ? spec.legs.paw : spec.legs.shin;
+  const double halfX = spec.body.size[0] / 2.0 + foot.size[0];
+  const double halfZ = spec.body.size[2] / 2.0 + spec.legs.thigh.size[2] + foot.size[2];
+  return terrain.highestOver(-halfX, halfX, -halfZ, halfZ);
+}
+
 // The walk's mutable state: the world, the robot in it, and buffers sized once.
 class Walk {
  public:
@@ -77,14 +94,20 @@ class Walk {
       : m_model(model),
         m_params(params),
         m_options(options),
+        m_terrain(terrainOf(options)),
         m_world(params.physics.gravity, params.physics.jointStiffness, params.physics.jointDamping,
-                params.physics.timeStep),
+                params.physics.timeStep,
+                m_terrain ? m_terrain->groundNormal() : std::array<double, 3>{0.0, 1.0, 0.0}),
         m_surface(sim::groundSurface(model.spec().materials.friction * options.frictionScale,
                                      params.physics.contactStiffness, params.physics.contactDamping,
                                      params.physics.timeStep)) {
-    const double height = options.upsideDown ? model.spec().body.size[1] / 2.0 + sim::kStartClearance
-                                             : sim::startHeight(model) +
-                                                   (options.holdBodyInAir ? WalkOptions::kHoldHeight : 0.0);
+    double height = options.upsideDown
+                        ? model.spec().body.size[1] / 2.0 + sim::kStartClearance
+                        : sim::startHeight(model) + (options.holdBodyInAir ? WalkOptions::kHoldHeight : 0.0);
+    if (m_terrain) {
+      m_world.addTerrain(*m_terrain, options.frictionScale);
+      height += terrainUnderRobot(*m_terrain, model);
+    }
     const std::array<double, 9> identity{1, 0, 0, 0, 1, 0, 0, 0, 1};
     const std::array<double, 9> flippedAboutX{1, 0, 0, 0, -1, 0, 0, 0, -1};
     m_robot = sim::buildRobotBodies(m_world, model, {0.0, height, 0.0},
@@ -114,6 +137,7 @@ class Walk {
   const RobotModel& m_model;
   const Params& m_params;
   const WalkOptions& m_options;
+  std::optional<Terrain> m_terrain;  // before the world, which holds geoms made from it
   sim::OdeWorld m_world;
   dSurfaceParameters m_surface;
   RobotBodies m_robot;
@@ -166,7 +190,8 @@ int Walk::collide() {
   const bool alongSlip = m_params.physics.frictionDirections == FrictionDirections::Slip;
   std::fill(m_touching.begin(), m_touching.end(), 0);
   for (std::size_t g = 0; g < m_robot.geoms.size(); ++g) {
-    const int n = m_world.collideWithGround(m_robot.geoms[g], m_surface, maxContacts, alongSlip);
+    const int n = m_terrain ? m_world.collideWithTerrain(m_robot.geoms[g], m_surface, maxContacts, alongSlip)
+                            : m_world.collideWithGround(m_robot.geoms[g], m_surface, maxContacts, alongSlip);
     const int leg = m_robot.geomLeg[g];
     if (leg >= 0 && n > 0) m_touching[leg] = 1;
   }

@@ -29,7 +29,15 @@ struct WalkSetup {
   Params params;
   GaitMethod method = GaitMethod::Angles;
   GaitPattern pattern = GaitPattern::Trot;
+  WorldSpec world;  ///< the ground walked on (docs/world-file.md); flat by default
 };
+
+/// Walk options that walk on the setup's world (it must outlive them).
+inline WalkOptions worldOptions(const WalkSetup& setup) {
+  WalkOptions options;
+  options.world = &setup.world;
+  return options;
+}
 
 /// Called after each walk of a batch finishes (in any order): the genome's index in the batch,
 /// its result, and the number of walks finished so far.

@@ -17,6 +17,7 @@
 #include "leggen/robot/params.h"
 #include "leggen/robot/robot_model.h"
 #include "leggen/sim/robot_pose.h"
+#include "leggen/sim/world_spec.h"
 
 namespace leggen {
 
@@ -72,8 +73,12 @@ struct WalkOptions {
   /// ankle] of every leg, rad/s) is appended here, so a bare ODE loop can replay the walk
   /// (timeBareOdeWalk in leggen/sim/bench.h).
   std::vector<double>* recordCommands = nullptr;
-  /// Multiplies the robot's friction coefficient (the noise envelope's draw; 1 otherwise).
+  /// Multiplies the robot's friction coefficient (the noise envelope's draw; 1 otherwise), and
+  /// the friction patches' of the world.
   double frictionScale = 1.0;
+  /// The world to walk in (docs/world-file.md), checked (checkWorld); null or a flat world: the
+  /// plane y = 0, exactly as walks have always been. Must outlive the call.
+  const WorldSpec* world = nullptr;
 };
 
 /// Walks `controller` on `model`. Never throws for physics trouble: a blow-up ends the walk with
