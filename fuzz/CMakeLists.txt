@@ -2,7 +2,7 @@
 # with clang and LEG_BUILD_FUZZERS (the preset fuzz); leg_set_warnings instruments leggen_core
 # for coverage (-fsanitize=fuzzer-no-link) under ASan + UBSan in that build. scripts/fuzz.sh
 # builds and runs them.
-set(LEG_FUZZERS robot params set_override genome champion run_folder experiment_set worker_protocol)
+set(LEG_FUZZERS robot params set_override genome champion run_folder experiment_set worker_protocol world)
 
 add_custom_target(leggen_fuzzers)
 foreach(name IN LISTS LEG_FUZZERS)

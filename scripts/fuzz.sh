@@ -53,6 +53,7 @@ seed() {
   case $t in
     robot) files=(robots/*.json tests/data/bad_robot.json tests/data/not_json.json) ;;
     params) files=(resources/params/*.json tests/data/bad_params.json tests/data/not_json.json) ;;
+    world) files=(resources/worlds/*.json tests/data/not_json.json) ;;
     champion) mapfile -t files < <(find docs/results -name champion.json | sort) ;;
     experiment_set) mapfile -t files < <(ls experiments/*.json; find docs/results -name batch.json | sort) ;;
     # A setup line is JSON with the robot, the parameters, the method and pattern: a config.json is one.

@@ -79,7 +79,8 @@ nlohmann::ordered_json fullRunFigure(const WalkSetup& setup, const RobotModel& r
 
 // The cost of a walk on each world against the flat ground: for each robot and method the same
 // random genomes walked on the flat ground and on every world, one core, the fastest of `repeats`
-// timings of each walk; the mean CPU seconds per walk and its ratio to the flat ground's.
+// timings of each walk. A walk that falls stops early, so the cost is per simulated second (CPU
+// seconds per walk of the whole walk time), and its ratio to the flat ground's.
 int worldCosts(const ParsedArgs& args, const std::vector<std::string>& robots,
                const std::vector<GaitMethod>& methods, const Params& params, long walks, long repeats) {
   std::vector<std::pair<std::string, WorldSpec>> worlds{{"flat (no world)", WorldSpec{}}};
@@ -92,8 +93,8 @@ int worldCosts(const ParsedArgs& args, const std::vector<std::string>& robots,
   out["overrides"] = args.all("set");
   out["worlds"] = nlohmann::ordered_json::array();
   if (!args.has("json"))
-    std::printf("%-9s %-8s %-5s %-20s %9s %8s %9s %9s\n", "robot", "method", "gait", "world", "walk CPU",
-                "vs flat", "walks/s", "mean D");
+    std::printf("%-9s %-8s %-5s %-20s %9s %8s %9s %9s %7s\n", "robot", "method", "gait", "world", "walk CPU",
+                "vs flat", "walks/s", "mean D", "stopped");
   for (const std::string& robotPath : robots) {
     const RobotModel robot = loadRobot(robotPath);
     for (GaitMethod method : methods) {
@@ -107,17 +108,22 @@ int worldCosts(const ParsedArgs& args, const std::vector<std::string>& robots,
       for (const auto& [name, world] : worlds) {
         WalkOptions options;
         options.world = &world;
-        double cpu = 0.0, distance = 0.0;
+        double cpuSum = 0.0, simulated = 0.0, distance = 0.0;
+        long fell = 0;
         for (const std::vector<double>& genome : genomes) {
           double best = INFINITY;
+          WalkResult r;
           for (long k = 0; k < repeats; ++k) {
             const double t0 = processCpuSeconds();
-            distance += runWalk(robot, params, method, pattern, genome, options).distance / repeats;
+            r = runWalk(robot, params, method, pattern, genome, options);
             best = std::min(best, processCpuSeconds() - t0);
           }
-          cpu += best / walks;
+          cpuSum += best;
+          simulated += r.simulatedTime;
+          distance += r.distance / walks;
+          fell += r.outcome != WalkOutcome::Completed;
         }
-        distance /= walks;
+        const double cpu = cpuSum / simulated * params.walk.time;  // per whole walk
         if (flat == 0.0) flat = cpu;
         nlohmann::ordered_json c;
         c["robot"] = robot.name();
@@ -127,10 +133,11 @@ int worldCosts(const ParsedArgs& args, const std::vector<std::string>& robots,
         c["cpu_seconds_per_walk"] = cpu;
         c["ratio_to_flat"] = cpu / flat;
         c["mean_distance"] = distance;
+        c["stopped_early"] = fell;
         if (!args.has("json"))
-          std::printf("%-9s %-8s %-5s %-20s %8.3fs %8.2f %9.2f %8.3fm\n", robot.name().c_str(),
+          std::printf("%-9s %-8s %-5s %-20s %8.3fs %8.2f %9.2f %8.3fm %5ld/%ld\n", robot.name().c_str(),
                       toString(method).c_str(), toString(pattern).c_str(), name.c_str(), cpu, cpu / flat,
-                      1.0 / cpu, distance);
+                      1.0 / cpu, distance, fell, walks);
         std::fflush(stdout);
         out["worlds"].push_back(std::move(c));
       }

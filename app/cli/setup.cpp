@@ -76,7 +76,8 @@ WalkFromFlags loadWalkFromFlags(const ParsedArgs& args) {
 }
 
 std::vector<std::string> robotsToMeasure(const ParsedArgs& args) {
-  std::vector<std::string> robots = args.all("robot");
+  std::vector<std::string> robots;
+  for (const std::string& given : args.all("robot")) robots.push_back(robotArgument(given));
   if (robots.empty())
     for (const char* name : {"hexa_l3j", "hexa_l2j", "tetra_l3j", "tetra_l2j"})
       robots.push_back(std::string("robots/") + name + ".json");

@@ -98,5 +98,26 @@ TEST(WorldCliTest, EvolveAndBatchRecordTheWorld) {
   EXPECT_EQ(config.at("world").at("ground").at("kind"), "rough");
 }
 
+// bench --world: one row per world, the flat ground first (its own yardstick).
+TEST(WorldCliTest, BenchGivesTheCostOfEachWorldAgainstTheFlatGround) {
+  const auto r =
+      cli("bench --robot tetra_l2j --method angles --walks 1 --repeats 1 --walk-time 1 "
+          "--world rough_1cm --world steps_2cm --json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto worlds = nlohmann::json::parse(r.output.substr(r.output.find('{'))).at("worlds");
+  ASSERT_EQ(worlds.size(), 3u);
+  EXPECT_EQ(worlds[0].at("world"), "flat (no world)");
+  EXPECT_EQ(worlds[0].at("ratio_to_flat"), 1.0);
+  EXPECT_EQ(worlds[1].at("world"), "rough_1cm");
+  EXPECT_EQ(worlds[2].at("world"), "steps_2cm");
+  for (const auto& w : worlds) {
+    EXPECT_GT(w.at("cpu_seconds_per_walk").get<double>(), 0.0);
+    EXPECT_NEAR(
+        w.at("ratio_to_flat").get<double>(),
+        w.at("cpu_seconds_per_walk").get<double>() / worlds[0].at("cpu_seconds_per_walk").get<double>(),
+        1e-12);
+  }
+}
+
 }  // namespace
 }  // namespace leggen

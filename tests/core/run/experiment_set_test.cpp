@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 
+#include "leggen/run/batch.h"
 #include "test_support.h"
 
 namespace leggen {
@@ -20,6 +22,41 @@ std::string setFile(const std::string& name, const std::string& seeds, const std
                       << R"(, "experiments": [{"label": ")" << label << R"(", "robot": ")"
                       << testing::repoPath("robots/tetra_l2j.json") << R"(", "method": "angles"}]})";
   return path;
+}
+
+// A set's world (relative to the set's folder) goes to every experiment but one that names its
+// own; batch.json keeps both; a world file that is wrong fails its experiments only.
+TEST(ExperimentSetTest, TheSetsWorldAndAnExperimentsOwnReachTheirRuns) {
+  const std::string dir = testing::freshDir("set_worlds", testing::FreshDir::Empty);
+  std::ofstream(dir + "/bad.json")
+      << R"({"schema": "leggen.world/1", "name": "bad", "ground": {"kind": "hill"}})";
+  const std::string worlds = testing::repoPath("resources/worlds");
+  const std::string robot = testing::repoPath("robots/tetra_l2j.json");
+  std::ofstream(dir + "/set.json") << R"({"schema": "leggen.experiments/1", "seeds": 1,
+    "world": ")" << worlds << R"(/rough_1cm.json", "experiments": [
+      {"label": "shared", "robot": ")"
+                                   << robot << R"(", "method": "angles"},
+      {"label": "own", "robot": ")" << robot
+                                   << R"(", "method": "angles", "world": ")" << worlds
+                                   << R"(/steps_2cm.json"},
+      {"label": "wrong", "robot": ")"
+                                   << robot << R"(", "method": "angles", "world": "bad.json"}]})";
+  const ExperimentSet set = loadExperimentSet(dir + "/set.json");
+  const std::string bad = (std::filesystem::path(dir) / "bad.json").lexically_normal().string();
+  const std::vector<BatchRun> plan = planBatch(set, dir + "/batch", {});
+  ASSERT_EQ(plan.size(), 3u);
+  EXPECT_EQ(plan[0].config.setup.world.ground.kind, GroundKind::Rough);
+  EXPECT_TRUE(plan[0].error.empty()) << plan[0].error;
+  ASSERT_EQ(plan[1].config.setup.world.features.size(), 1u);
+  EXPECT_EQ(plan[1].config.setup.world.features[0].kind, FeatureKind::Steps);
+  EXPECT_THAT(plan[2].error, HasSubstr(bad + ": ground.kind: must be one of flat, slope, rough"));
+  // batch.json keeps the worlds, and reads back as the same set.
+  const std::string copy = dir + "/copy.json";
+  std::ofstream(copy) << experimentSetToJsonText(set);
+  const ExperimentSet again = loadExperimentSet(copy);
+  EXPECT_EQ(again.world, set.world);
+  EXPECT_EQ(again.experiments[1].world, set.experiments[1].world);
+  EXPECT_EQ(again.experiments[2].world, bad);
 }
 
 TEST(ExperimentSetTest, AnEmptyLabelIsRefused) {
