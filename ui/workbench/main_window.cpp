@@ -118,8 +118,8 @@ MainWindow::MainWindow(QWidget* parent)
   m_walkCost = new WalkCostProbe(
       [this]() -> std::optional<WalkSetup> {
         if (!m_document.problems().empty() || !m_evolutionPanel->problems().isEmpty()) return std::nullopt;
-        return WalkSetup{m_document.spec(),          robotSource().toStdString(), m_evolutionPanel->params(),
-                         m_evolutionPanel->method(), m_evolutionPanel->pattern(), WorldSpec{}};
+        return WalkSetup{m_document.spec(), robotSource().toStdString(), m_evolutionPanel->params(),
+                         m_evolutionPanel->method(), m_evolutionPanel->pattern()};
       },
       [this] { return !m_controller.busy(); }, this);
   connect(m_walkCost, &WalkCostProbe::measured, m_evolutionPanel, &EvolutionPanel::setWalkCost);

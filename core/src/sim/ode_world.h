@@ -1,4 +1,5 @@
-// An ODE world with its own threading object, a contact group and a ground plane, owned RAII.
+// An ODE world with its own threading object, a contact group, a ground plane and any terrain,
+// owned RAII.
 #pragma once
 
 #include <ode/ode.h>
@@ -12,8 +13,9 @@
 namespace leggen::sim {
 
 /// Owns one dWorld (with its own self-threaded implementation, so worlds in different threads
-/// never share ODE's threading object), the contact joint group, the ground plane and every geom
-/// registered with it. Not copyable or movable: bodies and geoms point into it.
+/// never share ODE's threading object), the contact joint group, the ground plane, the terrain's
+/// static geoms (addTerrain) and every geom registered with it. Not copyable or movable: bodies
+/// and geoms point into it.
 class OdeWorld {
  public:
   /// Gravity in m/s² along −y; the world's ERP/CFM from a spring–damper (kp, kd) at step h.

@@ -70,5 +70,35 @@ TEST(AllocationTest, WalkAllocationsDoNotGrowWithItsLength) {
   }
 }
 
+// The same on the worlds that add geoms (rough ground, steps, obstacles): the terrain is built
+// with the world, before the loop.
+TEST(AllocationTest, WalkAllocationsOnAWorldDoNotGrowWithItsLength) {
+  for (const char* name : {"rough_1cm", "steps_2cm", "obstacles", "low_friction_patch"}) {
+    const WorldSpec world =
+        readWorldSpec(testing::repoPath(std::string("resources/worlds/") + name + ".json"));
+    const RobotModel m = loadRobot(testing::repoPath("robots/hexa_l3j.json"));
+    Params params = defaultParams();
+    Rng rng(4);
+    const std::vector<double> genome =
+        randomGenome(genomeLayout(GaitMethod::Angles, GaitPattern::Trot, m, params), rng);
+    WalkOptions options;
+    options.world = &world;
+    auto allocations = [&](double seconds) {
+      params.walk.time = seconds;
+      const long before = g_allocations.load();
+      const WalkResult r = runWalk(m, params, GaitMethod::Angles, GaitPattern::Trot, genome, options);
+      const long made = g_allocations.load() - before;
+      EXPECT_EQ(r.outcome, WalkOutcome::Completed) << name << ": " << r.reason;
+      return made;
+    };
+    allocations(1.0);  // warm-up
+    const long shortWalk = allocations(5.0);
+    const long longWalk = allocations(20.0);
+    EXPECT_GT(shortWalk, 0);
+    EXPECT_EQ(longWalk, shortWalk) << name << ": 5 s walk: " << shortWalk << ", 20 s walk: " << longWalk;
+    std::printf("%s: %ld allocations in a 5 s walk, %ld in a 20 s walk\n", name, shortWalk, longWalk);
+  }
+}
+
 }  // namespace
 }  // namespace leggen

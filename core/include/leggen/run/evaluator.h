@@ -29,7 +29,7 @@ struct WalkSetup {
   Params params;
   GaitMethod method = GaitMethod::Angles;
   GaitPattern pattern = GaitPattern::Trot;
-  WorldSpec world;  ///< the ground walked on (docs/world-file.md); flat by default
+  WorldSpec world{};  ///< the ground walked on (docs/world-file.md); flat by default
 };
 
 /// Walk options that walk on the setup's world (it must outlive them).

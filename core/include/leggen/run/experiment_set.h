@@ -23,7 +23,7 @@ struct ExperimentSpec {
   GaitMethod method = GaitMethod::Angles;
   GaitPattern pattern = GaitPattern::Trot;
   std::vector<std::string> overrides;  ///< "section.key=value", applied after the shared ones
-  std::string world;                   ///< world file, resolved; empty = the set's world
+  std::string world{};                 ///< world file, resolved; empty = the set's world
 };
 
 struct ExperimentSet {
@@ -32,7 +32,7 @@ struct ExperimentSet {
   std::vector<std::uint64_t> seeds;
   std::string params;                  ///< parameter file, resolved; empty = the built-in defaults
   std::vector<std::string> overrides;  ///< shared "section.key=value"
-  std::string world;                   ///< world file, resolved; empty = the flat ground
+  std::string world{};                 ///< world file, resolved; empty = the flat ground
   std::vector<ExperimentSpec> experiments;
 };
 
