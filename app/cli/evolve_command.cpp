@@ -48,11 +48,12 @@ int runToEnd(EvolutionRun& run, int workers) {
     local = std::make_unique<ProcessPoolEvaluator>(run.config().setup, workerArgv(), workers);
   Evaluator& evaluator = local ? static_cast<Evaluator&>(*local) : *onCluster;
   const auto& setup = run.config().setup;
-  std::fprintf(stderr, "Evolving %s, %s %s, %s, seed %llu, %s: %s\n", run.model().name().c_str(),
+  std::fprintf(stderr, "Evolving %s, %s %s, %s, seed %llu%s, %s: %s\n", run.model().name().c_str(),
                toString(setup.method).c_str(), toString(setup.pattern).c_str(),
                std::string(optimizerKindName(setup.params.optimizer.kind)).c_str(),
-               static_cast<unsigned long long>(run.config().seed), walkersDescription(workers).c_str(),
-               run.dir().c_str());
+               static_cast<unsigned long long>(run.config().seed),
+               isFlat(setup.world) ? "" : (", on the world \"" + setup.world.name + "\"").c_str(),
+               walkersDescription(workers).c_str(), run.dir().c_str());
   ProgressDisplay display(static_cast<long>(run.evaluationBudget()),
                           static_cast<long>(run.evaluationsUsed()));
   RunProgress progress;

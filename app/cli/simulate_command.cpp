@@ -100,6 +100,7 @@ int simulateCommand(const Args& rawArgs) {
     out["robot"] = setup.robot.name();
     out["method"] = toString(setup.method);
     out["pattern"] = toString(setup.pattern);
+    if (!setup.worldPath.empty()) out["world"] = setup.world.name;
     out.update(walkFiguresJson(r));
     out["wall_seconds"] = wall;
     out["cpu_seconds"] = cpu;
@@ -108,6 +109,8 @@ int simulateCommand(const Args& rawArgs) {
     std::printf("robot        %s (%s)\n", setup.robot.name().c_str(), setup.robotPath.c_str());
     std::printf("gait         %s, %s; genome %s\n", toString(setup.method).c_str(),
                 toString(setup.pattern).c_str(), genomeSource.c_str());
+    if (!setup.worldPath.empty())
+      std::printf("world        %s (%s)\n", setup.world.name.c_str(), setup.worldPath.c_str());
     std::printf("outcome      %s after %.2f s simulated (%ld samples)%s%s\n", toString(r.outcome).c_str(),
                 r.simulatedTime, r.samples, r.reason.empty() ? "" : ": ", r.reason.c_str());
     std::printf("D distance     %+.4f m\n", r.distance);
