@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "leggen/run/champion_file.h"
 #include "shell_run.h"
 #include "test_support.h"
 
@@ -83,6 +84,18 @@ TEST(WorldCliTest, EvolveAndBatchRecordTheWorld) {
   }
   const auto replay = cli("replay " + dir + "/run/champion.json");
   EXPECT_EQ(replay.status, 0) << replay.output;  // the figures are checked to the last bit
+  // verify walks the champion at the reference steps on the run's world: what it records is what
+  // the reference check gives here on that world.
+  const auto verify = cli("verify " + dir + "/run");
+  ASSERT_EQ(verify.status, 0) << verify.output;
+  const ChampionFile champion = readChampionFile(dir + "/run/champion.json");
+  ASSERT_TRUE(champion.reference);
+  std::vector<double> steps;
+  for (const ReferenceWalk& w : champion.reference->walks) steps.push_back(w.timeStep);
+  const ReferenceCheck here = checkAtReference(champion.setup, champion.genes, steps, 1);
+  EXPECT_EQ(here.reference().result.distance, champion.reference->reference().result.distance);
+  EXPECT_EQ(here.reference().result.fitness, champion.reference->reference().result.fitness);
+  EXPECT_EQ(champion.setup.world.ground.kind, GroundKind::Slope);
 
   const std::string set = dir + "/set.json";
   std::ofstream(set) << R"({"schema": "leggen.experiments/1", "name": "tiny", "seeds": 1,
