@@ -154,6 +154,20 @@ void OdeWorld::addTerrain(const Terrain& terrain, double frictionScale) {
   }
 }
 
+void OdeWorld::prepareHeightfield(double partDiameter) {
+  if (!m_heightfieldData) return;
+  const TerrainGeom& hf = m_terrain.front();
+  // A cube as wide as any part's box around it, in the middle of the heightfield and reaching
+  // over all its heights: it covers as many cells as a part can.
+  const double top = hf.aabb[3], bottom = top - 2.0 * partDiameter;
+  dGeomID probe = dCreateBox(nullptr, partDiameter, top - bottom + partDiameter, partDiameter);
+  dGeomSetPosition(probe, (hf.aabb[0] + hf.aabb[1]) / 2.0, (top + bottom) / 2.0 + partDiameter / 2.0,
+                   (hf.aabb[4] + hf.aabb[5]) / 2.0);
+  std::array<dContactGeom, kMaxContacts> points;
+  dCollide(probe, hf.geom, kMaxContacts, points.data(), sizeof(dContactGeom));
+  dGeomDestroy(probe);
+}
+
 std::vector<dGeomID> OdeWorld::terrainGeoms() const {
   std::vector<dGeomID> out;
   for (const TerrainGeom& t : m_terrain) out.push_back(t.geom);

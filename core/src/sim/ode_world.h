@@ -54,6 +54,11 @@ class OdeWorld {
   /// surface's.
   int collideWithTerrain(dGeomID geom, const dSurfaceParameters& surface, int maxContacts,
                          bool frictionAlongSlip);
+  /// Has ODE's heightfield collider size its buffers, once, for parts up to `partDiameter` (m)
+  /// across in any pose, so that they do not grow during a walk (the collider enlarges them
+  /// whenever a part covers more cells than before). Changes no contact. No-op without a
+  /// heightfield.
+  void prepareHeightfield(double partDiameter);
   /// The terrain's static geoms (for tests), in addTerrain's order: the heightfield, then the boxes.
   std::vector<dGeomID> terrainGeoms() const;
 

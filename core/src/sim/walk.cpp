@@ -87,6 +87,16 @@ double terrainUnderRobot(const Terrain& terrain, const RobotModel& model) {
   return terrain.highestOver(-halfX, halfX, -halfZ, halfZ);
 }
 
+// The diagonal of the robot's largest box: its parts' widest extent in any pose.
+double largestPartDiameter(const RobotModel& model) {
+  const RobotSpec& s = model.spec();
+  double widest = 0.0;
+  for (const BoxSpec* b : {&s.body, &s.legs.thigh, &s.legs.shin, &s.legs.paw})
+    widest = std::max(widest,
+                      std::sqrt(b->size[0] * b->size[0] + b->size[1] * b->size[1] + b->size[2] * b->size[2]));
+  return widest;
+}
+
 // The walk's mutable state: the world, the robot in it, and buffers sized once.
 class Walk {
  public:
@@ -112,6 +122,7 @@ class Walk {
     const std::array<double, 9> flippedAboutX{1, 0, 0, 0, -1, 0, 0, 0, -1};
     m_robot = sim::buildRobotBodies(m_world, model, {0.0, height, 0.0},
                                     options.upsideDown ? flippedAboutX : identity);
+    if (m_terrain) m_world.prepareHeightfield(largestPartDiameter(model));
     if (options.holdBodyInAir) {
       dJointID hold = dJointCreateFixed(m_world.id(), nullptr);
       dJointAttach(hold, m_robot.body, nullptr);

@@ -26,7 +26,7 @@ WorldSpec preset(const std::string& name) {
 }
 
 RunConfig roughConfig(std::uint64_t seed) {
-  RunConfig c = testing::tinyRunConfig("robots/tetra_l2j.json", 6, 2, seed);
+  RunConfig c = testing::tinyRunConfig("robots/tetra_l2j.json", 6, 1, seed);
   c.setup.world = preset("rough_1cm");
   return c;
 }

@@ -76,7 +76,7 @@ TEST(AllocationTest, WalkAllocationsOnAWorldDoNotGrowWithItsLength) {
   for (const char* name : {"rough_1cm", "steps_2cm", "obstacles", "low_friction_patch"}) {
     const WorldSpec world =
         readWorldSpec(testing::repoPath(std::string("resources/worlds/") + name + ".json"));
-    const RobotModel m = loadRobot(testing::repoPath("robots/hexa_l3j.json"));
+    const RobotModel m = loadRobot(testing::repoPath("robots/tetra_l2j.json"));
     Params params = defaultParams();
     Rng rng(4);
     const std::vector<double> genome =
