@@ -33,6 +33,7 @@ int replayCommand(const Args& rawArgs) {
   parser.option("robot", "ROBOT",
                 "For a genome file: the robot to walk (a file, or a name: tetra_l3j, ...).");
   parser.option("params", "FILE", "For a genome file: parameters (default: built-in).");
+  parser.option("world", "FILE", "For a genome file: the world to walk in (default: the flat ground).");
   parser.option("csv", "OUT", "Write the trajectory as CSV.");
   parser.option("save-genome", "OUT", "Write the walked genome as a genome file (leggen.genome/1).");
   parser.option(
@@ -58,13 +59,19 @@ int replayCommand(const Args& rawArgs) {
   bool recorded = false;
   recorded = isChampionFile(file);
   if (recorded) {
+    if (args.has("world"))
+      throw InputError("--world: " + file + " is a champion file: it walks on the world it records");
     champion = readChampionFile(file);
   } else {
     if (!args.has("robot")) throw InputError(file + ": a genome file: give the robot with --robot FILE");
     const std::string robotFile = robotArgument(args.value("robot"));
     const RobotModel robot = loadRobot(robotFile);
-    champion.setup = {robot.spec(), robotFile,
-                      args.has("params") ? loadParams(args.value("params")) : defaultParams()};
+    champion.setup = {robot.spec(),
+                      robotFile,
+                      args.has("params") ? loadParams(args.value("params")) : defaultParams(),
+                      GaitMethod::Angles,
+                      GaitPattern::Trot,
+                      loadWorldFromFlag(args)};
     const GenomeFile genome = readGenomeFile(file);
     champion.setup.method = genome.method;
     champion.setup.pattern = genome.pattern;
