@@ -12,7 +12,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-all=(robot params set_override genome champion run_folder experiment_set worker_protocol)
+all=(robot params set_override genome champion run_folder experiment_set worker_protocol world)
 seconds=60
 if [ $# -gt 0 ] && [[ $1 =~ ^[0-9]+$ ]]; then
   seconds=$1

@@ -15,8 +15,8 @@
 namespace leggen {
 namespace {
 
-constexpr double kLeave = 0.30;      // s: from here the knee is asked to turn back
-constexpr double kLeaveSpeed = -0.5; // rad/s
+constexpr double kLeave = 0.30;       // s: from here the knee is asked to turn back
+constexpr double kLeaveSpeed = -0.5;  // rad/s
 
 // Every joint still but the front-left knee: +6 rad/s (its motor's top speed) until kLeave, then
 // kLeaveSpeed.
