@@ -85,6 +85,7 @@ dicts() {
     run_folder) echo json run_folder result robot params ;;
     experiment_set) echo json experiment_set ;;
     worker_protocol) echo json protocol result robot params ;;
+    world) echo json world ;;
   esac
 }
 
