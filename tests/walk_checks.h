@@ -5,11 +5,25 @@
 
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "leggen/control/genome_file.h"
 #include "leggen/sim/walk.h"
 
 namespace leggen::testing {
+
+/// Expects two lists of walks to be the same to the last bit: outcome, D, G, B, F and samples.
+inline void expectSameResults(const std::vector<WalkResult>& a, const std::vector<WalkResult>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].outcome, b[i].outcome) << i;
+    EXPECT_EQ(a[i].distance, b[i].distance) << i;
+    EXPECT_EQ(a[i].instability, b[i].instability) << i;
+    EXPECT_EQ(a[i].contacts, b[i].contacts) << i;
+    EXPECT_EQ(a[i].fitness, b[i].fitness) << i;
+    EXPECT_EQ(a[i].samples, b[i].samples) << i;
+  }
+}
 
 /// Whether a check of random genomes lets a walk's physics blow up, provided the walk stops there
 /// cleanly (a reason, the failure fitness, finite figures).

@@ -10,9 +10,12 @@
 #include "leggen/control/genome_file.h"
 #include "ode_message_guard.h"
 #include "test_support.h"
+#include "walk_checks.h"
 
 namespace leggen {
 namespace {
+
+using testing::expectSameResults;
 
 WalkSetup tinySetup(const char* robot) {
   WalkSetup setup;
@@ -33,18 +36,6 @@ std::vector<std::vector<double>> genomes(const WalkSetup& setup, int count) {
 }
 
 const std::vector<std::string> kWorker = {LEG_CLI_PATH, "worker"};
-
-void expectSameResults(const std::vector<WalkResult>& a, const std::vector<WalkResult>& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].outcome, b[i].outcome) << i;
-    EXPECT_EQ(a[i].distance, b[i].distance) << i;
-    EXPECT_EQ(a[i].instability, b[i].instability) << i;
-    EXPECT_EQ(a[i].contacts, b[i].contacts) << i;
-    EXPECT_EQ(a[i].fitness, b[i].fitness) << i;
-    EXPECT_EQ(a[i].samples, b[i].samples) << i;
-  }
-}
 
 // Results do not depend on where the walks run: in this process, in one worker, in three.
 TEST(EvaluatorTest, WorkerProcessesGiveBitIdenticalResults) {

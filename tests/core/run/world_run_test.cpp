@@ -13,9 +13,12 @@
 #include "run/worker_protocol.h"
 #include "test_support.h"
 #include "tiny_run.h"
+#include "walk_checks.h"
 
 namespace leggen {
 namespace {
+
+using testing::expectSameResults;
 
 using testing::FreshDir;
 using testing::freshDir;
@@ -38,17 +41,6 @@ std::vector<std::vector<double>> genomes(const WalkSetup& setup, int count) {
   for (int i = 0; i < count; ++i)
     out.push_back(randomGenome(genomeLayout(setup.method, setup.pattern, m, setup.params), rng));
   return out;
-}
-
-void expectSameResults(const std::vector<WalkResult>& a, const std::vector<WalkResult>& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].outcome, b[i].outcome) << i;
-    EXPECT_EQ(a[i].distance, b[i].distance) << i;
-    EXPECT_EQ(a[i].instability, b[i].instability) << i;
-    EXPECT_EQ(a[i].contacts, b[i].contacts) << i;
-    EXPECT_EQ(a[i].fitness, b[i].fitness) << i;
-  }
 }
 
 // The setup line carries the world whole; a flat one is left out, so the line is the old one.
