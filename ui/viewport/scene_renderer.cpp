@@ -109,6 +109,9 @@ double halfWidth(const SceneView& view) {
 }
 
 const QColor kGround(196, 202, 190);
+const QColor kRough(176, 168, 150);
+const QColor kObstacle(120, 96, 80);
+const QColor kSlippery(90, 150, 220, 110);
 const QColor kGridMinor(170, 177, 166);
 const QColor kGridMajor(120, 128, 118);
 const QColor kStart(40, 160, 80);
@@ -146,6 +149,7 @@ bool SceneRenderer::initialize() {
   m_boxVbo.bind();
   m_boxVbo.allocate(cube.data(), static_cast<int>(cube.size() * sizeof(float)));
   createVertexArray(m_lineVao, m_lineVbo, QOpenGLBuffer::StreamDraw, {3});
+  createVertexArray(m_surfaceVao, m_surfaceVbo, QOpenGLBuffer::StaticDraw, {3, 3});
 
   // The overlay: quads textured with the labels' image.
   m_overlayProgram = std::make_unique<QOpenGLShaderProgram>();
@@ -249,6 +253,10 @@ void SceneRenderer::release() {
   m_overlayProgram.reset();
   m_boxVbo.destroy();
   m_lineVbo.destroy();
+  m_surfaceVbo.destroy();
+  m_surfaceVao.destroy();
+  m_surfaceOf.reset();
+  m_surfaceVertices = 0;
   m_boxVao.destroy();
   m_lineVao.destroy();
   m_program.reset();
@@ -300,6 +308,97 @@ void SceneRenderer::drawGround(const QMatrix4x4& viewProj, double centreX, doubl
   drawLines(viewProj, major, kGridMajor, GL_LINES);
 }
 
+void SceneRenderer::uploadHeightfield(const Terrain& terrain) {
+  m_surfaceOf = terrain.heightfield();
+  m_surfaceVertices = 0;
+  if (!terrain.heightfield()) return;
+  const TerrainHeightfield& h = *terrain.heightfield();
+  // Each cell as ODE splits it: two triangles divided by the diagonal (i + 1, k)–(i, k + 1).
+  std::vector<float> v;
+  v.reserve(static_cast<std::size_t>(h.nx - 1) * static_cast<std::size_t>(h.nz - 1) * 36);
+  const auto point = [&](int i, int k) {
+    return QVector3D(static_cast<float>(h.x0 + i * h.spacing),
+                     static_cast<float>(h.heights[static_cast<std::size_t>(k) * h.nx + i]),
+                     static_cast<float>(h.z0 + k * h.spacing));
+  };
+  const auto triangle = [&](const QVector3D& a, const QVector3D& b, const QVector3D& c) {
+    QVector3D n = QVector3D::crossProduct(c - a, b - a).normalized();
+    if (n.y() < 0) n = -n;
+    for (const QVector3D& p : {a, b, c}) v.insert(v.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
+  };
+  for (int k = 0; k + 1 < h.nz; ++k)
+    for (int i = 0; i + 1 < h.nx; ++i) {
+      triangle(point(i, k), point(i + 1, k), point(i, k + 1));
+      triangle(point(i + 1, k), point(i + 1, k + 1), point(i, k + 1));
+    }
+  m_surfaceVbo.bind();
+  m_surfaceVbo.allocate(v.data(), static_cast<int>(v.size() * sizeof(float)));
+  m_surfaceVertices = static_cast<int>(v.size() / 6);
+}
+
+void SceneRenderer::drawTerrain(const QMatrix4x4& viewProj, const Terrain& terrain, double centreX,
+                                double centreZ) {
+  // The ground plane through the origin, turned about z onto the terrain's normal (a slope), and
+  // its grid on it.
+  const std::array<double, 3>& n = terrain.groundNormal();
+  const float tilt = static_cast<float>(std::atan2(-n[0], n[1]) * 180.0 / M_PI);
+  QMatrix4x4 plane;
+  plane.rotate(tilt, 0, 0, 1);
+  drawBox(viewProj, plane * groundBox(centreX, centreZ, 400.0, 400.0, -0.0005), kGround, true);
+  // Lines every 0.5 m of the plane, around the view (snapped, so they do not slide with it).
+  constexpr int kHalf = 16;
+  const float u0 = std::floor(static_cast<float>(centreX)), w0 = std::floor(static_cast<float>(centreZ));
+  std::vector<float> grid;
+  for (int i = 0; i <= 4 * kHalf; ++i) {
+    const float a = static_cast<float>(0.5 * i - kHalf);
+    for (const QVector3D& p :
+         {QVector3D(u0 + a, 0.002f, w0 - kHalf), QVector3D(u0 + a, 0.002f, w0 + kHalf),
+          QVector3D(u0 - kHalf, 0.002f, w0 + a), QVector3D(u0 + kHalf, 0.002f, w0 + a)}) {
+      const QVector3D q = plane.map(p);
+      grid.insert(grid.end(), {q.x(), q.y(), q.z()});
+    }
+  }
+  drawLines(viewProj, grid, kGridMinor, GL_LINES);
+  // Friction patches: a tinted sheet on the ground plane.
+  for (const FrictionRegion& r : terrain.frictionPatches()) {
+    QMatrix4x4 sheet;
+    sheet.rotate(tilt, 0, 0, 1);
+    drawBox(viewProj,
+            sheet * groundBox(0.5 * (r.x0 + r.x1) / std::cos(tilt * M_PI / 180.0), 0.5 * (r.z0 + r.z1),
+                              (r.x1 - r.x0) / std::cos(tilt * M_PI / 180.0), r.z1 - r.z0, 0.0025),
+            kSlippery, false);
+  }
+  // The rough ground's surface.
+  // (Compared by value: a terrain made anew, even at the same address, gets its own mesh.)
+  const auto& field = terrain.heightfield();
+  const auto sameField = [](const TerrainHeightfield& a, const TerrainHeightfield& b) {
+    return a.x0 == b.x0 && a.z0 == b.z0 && a.spacing == b.spacing && a.nx == b.nx && a.nz == b.nz &&
+           a.heights == b.heights;
+  };
+  if (m_surfaceOf.has_value() != field.has_value() || (field && !sameField(*field, *m_surfaceOf)) ||
+      (!field && m_surfaceVertices > 0))
+    uploadHeightfield(terrain);
+  if (m_surfaceVertices > 0) {
+    m_program->setUniformValue("uViewProj", viewProj);
+    m_program->setUniformValue("uModel", QMatrix4x4());
+    m_program->setUniformValue("uNormalMatrix", QMatrix4x4().normalMatrix());
+    m_program->setUniformValue("uColor", kRough);
+    m_program->setUniformValue("uLit", 1);
+    m_surfaceVao.bind();
+    m_gl.glDrawArrays(GL_TRIANGLES, 0, m_surfaceVertices);
+    m_surfaceVao.release();
+  }
+  // Steps and obstacles: boxes, each turned about the vertical by its yaw.
+  for (const TerrainBox& b : terrain.boxes()) {
+    QMatrix4x4 m;
+    m.translate(static_cast<float>(b.centre[0]), static_cast<float>(b.centre[1]),
+                static_cast<float>(b.centre[2]));
+    m.rotate(static_cast<float>(b.yaw * 180.0 / M_PI), 0, 1, 0);
+    m.scale(static_cast<float>(b.size[0]), static_cast<float>(b.size[1]), static_cast<float>(b.size[2]));
+    drawBox(viewProj, m, kObstacle, true);
+  }
+}
+
 void SceneRenderer::render(const SceneView& view, const OrbitCamera& camera, const QSize& pixels) {
   // Whatever state others left (QPainter, Qt's compositor), clear everything this frame needs.
   m_gl.glViewport(0, 0, pixels.width(), pixels.height());
@@ -322,7 +421,10 @@ void SceneRenderer::render(const SceneView& view, const OrbitCamera& camera, con
       camera.viewMatrix();
 
   // Ground, grid, start line and the walking direction (an arrow beside the start, pointing +x).
-  drawGround(viewProj, camera.target().x(), camera.target().z());
+  if (view.terrain)
+    drawTerrain(viewProj, *view.terrain, camera.target().x(), camera.target().z());
+  else
+    drawGround(viewProj, camera.target().x(), camera.target().z());
   const double side = halfWidth(view) + 0.25;
   drawBox(viewProj, groundBox(0.0, 0.0, 0.025, 2.0 * side + 0.5, 0.003), kStart, false);
   const auto arrow = [&](double tipX, double z, double length) {

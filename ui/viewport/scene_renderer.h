@@ -24,9 +24,11 @@
 #include <array>
 #include <initializer_list>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "leggen/replay/scene_frame.h"
+#include "leggen/sim/terrain.h"
 #include "viewport/camera.h"
 
 class QPainter;
@@ -44,6 +46,9 @@ struct SceneView {
   bool showDistance = true;  ///< the distance line and its label (off in the design preview)
   int hoveredPart = -1;      ///< drawn highlighted
   QStringList hud;           ///< lines of text drawn in the top left corner (readout)
+  /// The ground walked on, when it is not flat ground (a slope, rough ground, steps, obstacles,
+  /// friction patches: leggen/sim/terrain.h); null: the flat plane.
+  const Terrain* terrain = nullptr;
 };
 
 /// The colours of the parts (tests look for them in the picture).
@@ -84,6 +89,11 @@ class SceneRenderer {
   void drawLines(const QMatrix4x4& viewProj, const std::vector<float>& xyz, const QColor& color,
                  unsigned mode);
   void drawGround(const QMatrix4x4& viewProj, double centreX, double centreZ);
+  // The terrain: the ground (tilted for a slope, with its grid), the rough ground's surface,
+  // friction patches, steps and obstacles.
+  void drawTerrain(const QMatrix4x4& viewProj, const Terrain& terrain, double centreX, double centreZ);
+  // The rough ground's triangles (position, normal) for `terrain`, built when its heights change.
+  void uploadHeightfield(const Terrain& terrain);
 
   QOpenGLExtraFunctions m_gl;
   std::unique_ptr<QOpenGLShaderProgram> m_program;
@@ -95,6 +105,10 @@ class SceneRenderer {
   QOpenGLVertexArrayObject m_boxVao, m_lineVao;
   QOpenGLBuffer m_boxVbo{QOpenGLBuffer::VertexBuffer};
   QOpenGLBuffer m_lineVbo{QOpenGLBuffer::VertexBuffer};
+  QOpenGLVertexArrayObject m_surfaceVao;
+  QOpenGLBuffer m_surfaceVbo{QOpenGLBuffer::VertexBuffer};
+  std::optional<TerrainHeightfield> m_surfaceOf;  // the heightfield m_surfaceVbo holds
+  int m_surfaceVertices = 0;
   bool m_ready = false;
   QString m_error;
 };

@@ -185,6 +185,7 @@ VideoResult exportVideo(const ReplayRecording& recording, const QString& label, 
   view.parts = &recording.parts;
   view.showTrails = settings.trails;
   view.showContacts = settings.contacts;
+  view.terrain = settings.terrain;
   const auto abortEncoding = [&] {
     if (!encode) return;
     process.kill();

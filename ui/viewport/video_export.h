@@ -11,6 +11,7 @@
 #include <functional>
 
 #include "leggen/replay/replay_recording.h"
+#include "leggen/sim/terrain.h"
 #include "viewport/camera.h"
 
 namespace leggen::ui {
@@ -25,7 +26,8 @@ struct VideoSettings {
   bool follow = true;
   bool trails = true;
   bool contacts = true;
-  QString ffmpeg;  ///< program; empty: findFfmpeg()
+  const Terrain* terrain = nullptr;  ///< the ground to draw (a world's); null: the flat plane
+  QString ffmpeg;                    ///< program; empty: findFfmpeg()
 };
 
 struct VideoResult {

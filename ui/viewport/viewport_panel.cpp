@@ -113,6 +113,7 @@ void ViewportPanel::showDesignScene() {
   if (!m_viewport) return;
   const bool first = m_viewport->view().frame->parts.empty();
   m_viewport->setRobot(m_designParts);
+  m_viewport->setTerrain(nullptr);
   m_viewport->setFrame(m_designFrame);
   m_viewport->setTrails({});
   m_viewport->setShowDistance(false);
@@ -184,6 +185,9 @@ void ViewportPanel::replayWalked() {
   m_bar->showChosen(m_shown->generation, m_shown->index);
   if (m_viewport) {
     m_viewport->setRobot(rec->parts);
+    // A walk on a world is shown on its terrain.
+    m_viewport->setTerrain(
+        isFlat(m_shown->setup.world) ? nullptr : std::make_shared<const Terrain>(m_shown->setup.world));
     m_viewport->setShowDistance(true);
     m_viewport->setFollow(m_bar->followRobotBox()->isChecked());
   }

@@ -158,6 +158,13 @@ void ViewportWidget::setRobot(std::vector<RobotPart> parts) {
   refresh();
 }
 
+void ViewportWidget::setTerrain(std::shared_ptr<const Terrain> terrain) {
+  if (terrain == m_terrain) return;
+  m_terrain = std::move(terrain);
+  m_view.terrain = m_terrain.get();
+  refresh();
+}
+
 void ViewportWidget::setFrame(const SceneFrame& frame) {
   m_frame = frame;
   updateFollow();

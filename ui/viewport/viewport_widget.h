@@ -16,6 +16,8 @@
 #include <QStringList>
 #include <QWidget>
 
+#include <memory>
+
 #include "viewport/camera.h"
 #include "viewport/scene_renderer.h"
 
@@ -48,6 +50,9 @@ class ViewportWidget : public QWidget {
   void setShowDistance(bool on);
   void setShowContacts(bool on);
   void setShowTrails(bool on);
+  /// The ground to draw: a world's terrain, or null for the flat plane.
+  void setTerrain(std::shared_ptr<const Terrain> terrain);
+  const Terrain* terrain() const { return m_terrain.get(); }
   bool showContacts() const { return m_view.showContacts; }
   bool showTrails() const { return m_view.showTrails; }
 
@@ -95,6 +100,7 @@ class ViewportWidget : public QWidget {
   SceneFrame m_frame;
   std::vector<std::vector<std::array<double, 3>>> m_trails;
   SceneView m_view;
+  std::shared_ptr<const Terrain> m_terrain;
   bool m_follow = false;
   QPoint m_lastMouse;
   bool m_panning = false;

@@ -162,6 +162,7 @@ void MainWindow::exportVideoInteractively() {
     video->follow = v->follow();
     video->trails = v->showTrails();
     video->contacts = v->showContacts();
+    video->terrain = v->terrain();
   }
   exportVideo(*video);
 }

@@ -38,6 +38,7 @@
 #include "leggen/robot/robot_model.h"
 #include "leggen/run/champion_file.h"
 #include "leggen/run/evolution_run.h"
+#include "leggen/sim/terrain.h"
 #include "test_support.h"
 #include "tiny_run.h"
 #include "viewport/offscreen_renderer.h"
@@ -243,6 +244,62 @@ TEST(ViewportGlTest, OffscreenFramesShowTheBodyWhereTheCameraProjectsIt) {
   const QPointF p = camera.project(bodyCentre(robot.frame), image.size());
   EXPECT_EQ(bodyPixelsAround(image, p), 25) << "at " << p.x() << ", " << p.y();
   EXPECT_EQ(bodyPixelsAround(image, {5, 5}), 0);
+}
+
+// A world's terrain is drawn: an obstacle box where the camera projects it, in its own brown
+// (r > g > b, which the ground fails), and rough ground's surface in its sand colour over its
+// region; without the terrain the same pixels are the flat ground's.
+TEST(ViewportGlTest, TheTerrainIsDrawnWhereTheCameraProjectsIt) {
+  OffscreenRenderer renderer;
+  QString error;
+  ASSERT_TRUE(renderer.create(QSize(320, 240), &error)) << error.toStdString();
+  OrbitCamera camera;
+  camera.setTarget({1.0f, 0.0f, 0.0f});
+  camera.setView(-40.0f, 45.0f, 2.0f);
+  const auto brown = [](QRgb c) { return qRed(c) > qGreen(c) + 10 && qGreen(c) > qBlue(c) + 5; };
+
+  WorldSpec withBox;
+  FeatureSpec obstacle;
+  obstacle.kind = FeatureKind::Obstacles;
+  obstacle.boxes = {ObstacleBox{{1.0, 0.0}, {0.3, 0.2, 0.3}, 0.0}};
+  withBox.features = {obstacle};
+  checkWorld(withBox, "test");
+  const Terrain boxTerrain(withBox);
+  SceneView view;
+  const QPointF top = camera.project(QVector3D(1.0f, 0.2f, 0.0f), QSize(320, 240));
+  EXPECT_TRUE(isGroundColour(renderer.render(view, camera).pixel(top.toPoint())));
+  view.terrain = &boxTerrain;
+  EXPECT_TRUE(brown(renderer.render(view, camera).pixel(top.toPoint())));
+
+  WorldSpec rough;
+  rough.ground.kind = GroundKind::Rough;
+  checkWorld(rough, "test");
+  const Terrain roughTerrain(rough);
+  view.terrain = &roughTerrain;
+  renderer.render(view, camera);  // the renderer keeps its mesh per terrain
+  // (Between the grid's lines, which lie every 0.5 m.)
+  const QPointF onIt = camera.project(
+      QVector3D(1.23f, static_cast<float>(roughTerrain.heightAt(1.23, 0.17)), 0.17f), QSize(320, 240));
+  const QRgb sand = renderer.render(view, camera).pixel(onIt.toPoint());
+  EXPECT_FALSE(isGroundColour(sand)) << qRed(sand) << " " << qGreen(sand) << " " << qBlue(sand);
+  EXPECT_GT(qRed(sand), qBlue(sand));
+
+  // For looking at (LEGGEN_SCREENSHOT_DIR=DIR): TetraL3J on each preset world.
+  const QString dir = qEnvironmentVariable("LEGGEN_SCREENSHOT_DIR");
+  if (dir.isEmpty()) return;
+  OffscreenRenderer big;
+  ASSERT_TRUE(big.create(QSize(960, 600), &error));
+  TetraAtRest robot;
+  view.parts = &robot.parts;
+  view.frame = &robot.frame;
+  camera.setTarget({0.8f, 0.1f, 0.0f});
+  camera.setView(-35.0f, 30.0f, 2.6f);
+  for (const char* name : {"rough_1cm", "obstacles", "steps_2cm", "slope_up_5", "low_friction_patch"}) {
+    const Terrain terrain(
+        readWorldSpec(testing::repoPath(std::string("resources/worlds/") + name + ".json")));
+    view.terrain = &terrain;
+    big.render(view, camera).save(dir + "/terrain-" + name + ".png");
+  }
 }
 
 TEST(ViewportGlTest, VideoFramesComeInTheRequestedNumberAndSize) {
