@@ -29,7 +29,9 @@ for page in build/release/packaging/man/*.1.gz; do
 done
 echo "== lintian"
 # Clean but for the overrides packaging/lintian-overrides explains: any error or warning fails.
-lintian --tag-display-limit 0 --fail-on error,warning --show-overrides "$deb"
+# (The overrides are listed first, for the record; with --show-overrides lintian would count them.)
+lintian --tag-display-limit 0 --show-overrides "$deb" | grep '^O:' || true
+lintian --tag-display-limit 0 --fail-on error,warning "$deb"
 
 [ $install_test = 1 ] || exit 0
 echo "== installed from $deb"
