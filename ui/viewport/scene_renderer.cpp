@@ -375,8 +375,7 @@ void SceneRenderer::drawTerrain(const QMatrix4x4& viewProj, const Terrain& terra
     return a.x0 == b.x0 && a.z0 == b.z0 && a.spacing == b.spacing && a.nx == b.nx && a.nz == b.nz &&
            a.heights == b.heights;
   };
-  if (m_surfaceOf.has_value() != field.has_value() || (field && !sameField(*field, *m_surfaceOf)) ||
-      (!field && m_surfaceVertices > 0))
+  if (m_surfaceOf.has_value() != field.has_value() || (field && !sameField(*field, *m_surfaceOf)))
     uploadHeightfield(terrain);
   if (m_surfaceVertices > 0) {
     m_program->setUniformValue("uViewProj", viewProj);

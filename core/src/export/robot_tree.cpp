@@ -6,9 +6,8 @@ namespace leggen {
 namespace {
 
 ExportLink boxLink(const std::string& name, const BoxSpec& box, const ExportVec& p_LBox, bool foot) {
-  const ExportVec s = toExportFrame(box.size);
   // The box's full extents: x stays, our y (height) becomes z, our z (width) becomes y.
-  const ExportVec size{s[0], -s[1], s[2]};
+  const ExportVec size{box.size[0], box.size[2], box.size[1]};
   const double m = box.mass;
   const ExportVec inertia{m / 12 * (size[1] * size[1] + size[2] * size[2]),
                           m / 12 * (size[0] * size[0] + size[2] * size[2]),

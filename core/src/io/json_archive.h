@@ -245,6 +245,21 @@ T wholeNumber(const Json& j, const char* key) {
                           std::to_string(std::numeric_limits<T>::max()) + "], got " + v.dump());
 }
 
+/// The field rules (`visit`'s ranges and choices) that `value` breaks, as a file holding it would
+/// be told: written through its field list and read back with the checks. For a struct made in
+/// code as much as for one read from a file.
+template <class T>
+std::vector<InputProblem> fieldProblems(const T& value, const std::string& source) {
+  Json json;
+  JsonWriter writer(json);
+  T copy = value;
+  visit(writer, copy);
+  std::vector<InputProblem> problems;
+  JsonReader reader(json, source, "", problems);
+  visit(reader, copy);
+  return problems;
+}
+
 // The file's "schema" if it is an object with a string there, else "" (get would throw).
 inline std::string schemaOf(const Json& j) {
   return j.is_object() && j.contains("schema") && j.at("schema").is_string()

@@ -21,14 +21,10 @@ GaitExport exportGait(const ReplayRequest& request, const GaitExportPaths& paths
         paths.genome,
         genomeToJsonText(model.name(), setup.method, setup.pattern,
                          genomeLayout(setup.method, setup.pattern, model, setup.params), request.genes));
-  if (!paths.trajectory.empty()) {
-    trajectory.save(paths.trajectory);
-    out.trajectoryRows = trajectory.rows();
-  }
-  if (!paths.jointTrajectory.empty()) {
+  if (!paths.trajectory.empty()) trajectory.save(paths.trajectory);
+  if (!paths.jointTrajectory.empty())
     writeFileAtomically(paths.jointTrajectory, jointTrajectoryJsonText(model, trajectory, paths.rateHz));
-    out.trajectoryRows = trajectory.rows();
-  }
+  out.trajectoryRows = trajectory.rows();
   return out;
 }
 

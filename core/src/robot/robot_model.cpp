@@ -82,25 +82,8 @@ double RobotModel::totalMass() const {
   return m_spec.body.mass + l.count * leg;
 }
 
-namespace {
-
-// The field rules of the robot file (sizes and masses > 0, ...), for a spec made in code as
-// much as for one read from a file: written through the field list and read back with its checks.
-std::vector<InputProblem> checkFields(const RobotSpec& spec, const std::string& source) {
-  io::Json json;
-  io::JsonWriter writer(json);
-  RobotSpec copy = spec;
-  visit(writer, copy);
-  std::vector<InputProblem> problems;
-  io::JsonReader reader(json, source, "", problems);
-  visit(reader, copy);
-  return problems;
-}
-
-}  // namespace
-
 RobotModel buildRobotModel(const RobotSpec& spec, const std::string& source) {
-  std::vector<InputProblem> problems = checkFields(spec, source);
+  std::vector<InputProblem> problems = io::fieldProblems(spec, source);
   if (problems.empty()) problems = checkSpec(spec, source);
   if (!problems.empty()) throw InputError(std::move(problems));
   RobotModel model;

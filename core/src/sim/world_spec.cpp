@@ -50,20 +50,6 @@ std::vector<InputProblem> checkAcross(const WorldSpec& w, const std::string& sou
   return problems;
 }
 
-// The fields' rules, for a spec made in code as much as for one read from a file: written
-// through the field list and read back with its checks.
-std::vector<InputProblem> checkFields(const WorldSpec& world, const std::string& source) {
-  io::Json json;
-  io::JsonWriter writer(json);
-  WorldSpec copy = world;
-  visit(writer, copy);
-  std::vector<InputProblem> problems;
-  io::JsonReader reader(json, source, "", problems);
-  visit(reader, copy);
-  reader.finish();
-  return problems;
-}
-
 WorldSpec worldFromJson(const io::Json& json, const std::string& source) {
   std::vector<InputProblem> problems;
   WorldSpec world;
@@ -86,7 +72,7 @@ bool isFlat(const WorldSpec& world) {
 }
 
 void checkWorld(const WorldSpec& world, const std::string& source) {
-  std::vector<InputProblem> problems = checkFields(world, source);
+  std::vector<InputProblem> problems = io::fieldProblems(world, source);
   if (problems.empty()) problems = checkAcross(world, source);
   if (!problems.empty()) throw InputError(std::move(problems));
 }

@@ -93,7 +93,7 @@ TEST(RobotTreeTest, EachLegsChainReachesTheGroundAtTheStandingHeight) {
     EXPECT_TRUE(foot.foot) << name;
     z += foot.p_LBox[2] - foot.size[2] / 2;
     EXPECT_NEAR(-z, robot.standingHeight(), 1e-12) << name;
-    EXPECT_NEAR(tree.standingHeight, robot.standingHeight(), 0.0) << name;
+    EXPECT_EQ(tree.standingHeight, robot.standingHeight()) << name;
     EXPECT_NEAR(tree.startHeight - tree.standingHeight, 0.001, 1e-12) << name;
   }
 }
