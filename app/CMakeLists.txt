@@ -16,6 +16,7 @@ add_library(leggen_cli_commands STATIC
   cli/export_command.cpp
   cli/report_command.cpp
   cli/robot_argument.cpp
+  cli/robustness_command.cpp
   cli/setup.cpp
   cli/simulate_command.cpp
   cli/validate_command.cpp
@@ -45,6 +46,7 @@ if(LEG_BUILD_UI)
   # leggen-render: report figures with the workbench's chart code (Qt Charts, offscreen) and
   # replay videos with the viewport's code (OpenGL, offscreen surface).
   add_executable(leggen-render render/main.cpp render/application.cpp render/report_figures.cpp
+                              render/robustness_figures.cpp render/figure_writer.cpp
                               render/video.cpp)
   target_link_libraries(leggen-render PRIVATE leggen_cli_commands leggen::ui_charts leggen::ui_viewport)
   leg_set_warnings(leggen-render)

@@ -6,6 +6,7 @@ add_library(leggen_ui_charts STATIC
   charts/chart_style.cpp
   charts/fitness_chart.cpp
   charts/reference_chart.cpp
+  charts/robustness_chart.cpp
   charts/scatter_chart.cpp)
 add_library(leggen::ui_charts ALIAS leggen_ui_charts)
 target_include_directories(leggen_ui_charts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -23,5 +23,6 @@ int verifyCommand(const Args& args);
 int paramsCommand(const Args& args);
 int soakCommand(const Args& args);
 int exportCommand(const Args& args);
+int robustnessCommand(const Args& args);
 
 }  // namespace leggen::cli

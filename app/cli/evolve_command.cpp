@@ -52,7 +52,7 @@ int runToEnd(EvolutionRun& run, int workers) {
                toString(setup.method).c_str(), toString(setup.pattern).c_str(),
                std::string(optimizerKindName(setup.params.optimizer.kind)).c_str(),
                static_cast<unsigned long long>(run.config().seed),
-               isFlat(setup.world) ? "" : (", on the world \"" + setup.world.name + "\"").c_str(),
+               isDefaultWorld(setup.world) ? "" : (", on the world \"" + setup.world.name + "\"").c_str(),
                walkersDescription(workers).c_str(), run.dir().c_str());
   ProgressDisplay display(static_cast<long>(run.evaluationBudget()),
                           static_cast<long>(run.evaluationsUsed()));

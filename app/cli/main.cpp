@@ -32,6 +32,8 @@ constexpr Command kCommands[] = {
     {"resume", "continue an interrupted run", leggen::cli::resumeCommand},
     {"batch", "run experiments x seeds and write the report", leggen::cli::batchCommand},
     {"report", "summary tables, statistics and figures of a batch", leggen::cli::reportCommand},
+    {"robustness", "walk champions on drawn perturbed worlds: D, G, B, F and falls as distributions",
+     leggen::cli::robustnessCommand},
     {"verify", "re-walk champions at the reference steps and record both figures",
      leggen::cli::verifyCommand},
     {"replay", "re-walk a champion or genome and write its trajectory", leggen::cli::replayCommand},

@@ -266,8 +266,7 @@ int MpiJob::serveWalks() {
       const auto known = setups.find(id);
       if (known == setups.end()) throw std::runtime_error("setup " + std::to_string(id) + " is unknown here");
       const KnownSetup& s = *known->second;
-      result =
-          runWalk(s.model, s.setup.params, s.setup.method, s.setup.pattern, genes, worldOptions(s.setup));
+      result = scoreWalk(s.model, s.setup, genes);
     } catch (const std::exception& e) {
       const auto known = setups.find(id);
       result =

@@ -38,6 +38,10 @@ struct QtPart {
   /// Draws the report's figures into `dir` (PNG and SVG); returns their names.
   std::function<std::vector<std::string>(const BatchReport& report, const std::string& dir)>
       drawReportFigures;
+  /// Draws the figures of the robustness folder `dir` (its walks.csv) into `figuresDir`; returns
+  /// their names.
+  std::function<std::vector<std::string>(const std::string& dir, const std::string& figuresDir)>
+      drawRobustnessFigures;
   /// The request's problems for a walk of `duration` s (empty when fine), before anything is walked.
   std::function<std::string(const VideoRequest& request, double duration)> checkVideo;
   /// Finds a display for OpenGL; may run the command `replayArgs` again under xvfb-run.

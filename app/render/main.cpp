@@ -1,4 +1,4 @@
-// leggen-render: the Qt part of leggen-cli (report figures with Qt Charts, replay videos with
+// leggen-render: the Qt part of leggen-cli (report and robustness figures with Qt Charts, replay videos with
 // OpenGL). leggen-cli runs it for that work; it runs leggen-cli's own commands with the Qt
 // hooks set, so both programs give the same results and messages.
 #include <cstdio>
@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   using namespace leggen;
   cli::QtPart& part = cli::qtPart();
   part.drawReportFigures = render::drawReportFigures;
+  part.drawRobustnessFigures = render::drawRobustnessFigures;
   part.checkVideo = render::checkVideo;
   part.prepareVideo = render::prepareVideo;
   part.renderVideo = render::renderVideo;
@@ -29,8 +30,10 @@ int main(int argc, char** argv) {
       status = cli::replayCommand(args);
     else if (command == "report")
       status = cli::reportCommand(args);
+    else if (command == "robustness")
+      status = cli::robustnessCommand(args);
     else
-      std::cerr << "usage: leggen-render replay|report ARGS… (run by leggen-cli for videos and figures)\n";
+      std::cerr << "usage: leggen-render replay|report|robustness ARGS… (run by leggen-cli for videos and figures)\n";
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     status = 2;

@@ -11,6 +11,9 @@ namespace leggen::render {
 /// The batch report's figures in `dir` (PNG and SVG, drawn offscreen); returns their names.
 std::vector<std::string> drawReportFigures(const BatchReport& report, const std::string& dir);
 
+/// The figures of the robustness folder `dir` (its walks.csv) in `figuresDir`; returns their names.
+std::vector<std::string> drawRobustnessFigures(const std::string& dir, const std::string& figuresDir);
+
 std::string checkVideo(const cli::VideoRequest& request, double duration);
 /// Finds a display for OpenGL: without one, runs `leggen-render replay replayArgs…` again under
 /// a private virtual X server (xvfb-run), and does not return. Then starts the Qt application.

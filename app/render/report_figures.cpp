@@ -11,19 +11,13 @@
 #include "charts/fitness_chart.h"
 #include "charts/reference_chart.h"
 #include "charts/scatter_chart.h"
+#include "render/figure_writer.h"
 #include "leggen/run/run_folder.h"
 
 namespace leggen::render {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The offscreen platform announces what it cannot do (size hints, a runtime folder); those
-// notices mean nothing for figures written to files, so they are dropped. Others pass through.
-void quietOffscreenNotices(QtMsgType type, const QMessageLogContext& context, const QString& message) {
-  if (message.contains("propagateSizeHints") || message.startsWith("QStandardPaths: XDG_RUNTIME_DIR")) return;
-  std::fprintf(stderr, "%s\n", qPrintable(qFormatLogMessage(type, context, message)));
-}
 
 // Every walk of a run folder as (D, G, generation), and the champion's point.
 std::vector<ui::WalkPoint> walksOf(const RunRecord& run) {
@@ -32,21 +26,6 @@ std::vector<ui::WalkPoint> walksOf(const RunRecord& run) {
     points.push_back({row.walk.distance, row.walk.instability, row.generation});
   return points;
 }
-
-class FigureWriter {
- public:
-  explicit FigureWriter(const std::string& dir) : m_dir(dir) { fs::create_directories(dir); }
-  void write(QChart* chart, const std::string& name) {
-    const QString base = QString::fromStdString((fs::path(m_dir) / name).string());
-    ui::exportChart(chart, ui::defaultFigureSize(), base + ".png", base + ".svg");
-    m_written.push_back(name);
-  }
-  const std::vector<std::string>& written() const { return m_written; }
-
- private:
-  std::string m_dir;
-  std::vector<std::string> m_written;
-};
 
 void drawFigures(const BatchReport& report, FigureWriter& out) {
   // F of every experiment, and per robot.
@@ -90,10 +69,7 @@ void drawFigures(const BatchReport& report, FigureWriter& out) {
 }  // namespace
 
 std::vector<std::string> drawReportFigures(const BatchReport& report, const std::string& dir) {
-  // Qt Charts draws on the offscreen platform: no display needed.
-  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  qInstallMessageHandler(quietOffscreenNotices);
-  startApplication(true);
+  startChartApplication();
   FigureWriter figures(dir);
   drawFigures(report, figures);
   return figures.written();

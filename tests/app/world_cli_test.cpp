@@ -47,8 +47,8 @@ TEST(WorldCliTest, AWorldByNameIsThePresetAndTheFlatPresetIsTheFlatGround) {
   EXPECT_EQ(unknown.status, 2);
   EXPECT_THAT(unknown.output,
               HasSubstr("--world moon: no such file, and no world of that name comes with the "
-                        "program (flat, low_friction_patch, obstacles, rough_1cm, slope_down_5, "
-                        "slope_up_5, steps_2cm)"));
+                        "program (flat, low_friction_patch, obstacles, perturbed, rough_1cm, "
+                        "rough_perturbed, slope_down_5, slope_up_5, steps_2cm)"));
 }
 
 TEST(WorldCliTest, ValidateChecksWorldFiles) {

@@ -139,6 +139,16 @@ void visit(A& a, NoiseParams& s) {
 }
 
 template <class A>
+void visit(A& a, RobustnessParams& s) {
+  a.field("worlds", s.worlds, kOpt, io::within(0, 1000, ""),
+          "On a world with perturbations: the worlds drawn per genome, each walked (0: the nominal world only)");
+  a.choice("score", s.score, kOpt, {{"mean", RobustScore::Mean}, {"quantile", RobustScore::Quantile}},
+           "A genome's fitness over its drawn worlds: their mean F (mean) or a quantile of F (quantile)");
+  a.field("quantile", s.quantile, kOpt, io::within(0.0, 1.0, ""),
+          "The quantile of F used with score quantile (0.25: the lower quartile; 0: the worst world)");
+}
+
+template <class A>
 void visit(A& a, VerifyParams& s) {
   a.field("time_step", s.timeStep, kOpt, io::within(0.0, 0.1, "s"),
           "The coarsest reference step of the champion's check (0: no check); it is walked again at this "
@@ -165,6 +175,7 @@ void visit(A& a, Params& s) {
   a.object("sensors", s.sensors, kOpt);
   a.object("verify", s.verify, kOpt);
   a.object("noise", s.noise, kOpt);
+  a.object("robustness", s.robustness, kOpt);
 }
 
 }  // namespace leggen

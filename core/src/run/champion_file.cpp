@@ -38,7 +38,7 @@ std::string championToJsonText(const ChampionFile& c, const GenomeLayout& layout
   j["genes"] = std::move(genes);
   j["robot"] = io::Json::parse(robotToJsonText(c.setup.robot));
   j["params"] = io::Json::parse(paramsToJsonText(c.setup.params));
-  if (!isFlat(c.setup.world)) j["world"] = io::Json::parse(worldToJsonText(c.setup.world));
+  if (!isDefaultWorld(c.setup.world)) j["world"] = io::Json::parse(worldToJsonText(c.setup.world));
   if (c.reference) {
     io::Json walks = io::Json::array();
     for (const ReferenceWalk& w : c.reference->walks)

@@ -172,7 +172,7 @@ void ProcessWalkPool::dispatch(std::size_t w) {
     m_queue.pop_front();
     const QueuedWalk& walk = *worker.walk;
     sendSetup(worker, walk.setup);
-    m_watchdogs[w].setWalkTime(setup(walk.setup).params.walk.time);
+    m_watchdogs[w].setWalkTime(setup(walk.setup).params.walk.time * walksPerGenome(setup(walk.setup)));
     m_watchdogs[w].started(worker.pid, monotonicSeconds());
     if (!writeAll(worker.toWorker, run::encodeJob(walk.genes, walk.setup)))
       workerEnded(w, "the walk worker died (" + describeExit(worker.pid) + ")");

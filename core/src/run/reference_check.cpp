@@ -41,8 +41,9 @@ ReferenceCheck checkAtReference(const WalkSetup& setup, std::span<const double> 
     for (std::size_t k; (k = next.fetch_add(1)) < timeSteps.size();) {
       const std::size_t i = timeSteps.size() - 1 - k;
       try {
-        check.walks[i].result = runWalk(model, referenceParams(setup.params, timeSteps[i]), setup.method,
-                                        setup.pattern, genes, worldOptions(setup));
+        check.walks[i].result =
+            scoreGenome(model, referenceParams(setup.params, timeSteps[i]), setup.method, setup.pattern, genes,
+                        worldOptions(setup), setup.trial ? &*setup.trial : nullptr);
       } catch (...) {
         errors[i] = std::current_exception();
       }

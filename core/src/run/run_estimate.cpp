@@ -19,11 +19,13 @@ double measureWalkCpuSeconds(const WalkSetup& setup) {
   probe.walk.time = std::min({setup.params.walk.time, kProbeSeconds,
                               static_cast<double>(kProbeSteps) * setup.params.physics.timeStep});
   const double start = processCpuSeconds();
-  const WalkResult walk = runWalk(model, probe, setup.method, setup.pattern, genome, worldOptions(setup));
+  WalkSetup probeSetup = setup;
+  probeSetup.params = probe;
+  const WalkResult walk = scoreWalk(model, probeSetup, genome);
   const double cpu = processCpuSeconds() - start;
   // A probe that fell at once still measured its steps; at least one step's worth is simulated.
   const double simulated = std::max(walk.simulatedTime, setup.params.physics.timeStep);
-  return cpu / simulated * setup.params.walk.time;
+  return cpu / simulated * setup.params.walk.time * walksPerGenome(setup);
 }
 
 std::int64_t walksAtMost(const WalkSetup& setup) { return evaluationBudget(setup.params.optimizer); }

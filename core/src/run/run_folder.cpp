@@ -73,8 +73,7 @@ T cellValue(std::string_view cell, const std::string& where, const char* column)
 }
 
 WalkOutcome outcomeCell(std::string_view cell, const std::string& where) {
-  for (WalkOutcome o : {WalkOutcome::Completed, WalkOutcome::Fell, WalkOutcome::BlewUp, WalkOutcome::Crashed})
-    if (toString(o) == cell) return o;
+  if (const auto o = walkOutcomeNamed(cell)) return *o;
   throw InputError(where + ": outcome: unknown outcome '" + std::string(cell) + "'");
 }
 
@@ -274,7 +273,7 @@ std::string runConfigJsonText(const RunConfig& c) {
   j["robot"] = Json::parse(robotToJsonText(c.setup.robot));
   j["params"] = Json::parse(paramsToJsonText(c.setup.params));
   // The world walked on, whole; left out when flat, so a flat run's file is what it always was.
-  if (!isFlat(c.setup.world)) j["world"] = Json::parse(worldToJsonText(c.setup.world));
+  if (!isDefaultWorld(c.setup.world)) j["world"] = Json::parse(worldToJsonText(c.setup.world));
   return io::dumpJson(j);
 }
 

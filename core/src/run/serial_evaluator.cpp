@@ -13,8 +13,7 @@ std::vector<WalkResult> SerialEvaluator::evaluate(const std::vector<std::vector<
   std::vector<WalkResult> results;
   results.reserve(genomes.size());
   for (const std::vector<double>& genes : genomes) {
-    results.push_back(
-        runWalk(m_model, m_setup.params, m_setup.method, m_setup.pattern, genes, worldOptions(m_setup)));
+    results.push_back(scoreWalk(m_model, m_setup, genes));
     if (progress) progress(results.size() - 1, results.back(), results.size(), genomes.size());
   }
   return results;

@@ -23,7 +23,7 @@ FinishedWalk SerialWalkPool::next() {
   const WalkSetup& s = setup(walk.setup);
   std::unique_ptr<RobotModel>& model = m_models[walk.setup];
   if (!model) model = std::make_unique<RobotModel>(buildRobotModel(s.robot, s.robotSource));
-  return {walk.ticket, runWalk(*model, s.params, s.method, s.pattern, walk.genes, worldOptions(s))};
+  return {walk.ticket, scoreWalk(*model, s, walk.genes)};
 }
 
 std::vector<WalkResult> evaluateOnPool(WalkPool& pool, std::size_t setupId,

@@ -44,8 +44,7 @@ int runWorkerLoop(int inFd, int outFd) {
       if (known == setups.end())
         throw std::runtime_error("no setup " + std::to_string(id) + " was sent before the walk");
       const KnownSetup& s = *known->second;
-      result = runWalk(s.model, s.setup.params, s.setup.method, s.setup.pattern, run::decodeJob(line),
-                       worldOptions(s.setup));
+      result = scoreWalk(s.model, s.setup, run::decodeJob(line));
     } catch (const std::exception& e) {
       const auto known = setups.find(id);
       result =

@@ -20,7 +20,13 @@ std::string encodeSetup(const WalkSetup& setup) {
   j["method"] = toString(setup.method);
   j["pattern"] = toString(setup.pattern);
   // A flat world is left out: the setup line is then what it was before worlds existed.
-  if (!isFlat(setup.world)) j["world"] = Json::parse(worldToJsonText(setup.world));
+  if (!isDefaultWorld(setup.world)) j["world"] = Json::parse(worldToJsonText(setup.world));
+  if (setup.trial) {
+    Json kinds = Json::array();
+    for (int k = 0; k < kPerturbationKinds; ++k)
+      if (setup.trial->kinds & (1u << k)) kinds.push_back(toString(static_cast<PerturbationKind>(k)));
+    j["trial"] = {{"index", setup.trial->index}, {"kinds", kinds}};
+  }
   return j.dump() + "\n";
 }
 
@@ -34,6 +40,13 @@ WalkSetup decodeSetup(const std::string& line) {
     setup.method = parseGaitMethod(j.at("method").get<std::string>());
     setup.pattern = parseGaitPattern(j.at("pattern").get<std::string>());
     if (j.contains("world")) setup.world = parseWorld(j.at("world").dump(), setup.robotSource + " (world)");
+    if (j.contains("trial")) {
+      PerturbationTrial trial;
+      trial.index = j.at("trial").at("index").get<int>();
+      trial.kinds = 0;
+      for (const Json& kind : j.at("trial").at("kinds")) trial.kinds |= kindBit(perturbationKindNamed(kind.get<std::string>()));
+      setup.trial = trial;
+    }
   } catch (const Json::exception& e) {
     // A key missing or of the wrong type (nlohmann/json's own exceptions).
     throw InputError(std::string("worker setup: not a complete setup: ") + io::describeJsonError(e));

@@ -12,9 +12,9 @@ bool noiseEnabled(const NoiseParams& noise) {
   return noise.friction > 0.0 || noise.contactSoftness > 0.0 || noise.timeStepSubdivisions > 0;
 }
 
-WalkPerturbation drawPerturbation(const Params& params, std::span<const double> genome) {
+NoiseDraw drawNoise(const Params& params, std::span<const double> genome) {
   const NoiseParams& noise = params.noise;
-  WalkPerturbation p;
+  NoiseDraw p;
   p.timeStep = params.physics.timeStep;
   if (!noiseEnabled(noise)) return p;
   // The genome's bits, folded into one seed: any change of any gene gives another stream.
@@ -36,7 +36,7 @@ WalkPerturbation drawPerturbation(const Params& params, std::span<const double> 
   return p;
 }
 
-Params perturbedParams(const Params& params, const WalkPerturbation& perturbation) {
+Params noisyParams(const Params& params, const NoiseDraw& perturbation) {
   Params p = params;
   p.physics.contactStiffness *= perturbation.stiffnessScale;
   p.physics.contactDamping *= perturbation.dampingScale;

@@ -3,12 +3,14 @@
 #include <ode/ode.h>
 
 #include <cmath>
+#include <deque>
 #include <optional>
 #include <vector>
 
 #include "control/servo.h"
 #include "io/json_archive.h"
 #include "leggen/common/assert.h"
+#include "leggen/common/rng.h"
 #include "leggen/sim/fitness.h"
 #include "leggen/sim/noise_envelope.h"
 #include "leggen/sim/terrain.h"
@@ -26,6 +28,12 @@ std::string toString(WalkOutcome outcome) {
     case WalkOutcome::Crashed: return "crashed";
   }
   return "?";
+}
+
+std::optional<WalkOutcome> walkOutcomeNamed(std::string_view name) {
+  for (WalkOutcome o : {WalkOutcome::Completed, WalkOutcome::Fell, WalkOutcome::BlewUp, WalkOutcome::Crashed})
+    if (toString(o) == name) return o;
+  return std::nullopt;
 }
 
 namespace {
@@ -135,13 +143,21 @@ class Walk {
     m_touching.assign(legs, 0);
     m_feet.assign(legs, {});
     m_parts.assign(m_robot.all.size(), {});
+    if (options.disturbance) {
+      m_encoderNoise.emplace(options.disturbance->encoderSeed);
+      m_delayLine.assign(static_cast<std::size_t>(options.disturbance->controlDelay),
+                         std::vector<double>(legs * model.jointsPerLeg(), 0.0));
+    }
   }
 
   WalkResult run(GaitController& controller);
 
  private:
   void readJoints();
+  void addEncoderNoise();
   void control(GaitController& controller, double t);
+  void setMotors(const std::vector<double>& speeds);
+  void push(double t, double dt);
   int collide();  // returns the number of endpoints touching the ground
   void emitSample(double t, const std::array<double, 3>& gyro);
 
@@ -156,6 +172,11 @@ class Walk {
   std::vector<int> m_touching;
   std::vector<std::array<double, 3>> m_feet;
   std::vector<PartPose> m_parts;
+  // A drawn world's disturbances (none without one).
+  std::optional<Rng> m_encoderNoise;
+  std::deque<std::vector<double>> m_delayLine;  // the commands still on their way, oldest first
+  std::vector<double> m_command;                // this period's commands, leg-major
+  std::size_t m_nextPush = 0;
 };
 
 void Walk::readJoints() {
@@ -172,27 +193,67 @@ void Walk::readJoints() {
   }
 }
 
+// The encoders as the controller reads them: each joint reading plus N(0, σ²).
+void Walk::addEncoderNoise() {
+  const double sigma = m_options.disturbance->encoderNoise;
+  const int perLeg = m_model.jointsPerLeg();
+  for (std::size_t l = 0; l < m_robot.legs.size(); ++l) {
+    for (int j = 0; j < perLeg; ++j) m_joints[perLeg * l + j] += sigma * m_encoderNoise->gaussian();
+    m_driven[2 * l] = m_joints[perLeg * l];
+    m_driven[2 * l + 1] = m_joints[perLeg * l + 1];
+  }
+}
+
 void Walk::control(GaitController& controller, double t) {
   readJoints();
+  if (m_encoderNoise) addEncoderNoise();
   controller.control(t, m_driven, m_velocities);
   const double maxSpeed = m_model.spec().motors.maxSpeed;
   const double period = m_params.physics.controlPeriod;
+  const int perLeg = m_model.jointsPerLeg();
+  m_command.assign(m_joints.size(), 0.0);
   for (std::size_t l = 0; l < m_robot.legs.size(); ++l) {
-    const sim::LegBodies& leg = m_robot.legs[l];
     auto limit = [&](double v) { return std::isfinite(v) ? std::clamp(v, -maxSpeed, maxSpeed) : 0.0; };
-    const double hip = limit(m_velocities[2 * l]), knee = limit(m_velocities[2 * l + 1]);
-    sim::setMotorSpeed(leg.hipMotor, hip);
-    sim::setMotorSpeed(leg.kneeMotor, knee);
-    if (m_options.recordCommands)
-      m_options.recordCommands->insert(m_options.recordCommands->end(), {hip, knee});
-    if (leg.ankle) {
+    m_command[perLeg * l] = limit(m_velocities[2 * l]);
+    m_command[perLeg * l + 1] = limit(m_velocities[2 * l + 1]);
+    if (m_robot.legs[l].ankle) {
       // Direct kinematics keeps the paw parallel to the ground: ankle = −(hip + knee).
       const double target = m_model.ankleLimits().clamp(-(m_driven[2 * l] + m_driven[2 * l + 1]));
-      const double error = target - m_joints[m_model.jointsPerLeg() * l + 2];
-      const double ankle = servoVelocity(error, maxSpeed, period);
-      sim::setMotorSpeed(leg.ankleMotor, ankle);
-      if (m_options.recordCommands) m_options.recordCommands->push_back(ankle);
+      const double error = target - m_joints[perLeg * l + 2];
+      m_command[perLeg * l + 2] = servoVelocity(error, maxSpeed, period);
     }
+  }
+  if (m_delayLine.empty()) {
+    setMotors(m_command);
+    return;
+  }
+  // A delay of d periods: the motors get the commands of d periods ago (at first, stand still).
+  m_delayLine.push_back(m_command);
+  setMotors(m_delayLine.front());
+  m_delayLine.pop_front();
+}
+
+void Walk::setMotors(const std::vector<double>& speeds) {
+  const int perLeg = m_model.jointsPerLeg();
+  for (std::size_t l = 0; l < m_robot.legs.size(); ++l) {
+    const sim::LegBodies& leg = m_robot.legs[l];
+    sim::setMotorSpeed(leg.hipMotor, speeds[perLeg * l]);
+    sim::setMotorSpeed(leg.kneeMotor, speeds[perLeg * l + 1]);
+    if (leg.ankle) sim::setMotorSpeed(leg.ankleMotor, speeds[perLeg * l + 2]);
+    if (m_options.recordCommands) {
+      m_options.recordCommands->insert(m_options.recordCommands->end(),
+                                       speeds.begin() + perLeg * l, speeds.begin() + perLeg * (l + 1));
+    }
+  }
+}
+
+// The pushes due in the step [t, t + dt): each as a force of impulse / dt for that one step.
+void Walk::push(double t, double dt) {
+  const std::vector<Push>& pushes = m_options.disturbance->pushes;
+  while (m_nextPush < pushes.size() && pushes[m_nextPush].time < t + dt) {
+    const Push& p = pushes[m_nextPush++];
+    if (p.time < t) continue;  // before the walk's first step
+    dBodyAddForce(m_robot.body, p.impulse[0] / dt, p.impulse[1] / dt, p.impulse[2] / dt);
   }
 }
 
@@ -245,6 +306,7 @@ WalkResult Walk::run(GaitController& controller) {
       if (step % stepsPerControl == 0) control(controller, step * dt);
       // Collide every part with the ground, step, drop this step's contacts.
       const int touching = collide();
+      if (m_options.disturbance) push(step * dt, dt);
       m_world.step(dt, iterations);
       ++step;
       const double t = step * dt;
@@ -302,14 +364,19 @@ WalkResult runWalk(const RobotModel& model, const Params& params, GaitController
   return walk->run(controller);
 }
 
+WalkResult runWalk(const RobotModel& model, const Params& params, GaitController& controller,
+                   std::span<const double> genome, const WalkOptions& options) {
+  if (!noiseEnabled(params.noise)) return runWalk(model, params, controller, options);
+  const NoiseDraw noise = drawNoise(params, genome);
+  WalkOptions varied = options;
+  varied.frictionScale *= noise.frictionScale;
+  return runWalk(model, noisyParams(params, noise), controller, varied);
+}
+
 WalkResult runWalk(const RobotModel& model, const Params& params, GaitMethod method, GaitPattern pattern,
                    std::span<const double> genome, const WalkOptions& options) {
   std::unique_ptr<GaitController> controller = makeGaitController(method, pattern, model, params, genome);
-  if (!noiseEnabled(params.noise)) return runWalk(model, params, *controller, options);
-  const WalkPerturbation perturbation = drawPerturbation(params, genome);
-  WalkOptions varied = options;
-  varied.frictionScale *= perturbation.frictionScale;
-  return runWalk(model, perturbedParams(params, perturbation), *controller, varied);
+  return runWalk(model, params, *controller, genome, options);
 }
 
 }  // namespace leggen

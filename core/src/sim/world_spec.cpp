@@ -47,6 +47,19 @@ std::vector<InputProblem> checkAcross(const WorldSpec& w, const std::string& sou
       checkRange(f.z, at + ".z", source, problems);
     }
   }
+  const PerturbationSpec& p = w.perturbations;
+  for (const auto& [range, field] : {std::pair{&p.frictionScale, "friction_scale"},
+                                     {&p.bodyMassScale, "body_mass_scale"},
+                                     {&p.legMassScale, "leg_mass_scale"},
+                                     {&p.motorTorqueScale, "motor_torque_scale"},
+                                     {&p.motorSpeedScale, "motor_speed_scale"},
+                                     {&p.pushes.timeS, "pushes.time_s"},
+                                     {&p.pushes.impulseNs, "pushes.impulse_Ns"},
+                                     {&p.pushes.directionDeg, "pushes.direction_deg"}})
+    if (!((*range)[0] <= (*range)[1]))
+      problems.push_back({source, std::string("perturbations.") + field,
+                          "must be [from, to] with from <= to, got [" + io::formatNumber((*range)[0]) + ", " +
+                              io::formatNumber((*range)[1]) + "]"});
   return problems;
 }
 
@@ -70,6 +83,8 @@ WorldSpec worldFromJson(const io::Json& json, const std::string& source) {
 bool isFlat(const WorldSpec& world) {
   return world.ground.kind == GroundKind::Flat && world.features.empty();
 }
+
+bool isDefaultWorld(const WorldSpec& world) { return isFlat(world) && !variesAnything(world.perturbations); }
 
 void checkWorld(const WorldSpec& world, const std::string& source) {
   std::vector<InputProblem> problems = io::fieldProblems(world, source);

@@ -80,10 +80,40 @@ void visit(A& a, FeatureSpec& s) {
 }
 
 template <class A>
+void visit(A& a, PushSpec& s) {
+  a.field("count", s.count, io::Need::Required, io::within(0, 1000, ""));
+  a.field("time_s", s.timeS, io::Need::Required, io::within(0.0, 1e6, "s"));
+  a.field("impulse_Ns", s.impulseNs, io::Need::Required, io::within(0.0, 1000.0, "N·s"));
+  a.field("direction_deg", s.directionDeg, io::Need::Optional, io::within(-360.0, 720.0, "deg"));
+}
+
+// Every field is optional: a missing one leaves its kind off.
+template <class A>
+void visit(A& a, PerturbationSpec& s) {
+  constexpr auto opt = io::Need::Optional;
+  a.field("seed", s.seed, opt, world_ranges::seed());
+  a.field("friction_scale", s.frictionScale, opt, io::within(0.0, 10.0, ""));
+  a.field("body_mass_scale", s.bodyMassScale, opt, io::within(0.05, 10.0, ""));
+  a.field("leg_mass_scale", s.legMassScale, opt, io::within(0.05, 10.0, ""));
+  a.field("motor_torque_scale", s.motorTorqueScale, opt, io::within(0.0, 10.0, ""));
+  a.field("motor_speed_scale", s.motorSpeedScale, opt, io::within(0.0, 10.0, ""));
+  a.field("encoder_noise_deg", s.encoderNoiseDeg, opt, io::within(0.0, 90.0, "deg"));
+  a.field("control_delay_periods", s.controlDelayPeriods, opt, io::within(0, 1000, ""));
+  a.object("pushes", s.pushes, opt);
+  a.field("reseed_terrain", s.reseedTerrain, opt);
+}
+
+template <class A>
 void visit(A& a, WorldSpec& s) {
   a.field("name", s.name, io::Need::Required);
   a.object("ground", s.ground, io::Need::Optional);
   a.list("features", s.features, io::Need::Optional);
+  // Written only when it varies something, so a world without one reads as it always did.
+  if constexpr (std::is_same_v<A, io::JsonWriter>) {
+    if (variesAnything(s.perturbations)) a.object("perturbations", s.perturbations, io::Need::Optional);
+  } else {
+    a.object("perturbations", s.perturbations, io::Need::Optional);
+  }
 }
 
 }  // namespace leggen

@@ -33,7 +33,7 @@ Params noisy() {
 TEST(NoiseEnvelopeTest, OffByDefaultAndThenNothingChanges) {
   const Params p = defaultParams();
   EXPECT_FALSE(noiseEnabled(p.noise));
-  const WalkPerturbation none = drawPerturbation(p, std::vector<double>{0.1, 0.2});
+  const NoiseDraw none = drawNoise(p, std::vector<double>{0.1, 0.2});
   EXPECT_EQ(none.frictionScale, 1.0);
   EXPECT_EQ(none.stiffnessScale, 1.0);
   EXPECT_EQ(none.dampingScale, 1.0);
@@ -51,8 +51,8 @@ TEST(NoiseEnvelopeTest, AWalkIsTheWalkOfItsOwnDrawAndRepeatsExactly) {
     const WalkResult b = runWalk(m, p, GaitMethod::Angles, GaitPattern::Trot, genes);
     EXPECT_EQ(a.distance, b.distance);
     EXPECT_EQ(a.instability, b.instability);
-    const WalkPerturbation d = drawPerturbation(p, genes);
-    Params fixed = perturbedParams(p, d);
+    const NoiseDraw d = drawNoise(p, genes);
+    Params fixed = noisyParams(p, d);
     fixed.noise = NoiseParams{};
     WalkOptions options;
     options.frictionScale = d.frictionScale;
@@ -77,7 +77,7 @@ TEST(NoiseEnvelopeTest, DrawsFillTheirRanges) {
   std::map<long, int> steps;
   const int n = 600;
   for (int i = 0; i < n; ++i) {
-    const WalkPerturbation d = drawPerturbation(p, randomGenes(m, p, 100 + i));
+    const NoiseDraw d = drawNoise(p, randomGenes(m, p, 100 + i));
     lo = std::min(lo, d.frictionScale);
     hi = std::max(hi, d.frictionScale);
     sum += d.frictionScale;
@@ -108,9 +108,9 @@ TEST(NoiseEnvelopeTest, TheSeedGivesOtherDrawsAndTheReferenceHasNone) {
   const RobotModel m = tetra();
   Params p = noisy();
   const std::vector<double> genes = randomGenes(m, p, 7);
-  const double before = drawPerturbation(p, genes).frictionScale;
+  const double before = drawNoise(p, genes).frictionScale;
   p.noise.seed = 1;
-  EXPECT_NE(drawPerturbation(p, genes).frictionScale, before);
+  EXPECT_NE(drawNoise(p, genes).frictionScale, before);
   EXPECT_FALSE(noiseEnabled(referenceParams(p, 0.001).noise));
 }
 

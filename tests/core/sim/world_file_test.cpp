@@ -14,14 +14,16 @@ std::string problemsOf(const std::string& text) {
   return testing::inputErrorOf([&] { parseWorld(text, "w.json"); });
 }
 
-TEST(WorldFileTest, EveryPresetLoadsAndOnlyTheFlatOneIsFlat) {
+TEST(WorldFileTest, EveryPresetLoadsAndOnlyTheFlatOneIsTheDefaultWorld) {
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(testing::repoPath("resources/worlds"))) {
     const WorldSpec w = readWorldSpec(entry.path().string());
-    EXPECT_EQ(isFlat(w), entry.path().stem() == "flat") << entry.path();
+    EXPECT_EQ(isDefaultWorld(w), entry.path().stem() == "flat") << entry.path();
+    // Flat ground, perturbed or not.
+    EXPECT_EQ(isFlat(w), entry.path().stem() == "flat" || entry.path().stem() == "perturbed") << entry.path();
     ++count;
   }
-  EXPECT_EQ(count, 7);
+  EXPECT_EQ(count, 9);
 }
 
 TEST(WorldFileTest, WhatIsWrittenReadsBackTheSame) {

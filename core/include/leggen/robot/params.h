@@ -112,6 +112,20 @@ struct NoiseParams {
   int seed = 0;                  ///< mixed into every walk's draw
 };
 
+/// How a genome is scored on a world with a perturbation set (leggen/sim/perturbation.h): its
+/// fitness over `worlds` worlds drawn from the genome's own seed stream. Without a perturbation
+/// set in the world, or with worlds = 0, a genome walks once on the nominal world.
+enum class RobustScore {
+  Mean,      ///< the mean of F over the drawn worlds
+  Quantile,  ///< F's `quantile` over the drawn worlds (0.25: the lower quartile)
+};
+
+struct RobustnessParams {
+  int worlds = 4;
+  RobustScore score = RobustScore::Mean;
+  double quantile = 0.25;
+};
+
 struct Params {
   /// The optimizer and its settings: the paper's GA by default, or CMA-ES.
   OptimizerSettings optimizer;
@@ -121,6 +135,7 @@ struct Params {
   SensorParams sensors;
   VerifyParams verify;
   NoiseParams noise;
+  RobustnessParams robustness;
 };
 
 }  // namespace leggen

@@ -12,12 +12,15 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "leggen/control/gait.h"
 #include "leggen/robot/params.h"
 #include "leggen/robot/robot_model.h"
+#include "leggen/sim/perturbed_walk.h"
 #include "leggen/sim/walk.h"
 
 namespace leggen {
@@ -30,6 +33,9 @@ struct WalkSetup {
   GaitMethod method = GaitMethod::Angles;
   GaitPattern pattern = GaitPattern::Trot;
   WorldSpec world{};  ///< the ground walked on (docs/world-file.md); flat by default
+  /// Set: every walk is on this one drawn world of the world's perturbation set (robustness
+  /// trials); unset: genomes are scored as scoreGenome says.
+  std::optional<PerturbationTrial> trial{};
 };
 
 /// Walk options that walk on the setup's world (it must outlive them).
@@ -37,6 +43,18 @@ inline WalkOptions worldOptions(const WalkSetup& setup) {
   WalkOptions options;
   options.world = &setup.world;
   return options;
+}
+
+/// The score of `genes` under `setup` (scoreGenome on the setup's world and trial); what every
+/// evaluator and walker runs. `model` is the setup's robot, built.
+inline WalkResult scoreWalk(const RobotModel& model, const WalkSetup& setup, std::span<const double> genes) {
+  return scoreGenome(model, setup.params, setup.method, setup.pattern, genes, worldOptions(setup),
+                     setup.trial ? &*setup.trial : nullptr);
+}
+
+/// The walks one genome costs under `setup`.
+inline int walksPerGenome(const WalkSetup& setup) {
+  return walksPerGenome(setup.params, &setup.world, setup.trial ? &*setup.trial : nullptr);
 }
 
 /// Called after each walk of a batch finishes (in any order): the genome's index in the batch,

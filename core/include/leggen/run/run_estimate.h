@@ -20,7 +20,8 @@ namespace leggen {
 constexpr double kProbeSeconds = 1.0;
 constexpr long kProbeSteps = 500;
 
-/// CPU seconds that one whole walk of `setup` takes at most, measured on a probe walk.
+/// CPU seconds that one whole walk of `setup` takes at most (a genome's walks, on a world drawn
+/// K times), measured on a probe walk.
 /// Not thread-safe against other walks in the same process (ODE's random seed is process-wide):
 /// call it only while this process walks nothing else. @throws InputError on a bad setup.
 double measureWalkCpuSeconds(const WalkSetup& setup);

@@ -12,7 +12,7 @@
 namespace leggen {
 
 /// The variations one walk draws.
-struct WalkPerturbation {
+struct NoiseDraw {
   double frictionScale = 1.0;   ///< multiplies the robot's friction coefficient
   double stiffnessScale = 1.0;  ///< multiplies physics.contact_stiffness
   double dampingScale = 1.0;    ///< multiplies physics.contact_damping
@@ -25,9 +25,9 @@ bool noiseEnabled(const NoiseParams& noise);
 /// The variations of the walk of `genome` under `params` (none when the noise is off: scales 1,
 /// the nominal step). Friction and each softness scale are uniform in [1 − x, 1 + x]; the step is
 /// control_period / n with n uniform in n0 … n0 + subdivisions, n0 = control_period / time_step.
-WalkPerturbation drawPerturbation(const Params& params, std::span<const double> genome);
+NoiseDraw drawNoise(const Params& params, std::span<const double> genome);
 
 /// `params` with the perturbation's softness and step (the friction scale goes to the walk).
-Params perturbedParams(const Params& params, const WalkPerturbation& perturbation);
+Params noisyParams(const Params& params, const NoiseDraw& perturbation);
 
 }  // namespace leggen

@@ -9,8 +9,10 @@
 
 #include <array>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "leggen/control/gait.h"
@@ -28,6 +30,8 @@ enum class WalkOutcome {
   Crashed,    ///< the process running the walk died; scored with the failure fitness
 };
 std::string toString(WalkOutcome outcome);
+/// The outcome toString names `name`; none for another text.
+std::optional<WalkOutcome> walkOutcomeNamed(std::string_view name);
 
 namespace sim {
 /// ODE warnings (dMessage: e.g. "LCP internal error") seen in this process so far; the walk goes
@@ -79,6 +83,10 @@ struct WalkOptions {
   /// The world to walk in (docs/world-file.md), checked (checkWorld); null or a flat world: the
   /// plane y = 0, exactly as walks have always been. Must outlive the call.
   const WorldSpec* world = nullptr;
+  /// What a drawn world does to the walk as it goes (leggen/sim/perturbation.h): noise on the
+  /// joint readings the controller gets, commands reaching the motors late, pushes on the body.
+  /// Null: none. Must outlive the call.
+  const PerturbationDraw* disturbance = nullptr;
 };
 
 /// Walks `controller` on `model`. Never throws for physics trouble: a blow-up ends the walk with
@@ -86,9 +94,13 @@ struct WalkOptions {
 WalkResult runWalk(const RobotModel& model, const Params& params, GaitController& controller,
                    const WalkOptions& options = {});
 
+/// runWalk under the noise envelope's variations for `genome` when params.noise asks for them
+/// (leggen/sim/noise_envelope.h).
+WalkResult runWalk(const RobotModel& model, const Params& params, GaitController& controller,
+                   std::span<const double> genome, const WalkOptions& options);
+
 /// makeGaitController + runWalk, under the noise envelope's variations for this genome when
-/// params.noise asks for them (leggen/sim/noise_envelope.h). @throws InputError on a bad genome or
-/// method.
+/// params.noise asks for them. @throws InputError on a bad genome or method.
 WalkResult runWalk(const RobotModel& model, const Params& params, GaitMethod method, GaitPattern pattern,
                    std::span<const double> genome, const WalkOptions& options = {});
 

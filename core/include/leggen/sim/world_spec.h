@@ -2,6 +2,7 @@
 // a base ground (flat, a slope or rough ground) and a list of features on it (steps, obstacles,
 // friction patches). Plain data with default member values; readWorldSpec / parseWorld check it
 // strictly (every problem with the file and the field path), checkWorld checks one made in code.
+// A world may also carry a perturbation set: the ranges its walks' worlds are drawn from.
 //
 // Axes as in the robot file: x forward (the walking direction), y up, z lateral. Lengths in
 // metres, angles in degrees in the file (fields *_deg).
@@ -10,6 +11,8 @@
 #include <array>
 #include <string>
 #include <vector>
+
+#include "leggen/sim/perturbation.h"
 
 namespace leggen {
 
@@ -70,11 +73,17 @@ struct WorldSpec {
   std::string name = "flat";
   GroundSpec ground;
   std::vector<FeatureSpec> features;
+  /// How far a walk's world may differ from this one (leggen/sim/perturbation.h); by default
+  /// nothing varies.
+  PerturbationSpec perturbations;
 };
 
 /// Whether `world` is today's flat ground with nothing on it: walks on it take the flat path,
 /// bit-identical to walks without a world.
 bool isFlat(const WorldSpec& world);
+/// Whether `world` is flat and varies nothing: files and messages leave such a world out, so
+/// they read as they did before worlds existed.
+bool isDefaultWorld(const WorldSpec& world);
 
 /// @throws InputError with every problem, each naming `source` and the field path.
 void checkWorld(const WorldSpec& world, const std::string& source);
