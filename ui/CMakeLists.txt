@@ -66,6 +66,7 @@ add_library(leggen_ui STATIC
   workbench/shortcuts_dialog.cpp
   workbench/video_dialog.cpp
   workbench/walk_cost_probe.cpp
+  workbench/world_presets.cpp
   ${LEG_UI_RESOURCES})
 add_library(leggen::ui ALIAS leggen_ui)
 target_include_directories(leggen_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

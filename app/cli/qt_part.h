@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 #include "leggen/replay/replay_recording.h"
 #include "leggen/run/batch_report.h"
+#include "leggen/sim/world_spec.h"
 
 namespace leggen::cli {
 
@@ -24,6 +25,7 @@ struct VideoRequest {
   double end = -1.0;            ///< < 0: the walk's end
   double cameraHeight = 0.3;    ///< m: where the camera looks, above the body's start
   double cameraDistance = 1.0;  ///< m
+  WorldSpec world;              ///< the ground the walk was on, drawn under it (flat: the plane)
 };
 
 struct VideoOutcome {

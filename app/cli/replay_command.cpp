@@ -97,6 +97,7 @@ int replayCommand(const Args& rawArgs) {
     videoRequest.end = args.number("end", -1.0);
     videoRequest.cameraHeight = 0.6 * model.standingHeight();
     videoRequest.cameraDistance = std::max(0.8, setup.robot.body.size[0] + 1.0);
+    videoRequest.world = setup.world;
     if (const std::string p = qtPart().checkVideo(videoRequest, setup.params.walk.time); !p.empty())
       throw InputError(p);
     qtPart().prepareVideo(rawArgs);

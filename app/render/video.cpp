@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "render/render_hooks.h"
 #include "viewport/video_export.h"
@@ -72,7 +73,11 @@ void prepareVideo(const cli::Args& replayArgs) {
 cli::VideoOutcome renderVideo(const ReplayRecording& recording, const std::string& label,
                               const cli::VideoRequest& request) {
   std::string problem;
-  const ui::VideoSettings settings = settingsOf(request, &problem);
+  ui::VideoSettings settings = settingsOf(request, &problem);
+  // The walk's world under it, as File → Export video in the window draws it.
+  const std::optional<Terrain> terrain =
+      isFlat(request.world) ? std::nullopt : std::optional<Terrain>(std::in_place, request.world);
+  if (terrain) settings.terrain = &*terrain;
   const ui::VideoResult r = ui::exportVideo(recording, QString::fromStdString(label), settings);
   return {r.frames,  settings.size.width(), settings.size.height(), r.written.toStdString(),
           r.encoded, r.note.toStdString()};

@@ -94,7 +94,9 @@ void ViewportPanel::showDesign(const RobotSpec& spec) {
                           .arg(spec.body.size[2], 0, 'f', 3)
                           .arg(model.legLength(), 0, 'f', 3)
                           .arg(model.totalMass(), 0, 'f', 2);
-    m_designFrame = restFrame(model);
+    if (m_designTerrain) m_designSummary += tr(" · on %1").arg(QString::fromStdString(m_designWorld.name));
+    m_designFrame = restFrame(model, m_designWorld);
+    m_designSpec = spec;
   } catch (const InputError&) {
     note = tr("(the robot has problems: showing the last valid shape)");
   }
@@ -102,6 +104,15 @@ void ViewportPanel::showDesign(const RobotSpec& spec) {
   m_bar->setTitle(tr("Design preview"));
   setDesignHud();
   if (!note.isEmpty()) m_bar->setReadout(note);
+}
+
+void ViewportPanel::setDesignWorld(const WorldSpec& world) {
+  m_designWorld = world;
+  m_designTerrain = isFlat(world) ? nullptr : std::make_shared<const Terrain>(world);
+  if (m_designSpec)
+    showDesign(*m_designSpec);
+  else
+    showDesignScene();
 }
 
 void ViewportPanel::showDesignScene() {
@@ -113,7 +124,7 @@ void ViewportPanel::showDesignScene() {
   if (!m_viewport) return;
   const bool first = m_viewport->view().frame->parts.empty();
   m_viewport->setRobot(m_designParts);
-  m_viewport->setTerrain(nullptr);
+  m_viewport->setTerrain(m_designTerrain);
   m_viewport->setFrame(m_designFrame);
   m_viewport->setTrails({});
   m_viewport->setShowDistance(false);

@@ -1,5 +1,6 @@
 // The centre of the workbench: the 3D viewport with its replay bar. Two modes:
-//  - design: the robot being edited, at its rest pose, redrawn on every edit (showDesign);
+//  - design: the robot being edited, at its rest pose, redrawn on every edit (showDesign), standing
+//    on the world runs walk on (setDesignWorld) where a walk on it starts;
 //  - replay: a genome re-walked (on a worker thread, so the window never waits) and played.
 // Without OpenGL (the offscreen platform, or no context) a message takes the viewport's place and
 // everything else still works: replays are walked and the readout runs.
@@ -15,6 +16,7 @@
 
 #include "leggen/replay/replay_recording.h"
 #include "leggen/robot/robot_spec.h"
+#include "leggen/sim/terrain.h"
 #include "viewport/replay_player.h"
 
 class QLabel;
@@ -52,6 +54,13 @@ class ViewportPanel : public QWidget {
   /// Shows `spec` at rest (design mode). An invalid spec keeps the last valid shape on screen.
   void showDesign(const RobotSpec& spec);
   bool designMode() const { return !m_replaying; }
+  /// The world the design stands on (checked; flat: the plane): its terrain is drawn under the
+  /// robot, which stands where a walk on it starts (leggen/sim/start_height.h). Goes back to the
+  /// design, as an edit does.
+  void setDesignWorld(const WorldSpec& world);
+  /// The design robot at rest as shown, and the terrain under it (null: the flat plane).
+  const SceneFrame& designFrame() const { return m_designFrame; }
+  const Terrain* designTerrain() const { return m_designTerrain.get(); }
 
   /// Re-walks `request` and plays it from the start (replay mode). A request made while one is
   /// being walked replaces any waiting one; the newest wins.
@@ -84,7 +93,10 @@ class ViewportPanel : public QWidget {
   ReplayBar* m_bar = nullptr;
   bool m_replaying = false;
   std::vector<RobotPart> m_designParts;
-  SceneFrame m_designFrame;  // the design robot at rest
+  SceneFrame m_designFrame;               // the design robot at rest
+  std::optional<RobotSpec> m_designSpec;  // the last valid design
+  WorldSpec m_designWorld;
+  std::shared_ptr<const Terrain> m_designTerrain;  // null for a flat world
   QString m_designSummary;
   QThreadPool m_replayThread;  // one thread, at a lower priority: see launchNext
   QFutureWatcher<std::shared_ptr<ReplayRecording>> m_watcher;

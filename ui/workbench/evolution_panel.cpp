@@ -32,12 +32,16 @@
 #include "leggen/run/run_estimate.h"
 #include "workbench/form_panel.h"
 #include "workbench/run_status_bar.h"
+#include "workbench/world_presets.h"
 
 namespace leggen::ui {
 namespace {
 
 const GaitMethod kMethods[] = {GaitMethod::Angles, GaitMethod::Locus, GaitMethod::Ellipse};
 const GaitPattern kPatterns[] = {GaitPattern::Trot, GaitPattern::Walk};
+// The World choice's items keep their file here; the last item opens a file instead.
+constexpr int kWorldFileRole = Qt::UserRole + 2;
+const QString kOpenWorldItem = QStringLiteral("open");
 
 // A catalog bound as a spin box's limit, moved inward by `inward` for an open bound; a
 // boundless side gets a large finite limit (a spin box needs one).
@@ -228,6 +232,20 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
                      physics.frictionDirections =
                          first ? FrictionDirections::Slip : FrictionDirections::Fixed;
                    }));
+  m_worldBox = new QComboBox;
+  m_worldBox->setObjectName("world");
+  addChoice(m_worldBox, tr("flat ground"), tr("The flat plane y = 0 (no world file)"));
+  m_worldBox->setItemData(0, QString(), kWorldFileRole);
+  for (const WorldPreset& w : worldPresets()) {
+    if (w.name == "flat") continue;  // (the same walks as the flat ground)
+    addChoice(m_worldBox, w.title, tr("%1 (resources/worlds/%2.json)").arg(w.title, w.name));
+    m_worldBox->setItemData(m_worldBox->count() - 1, w.file, kWorldFileRole);
+  }
+  addChoice(m_worldBox, tr("Open world file…"), tr("A world file of your own (docs/world-file.md)"));
+  m_worldBox->setItemData(m_worldBox->count() - 1, kOpenWorldItem, kWorldFileRole);
+  connect(m_worldBox, &QComboBox::activated, this, &EvolutionPanel::worldChosen);
+  m_editors.push_back(m_worldBox);
+  form->addRow(tr("World"), m_worldBox);
   auto& verify = m_params.verify;
   auto* check = dbl("verify.time_step", 4, 0.0005, [&verify]() -> double& { return verify.timeStep; });
   check->setSpecialValueText(tr("off"));
@@ -316,6 +334,7 @@ void EvolutionPanel::refresh() {
       if (kMethods[i] == m_method) m_methodBox->setCurrentIndex(i);
     for (int i = 0; i < 2; ++i)
       if (kPatterns[i] == m_pattern) m_patternBox->setCurrentIndex(i);
+    showWorldChoice();
   }
   updatePatternChoices();
 }
@@ -412,15 +431,85 @@ void EvolutionPanel::chooseAndSaveParameters(const QString& folder) {
     QMessageBox::warning(this, tr("Save parameters"), tr("The parameters were not saved:\n%1").arg(error));
 }
 
+QString EvolutionPanel::worldArguments() const {
+  const QString argument = worldArgument(m_worldFile);
+  return argument.isEmpty() ? QString() : "--world " + argument;
+}
+
+bool EvolutionPanel::setWorldFile(const QString& path, QString* error) {
+  WorldSpec world;
+  QString file;
+  if (!path.isEmpty()) {
+    try {
+      world = readWorldSpec(path.toStdString());
+    } catch (const InputError& e) {
+      *error = QString::fromStdString(e.what());
+      return false;
+    }
+    file = QFileInfo(path).absoluteFilePath();
+  }
+  m_world = std::move(world);
+  m_worldFile = file;
+  showWorldChoice();
+  changed();
+  emit worldChanged();
+  return true;
+}
+
+void EvolutionPanel::showWorldChoice() {
+  int index = m_worldBox->findData(m_worldFile, kWorldFileRole);
+  if (index < 0) {  // a file of its own: listed before "Open world file…"
+    index = m_worldBox->count() - 1;
+    m_worldBox->insertItem(index, QFileInfo(m_worldFile).fileName());
+    const QString tip = tr("%1 (%2)").arg(QString::fromStdString(m_world.name), m_worldFile);
+    m_worldBox->setItemData(index, tip, Qt::ToolTipRole);
+    m_worldBox->setItemData(index, tip, kChoiceDescriptionRole);
+    m_worldBox->setItemData(index, m_worldFile, kWorldFileRole);
+  }
+  const QSignalBlocker blocker(m_worldBox);
+  m_worldBox->setCurrentIndex(index);
+  const QString argument = worldArguments();
+  m_worldBox->setToolTip(tr("The ground every walk of the run is on (docs/world-file.md); on the command "
+                            "line: leggen-cli evolve %1")
+                             .arg(argument.isEmpty() ? tr("without --world") : argument));
+}
+
+void EvolutionPanel::worldChosen(int index) {
+  const QString file = m_worldBox->itemData(index, kWorldFileRole).toString();
+  if (file == kOpenWorldItem) {
+    const QString chosen = m_chooseWorldFile
+                               ? m_chooseWorldFile()
+                               : QFileDialog::getOpenFileName(this, tr("Open world file"), worldsDirectory(),
+                                                              tr("World files (*.json)"));
+    if (chosen.isEmpty() || !openWorld(chosen)) showWorldChoice();  // back to the world walked on
+    return;
+  }
+  if (file != m_worldFile && !openWorld(file)) showWorldChoice();
+}
+
+bool EvolutionPanel::openWorld(const QString& path) {
+  QString error;
+  if (setWorldFile(path, &error)) return true;
+  auto* box = new QMessageBox(QMessageBox::Warning, tr("Open world file"),
+                              tr("The world was not loaded:\n%1\n\nRuns walk on %2 as before.")
+                                  .arg(error, QString::fromStdString(m_world.name)),
+                              QMessageBox::Ok, this);
+  box->setObjectName("worldErrorBox");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();  // window-modal, does not block the event loop
+  return false;
+}
+
 void EvolutionPanel::saveSettings(QSettings& settings) const {
   settings.setValue("evolution/params", QString::fromStdString(paramsToJsonText(m_params)));
   settings.setValue("evolution/method", QString::fromStdString(toString(m_method)));
   settings.setValue("evolution/pattern", QString::fromStdString(toString(m_pattern)));
   settings.setValue("evolution/seed", m_seed->value());
   settings.setValue("evolution/workers", m_workers->value());
+  settings.setValue("evolution/world", m_worldFile);
 }
 
-QString EvolutionPanel::restoreSettings(QSettings& settings) {
+QString EvolutionPanel::restoreSettings(QSettings& settings, QString* worldProblem) {
   if (!settings.contains("evolution/params")) return {};
   try {
     const Params params = parseParams(settings.value("evolution/params").toString().toStdString(),
@@ -437,6 +526,9 @@ QString EvolutionPanel::restoreSettings(QSettings& settings) {
       throw InputError("the last session's seed or workers are not numbers of their range");
     setSettings(params, method, pattern, static_cast<std::uint64_t>(seed));
     setWorkers(workers);
+    // A world file that no longer reads leaves the flat ground (the rest is restored), and says why.
+    if (QString error; !setWorldFile(settings.value("evolution/world").toString(), &error) && worldProblem)
+      *worldProblem = error;
     return {};
   } catch (const InputError& e) {
     return QString::fromStdString(e.what());

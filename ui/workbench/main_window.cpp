@@ -114,12 +114,15 @@ MainWindow::MainWindow(QWidget* parent)
   connect(&m_document, &RobotDocument::modifiedChanged, this, &MainWindow::updateTitle);
   connect(&m_document, &RobotDocument::filePathChanged, this, &MainWindow::updateTitle);
   connect(m_evolutionPanel, &EvolutionPanel::settingsChanged, this, &MainWindow::updateActions);
+  // The design stands on the world a run would walk on.
+  connect(m_evolutionPanel, &EvolutionPanel::worldChanged, this,
+          [this] { m_viewportPanel->setDesignWorld(m_evolutionPanel->world()); });
   // The estimate before Start: what a walk of this robot with these settings costs.
   m_walkCost = new WalkCostProbe(
       [this]() -> std::optional<WalkSetup> {
         if (!m_document.problems().empty() || !m_evolutionPanel->problems().isEmpty()) return std::nullopt;
-        return WalkSetup{m_document.spec(), robotSource().toStdString(), m_evolutionPanel->params(),
-                         m_evolutionPanel->method(), m_evolutionPanel->pattern()};
+        return WalkSetup{m_document.spec(),          robotSource().toStdString(), m_evolutionPanel->params(),
+                         m_evolutionPanel->method(), m_evolutionPanel->pattern(), m_evolutionPanel->world()};
       },
       [this] { return !m_controller.busy(); }, this);
   connect(m_walkCost, &WalkCostProbe::measured, m_evolutionPanel, &EvolutionPanel::setWalkCost);
@@ -133,7 +136,8 @@ MainWindow::MainWindow(QWidget* parent)
   readSettings();
   QSettings settings;
   const bool restoring = settings.contains("evolution/params");
-  const QString problem = m_evolutionPanel->restoreSettings(settings);
+  QString worldProblem;
+  const QString problem = m_evolutionPanel->restoreSettings(settings, &worldProblem);
   m_walkCost->request();
   updateTitle();
   updateActions();
@@ -141,6 +145,8 @@ MainWindow::MainWindow(QWidget* parent)
       !problem.isEmpty()
           ? tr("The last session's evolution settings were not restored (%1): the paper's are used.")
                 .arg(problem)
+      : !worldProblem.isEmpty()
+          ? tr("The last session's world was not loaded (%1): the flat ground is used.").arg(worldProblem)
       : restoring
           ? tr("TetraL3J with the last session's evolution settings: press Start (F5) to evolve a gait.")
           : tr("TetraL3J with the paper's parameters: press Start (F5) to evolve a gait."));

@@ -210,6 +210,7 @@ bool MainWindow::startRun() {
   config.setup.params = m_evolutionPanel->params();
   config.setup.method = m_evolutionPanel->method();
   config.setup.pattern = m_evolutionPanel->pattern();
+  config.setup.world = m_evolutionPanel->world();
   config.seed = m_evolutionPanel->seed();
   const QString name = QStringLiteral("%1-%2-seed%3")
                            .arg(QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss"),

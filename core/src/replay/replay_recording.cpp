@@ -42,7 +42,7 @@ ReplayRecording recordReplay(const ReplayRequest& request,
 
   ReplayRecording rec;
   rec.parts = robotParts(model);
-  rec.frames.push_back(restFrame(model));
+  rec.frames.push_back(restFrame(model, request.setup.world));  // where the walk starts
   const double startX = rec.frames.front().parts.front().p_W[0];
   const double steps = request.setup.params.walk.time / request.setup.params.physics.controlPeriod;
   rec.frames.reserve(static_cast<std::size_t>(std::max(0.0, steps)) + 2);

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "leggen/sim/start_height.h"
+
 namespace leggen {
 namespace {
 
@@ -20,9 +22,11 @@ V3 rotateInverse(const std::array<double, 4>& q, const V3& v) {
 
 }  // namespace
 
-SceneFrame restFrame(const RobotModel& model) {
+SceneFrame restFrame(const RobotModel& model) { return restFrame(model, WorldSpec{}); }
+
+SceneFrame restFrame(const RobotModel& model, const WorldSpec& world) {
   SceneFrame f;
-  f.parts = restPose(model);
+  f.parts = restPose(model, world);
   const std::vector<RobotPart> parts = robotParts(model);
   // The endpoint of each leg is its last part (shin or paw); at rest it is just above the ground.
   f.p_WEndpoint.assign(model.legCount(), {0, 0, 0});

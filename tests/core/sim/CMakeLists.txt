@@ -9,4 +9,4 @@ if(NOT LEG_SANITIZE)
   leg_add_test(allocation_test SOURCES allocation_test.cpp)
 endif()
 # Worlds: the world file, and the terrain's physics against closed forms.
-leg_add_test(terrain_test SOURCES world_file_test.cpp terrain_test.cpp LIBS PkgConfig::ODE)
+leg_add_test(terrain_test SOURCES world_file_test.cpp terrain_test.cpp start_height_test.cpp LIBS PkgConfig::ODE)

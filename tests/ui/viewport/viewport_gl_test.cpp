@@ -5,6 +5,7 @@
 // with LEGGEN_MEASURE_FPS set it measures the viewport's frame rate during a live run.
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
@@ -17,6 +18,7 @@
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLFunctions>
 #include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -421,6 +423,71 @@ TEST(ViewportGlTest, TheWindowPreviewsTheDesignReplaysRunsAndExports) {
   // Editing the robot goes back to the design preview.
   window.document()->replaceSpec(wider, "again");
   EXPECT_TRUE(panel->designMode());
+}
+
+// The world chosen in the Evolution panel is drawn under the design preview: the first of the
+// 2 cm steps (x 0.5 to 0.8 m, 10 m wide) is brown where the viewport's camera projects its top,
+// where the flat ground's green was before; the robot stands at the walk's start on it.
+TEST(ViewportGlTest, TheDesignPreviewStandsOnTheChosenWorld) {
+  MainWindow window;
+  window.setAskOnClose(false);
+  window.resize(1280, 800);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  ViewportPanel* panel = window.viewportPanel();
+  ViewportWidget* viewport = panel->viewport();
+  ASSERT_NE(viewport, nullptr) << panel->message().toStdString();
+  auto* box = window.evolutionPanel()->findChild<QComboBox*>("world");
+  ASSERT_NE(box, nullptr);
+  const auto choose = [&](const QString& text) {
+    const int i = box->findText(text);
+    ASSERT_GE(i, 0) << text.toStdString();
+    box->setCurrentIndex(i);
+    emit box->activated(i);
+  };
+  const auto shown = [&] {
+    viewport->camera().setTarget({0.5f, 0.1f, 0.0f});
+    viewport->camera().setView(-30.0f, 35.0f, 2.2f);
+    viewport->update();
+    return viewport->grabFramebuffer();
+  };
+  const auto brown = [](QRgb c) { return qRed(c) > qGreen(c) + 10 && qGreen(c) > qBlue(c) + 5; };
+  const QVector3D onStep(0.65f, 0.02f, 0.8f);
+  QImage image = shown();
+  QPoint p = viewport->camera().project(onStep, image.size()).toPoint();
+  EXPECT_TRUE(isGroundColour(image.pixel(p))) << std::hex << image.pixel(p);
+  EXPECT_EQ(viewport->terrain(), nullptr);
+
+  choose("steps 2 cm");
+  EXPECT_TRUE(panel->designMode());
+  ASSERT_NE(viewport->terrain(), nullptr);
+  EXPECT_EQ(viewport->terrain(), panel->designTerrain());
+  image = shown();
+  p = viewport->camera().project(onStep, image.size()).toPoint();
+  EXPECT_TRUE(brown(image.pixel(p))) << std::hex << image.pixel(p);
+  // (TetraL3J's footprint ends before the first step: it stands where it does on the flat ground.)
+  EXPECT_EQ(viewport->view().frame->parts[0].p_W[1],
+            restFrame(buildRobotModel(window.document()->spec(), "t")).parts[0].p_W[1]);
+
+  // For looking at (LEGGEN_SCREENSHOT_DIR=DIR): the window with the World choice in view (its
+  // list open for the first), the preview on the obstacles, the slope and the steps, seen from
+  // farther than the design's camera so that the world shows.
+  const QString dir = qEnvironmentVariable("LEGGEN_SCREENSHOT_DIR");
+  if (dir.isEmpty()) return;
+  if (auto* scroll = window.evolutionPanel()->findChild<QScrollArea*>()) scroll->ensureWidgetVisible(box);
+  const std::pair<const char*, const char*> worlds[] = {
+      {"obstacles", "obstacles"}, {"slope up 5°", "slope_up_5"}, {"steps 2 cm", "steps_2cm"}};
+  for (const auto& [text, name] : worlds) {
+    choose(text);
+    viewport->camera().setTarget({0.9f, 0.1f, 0.0f});
+    viewport->camera().setView(-40.0f, 28.0f, 3.4f);
+    viewport->update();
+    if (std::string(name) == "obstacles") box->showPopup();
+    QTest::qWait(300);  // time on purpose: the window repaints for the picture
+    const QImage shot = window.screen()->grabWindow(window.winId()).toImage();
+    ASSERT_TRUE(shot.save(QDir(dir).filePath(QStringLiteral("workbench-world-%1.png").arg(name))));
+    box->hidePopup();
+  }
 }
 
 // After a replay, the first edit of the robot and the Design button both show the design robot

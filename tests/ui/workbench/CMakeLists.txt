@@ -1,6 +1,7 @@
 # The workbench under the offscreen platform: forms, undo, the evolution controller and worker
 # thread driving real runs in leggen-cli worker processes, and a screenshot for docs/.
-leg_add_test(workbench_test SOURCES workbench_test.cpp runs_panel_test.cpp recent_files_test.cpp workbench_test_main.cpp
+leg_add_test(workbench_test SOURCES workbench_test.cpp runs_panel_test.cpp recent_files_test.cpp world_test.cpp
+             workbench_test_main.cpp
              LIBS leggen::ui Qt6::Test OWN_MAIN)
 add_dependencies(workbench_test leggen-cli)
 # The window at 1280×800 on a high-DPI screen: the same test with every size doubled.

@@ -31,6 +31,8 @@ struct SceneFrame {
 
 /// The frame of `model` at its rest pose (t = 0, nothing walked yet).
 SceneFrame restFrame(const RobotModel& model);
+/// The same where a walk on `world` starts it (on its terrain: leggen/sim/start_height.h).
+SceneFrame restFrame(const RobotModel& model, const WorldSpec& world);
 
 /// The part that the ray (origin, unit direction; world frame, m) hits first, or −1. Each part
 /// is its box (RobotPart::size) at its pose.

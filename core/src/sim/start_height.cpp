@@ -1,0 +1,33 @@
+#include "leggen/sim/start_height.h"
+
+#include "leggen/sim/terrain.h"
+#include "sim/ode_world.h"
+#include "sim/robot_body.h"
+
+namespace leggen {
+
+// The footprint is the walk's own (src/sim/walk.cpp places the robot by the same rectangle);
+// tests/core/sim/start_height_test.cpp holds the two together on every preset world.
+double terrainUnderRobot(const RobotModel& model, const WorldSpec& world) {
+  if (isFlat(world)) return 0.0;
+  const Terrain terrain(world);
+  const RobotSpec& spec = model.spec();
+  const BoxSpec& foot = model.hasPaw() ? spec.legs.paw : spec.legs.shin;
+  const double halfX = spec.body.size[0] / 2.0 + foot.size[0];
+  const double halfZ = spec.body.size[2] / 2.0 + spec.legs.thigh.size[2] + foot.size[2];
+  return terrain.highestOver(-halfX, halfX, -halfZ, halfZ);
+}
+
+double walkStartHeight(const RobotModel& model, const WorldSpec& world) {
+  return sim::startHeight(model) + terrainUnderRobot(model, world);
+}
+
+std::vector<PartPose> restPose(const RobotModel& model, const WorldSpec& world) {
+  // Built by the walk's own code at the walk's height, as restPose(model) is on the flat ground.
+  sim::OdeWorld odeWorld(9.81, 1.0, 0.0, 0.01);
+  const sim::RobotBodies robot = sim::buildRobotBodies(
+      odeWorld, model, {0.0, walkStartHeight(model, world), 0.0}, {1, 0, 0, 0, 1, 0, 0, 0, 1});
+  return sim::partPoses(robot);
+}
+
+}  // namespace leggen
