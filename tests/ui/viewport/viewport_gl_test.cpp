@@ -488,6 +488,18 @@ TEST(ViewportGlTest, TheDesignPreviewStandsOnTheChosenWorld) {
     ASSERT_TRUE(shot.save(QDir(dir).filePath(QStringLiteral("workbench-world-%1.png").arg(name))));
     box->hidePopup();
   }
+  // A world file that does not read: the message box that refuses it.
+  QTemporaryDir tmp;
+  const QString bad = tmp.filePath("too_steep.json");
+  std::ofstream(bad.toStdString())
+      << R"({"schema": "leggen.world/1", "name": "too steep", "ground": {"kind": "slope", "angle_deg": 75}})";
+  window.evolutionPanel()->setWorldFileChooser([bad] { return bad; });
+  choose("Open world file…");
+  QTest::qWait(300);  // time on purpose: the message box shows for the picture
+  ASSERT_TRUE(window.screen()
+                  ->grabWindow(window.winId())
+                  .toImage()
+                  .save(QDir(dir).filePath("workbench-world-bad-file.png")));
 }
 
 // After a replay, the first edit of the robot and the Design button both show the design robot
