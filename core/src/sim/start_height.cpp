@@ -8,14 +8,16 @@ namespace leggen {
 
 // The footprint is the walk's own (src/sim/walk.cpp places the robot by the same rectangle);
 // tests/core/sim/start_height_test.cpp holds the two together on every preset world.
-double terrainUnderRobot(const RobotModel& model, const WorldSpec& world) {
-  if (isFlat(world)) return 0.0;
-  const Terrain terrain(world);
+double terrainUnderRobot(const Terrain& terrain, const RobotModel& model) {
   const RobotSpec& spec = model.spec();
   const BoxSpec& foot = model.hasPaw() ? spec.legs.paw : spec.legs.shin;
   const double halfX = spec.body.size[0] / 2.0 + foot.size[0];
   const double halfZ = spec.body.size[2] / 2.0 + spec.legs.thigh.size[2] + foot.size[2];
   return terrain.highestOver(-halfX, halfX, -halfZ, halfZ);
+}
+
+double terrainUnderRobot(const RobotModel& model, const WorldSpec& world) {
+  return isFlat(world) ? 0.0 : terrainUnderRobot(Terrain(world), model);
 }
 
 double walkStartHeight(const RobotModel& model, const WorldSpec& world) {

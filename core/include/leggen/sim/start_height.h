@@ -12,9 +12,12 @@
 
 namespace leggen {
 
-/// How far the walk lifts the robot above its flat-ground start for `world`: the highest ground
-/// under its body and legs at the origin, with a paw's margin around them (m; 0 for a flat world).
-/// Precondition: checkWorld(world) passes.
+class Terrain;
+
+/// How far the walk lifts the robot above its flat-ground start on `terrain`: the highest ground
+/// under its body and legs at the origin, with a paw's margin around them, m.
+double terrainUnderRobot(const Terrain& terrain, const RobotModel& model);
+/// The same for `world` (0 for a flat world). Precondition: checkWorld(world) passes.
 double terrainUnderRobot(const RobotModel& model, const WorldSpec& world);
 
 /// The body centre's height where a walk on `world` starts it on its feet, m.
