@@ -13,6 +13,7 @@
 #include "leggen/common/rng.h"
 #include "leggen/sim/fitness.h"
 #include "leggen/sim/noise_envelope.h"
+#include "leggen/sim/start_height.h"
 #include "leggen/sim/terrain.h"
 #include "sim/ode_runtime.h"
 #include "sim/ode_world.h"
@@ -83,16 +84,6 @@ std::array<double, 3> readGyro(dBodyID body, GyroFrame frame) {
 std::optional<Terrain> terrainOf(const WalkOptions& options) {
   if (!options.world || isFlat(*options.world)) return std::nullopt;
   return Terrain(*options.world);
-}
-
-// The highest terrain under the robot standing at the origin in its rest pose: its body and legs'
-// footprint, with a margin of a paw's size around it.
-double terrainUnderRobot(const Terrain& terrain, const RobotModel& model) {
-  const RobotSpec& spec = model.spec();
-  const BoxSpec& foot = model.hasPaw() ? spec.legs.paw : spec.legs.shin;
-  const double halfX = spec.body.size[0] / 2.0 + foot.size[0];
-  const double halfZ = spec.body.size[2] / 2.0 + spec.legs.thigh.size[2] + foot.size[2];
-  return terrain.highestOver(-halfX, halfX, -halfZ, halfZ);
 }
 
 // The diagonal of the robot's largest box: its parts' widest extent in any pose.
