@@ -116,11 +116,11 @@ int replayCommand(const Args& rawArgs) {
     videoResult = qtPart().renderVideo(replay, recorded ? "champion of " + file : file, videoRequest);
 
   const WalkResult& want = champion.figures;
-  const bool same = r.distance == want.distance && r.instability == want.instability &&
-                    r.contacts == want.contacts && r.fitness == want.fitness && r.outcome == want.outcome;
+  const bool same = replay.matchesRecorded;
   if (args.has("json")) {
     nlohmann::ordered_json out = walkFiguresJson(r);
     if (recorded) out["matches_recorded"] = same;
+    if (replay.score) out["score_over_drawn_worlds"] = walkFiguresJson(*replay.score);
     if (video) {
       out["video"] = videoResult.written;
       out["video_frames"] = videoResult.frames;
@@ -134,6 +134,11 @@ int replayCommand(const Args& rawArgs) {
                 r.reason.empty() ? "" : ": ", r.reason.c_str());
     std::printf("F %+.6f  D %+.4f m  G %.4f rad/s  B %.3f\n", r.fitness, r.distance, r.instability,
                 r.contacts);
+    if (const auto& s = replay.score)
+      std::printf("(the walk on the nominal world of \"%s\"; the genome's score over its %d drawn worlds:)\n"
+                  "F %+.6f  D %+.4f m  G %.4f rad/s  B %.3f  (%s)\n",
+                  setup.world.name.c_str(), walksPerGenome(setup), s->fitness, s->distance, s->instability,
+                  s->contacts, toString(s->outcome).c_str());
     if (recorded)
       std::printf("%s\n", same ? "The figures equal the recorded ones exactly."
                                : "MISMATCH: the recorded figures were different:");

@@ -27,7 +27,12 @@ struct ReplayRecording {
   std::vector<RobotPart> parts;
   std::vector<SceneFrame> frames;  ///< frames[0] is the rest pose at t = 0; then every sample
   WalkResult result;               ///< what the re-walk gave
-  /// Whether `result` equals the recorded figures bit for bit (false when none were recorded).
+  /// On a world whose perturbation set is drawn K > 1 times per genome: the genome's score over
+  /// those worlds (what a run records), while the frames and `result` are its walk on the
+  /// nominal world. Unset otherwise.
+  std::optional<WalkResult> score;
+  /// Whether `result` (or `score`, when set) equals the recorded figures bit for bit (false when
+  /// none were recorded).
   bool matchesRecorded = false;
   bool hasRecorded = false;
   double duration() const { return frames.empty() ? 0.0 : frames.back().time; }
