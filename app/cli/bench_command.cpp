@@ -110,12 +110,15 @@ int worldCosts(const ParsedArgs& args, const std::vector<std::string>& robots,
         options.world = &world;
         double cpuSum = 0.0, simulated = 0.0, distance = 0.0;
         long fell = 0;
-        for (const std::vector<double>& genome : genomes) {
+        for (std::size_t g = 0; g < genomes.size(); ++g) {
+          // On a world with a perturbation set, each genome walks one drawn world of it (trial g).
+          const PerturbationTrial trial{static_cast<int>(g), kAllPerturbationKinds};
+          const PerturbationTrial* drawn = variesAnything(world.perturbations) ? &trial : nullptr;
           double best = INFINITY;
           WalkResult r;
           for (long k = 0; k < repeats; ++k) {
             const double t0 = processCpuSeconds();
-            r = runWalk(robot, params, method, pattern, genome, options);
+            r = scoreGenome(robot, params, method, pattern, genomes[g], options, drawn);
             best = std::min(best, processCpuSeconds() - t0);
           }
           cpuSum += best;
@@ -178,7 +181,8 @@ int benchCommand(const Args& rawArgs) {
   parser.option("world", "FILE",
                 "Instead of the figures above: the CPU time of a walk on this world against the\n"
                 "flat ground, for each robot and method (repeat for several worlds; a file or the\n"
-                "name of one that comes with the program, e.g. rough_1cm).",
+                "name of one that comes with the program, e.g. rough_1cm). On a world with a\n"
+                "perturbation set, each walk is on one drawn world of it.",
                 true);
   parser.flag("json", "Print one JSON object with a list `configurations` (with --world: `worlds`).");
   if (ArgParser::wantsHelp(rawArgs)) {
