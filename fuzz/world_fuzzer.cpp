@@ -1,12 +1,13 @@
 // The world file (docs/world-file.md): readWorldSpec on the input as a file and parseWorld on the
 // same text. Only InputError may escape. A world that loads must agree with parseWorld, save
 // (worldToJsonText) as text that loads back as itself, and make a terrain whose surface is finite
-// where the robot starts.
+// where the robot starts; a draw of its perturbation set keeps within the set's ranges.
 #include <cmath>
 #include <cstdint>
 #include <optional>
 
 #include "fuzz_support.h"
+#include "leggen/sim/perturbation.h"
 #include "leggen/sim/terrain.h"
 #include "leggen/sim/world_spec.h"
 
@@ -31,6 +32,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!fuzz::allowOnly("parseWorld (of the saved world)", [&] { back = parseWorld(saved, "saved"); }))
     fuzz::fail("a world that loads saves as a file that does not:\n" + saved);
   if (worldToJsonText(*back) != saved) fuzz::fail("a saved world reads back as another:\n" + saved);
+  // A draw of its perturbation set keeps within the set's ranges.
+  const PerturbationSpec& p = spec->perturbations;
+  const PerturbationDraw d = drawPerturbation(p, size);
+  if (varies(p, PerturbationKind::Friction) && !(d.frictionScale >= p.frictionScale[0] && d.frictionScale <= p.frictionScale[1]))
+    fuzz::fail("a drawn friction scale is outside its range:\n" + saved);
+  if (d.controlDelay < 0 || d.controlDelay > p.controlDelayPeriods)
+    fuzz::fail("a drawn control delay is outside its range:\n" + saved);
+  if (d.pushes.size() != (varies(p, PerturbationKind::Push) ? static_cast<std::size_t>(p.pushes.count) : 0u))
+    fuzz::fail("a draw has another number of pushes than the set asks:\n" + saved);
   // The terrain of a small world (a large rough region takes long to make: the loader's limit,
   // 4 million heights, is for people; the fuzzer keeps to 100 000).
   const GroundSpec& g = spec->ground;

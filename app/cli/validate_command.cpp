@@ -74,9 +74,13 @@ int validateCommand(const Args& rawArgs) {
     }
     case FileKind::World: {
       const WorldSpec world = readWorldSpec(path);
+      std::string varied;
+      for (int k = 0; k < kPerturbationKinds; ++k)
+        if (varies(world.perturbations, static_cast<PerturbationKind>(k)))
+          varied += (varied.empty() ? "" : ", ") + toString(static_cast<PerturbationKind>(k));
       std::cout << path << ": valid world file (" << world.name << ", " << toString(world.ground.kind)
-                << " ground, " << world.features.size() << " feature"
-                << (world.features.size() == 1 ? "" : "s") << ")\n";
+                << " ground, " << world.features.size() << " feature" << (world.features.size() == 1 ? "" : "s")
+                << (varied.empty() ? "" : "; perturbations of " + varied) << ")\n";
       break;
     }
   }

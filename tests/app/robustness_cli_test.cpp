@@ -92,8 +92,10 @@ TEST(RobustnessCliTest, EvolvingOnAPerturbedWorldScoresEachGenomeOverItsDrawnWor
   ASSERT_EQ(replay.status, 0) << replay.output;
   EXPECT_THAT(replay.output, HasSubstr("score over its 4 drawn worlds"));
   EXPECT_THAT(replay.output, HasSubstr("The figures equal the recorded ones exactly."));
-  const auto individuals = readFile(dir + "/run/individuals.csv");
-  EXPECT_FALSE(individuals.empty());
+  const auto validate = cli("validate " + testing::repoPath("resources/worlds/perturbed.json"));
+  EXPECT_EQ(validate.status, 0);
+  EXPECT_THAT(validate.output, HasSubstr("perturbations of friction, body_mass, leg_mass, motor_torque, "
+                                         "motor_speed, encoder_noise, control_delay, push)"));
 }
 
 }  // namespace
