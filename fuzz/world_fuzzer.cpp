@@ -35,7 +35,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // A draw of its perturbation set keeps within the set's ranges.
   const PerturbationSpec& p = spec->perturbations;
   const PerturbationDraw d = drawPerturbation(p, size);
-  if (varies(p, PerturbationKind::Friction) && !(d.frictionScale >= p.frictionScale[0] && d.frictionScale <= p.frictionScale[1]))
+  if (varies(p, PerturbationKind::Friction) &&
+      !(d.frictionScale >= p.frictionScale[0] && d.frictionScale <= p.frictionScale[1]))
     fuzz::fail("a drawn friction scale is outside its range:\n" + saved);
   if (d.controlDelay < 0 || d.controlDelay > p.controlDelayPeriods)
     fuzz::fail("a drawn control delay is outside its range:\n" + saved);

@@ -2,6 +2,7 @@
 // the initial generation only (walked serially in this process).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -35,6 +36,23 @@ inline std::string makeTinyRunFolder(const std::string& dir, std::uint64_t seed)
   SerialEvaluator evaluator(c.setup);
   run->step(evaluator);
   return dir;
+}
+
+/// Runs `config` to its end three ways, each in a fresh folder named `<name>_one`, `_two` and
+/// `_cut`: on one worker process, on two, and in this process stopped after its first generation
+/// and resumed from its folder. Returns the three folders.
+inline std::array<std::string, 3> runOneTwoAndResumed(const RunConfig& config, const std::string& name) {
+  const std::array<std::string, 3> dirs{freshDir(name + "_one", FreshDir::Absent),
+                                        freshDir(name + "_two", FreshDir::Absent),
+                                        freshDir(name + "_cut", FreshDir::Absent)};
+  for (int workers : {1, 2}) {
+    ProcessPoolEvaluator evaluator(config.setup, {LEG_CLI_PATH, "worker"}, workers);
+    EvolutionRun::create(dirs[static_cast<std::size_t>(workers - 1)], config)->run(evaluator);
+  }
+  SerialEvaluator evaluator(config.setup);
+  EvolutionRun::create(dirs[2], config)->step(evaluator);
+  EvolutionRun::open(dirs[2])->run(evaluator);
+  return dirs;
 }
 
 }  // namespace leggen::testing

@@ -57,6 +57,22 @@ void execRenderProgram(const std::string& command, const Args& args, const std::
   throw std::runtime_error("cannot run " + program);
 }
 
+void drawFigures(const std::function<std::vector<std::string>()>& draw, const std::string& figuresDir,
+                 const std::string& command, const Args& args) {
+  if (draw) {
+    std::printf("%s: %zu figures (PNG and SVG)\n", figuresDir.c_str(), draw().size());
+    return;
+  }
+  const int status = runRenderProgram(command, args);
+  if (status < 0)
+    std::fprintf(stderr,
+                 "note: no figures: they are drawn by leggen-render (the Qt part of leggen-cli), which this "
+                 "build has none of (-DLEG_BUILD_UI=OFF)\n");
+  else if (status != 0)
+    throw std::runtime_error("leggen-render could not draw the figures (exit status " +
+                             std::to_string(status) + ")");
+}
+
 int runRenderProgram(const std::string& command, const Args& args) {
   const std::string program = renderProgram();
   if (program.empty()) return -1;

@@ -61,6 +61,11 @@ std::string renderProgram();
 /// Replaces this process by `leggen-render command args…`.
 /// @throws InputError naming `what` when there is no leggen-render.
 [[noreturn]] void execRenderProgram(const std::string& command, const Args& args, const std::string& what);
+/// Figures into `figuresDir`: drawn here by `draw` when this process is leggen-render (`draw` is
+/// set), else by running `leggen-render command args…`; without leggen-render, a note says why
+/// there are none. Prints how many were drawn. @throws std::runtime_error when leggen-render fails.
+void drawFigures(const std::function<std::vector<std::string>()>& draw, const std::string& figuresDir,
+                 const std::string& command, const Args& args);
 /// Runs `leggen-render command args…` and waits; returns its exit status, or −1 when there is
 /// no leggen-render.
 int runRenderProgram(const std::string& command, const Args& args);

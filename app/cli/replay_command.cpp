@@ -135,10 +135,11 @@ int replayCommand(const Args& rawArgs) {
     std::printf("F %+.6f  D %+.4f m  G %.4f rad/s  B %.3f\n", r.fitness, r.distance, r.instability,
                 r.contacts);
     if (const auto& s = replay.score)
-      std::printf("(the walk on the nominal world of \"%s\"; the genome's score over its %d drawn worlds:)\n"
-                  "F %+.6f  D %+.4f m  G %.4f rad/s  B %.3f  (%s)\n",
-                  setup.world.name.c_str(), walksPerGenome(setup), s->fitness, s->distance, s->instability,
-                  s->contacts, toString(s->outcome).c_str());
+      std::printf(
+          "(the walk on the nominal world of \"%s\"; the genome's score over its %d drawn worlds:)\n"
+          "F %+.6f  D %+.4f m  G %.4f rad/s  B %.3f  (%s)\n",
+          setup.world.name.c_str(), walksPerGenome(setup), s->fitness, s->distance, s->instability,
+          s->contacts, toString(s->outcome).c_str());
     if (recorded)
       std::printf("%s\n", same ? "The figures equal the recorded ones exactly."
                                : "MISMATCH: the recorded figures were different:");

@@ -17,19 +17,9 @@ namespace fs = std::filesystem;
 // The figures, drawn here in leggen-render, or by leggen-render for leggen-cli.
 void writeFigures(const BatchReport& report, const std::string& dir) {
   const std::string figuresDir = (fs::path(dir) / "figures").string();
-  if (qtPart().drawReportFigures) {
-    const std::vector<std::string> written = qtPart().drawReportFigures(report, figuresDir);
-    std::printf("%s: %zu figures (PNG and SVG)\n", figuresDir.c_str(), written.size());
-    return;
-  }
-  const int status = runRenderProgram("report", {dir, "--figures-only"});
-  if (status < 0)
-    std::fprintf(stderr,
-                 "note: no figures: they are drawn by leggen-render (the Qt part of "
-                 "leggen-cli), which this build has none of (-DLEG_BUILD_UI=OFF)\n");
-  else if (status != 0)
-    throw std::runtime_error("leggen-render could not draw the figures (exit status " +
-                             std::to_string(status) + ")");
+  const auto& draw = qtPart().drawReportFigures;
+  drawFigures(draw ? std::function([&] { return draw(report, figuresDir); }) : nullptr, figuresDir, "report",
+              {dir, "--figures-only"});
 }
 
 }  // namespace

@@ -19,20 +19,10 @@ namespace fs = std::filesystem;
 
 // The figures, drawn here in leggen-render, or by leggen-render for leggen-cli.
 void writeFigures(const std::string& dir) {
-  const std::string figures = (fs::path(dir) / "figures").string();
-  if (qtPart().drawRobustnessFigures) {
-    const std::vector<std::string> written = qtPart().drawRobustnessFigures(dir, figures);
-    std::printf("%s: %zu figures (PNG and SVG)\n", figures.c_str(), written.size());
-    return;
-  }
-  const int status = runRenderProgram("robustness", {dir, "--figures-only"});
-  if (status < 0)
-    std::fprintf(stderr,
-                 "note: no figures: they are drawn by leggen-render (the Qt part of leggen-cli), which this "
-                 "build has none of (-DLEG_BUILD_UI=OFF)\n");
-  else if (status != 0)
-    throw std::runtime_error("leggen-render could not draw the figures (exit status " + std::to_string(status) +
-                             ")");
+  const std::string figuresDir = (fs::path(dir) / "figures").string();
+  const auto& draw = qtPart().drawRobustnessFigures;
+  drawFigures(draw ? std::function([&] { return draw(dir, figuresDir); }) : nullptr, figuresDir, "robustness",
+              {dir, "--figures-only"});
 }
 
 std::vector<std::pair<std::string, std::string>> comparedPairs(const ParsedArgs& args) {
@@ -69,7 +59,8 @@ int robustnessCommand(const Args& rawArgs) {
   parser.option("workers", "N", "Walk workers (default: the number of cores).");
   parser.option("compare", "A,B", "Compare label A with label B (repeatable).", true);
   parser.flag("no-figures", "Write no figures.");
-  parser.flag("figures-only", "Draw the figures of DIR's walks.csv again, walking nothing (DIR is the argument).");
+  parser.flag("figures-only",
+              "Draw the figures of DIR's walks.csv again, walking nothing (DIR is the argument).");
   if (ArgParser::wantsHelp(rawArgs)) {
     std::cout << parser.help();
     return 0;
@@ -92,7 +83,8 @@ int robustnessCommand(const Args& rawArgs) {
                      "\" has no perturbation set (or it varies nothing): nothing to measure");
 
   const std::vector<std::string> groups = robustnessGroups(request.world);
-  const std::size_t total = subjects.size() * (1 + (groups.size() - 1) * static_cast<std::size_t>(request.trials));
+  const std::size_t total =
+      subjects.size() * (1 + (groups.size() - 1) * static_cast<std::size_t>(request.trials));
   std::fprintf(stderr, "%zu champion(s) × %zu groups on \"%s\": %zu walks\n", subjects.size(), groups.size(),
                request.world.name.c_str(), total);
   ProcessWalkPool pool(workerArgv(), workerCountFrom(args));
@@ -114,14 +106,16 @@ int robustnessCommand(const Args& rawArgs) {
   if (!pairs.empty()) {
     const std::vector<RobustnessComparison> comparisons = compareRobustness(subjects, walks, pairs);
     writeFileAtomically((fs::path(out) / "comparisons.csv").string(), robustnessComparisonsCsv(comparisons));
-    std::printf("\nOn the worlds varying everything (per champion: mean F, fall rate), two-sided Mann-Whitney:\n");
+    std::printf(
+        "\nOn the worlds varying everything (per champion: mean F, fall rate), two-sided Mann-Whitney:\n");
     for (const RobustnessComparison& c : comparisons)
       for (const PairwiseComparison* p : {&c.fitness, &c.fallRate})
         std::printf("  %-10s %s (n %zu, median %.4g) vs %s (n %zu, median %.4g): U %.1f, p %.4g, Holm %.4g\n",
                     p == &c.fitness ? "mean F" : "fall rate", p->name1.c_str(), p->test.n1, p->median1,
                     p->name2.c_str(), p->test.n2, p->median2, p->test.u, p->test.p, p->pAdjusted);
   }
-  std::printf("%s: walks.csv, summary.csv, world.json%s\n", out.c_str(), pairs.empty() ? "" : ", comparisons.csv");
+  std::printf("%s: walks.csv, summary.csv, world.json%s\n", out.c_str(),
+              pairs.empty() ? "" : ", comparisons.csv");
   if (!args.has("no-figures")) writeFigures(out);
   return 0;
 }

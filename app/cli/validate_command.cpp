@@ -79,7 +79,8 @@ int validateCommand(const Args& rawArgs) {
         if (varies(world.perturbations, static_cast<PerturbationKind>(k)))
           varied += (varied.empty() ? "" : ", ") + toString(static_cast<PerturbationKind>(k));
       std::cout << path << ": valid world file (" << world.name << ", " << toString(world.ground.kind)
-                << " ground, " << world.features.size() << " feature" << (world.features.size() == 1 ? "" : "s")
+                << " ground, " << world.features.size() << " feature"
+                << (world.features.size() == 1 ? "" : "s")
                 << (varied.empty() ? "" : "; perturbations of " + varied) << ")\n";
       break;
     }

@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
     else if (command == "robustness")
       status = cli::robustnessCommand(args);
     else
-      std::cerr << "usage: leggen-render replay|report|robustness ARGS… (run by leggen-cli for videos and figures)\n";
+      std::cerr << "usage: leggen-render replay|report|robustness ARGS… (run by leggen-cli for videos and "
+                   "figures)\n";
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     status = 2;

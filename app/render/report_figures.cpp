@@ -11,8 +11,8 @@
 #include "charts/fitness_chart.h"
 #include "charts/reference_chart.h"
 #include "charts/scatter_chart.h"
-#include "render/figure_writer.h"
 #include "leggen/run/run_folder.h"
+#include "render/figure_writer.h"
 
 namespace leggen::render {
 namespace {

@@ -34,7 +34,8 @@ std::vector<std::string> drawRobustnessFigures(const std::string& dir, const std
   for (int k = 0; k < kPerturbationKinds; ++k) {
     const auto kind = static_cast<PerturbationKind>(k);
     if (kind == PerturbationKind::Terrain) continue;
-    const bool drawn = std::any_of(walks.begin(), walks.end(), [&](const RobustnessWalk& w) { return w.group == toString(kind); });
+    const bool drawn = std::any_of(walks.begin(), walks.end(),
+                                   [&](const RobustnessWalk& w) { return w.group == toString(kind); });
     if (!drawn) continue;
     figures.write(ui::createPerturbationSizeChart(subjects, walks, kind,
                                                   QString::fromStdString("F against the " + sizeLabel(kind))),

@@ -28,14 +28,17 @@ testing::ShellRun cli(const std::string& arguments) {
 
 TEST(RobustnessCliTest, ARunMeasuredOnAPresetWritesItsFilesTheSameOnAnyWorkers) {
   const std::string dir = freshDir("robustness_cli", FreshDir::Empty);
-  const auto evolve = cli("evolve --robot tetra_l2j --walk-time 3 --set ga.population=4 --set ga.generations=1 "
-                          "--seed 2 --workers 1 --out " + dir + "/run");
+  const auto evolve =
+      cli("evolve --robot tetra_l2j --walk-time 3 --set ga.population=4 --set ga.generations=1 "
+          "--seed 2 --workers 1 --out " +
+          dir + "/run");
   ASSERT_EQ(evolve.status, 0) << evolve.output;
-  const auto one = cli("robustness " + dir + "/run --world rough_perturbed --trials 2 --workers 1 --out " + dir +
-                       "/one --compare \"TetraL2J angles,TetraL2J angles\"");
+  const auto one = cli("robustness " + dir + "/run --world rough_perturbed --trials 2 --workers 1 --out " +
+                       dir + "/one --compare \"TetraL2J angles,TetraL2J angles\"");
   ASSERT_EQ(one.status, 0) << one.output;
   const auto two =
-      cli("robustness " + dir + "/run --world rough_perturbed --trials 2 --workers 2 --no-figures --out " + dir + "/two");
+      cli("robustness " + dir + "/run --world rough_perturbed --trials 2 --workers 2 --no-figures --out " +
+          dir + "/two");
   ASSERT_EQ(two.status, 0) << two.output;
   EXPECT_EQ(readFile(dir + "/one/walks.csv"), readFile(dir + "/two/walks.csv"));
   // rough_perturbed varies 9 kinds: nominal once, 9 kinds and all twice: 21 walks.
@@ -60,8 +63,10 @@ TEST(RobustnessCliTest, ARunMeasuredOnAPresetWritesItsFilesTheSameOnAnyWorkers) 
 
 TEST(RobustnessCliTest, BadInputIsRefusedWithTheReason) {
   const std::string dir = freshDir("robustness_cli_bad", FreshDir::Empty);
-  const auto evolve = cli("evolve --robot tetra_l2j --walk-time 2 --set ga.population=4 --set ga.generations=0 "
-                          "--workers 1 --out " + dir + "/run");
+  const auto evolve =
+      cli("evolve --robot tetra_l2j --walk-time 2 --set ga.population=4 --set ga.generations=0 "
+          "--workers 1 --out " +
+          dir + "/run");
   ASSERT_EQ(evolve.status, 0) << evolve.output;
   const auto noWorld = cli("robustness " + dir + "/run");
   EXPECT_EQ(noWorld.status, 2);
@@ -85,8 +90,10 @@ TEST(RobustnessCliTest, BadInputIsRefusedWithTheReason) {
 // default) drawn worlds; the champion's replay says so and reproduces its score.
 TEST(RobustnessCliTest, EvolvingOnAPerturbedWorldScoresEachGenomeOverItsDrawnWorlds) {
   const std::string dir = freshDir("robustness_cli_evolve", FreshDir::Empty);
-  const auto evolve = cli("evolve --robot tetra_l2j --world perturbed --walk-time 2 --set ga.population=4 "
-                          "--set ga.generations=0 --set verify.time_step=0 --workers 1 --out " + dir + "/run");
+  const auto evolve =
+      cli("evolve --robot tetra_l2j --world perturbed --walk-time 2 --set ga.population=4 "
+          "--set ga.generations=0 --set verify.time_step=0 --workers 1 --out " +
+          dir + "/run");
   ASSERT_EQ(evolve.status, 0) << evolve.output;
   const auto replay = cli("replay " + dir + "/run/champion.json");
   ASSERT_EQ(replay.status, 0) << replay.output;

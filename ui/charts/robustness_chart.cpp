@@ -17,7 +17,7 @@ namespace {
 // A group's name short enough for a category axis under a dozen boxes.
 QString shortGroupName(const std::string& group) {
   static const std::pair<const char*, const char*> kShort[] = {
-      {"body_mass", "body mass"}, {"leg_mass", "leg mass"},    {"motor_torque", "torque"},
+      {"body_mass", "body mass"}, {"leg_mass", "leg mass"},   {"motor_torque", "torque"},
       {"motor_speed", "speed"},   {"encoder_noise", "noise"}, {"control_delay", "delay"}};
   for (const auto& [name, brief] : kShort)
     if (group == name) return brief;
@@ -51,8 +51,8 @@ QChart* createRobustnessBoxChart(const std::vector<RobustnessSubject>& subjects,
   std::vector<BoxSummary> boxes;
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const BoxplotStats b = computeBoxplot(values[g]);
-    boxes.push_back({shortGroupName(groups[g]), b.lowerWhisker, b.q1, b.median, b.q3, b.upperWhisker,
-                     b.outliers});
+    boxes.push_back(
+        {shortGroupName(groups[g]), b.lowerWhisker, b.q1, b.median, b.q3, b.upperWhisker, b.outliers});
   }
   return createBoxPlotChart(boxes, "fitness F", title, "drawn worlds varying");
 }

@@ -82,7 +82,8 @@ ReplayRecording recordReplay(const ReplayRequest& request,
   }
   if (walksPerGenome(request.setup) > 1) rec.score = scoreWalk(model, request.setup, request.genes);
   rec.hasRecorded = request.recorded.has_value();
-  rec.matchesRecorded = rec.hasRecorded && sameFigures(rec.score ? *rec.score : rec.result, *request.recorded);
+  rec.matchesRecorded =
+      rec.hasRecorded && sameFigures(rec.score ? *rec.score : rec.result, *request.recorded);
   return rec;
 }
 

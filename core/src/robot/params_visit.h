@@ -140,8 +140,9 @@ void visit(A& a, NoiseParams& s) {
 
 template <class A>
 void visit(A& a, RobustnessParams& s) {
-  a.field("worlds", s.worlds, kOpt, io::within(0, 1000, ""),
-          "On a world with perturbations: the worlds drawn per genome, each walked (0: the nominal world only)");
+  a.field(
+      "worlds", s.worlds, kOpt, io::within(0, 1000, ""),
+      "On a world with perturbations: the worlds drawn per genome, each walked (0: the nominal world only)");
   a.choice("score", s.score, kOpt, {{"mean", RobustScore::Mean}, {"quantile", RobustScore::Quantile}},
            "A genome's fitness over its drawn worlds: their mean F (mean) or a quantile of F (quantile)");
   a.field("quantile", s.quantile, kOpt, io::within(0.0, 1.0, ""),

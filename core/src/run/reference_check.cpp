@@ -42,8 +42,8 @@ ReferenceCheck checkAtReference(const WalkSetup& setup, std::span<const double> 
       const std::size_t i = timeSteps.size() - 1 - k;
       try {
         check.walks[i].result =
-            scoreGenome(model, referenceParams(setup.params, timeSteps[i]), setup.method, setup.pattern, genes,
-                        worldOptions(setup), setup.trial ? &*setup.trial : nullptr);
+            scoreGenome(model, referenceParams(setup.params, timeSteps[i]), setup.method, setup.pattern,
+                        genes, worldOptions(setup), setup.trial ? &*setup.trial : nullptr);
       } catch (...) {
         errors[i] = std::current_exception();
       }

@@ -41,7 +41,8 @@ std::string shortNumber(double v) {
   return text;
 }
 
-RobustnessSubject subjectOf(const std::string& championPath, const std::string& name, const std::string& label) {
+RobustnessSubject subjectOf(const std::string& championPath, const std::string& name,
+                            const std::string& label) {
   ChampionFile c = readChampionFile(championPath);
   RobustnessSubject s;
   s.name = name;
@@ -115,13 +116,13 @@ std::vector<RobustnessSubject> robustnessSubjects(const std::string& path) {
     for (const ExperimentRecord& e : readBatchReport(path).experiments)
       for (const RunRecord& r : e.runs) {
         const fs::path champion = fs::path(r.dir) / "champion.json";
-        if (fs::is_regular_file(champion))
-          subjects.push_back(subjectOf(champion.string(), r.dir, e.label));
+        if (fs::is_regular_file(champion)) subjects.push_back(subjectOf(champion.string(), r.dir, e.label));
       }
     if (subjects.empty()) throw InputError(path + ": the batch has no run with a champion yet");
     return subjects;
   }
-  throw InputError(path + ": not a champion file, a run folder (champion.json) or a batch folder (batch.json)");
+  throw InputError(path +
+                   ": not a champion file, a run folder (champion.json) or a batch folder (batch.json)");
 }
 
 std::vector<std::string> robustnessGroups(const WorldSpec& world) {
@@ -198,11 +199,12 @@ std::vector<RobustnessSummary> summarizeRobustness(const std::vector<RobustnessS
   return out;
 }
 
-std::vector<RobustnessComparison> compareRobustness(const std::vector<RobustnessSubject>& subjects,
-                                                    const std::vector<RobustnessWalk>& walks,
-                                                    const std::vector<std::pair<std::string, std::string>>& pairs) {
+std::vector<RobustnessComparison> compareRobustness(
+    const std::vector<RobustnessSubject>& subjects, const std::vector<RobustnessWalk>& walks,
+    const std::vector<std::pair<std::string, std::string>>& pairs) {
   // Per subject, over the worlds varying everything: mean F and the fall rate.
-  std::vector<double> fitnessSum(subjects.size(), 0.0), falls(subjects.size(), 0.0), count(subjects.size(), 0.0);
+  std::vector<double> fitnessSum(subjects.size(), 0.0), falls(subjects.size(), 0.0),
+      count(subjects.size(), 0.0);
   for (const RobustnessWalk& w : walks) {
     if (w.group != kAllKindsGroup) continue;
     fitnessSum[w.subject] += w.result.fitness;
@@ -233,9 +235,10 @@ std::string robustnessWalksCsv(const std::vector<RobustnessSubject>& subjects,
   std::string csv = "champion,label,group,trial,size,outcome,distance,instability,contacts,fitness\n";
   for (const RobustnessWalk& w : walks) {
     const RobustnessSubject& s = subjects.at(w.subject);
-    csv += text(s.name) + "," + text(s.label) + "," + w.group + "," + std::to_string(w.trial) + "," + number(w.size) + "," +
-           toString(w.result.outcome) + "," + number(w.result.distance) + "," + number(w.result.instability) + "," +
-           number(w.result.contacts) + "," + number(w.result.fitness) + "\n";
+    csv += text(s.name) + "," + text(s.label) + "," + w.group + "," + std::to_string(w.trial) + "," +
+           number(w.size) + "," + toString(w.result.outcome) + "," + number(w.result.distance) + "," +
+           number(w.result.instability) + "," + number(w.result.contacts) + "," + number(w.result.fitness) +
+           "\n";
   }
   return csv;
 }
@@ -246,8 +249,8 @@ std::string robustnessSummaryCsv(const std::vector<RobustnessSummary>& summaries
     for (const char* stat : {"median", "q1", "q3", "worst"}) csv += std::string(",") + figure + "_" + stat;
   csv += "\n";
   for (const RobustnessSummary& s : summaries) {
-    csv += text(s.name) + "," + text(s.label) + "," + s.group + "," + std::to_string(s.walks) + "," + number(s.fallRate) + "," +
-           std::to_string(s.blewUp);
+    csv += text(s.name) + "," + text(s.label) + "," + s.group + "," + std::to_string(s.walks) + "," +
+           number(s.fallRate) + "," + std::to_string(s.blewUp);
     for (const Spread* v : {&s.distance, &s.instability, &s.contacts, &s.fitness})
       csv += "," + number(v->median) + "," + number(v->q1) + "," + number(v->q3) + "," + number(v->worst);
     csv += "\n";
@@ -259,10 +262,10 @@ std::string robustnessComparisonsCsv(const std::vector<RobustnessComparison>& co
   std::string csv = "figure,label1,label2,n1,n2,median1,median2,U,p,p_holm,rank_biserial\n";
   for (const RobustnessComparison& c : comparisons)
     for (const auto& [figure, p] : {std::pair{"mean_fitness", &c.fitness}, {"fall_rate", &c.fallRate}})
-      csv += std::string(figure) + "," + text(p->name1) + "," + text(p->name2) + "," + std::to_string(p->test.n1) + "," +
-             std::to_string(p->test.n2) + "," + number(p->median1) + "," + number(p->median2) + "," +
-             number(p->test.u) + "," + number(p->test.p) + "," + number(p->pAdjusted) + "," +
-             number(p->test.rankBiserial) + "\n";
+      csv += std::string(figure) + "," + text(p->name1) + "," + text(p->name2) + "," +
+             std::to_string(p->test.n1) + "," + std::to_string(p->test.n2) + "," + number(p->median1) + "," +
+             number(p->median2) + "," + number(p->test.u) + "," + number(p->test.p) + "," +
+             number(p->pAdjusted) + "," + number(p->test.rankBiserial) + "\n";
   return csv;
 }
 

@@ -44,7 +44,8 @@ WalkSetup decodeSetup(const std::string& line) {
       PerturbationTrial trial;
       trial.index = j.at("trial").at("index").get<int>();
       trial.kinds = 0;
-      for (const Json& kind : j.at("trial").at("kinds")) trial.kinds |= kindBit(perturbationKindNamed(kind.get<std::string>()));
+      for (const Json& kind : j.at("trial").at("kinds"))
+        trial.kinds |= kindBit(perturbationKindNamed(kind.get<std::string>()));
       setup.trial = trial;
     }
   } catch (const Json::exception& e) {

@@ -11,9 +11,9 @@
 namespace leggen {
 namespace {
 
-constexpr std::array<const char*, kPerturbationKinds> kNames{
-    "friction",     "body_mass",     "leg_mass", "motor_torque", "motor_speed",
-    "encoder_noise", "control_delay", "push",     "terrain"};
+constexpr std::array<const char*, kPerturbationKinds> kNames{"friction",      "body_mass",   "leg_mass",
+                                                             "motor_torque",  "motor_speed", "encoder_noise",
+                                                             "control_delay", "push",        "terrain"};
 
 bool isIdentity(const std::array<double, 2>& scale) { return scale[0] == 1.0 && scale[1] == 1.0; }
 
@@ -96,9 +96,12 @@ PerturbationDraw drawPerturbation(const PerturbationSpec& spec, std::uint64_t se
   auto value = [&](PerturbationKind k) { return u[static_cast<std::size_t>(k)]; };
 
   PerturbationDraw d;
-  if (on(PerturbationKind::Friction)) d.frictionScale = within(spec.frictionScale, value(PerturbationKind::Friction));
-  if (on(PerturbationKind::BodyMass)) d.bodyMassScale = within(spec.bodyMassScale, value(PerturbationKind::BodyMass));
-  if (on(PerturbationKind::LegMass)) d.legMassScale = within(spec.legMassScale, value(PerturbationKind::LegMass));
+  if (on(PerturbationKind::Friction))
+    d.frictionScale = within(spec.frictionScale, value(PerturbationKind::Friction));
+  if (on(PerturbationKind::BodyMass))
+    d.bodyMassScale = within(spec.bodyMassScale, value(PerturbationKind::BodyMass));
+  if (on(PerturbationKind::LegMass))
+    d.legMassScale = within(spec.legMassScale, value(PerturbationKind::LegMass));
   if (on(PerturbationKind::MotorTorque))
     d.motorTorqueScale = within(spec.motorTorqueScale, value(PerturbationKind::MotorTorque));
   if (on(PerturbationKind::MotorSpeed))
@@ -108,8 +111,9 @@ PerturbationDraw drawPerturbation(const PerturbationSpec& spec, std::uint64_t se
     d.encoderSeed = encoderSeed;
   }
   if (on(PerturbationKind::ControlDelay))
-    d.controlDelay = std::min(spec.controlDelayPeriods,
-                              static_cast<int>(value(PerturbationKind::ControlDelay) * (spec.controlDelayPeriods + 1)));
+    d.controlDelay =
+        std::min(spec.controlDelayPeriods,
+                 static_cast<int>(value(PerturbationKind::ControlDelay) * (spec.controlDelayPeriods + 1)));
   if (on(PerturbationKind::Terrain)) {
     d.reseedTerrain = true;
     d.terrainSeed = 1 + static_cast<int>(value(PerturbationKind::Terrain) * 2147483646.0);
@@ -146,8 +150,9 @@ WorldSpec perturbedWorld(const WorldSpec& world, const PerturbationDraw& draw) {
   // Each scattered feature gets its own stream from the drawn seed.
   for (std::size_t i = 0; i < w.features.size(); ++i)
     if (w.features[i].kind == FeatureKind::Obstacles && w.features[i].boxes.empty())
-      w.features[i].seed = 1 + static_cast<int>(Rng::deriveSeed(static_cast<std::uint64_t>(draw.terrainSeed), i) %
-                                                2147483646u);
+      w.features[i].seed =
+          1 +
+          static_cast<int>(Rng::deriveSeed(static_cast<std::uint64_t>(draw.terrainSeed), i) % 2147483646u);
   return w;
 }
 

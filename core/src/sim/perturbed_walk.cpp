@@ -49,7 +49,9 @@ WalkResult combine(const std::vector<WalkResult>& walks, const RobustnessParams&
 
 }  // namespace
 
-std::uint64_t trialSeed(int index) { return Rng::deriveSeed(kTrialStream, static_cast<std::uint64_t>(index)); }
+std::uint64_t trialSeed(int index) {
+  return Rng::deriveSeed(kTrialStream, static_cast<std::uint64_t>(index));
+}
 
 std::uint64_t genomeWorldSeed(std::span<const double> genome, int k) {
   std::uint64_t seed = Rng::deriveSeed(kGenomeStream, genome.size());
@@ -77,11 +79,13 @@ int walksPerGenome(const Params& params, const WorldSpec* world, const Perturbat
 }
 
 WalkResult scoreGenome(const RobotModel& model, const Params& params, GaitMethod method, GaitPattern pattern,
-                       std::span<const double> genome, const WalkOptions& options, const PerturbationTrial* trial) {
+                       std::span<const double> genome, const WalkOptions& options,
+                       const PerturbationTrial* trial) {
   const WorldSpec* world = options.world;
   if (trial) {
     LEG_DEMAND(world, "a perturbation trial needs a world");
-    const PerturbationDraw draw = drawPerturbation(world->perturbations, trialSeed(trial->index), trial->kinds);
+    const PerturbationDraw draw =
+        drawPerturbation(world->perturbations, trialSeed(trial->index), trial->kinds);
     return runDrawnWalk(model, params, method, pattern, genome, *world, draw, options);
   }
   if (!world || !variesAnything(world->perturbations) || params.robustness.worlds == 0)

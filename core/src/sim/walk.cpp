@@ -232,8 +232,8 @@ void Walk::setMotors(const std::vector<double>& speeds) {
     sim::setMotorSpeed(leg.kneeMotor, speeds[perLeg * l + 1]);
     if (leg.ankle) sim::setMotorSpeed(leg.ankleMotor, speeds[perLeg * l + 2]);
     if (m_options.recordCommands) {
-      m_options.recordCommands->insert(m_options.recordCommands->end(),
-                                       speeds.begin() + perLeg * l, speeds.begin() + perLeg * (l + 1));
+      m_options.recordCommands->insert(m_options.recordCommands->end(), speeds.begin() + perLeg * l,
+                                       speeds.begin() + perLeg * (l + 1));
     }
   }
 }

@@ -53,7 +53,8 @@ RobustnessSubject subject(std::uint64_t seed, const std::string& label) {
 TEST(RobustnessTest, EveryChampionWalksTheSameTrialsOnAnyPool) {
   const std::vector<RobustnessSubject> subjects{subject(1, "a"), subject(2, "a")};
   const RobustnessRequest request{shaky(), 3};
-  EXPECT_EQ(robustnessGroups(request.world), (std::vector<std::string>{"nominal", "friction", "push", "all"}));
+  EXPECT_EQ(robustnessGroups(request.world),
+            (std::vector<std::string>{"nominal", "friction", "push", "all"}));
   SerialWalkPool serial;
   const std::vector<RobustnessWalk> here = runRobustness(subjects, request, serial);
   ASSERT_EQ(here.size(), 2u * (1 + 3 * 3));
@@ -151,7 +152,9 @@ TEST(RobustnessTest, LabelsAreComparedOverTheirChampionsMeanF) {
   EXPECT_NEAR(c[0].fitness.test.p, 0.1, 1e-12);
   EXPECT_EQ(c[0].fallRate.median1, 0.5);
   EXPECT_EQ(c[0].fallRate.test.p, 1.0);
-  EXPECT_NE(testing::inputErrorOf([&] { compareRobustness(subjects, walks, {{"a", "zzz"}}); }).find("zzz"),
+  EXPECT_NE(testing::inputErrorOf([&] {
+              compareRobustness(subjects, walks, {{"a", "zzz"}});
+            }).find("zzz"),
             std::string::npos);
 }
 
@@ -190,22 +193,7 @@ TEST(RobustnessTest, EvolutionUnderPerturbationIsReproducibleAndRecordsItsWorlds
   RunConfig config = testing::tinyRunConfig("robots/tetra_l2j.json", 6, 1, 3);
   config.setup.world = shaky();
   config.setup.params.robustness.worlds = 2;
-  const std::string one = freshDir("robust_run_one", FreshDir::Absent);
-  const std::string two = freshDir("robust_run_two", FreshDir::Absent);
-  const std::string cut = freshDir("robust_run_cut", FreshDir::Absent);
-  {
-    ProcessPoolEvaluator evaluator(config.setup, {LEG_CLI_PATH, "worker"}, 1);
-    EvolutionRun::create(one, config)->run(evaluator);
-  }
-  {
-    ProcessPoolEvaluator evaluator(config.setup, {LEG_CLI_PATH, "worker"}, 2);
-    EvolutionRun::create(two, config)->run(evaluator);
-  }
-  {
-    SerialEvaluator evaluator(config.setup);
-    EvolutionRun::create(cut, config)->step(evaluator);
-    EvolutionRun::open(cut)->run(evaluator);
-  }
+  const auto [one, two, cut] = testing::runOneTwoAndResumed(config, "robust_run");
   for (const std::string& other : {two, cut}) {
     EXPECT_EQ(readFile(one + "/individuals.csv"), readFile(other + "/individuals.csv")) << other;
     EXPECT_EQ(readFile(one + "/champion.json"), readFile(other + "/champion.json")) << other;
@@ -218,10 +206,10 @@ TEST(RobustnessTest, EvolutionUnderPerturbationIsReproducibleAndRecordsItsWorlds
   const RobotModel m = buildRobotModel(champion.setup.robot, "m");
   std::vector<WalkResult> drawn;
   for (int k = 0; k < 2; ++k)
-    drawn.push_back(runDrawnWalk(m, champion.setup.params, champion.setup.method, champion.setup.pattern,
-                                 champion.genes, champion.setup.world,
-                                 drawPerturbation(champion.setup.world.perturbations,
-                                                  genomeWorldSeed(champion.genes, k))));
+    drawn.push_back(runDrawnWalk(
+        m, champion.setup.params, champion.setup.method, champion.setup.pattern, champion.genes,
+        champion.setup.world,
+        drawPerturbation(champion.setup.world.perturbations, genomeWorldSeed(champion.genes, k))));
   EXPECT_DOUBLE_EQ(champion.figures.fitness, (drawn[0].fitness + drawn[1].fitness) / 2.0);
   ReplayRequest request{champion.setup, champion.genes, champion.figures, "champion"};
   const ReplayRecording replay = recordReplay(request);

@@ -78,24 +78,9 @@ TEST(WorldRunTest, WorkersWalkOnTheWorldBitIdenticallyWithOneAndTwo) {
 // two workers, and a resumed run, give the same folder.
 TEST(WorldRunTest, TheRunFolderRecordsTheWorldAndEverythingWalksOnIt) {
   const RunConfig config = roughConfig(4);
-  const std::string one = freshDir("world_run_one", FreshDir::Absent);
-  const std::string two = freshDir("world_run_two", FreshDir::Absent);
-  const std::string cut = freshDir("world_run_cut", FreshDir::Absent);
-  {
-    ProcessPoolEvaluator evaluator(config.setup, {LEG_CLI_PATH, "worker"}, 1);
-    EvolutionRun::create(one, config)->run(evaluator);
-  }
-  {
-    ProcessPoolEvaluator evaluator(config.setup, {LEG_CLI_PATH, "worker"}, 2);
-    EvolutionRun::create(two, config)->run(evaluator);
-  }
-  {
-    SerialEvaluator evaluator(config.setup);
-    EvolutionRun::create(cut, config)->step(evaluator);
-    auto resumed = EvolutionRun::open(cut);
-    EXPECT_EQ(worldToJsonText(resumed->config().setup.world), worldToJsonText(config.setup.world));
-    resumed->run(evaluator);
-  }
+  const auto [one, two, cut] = testing::runOneTwoAndResumed(config, "world_run");
+  EXPECT_EQ(worldToJsonText(EvolutionRun::open(cut)->config().setup.world),
+            worldToJsonText(config.setup.world));
   for (const std::string& other : {two, cut}) {
     EXPECT_EQ(readFile(one + "/individuals.csv"), readFile(other + "/individuals.csv")) << other;
     EXPECT_EQ(readFile(one + "/champion.json"), readFile(other + "/champion.json")) << other;

@@ -77,7 +77,8 @@ TEST(PerturbationTest, ADrawIsItsSeedsAndAKindAloneKeepsItsValue) {
       for (int other = 0; other < kPerturbationKinds; ++other) {
         if (other == k || other == static_cast<int>(PerturbationKind::Terrain)) continue;
         const auto o = static_cast<PerturbationKind>(other);
-        EXPECT_EQ(alone.size(o), drawPerturbation(PerturbationSpec{}, 0).size(o)) << toString(kind) << toString(o);
+        EXPECT_EQ(alone.size(o), drawPerturbation(PerturbationSpec{}, 0).size(o))
+            << toString(kind) << toString(o);
       }
     }
   }
@@ -96,7 +97,8 @@ TEST(PerturbationTest, DrawsFillTheirRanges) {
     sum += d.frictionScale;
     ++delays.at(static_cast<std::size_t>(d.controlDelay));
     const double heading = std::atan2(d.pushes[0].impulse[2], d.pushes[0].impulse[0]);
-    ++quadrants.at(static_cast<std::size_t>(std::floor((heading + std::numbers::pi) / (std::numbers::pi / 2))) % 4);
+    ++quadrants.at(
+        static_cast<std::size_t>(std::floor((heading + std::numbers::pi) / (std::numbers::pi / 2))) % 4);
   }
   EXPECT_NEAR(sum / n, 0.8, 0.015);
   for (int c : delays) EXPECT_NEAR(c / double(n), 0.25, 0.03);
@@ -164,10 +166,12 @@ TEST(PerturbationTest, TheWorldFileHoldsASetStrictly) {
   EXPECT_NE(bad.find("perturbations.leg_mass_scale"), std::string::npos) << bad;
   EXPECT_NE(bad.find("perturbations.delay"), std::string::npos) << bad;
   const std::string reversed = testing::inputErrorOf([] {
-    parseWorld(R"({"schema": "leggen.world/1", "name": "x", "perturbations": {"friction_scale": [1.2, 0.5]}})",
-               "rev.json");
+    parseWorld(
+        R"({"schema": "leggen.world/1", "name": "x", "perturbations": {"friction_scale": [1.2, 0.5]}})",
+        "rev.json");
   });
-  EXPECT_NE(reversed.find("perturbations.friction_scale: must be [from, to] with from <= to"), std::string::npos)
+  EXPECT_NE(reversed.find("perturbations.friction_scale: must be [from, to] with from <= to"),
+            std::string::npos)
       << reversed;
 }
 

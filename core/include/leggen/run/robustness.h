@@ -72,10 +72,10 @@ struct RobustnessSummary {
   std::string label;
   std::string group;
   int walks = 0;
-  Spread distance;     ///< worst: the shortest
-  Spread instability;  ///< worst: the highest
-  Spread contacts;     ///< worst: the farthest from L/2
-  Spread fitness;      ///< worst: the lowest
+  Spread distance;        ///< worst: the shortest
+  Spread instability;     ///< worst: the highest
+  Spread contacts;        ///< worst: the farthest from L/2
+  Spread fitness;         ///< worst: the lowest
   double fallRate = 0.0;  ///< walks that fell, of all
   int blewUp = 0;
 };
@@ -90,9 +90,9 @@ std::vector<RobustnessSummary> summarizeRobustness(const std::vector<RobustnessS
 struct RobustnessComparison {
   PairwiseComparison fitness, fallRate;
 };
-std::vector<RobustnessComparison> compareRobustness(const std::vector<RobustnessSubject>& subjects,
-                                                    const std::vector<RobustnessWalk>& walks,
-                                                    const std::vector<std::pair<std::string, std::string>>& pairs);
+std::vector<RobustnessComparison> compareRobustness(
+    const std::vector<RobustnessSubject>& subjects, const std::vector<RobustnessWalk>& walks,
+    const std::vector<std::pair<std::string, std::string>>& pairs);
 
 /// CSV text: one row per walk; one row per summary; one row per comparison.
 std::string robustnessWalksCsv(const std::vector<RobustnessSubject>& subjects,

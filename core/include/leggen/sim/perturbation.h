@@ -43,9 +43,9 @@ PerturbationKind perturbationKindNamed(const std::string& name);
 std::string sizeLabel(PerturbationKind kind);
 
 struct PushSpec {
-  int count = 0;                              ///< pushes per walk (0: none)
-  std::array<double, 2> timeS{5.0, 55.0};     ///< s: each push's time, uniform in the range
-  std::array<double, 2> impulseNs{1.0, 1.0};  ///< N·s: the walk's push size, uniform in the range
+  int count = 0;                                   ///< pushes per walk (0: none)
+  std::array<double, 2> timeS{5.0, 55.0};          ///< s: each push's time, uniform in the range
+  std::array<double, 2> impulseNs{1.0, 1.0};       ///< N·s: the walk's push size, uniform in the range
   std::array<double, 2> directionDeg{0.0, 360.0};  ///< heading, 0 = +x (forward), 90 = +z
 };
 
@@ -88,8 +88,8 @@ struct PerturbationDraw {
   double pushImpulse = 0.0;   ///< N·s, each push's size
   std::vector<Push> pushes;   ///< in time order
   bool reseedTerrain = false;
-  int terrainSeed = 1;               ///< used when reseedTerrain
-  std::uint64_t encoderSeed = 0;     ///< the encoder noise's stream
+  int terrainSeed = 1;            ///< used when reseedTerrain
+  std::uint64_t encoderSeed = 0;  ///< the encoder noise's stream
   /// The drawn value of `kind` (the scale, σ in degrees, periods, N·s, the seed).
   double size(PerturbationKind kind) const;
 };
