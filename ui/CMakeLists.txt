@@ -62,6 +62,8 @@ add_library(leggen_ui STATIC
   workbench/robot_document.cpp
   workbench/robot_panel.cpp
   workbench/robot_presets.cpp
+  workbench/robustness_panel.cpp
+  workbench/robustness_worker.cpp
   workbench/run_status_bar.cpp
   workbench/runs_panel.cpp
   workbench/shortcuts_dialog.cpp

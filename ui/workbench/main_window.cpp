@@ -40,6 +40,7 @@
 #include "workbench/recent_files.h"
 #include "workbench/robot_panel.h"
 #include "workbench/robot_presets.h"
+#include "workbench/robustness_panel.h"
 #include "workbench/run_status_bar.h"
 #include "workbench/runs_panel.h"
 #include "workbench/shortcuts_dialog.h"
@@ -56,7 +57,7 @@ constexpr int kChartsWidth = 400;
 constexpr double kChartsShare = 0.3;
 // Saved window states of an older layout are not restored (a new default layout comes with a new
 // number).
-constexpr int kWindowStateVersion = 2;
+constexpr int kWindowStateVersion = 3;
 
 QDockWidget* dock(const QString& title, const QString& name, QWidget* widget) {
   auto* d = new QDockWidget(title);
@@ -159,10 +160,12 @@ void MainWindow::createDocks() {
   m_evolutionPanel = new EvolutionPanel;
   m_chartsPanel = new ChartsPanel;
   m_runsPanel = new RunsPanel;
+  m_robustnessPanel = new RobustnessPanel;
   auto* robotDock = dock(tr("Robot"), "robotDock", m_robotPanel);
   auto* evolutionDock = dock(tr("Evolution"), "evolutionDock", m_evolutionPanel);
   auto* chartsDock = dock(tr("Charts"), "chartsDock", m_chartsPanel);
   auto* runsDock = dock(tr("Runs"), "runsDock", m_runsPanel);
+  auto* robustnessDock = dock(tr("Robustness"), "robustnessDock", m_robustnessPanel);
   // The viewport in the middle gets the room (it is what one watches); the forms and the runs
   // share the left column as tabs, the charts have the right one.
   addDockWidget(Qt::LeftDockWidgetArea, evolutionDock);
@@ -172,6 +175,18 @@ void MainWindow::createDocks() {
   tabifyDockWidget(robotDock, runsDock);
   evolutionDock->raise();
   addDockWidget(Qt::RightDockWidgetArea, chartsDock);
+  // Robustness shares the right column with the charts (a table and a figure, as they are).
+  addDockWidget(Qt::RightDockWidgetArea, robustnessDock);
+  tabifyDockWidget(chartsDock, robustnessDock);
+  chartsDock->raise();
+  m_robustnessPanel->setWorkersSource([this] { return m_evolutionPanel->workers(); });
+  connect(m_robustnessPanel, &RobustnessPanel::subjectRequested, this, [this] {
+    try {
+      m_robustnessPanel->setSubject(shownSubject());
+    } catch (const std::exception& e) {
+      m_robustnessPanel->setSubjectProblem(QString::fromUtf8(e.what()));
+    }
+  });
   resizeDocks({evolutionDock, chartsDock}, {kFormsWidth, kChartsWidth}, Qt::Horizontal);
 
   connect(m_robotPanel, &RobotPanel::presetRequested, this, &MainWindow::loadPreset);
@@ -210,6 +225,7 @@ void MainWindow::createDocks() {
       m_chartsDir.clear();
       m_shownBatch.clear();
       m_batchChampionDir.clear();
+      m_robustnessPick.reset();  // Robustness… measures the charts' champion again
       m_chartsPanel->clear(1, {});
     }
   });
@@ -333,6 +349,8 @@ bool MainWindow::openGait(const QString& path) {
                            .toStdString());
     }
     m_followedGeneration = m_followedIndex = -1;
+    m_robustnessPick =
+        RobustnessPick{path, -1, -1, what.kind == FileKind::Genome ? std::optional(request) : std::nullopt};
     m_viewportPanel->startReplay(request);
     m_lastMessage = tr("Replaying %1 (%2)").arg(path, QString::fromStdString(request.label));
     statusBar()->showMessage(m_lastMessage, 8000);

@@ -11,6 +11,8 @@
 #include <utility>
 
 #include "leggen/export/robot_export.h"
+#include "leggen/replay/replay_recording.h"
+#include "leggen/run/robustness.h"
 #include "workbench/evolution_controller.h"
 #include "workbench/robot_document.h"
 
@@ -26,6 +28,7 @@ class ViewportPanel;
 struct VideoSettings;
 class EvolutionPanel;
 class RobotPanel;
+class RobustnessPanel;
 class RunsPanel;
 class FolderFollower;
 class RecentFiles;
@@ -45,11 +48,14 @@ class MainWindow : public QMainWindow {
   EvolutionPanel* evolutionPanel() { return m_evolutionPanel; }
   ChartsPanel* chartsPanel() { return m_chartsPanel; }
   RunsPanel* runsPanel() { return m_runsPanel; }
+  RobustnessPanel* robustnessPanel() { return m_robustnessPanel; }
   FolderFollower* folderFollower() { return m_follower; }
   ViewportPanel* viewportPanel() { return m_viewportPanel; }
   QAction* startAction() { return m_start; }
   QAction* pauseAction() { return m_pause; }
   QAction* stopAction() { return m_stop; }
+  /// Run → Robustness…: measureRobustness().
+  QAction* robustnessAction() { return m_robustness; }
   /// View → Maximise viewport (checkable): the docks and the tool bar hidden, and back.
   QAction* maximiseViewportAction() { return m_maximiseViewport; }
   /// Help → Keyboard shortcuts: a dialog listing every action with a shortcut (non-modal).
@@ -103,6 +109,13 @@ class MainWindow : public QMainWindow {
   /// (false with the reason shown if the run folder has no such walk).
   bool replayChampion();
   bool replayIndividual(int generation, int index);
+  /// The walk shown, as a champion to measure: the walk last picked in the scatter (or by
+  /// generation and index) or the gait last opened, else the champion of the run (or batch) in the
+  /// charts. @throws InputError saying why there is none (no run, no champion recorded yet).
+  RobustnessSubject shownSubject() const;
+  /// Run → Robustness…: shownSubject() into the Robustness panel, which is brought up (false with
+  /// the reason shown in the panel).
+  bool measureRobustness();
   /// Writes the best gait of that run: its genome to `genomePath` (leggen.genome/1, as
   /// `leggen-cli genome`/`simulate --save-genome` write) and its joint trajectory next to it
   /// (same name, .csv; as `leggen-cli replay --csv`) and joint schedule (.joint_trajectory.json;
@@ -156,6 +169,7 @@ class MainWindow : public QMainWindow {
   EvolutionPanel* m_evolutionPanel = nullptr;
   ChartsPanel* m_chartsPanel = nullptr;
   RunsPanel* m_runsPanel = nullptr;
+  RobustnessPanel* m_robustnessPanel = nullptr;
   ViewportPanel* m_viewportPanel = nullptr;
 
   QAction* m_openRobot = nullptr;
@@ -167,6 +181,7 @@ class MainWindow : public QMainWindow {
   QAction* m_pause = nullptr;
   QAction* m_stop = nullptr;
   QAction* m_runBatch = nullptr;
+  QAction* m_robustness = nullptr;
   QAction* m_playPause = nullptr;
   QList<QAction*> m_replayKeys;  // step, seek to either end, speed
   QAction* m_quit = nullptr;
@@ -191,6 +206,14 @@ class MainWindow : public QMainWindow {
   QString m_batchChampionDir;     // the run of its best champion (empty: none on disk)
   int m_followedGeneration = -1;  // the champion the replay follows (generation, index)
   int m_followedIndex = -1;
+  // What Robustness… measures, when not the charts' champion: a walk of the charts' run (its folder,
+  // generation and index) or a gait opened (a champion file's path, or a genome's replay).
+  struct RobustnessPick {
+    QString path;
+    int generation = -1, index = -1;
+    std::optional<ReplayRequest> genome;
+  };
+  std::optional<RobustnessPick> m_robustnessPick;
   std::optional<std::pair<int, int>> m_pendingReplay;  // (generation, index) clicked before it was recorded
   QString m_lastMessage;
   QString m_referenceNote;      // the finished run's reference check, for the status bar

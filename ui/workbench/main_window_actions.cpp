@@ -130,6 +130,12 @@ void MainWindow::createActions() {
     if (dialog.exec() == QDialog::Accepted)
       startBatch(dialog.setFile(), dialog.folder(), dialog.seeds(), dialog.overrides(), dialog.workers());
   });
+  m_robustness = new QAction(tr("&Robustness…"), this);
+  m_robustness->setObjectName("robustnessAction");
+  m_robustness->setToolTip(
+      tr("Walk the champion shown (or the walk picked in the scatter) on drawn worlds of a perturbation set, "
+         "as leggen-cli robustness: the Robustness panel"));
+  connect(m_robustness, &QAction::triggered, this, [this] { measureRobustness(); });
   m_evolutionPanel->setRunActions({m_start, m_pause, m_stop});
 
   // Space plays and pauses the replay wherever the focus is in the window (a focused button or
@@ -289,6 +295,7 @@ void MainWindow::createMenus() {
   run->addAction(m_stop);
   run->addSeparator();
   run->addAction(m_runBatch);
+  run->addAction(m_robustness);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   QAction* docs = help->addAction(tr("&Documentation"), this, &MainWindow::showDocumentation);

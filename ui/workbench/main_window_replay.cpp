@@ -3,6 +3,7 @@
 #include "workbench/main_window.h"
 
 #include <QDir>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QProgressDialog>
@@ -36,6 +37,7 @@
 #include "workbench/recent_files.h"
 #include "workbench/robot_panel.h"
 #include "workbench/robot_presets.h"
+#include "workbench/robustness_panel.h"
 #include "workbench/run_status_bar.h"
 #include "workbench/runs_panel.h"
 #include "workbench/shortcuts_dialog.h"
@@ -65,6 +67,7 @@ bool MainWindow::replayChampion() {
     m_followedGeneration = request.generation;
     m_followedIndex = request.index;
     m_viewportPanel->startReplay(std::move(request));
+    m_robustnessPick.reset();  // the champion, as for Robustness…
     return true;
   } catch (const InputError& e) {
     showError(tr("Cannot replay the champion"), QString::fromUtf8(e.what()));
@@ -79,9 +82,60 @@ bool MainWindow::replayIndividual(int generation, int index) {
   }
   try {
     m_viewportPanel->startReplay(individualReplay(m_chartsDir.toStdString(), generation, index));
+    m_robustnessPick = RobustnessPick{m_chartsDir, generation, index, std::nullopt};
     return true;
   } catch (const InputError& e) {
     showError(tr("Cannot replay"), QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+RobustnessSubject MainWindow::shownSubject() const {
+  // Named as `leggen-cli robustness PATH` names a champion given by its path; labelled as it
+  // labels a lone champion.
+  const auto labelled = [](RobustnessSubject s) {
+    s.label = s.setup.robot.name + " " + toString(s.setup.method);
+    return s;
+  };
+  if (m_robustnessPick && m_robustnessPick->genome) {
+    const ReplayRequest& r = *m_robustnessPick->genome;
+    return labelled({m_robustnessPick->path.toStdString(), "", r.setup, r.genes});
+  }
+  if (m_robustnessPick && m_robustnessPick->generation >= 0) {
+    ReplayRequest r = individualReplay(m_robustnessPick->path.toStdString(), m_robustnessPick->generation,
+                                       m_robustnessPick->index);
+    return labelled({tr("%1 generation %2 individual %3")
+                         .arg(m_robustnessPick->path)
+                         .arg(m_robustnessPick->generation)
+                         .arg(m_robustnessPick->index)
+                         .toStdString(),
+                     "", std::move(r.setup), std::move(r.genes)});
+  }
+  if (m_robustnessPick) return robustnessSubjects(m_robustnessPick->path.toStdString()).at(0);
+  // A batch shown: its best champion.
+  const QString dir = m_chartsDir.isEmpty() ? m_batchChampionDir : m_chartsDir;
+  if (dir.isEmpty()) throw InputError(nothingToReplay().toStdString());
+  if (!QFileInfo::exists(QDir(dir).filePath(run_files::kChampion)))
+    throw InputError(tr("%1 has no champion yet (it is written when the first generation is recorded)")
+                         .arg(dir)
+                         .toStdString());
+  return robustnessSubjects(dir.toStdString()).at(0);
+}
+
+bool MainWindow::measureRobustness() {
+  auto* dock = findChild<QDockWidget*>("robustnessDock");
+  dock->show();
+  dock->raise();
+  if (m_robustnessPanel->busy()) {
+    statusBar()->showMessage(
+        tr("A robustness measurement is going: stop it first to measure another champion"), 8000);
+    return false;
+  }
+  try {
+    m_robustnessPanel->setSubject(shownSubject());
+    return true;
+  } catch (const std::exception& e) {
+    m_robustnessPanel->setSubjectProblem(QString::fromUtf8(e.what()));
     return false;
   }
 }

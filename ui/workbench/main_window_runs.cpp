@@ -144,6 +144,7 @@ void MainWindow::connectController() {
             m_runDir = m_chartsDir = dir;
             m_shownBatch.clear();
             m_batchChampionDir.clear();
+            m_robustnessPick.reset();  // Robustness… measures the charts' champion again
             m_followedGeneration = m_followedIndex = -1;
             m_pendingReplay.reset();
             m_chartsPanel->clear(1, QStringLiteral("%1 seed %2").arg(label).arg(seed));
@@ -228,6 +229,7 @@ bool MainWindow::startRun() {
   m_chartsDir = dir;
   m_shownBatch.clear();
   m_batchChampionDir.clear();
+  m_robustnessPick.reset();  // Robustness… measures the charts' champion again
   m_followedGeneration = m_followedIndex = -1;
   m_pendingReplay.reset();
   m_viewportPanel->bar()->setGenerations(-1, 0);
@@ -259,6 +261,7 @@ bool MainWindow::showBatch(const QString& dir) {
     m_chartsDir.clear();
     m_shownBatch = dir;
     m_batchChampionDir.clear();
+    m_robustnessPick.reset();  // Robustness… measures the charts' champion again
     double best = -std::numeric_limits<double>::infinity();
     for (const ExperimentRecord& e : report.experiments)
       for (const RunRecord& r : e.runs)
@@ -302,7 +305,8 @@ void MainWindow::showRunCharts(const QString& dir) {
   m_chartsDir = dir;
   m_shownBatch.clear();
   m_batchChampionDir.clear();
-  m_pendingReplay.reset();  // it was the live run's
+  m_robustnessPick.reset();  // Robustness… measures the charts' champion again
+  m_pendingReplay.reset();   // it was the live run's
   int lastGeneration = -1, population = 0;
   for (const WalkRecord& w : m_chartsPanel->walks()) {
     lastGeneration = std::max(lastGeneration, w.generation);

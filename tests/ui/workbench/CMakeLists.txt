@@ -19,3 +19,7 @@ add_dependencies(workbench_planning_test leggen-cli)
 leg_add_test(workbench_follow_test SOURCES follow_test.cpp workbench_test_main.cpp
              LIBS leggen::ui Qt6::Test GTest::gmock OWN_MAIN)
 add_dependencies(workbench_follow_test leggen-cli)
+# The Robustness panel: a champion on drawn worlds (as leggen-cli robustness), on worker processes.
+leg_add_test(workbench_robustness_test SOURCES robustness_test.cpp workbench_test_main.cpp
+             LIBS leggen::ui Qt6::Test GTest::gmock OWN_MAIN)
+add_dependencies(workbench_robustness_test leggen-cli)
