@@ -11,10 +11,12 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
+#include <QScrollBar>
 #include <QSpinBox>
-#include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <QtCharts/QBarCategoryAxis>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 
@@ -49,6 +51,19 @@ QString shownPath(const QString& path) {
   return relative.startsWith("..") ? path : relative;
 }
 
+// A subject's name short enough for the panel (the whole path is its tooltip): the run folder's
+// name, "RUN/champion.json" for a champion file, "RUN gen G #I" for a walk of a run.
+QString shortSubjectName(const QString& name) {
+  const QRegularExpressionMatch walk =
+      QRegularExpression("^(.*) generation (\\d+) individual (\\d+)$").match(name);
+  if (walk.hasMatch())
+    return QString("%1 gen %2 #%3")
+        .arg(QFileInfo(walk.captured(1)).fileName(), walk.captured(2), walk.captured(3));
+  const QFileInfo file(name);
+  if (file.fileName() == "champion.json") return QFileInfo(file.path()).fileName() + "/champion.json";
+  return file.fileName().isEmpty() ? name : file.fileName();
+}
+
 // A label as part of a file name, as leggen-cli robustness names its figures.
 std::string fileNamePart(const std::string& label) {
   std::string name = label;
@@ -58,6 +73,16 @@ std::string fileNamePart(const std::string& label) {
 }
 
 QString number(double v) { return QString::number(v, 'f', 3); }
+
+// A group's name as the box plot's axis gives it (short enough for a 400 px column).
+QString shortGroup(const std::string& group) {
+  static const std::pair<const char*, const char*> kShort[] = {
+      {"body_mass", "body mass"}, {"leg_mass", "leg mass"},   {"motor_torque", "torque"},
+      {"motor_speed", "speed"},   {"encoder_noise", "noise"}, {"control_delay", "delay"}};
+  for (const auto& [name, brief] : kShort)
+    if (group == name) return brief;
+  return QString::fromStdString(group);
+}
 
 // The kinds of the figures of F against a drawn size: those walked, but the terrain's seed (it
 // has no size to speak of), as the command draws them.
@@ -146,8 +171,9 @@ RobustnessPanel::RobustnessPanel(QWidget* parent)
 
   m_table = new QTableWidget(0, 8);
   m_table->setObjectName("summary");
-  m_table->setHorizontalHeaderLabels({tr("group"), tr("walks"), tr("fell"), tr("F med"), tr("F q1–q3"),
-                                      tr("F worst"), tr("D med"), tr("G med")});
+  // (two lines: each column as narrow as its numbers)
+  m_table->setHorizontalHeaderLabels({tr("group"), tr("walks"), tr("fell"), tr("F\nmed"), tr("F\nq1–q3"),
+                                      tr("F\nworst"), tr("D\nmed"), tr("G\nmed")});
   const QStringList tips{tr("The drawn worlds: nominal, one kind varied alone, or all kinds at once"),
                          tr("Walks on these worlds"),
                          tr("Walks that fell, of all"),
@@ -161,7 +187,15 @@ RobustnessPanel::RobustnessPanel(QWidget* parent)
   m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
   m_table->verticalHeader()->hide();
   m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  m_table->horizontalHeader()->setStretchLastSection(true);
+  // Compact, so that the eight columns fit the 400 px column of a 1280 × 800 window.
+  QFont small = m_table->font();
+  small.setPointSizeF(small.pointSizeF() * 0.85);
+  m_table->setFont(small);
+  m_table->horizontalHeader()->setFont(small);
+  m_table->setStyleSheet("QTableView::item { padding: 0px 1px; } QHeaderView::section { padding: 1px 2px; }");
+  m_table->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+  m_table->verticalHeader()->setDefaultSectionSize(QFontMetrics(small).height() + 4);
+  m_table->setWordWrap(false);
 
   m_figure = new QComboBox;
   m_figure->setObjectName("figure");
@@ -181,23 +215,16 @@ RobustnessPanel::RobustnessPanel(QWidget* parent)
   m_chartView->setRenderHint(QPainter::Antialiasing);
   m_chartView->setMinimumHeight(160);
 
-  auto* figures = new QWidget;
-  auto* figuresLayout = new QVBoxLayout(figures);
-  figuresLayout->setContentsMargins(0, 0, 0, 0);
-  figuresLayout->addLayout(figureRow);
-  figuresLayout->addWidget(m_chartView, 1);
-  auto* split = new QSplitter(Qt::Vertical);
-  split->setChildrenCollapsible(false);
-  split->addWidget(m_table);
-  split->addWidget(figures);
-  split->setStretchFactor(0, 2);
-  split->setStretchFactor(1, 3);
-
+  // The table as tall as its rows (at most), the figure the rest.
+  m_table->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
   auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
   layout->addLayout(form);
   layout->addWidget(m_progress);
   layout->addWidget(m_message);
-  layout->addWidget(split, 1);
+  layout->addWidget(m_table);
+  layout->addLayout(figureRow);
+  layout->addWidget(m_chartView, 1);
 
   fillWorlds();
   m_subjectLabel->setText(tr("(none)"));
@@ -315,7 +342,8 @@ bool RobustnessPanel::chooseWorldFile(const QString& file) {
 
 bool RobustnessPanel::setSubject(RobustnessSubject subject) {
   if (busy()) return false;
-  m_subjectLabel->setText(QString::fromStdString(subject.name + " (" + subject.label + ")"));
+  m_subjectLabel->setText(tr("%1 · %2").arg(shortSubjectName(QString::fromStdString(subject.name)),
+                                            QString::fromStdString(subject.label)));
   m_subjectLabel->setToolTip(QString::fromStdString(subject.name));
   m_subject = std::move(subject);
   showMessage(tr("Press Run to walk it on the chosen world's drawn worlds."), false);
@@ -388,6 +416,8 @@ void RobustnessPanel::clearResults() {
   m_walks.clear();
   m_summaries.clear();
   m_table->setRowCount(0);
+  m_table->setMaximumHeight(m_table->horizontalHeader()->sizeHint().height() + 2 * m_table->frameWidth() +
+                            3 * m_table->verticalHeader()->defaultSectionSize());  // (room for the figure)
   m_figure->clear();
   QChart* old = m_chartView->chart();
   m_chartView->setChart(new QChart);
@@ -399,7 +429,7 @@ void RobustnessPanel::showResults() {
   m_table->setRowCount(static_cast<int>(m_summaries.size()));
   for (int r = 0; r < static_cast<int>(m_summaries.size()); ++r) {
     const RobustnessSummary& s = m_summaries[static_cast<std::size_t>(r)];
-    const QStringList cells{QString::fromStdString(s.group),
+    const QStringList cells{shortGroup(s.group),
                             QString::number(s.walks),
                             QString("%1 %").arg(std::lround(s.fallRate * 100)),
                             number(s.fitness.median),
@@ -412,9 +442,20 @@ void RobustnessPanel::showResults() {
       if (c > 0) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       m_table->setItem(r, c, item);
     }
+    m_table->item(r, 0)->setData(Qt::UserRole, QString::fromStdString(s.group));
+    m_table->item(r, 0)->setToolTip(QString::fromStdString(s.group));
     if (s.blewUp > 0)
       m_table->item(r, 2)->setToolTip(tr("%1 walk(s) blew up (physics failure)").arg(s.blewUp));
   }
+  // The whole table in view, the figure below taking the rest.
+  m_table->resizeColumnsToContents();
+  int width = m_table->verticalHeader()->width() + 2 * m_table->frameWidth();
+  for (int c = 0; c < m_table->columnCount(); ++c) width += m_table->columnWidth(c);
+  const bool scrolls = width > m_table->viewport()->width() + m_table->verticalHeader()->width();
+  const int tableHeight = m_table->horizontalHeader()->sizeHint().height() + 2 * m_table->frameWidth() +
+                          m_table->rowCount() * m_table->verticalHeader()->defaultSectionSize() +
+                          (scrolls ? m_table->horizontalScrollBar()->sizeHint().height() : 0);
+  m_table->setMaximumHeight(tableHeight);
   m_figure->blockSignals(true);
   m_figure->clear();
   for (const std::string& label : robustnessLabels(m_measured))
@@ -438,6 +479,16 @@ void RobustnessPanel::showFigure() {
     chart = boxFigure(m_measured, m_walks, data.toString().toStdString());
   else
     chart = sizeFigure(m_measured, m_walks, static_cast<PerturbationKind>(data.toInt()));
+  // A dozen groups under a 400 px plot: their names stand upright, in a smaller font, and the
+  // axis' title goes (the names say it; the saved figure, wider, keeps it).
+  for (QAbstractAxis* axis : chart->axes(Qt::Horizontal))
+    if (auto* categories = qobject_cast<QBarCategoryAxis*>(axis)) {
+      categories->setLabelsAngle(-90);
+      QFont font = categories->labelsFont();
+      font.setPointSizeF(font.pointSizeF() * 0.85);
+      categories->setLabelsFont(font);
+      categories->setTitleVisible(false);
+    }
   QChart* old = m_chartView->chart();
   m_chartView->setChart(chart);
   delete old;

@@ -98,10 +98,10 @@ class WorkbenchRobustnessTest : public ::testing::Test {
   bool waitUntilIdle(int ms) {
     return QTest::qWaitFor([&] { return !m_panel->busy(); }, ms);
   }
-  QStringList tableColumn(int column) {
+  QStringList tableColumn(int column, int role = Qt::DisplayRole) {
     auto* table = child<QTableWidget>("summary");
     QStringList texts;
-    for (int r = 0; r < table->rowCount(); ++r) texts << table->item(r, column)->text();
+    for (int r = 0; r < table->rowCount(); ++r) texts << table->item(r, column)->data(role).toString();
     return texts;
   }
 
@@ -149,7 +149,10 @@ TEST_F(WorkbenchRobustnessTest, MeasuresTheChampionAsTheCommandDoes) {
   ASSERT_TRUE(m_window->measureRobustness()) << m_panel->message().toStdString();
   ASSERT_TRUE(m_panel->subject());
   EXPECT_EQ(m_panel->subject()->name, s_run);
-  EXPECT_THAT(m_panel->findChild<ElidedLabel*>("subject")->text().toStdString(), HasSubstr(s_run));
+  // Shown by the folder's name (the whole path in its tooltip), with its robot and method.
+  auto* shown = m_panel->findChild<ElidedLabel*>("subject");
+  EXPECT_EQ(shown->text(), "leggen_workbench_robustness_run · TetraL3J angles");
+  EXPECT_EQ(shown->toolTip(), QString::fromStdString(s_run));
   child<QSpinBox>("trials")->setValue(2);
   QSignalSpy pids(m_panel->controller(), &RobustnessController::workersStarted);
   QTest::mouseClick(child<QPushButton>("run"), Qt::LeftButton);
@@ -175,7 +178,8 @@ TEST_F(WorkbenchRobustnessTest, MeasuresTheChampionAsTheCommandDoes) {
   // A row per group the world varies: nominal, each kind, all.
   QStringList groups;
   for (const std::string& g : robustnessGroups(request.world)) groups << QString::fromStdString(g);
-  EXPECT_EQ(tableColumn(0), groups);
+  EXPECT_EQ(tableColumn(0, Qt::UserRole), groups);  // (shown short, as on the figure's axis)
+  EXPECT_TRUE(tableColumn(0).contains("torque"));
   EXPECT_EQ(groups.first(), "nominal");
   EXPECT_EQ(groups.last(), "all");
   EXPECT_GT(groups.size(), 3);
@@ -289,7 +293,7 @@ TEST_F(WorkbenchRobustnessTest, StopEndsTheWalkProcessesAndLeavesThePanelReady) 
   ASSERT_TRUE(m_panel->run());
   ASSERT_TRUE(waitUntilIdle(60000));
   EXPECT_FALSE(m_panel->messageIsError()) << m_panel->message().toStdString();
-  EXPECT_EQ(tableColumn(0).first(), "nominal");
+  EXPECT_EQ(tableColumn(0, Qt::UserRole).first(), "nominal");
 }
 
 // A world to measure on must have a perturbation set; a damaged file is refused with its problem.
