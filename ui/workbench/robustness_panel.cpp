@@ -13,6 +13,7 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QScrollBar>
+#include <QSettings>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -62,6 +63,20 @@ QString shortSubjectName(const QString& name) {
   const QFileInfo file(name);
   if (file.fileName() == "champion.json") return QFileInfo(file.path()).fileName() + "/champion.json";
   return file.fileName().isEmpty() ? name : file.fileName();
+}
+
+// "Cannot use the world file …", naming the file once (the loader's messages begin with it).
+QString worldFileProblem(const QString& shown, const QString& why) {
+  return why.startsWith(shown) ? QObject::tr("Cannot use the world file %1").arg(why)
+                               : QObject::tr("Cannot use the world file %1: %2").arg(shown, why);
+}
+
+// The chart shown before any measurement, saying where the figures come.
+QChart* emptyFigure() {
+  auto* chart = new QChart;
+  chart->setTitle(QObject::tr("The figures of a measurement appear here"));
+  chart->legend()->hide();
+  return chart;
 }
 
 // A label as part of a file name, as leggen-cli robustness names its figures.
@@ -119,8 +134,12 @@ RobustnessPanel::RobustnessPanel(QWidget* parent)
                                         tr("World files (*.json)"));
   };
   m_chooseFolder = [this] {
-    return QFileDialog::getExistingDirectory(this, tr("Save the measurement into a folder"),
-                                             QDir::homePath());
+    QSettings settings;
+    const QString dir =
+        QFileDialog::getExistingDirectory(this, tr("Save the measurement into a folder"),
+                                          settings.value("paths/robustness", QDir::homePath()).toString());
+    if (!dir.isEmpty()) settings.setValue("paths/robustness", dir);
+    return dir;
   };
 
   m_subjectLabel = new ElidedLabel;
@@ -164,6 +183,7 @@ RobustnessPanel::RobustnessPanel(QWidget* parent)
   m_progress->setRange(0, 1);
   m_progress->setValue(0);
   m_progress->setFormat(tr("%v / %m walks"));
+  m_progress->setTextVisible(false);  // (until a measurement starts)
   m_message = new QLabel;
   m_message->setObjectName("message");
   m_message->setWordWrap(true);
@@ -210,7 +230,7 @@ RobustnessPanel::RobustnessPanel(QWidget* parent)
   figureRow->addWidget(m_figure, 1);
   figureRow->addWidget(m_save);
 
-  m_chartView = new QChartView(new QChart);
+  m_chartView = new QChartView(emptyFigure());
   m_chartView->setObjectName("chartView");
   m_chartView->setRenderHint(QPainter::Antialiasing);
   m_chartView->setMinimumHeight(160);
@@ -259,7 +279,7 @@ RobustnessPanel::RobustnessPanel(QWidget* parent)
             showMessage(
                 tr("%1 walks of %2 on \"%3\": the summary below; Save… writes it with the walks and figures.")
                     .arg(m_walks.size())
-                    .arg(QString::fromStdString(m_measured.front().name),
+                    .arg(shortSubjectName(QString::fromStdString(m_measured.front().name)),
                          QString::fromStdString(m_measuredWorld.name)),
                 false);
           });
@@ -335,7 +355,7 @@ bool RobustnessPanel::chooseWorldFile(const QString& file) {
     // (the loader's message names the file as it was given, and the field)
     QString why = QString::fromUtf8(e.what());
     why.replace(file, shown);
-    showMessage(tr("Cannot use the world file %1: %2").arg(shown, why), true);
+    showMessage(worldFileProblem(shown, why), true);
     return false;
   }
 }
@@ -380,9 +400,7 @@ bool RobustnessPanel::run() {
     job.request.world = readWorldSpec(file.toStdString());  // (read again: the file may have changed)
   } catch (const std::exception& e) {
     QString why = QString::fromUtf8(e.what());
-    showMessage(
-        tr("Cannot use the world file %1: %2").arg(shownPath(file), why.replace(file, shownPath(file))),
-        true);
+    showMessage(worldFileProblem(shownPath(file), why.replace(file, shownPath(file))), true);
     return false;
   }
   if (!variesAnything(job.request.world.perturbations)) {
@@ -401,6 +419,7 @@ bool RobustnessPanel::run() {
   const std::size_t total = 1 + (groups - 1) * static_cast<std::size_t>(job.request.trials);
   m_progress->setRange(0, static_cast<int>(total));
   m_progress->setValue(0);
+  m_progress->setTextVisible(true);
   showMessage(tr("Walking %1 walks (%2 groups) on %3 worker(s)…").arg(total).arg(groups).arg(job.workers),
               false);
   return m_controller->start(std::move(job));
@@ -420,7 +439,7 @@ void RobustnessPanel::clearResults() {
                             3 * m_table->verticalHeader()->defaultSectionSize());  // (room for the figure)
   m_figure->clear();
   QChart* old = m_chartView->chart();
-  m_chartView->setChart(new QChart);
+  m_chartView->setChart(emptyFigure());
   delete old;
   updateControls();
 }
@@ -474,7 +493,7 @@ void RobustnessPanel::showFigure() {
   const QVariant data = m_figure->currentData();
   QChart* chart = nullptr;
   if (m_walks.empty() || !data.isValid())
-    chart = new QChart;
+    chart = emptyFigure();
   else if (data.typeId() == QMetaType::QString)
     chart = boxFigure(m_measured, m_walks, data.toString().toStdString());
   else

@@ -95,6 +95,18 @@ class WorkbenchRobustnessTest : public ::testing::Test {
     EXPECT_NE(w, nullptr) << name;
     return w;
   }
+  // For looking at (LEGGEN_SCREENSHOT_DIR=DIR): the panel as it is now, at the width it has in a
+  // 1280 × 800 window.
+  void screenshot(const QString& name) {
+    const QString dir = qEnvironmentVariable("LEGGEN_SCREENSHOT_DIR");
+    if (dir.isEmpty()) return;
+    m_window->resize(1280, 800);
+    m_window->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+    m_window->findChild<QDockWidget*>("robustnessDock")->raise();
+    QTest::qWait(200);
+    m_panel->grab().save(dir + "/" + name + ".png");
+  }
   bool waitUntilIdle(int ms) {
     return QTest::qWaitFor([&] { return !m_panel->busy(); }, ms);
   }
@@ -139,6 +151,7 @@ TEST_F(WorkbenchRobustnessTest, WithoutAChampionItSaysWhy) {
   EXPECT_FALSE(m_panel->run());
   EXPECT_THAT(m_panel->message().toStdString(), HasSubstr("No champion to measure"));
   EXPECT_FALSE(m_panel->busy());
+  screenshot("robustness-panel-no-champion");
 }
 
 // The panel's measurement is the engine's: the same subject (the run's champion, named by its
@@ -272,6 +285,7 @@ TEST_F(WorkbenchRobustnessTest, StopEndsTheWalkProcessesAndLeavesThePanelReady) 
   ASSERT_TRUE(m_panel->run());
   auto* progress = child<QProgressBar>("progress");
   ASSERT_TRUE(QTest::qWaitFor([&] { return progress->value() >= 3; }, 60000));
+  screenshot("robustness-panel-running");
   ASSERT_EQ(pids.count(), 1);
   const QVector<qint64> workers = pids.at(0).at(0).value<QVector<qint64>>();
   ASSERT_EQ(workers.size(), 2);
@@ -288,6 +302,7 @@ TEST_F(WorkbenchRobustnessTest, StopEndsTheWalkProcessesAndLeavesThePanelReady) 
   EXPECT_TRUE(child<QPushButton>("run")->isEnabled());
   EXPECT_FALSE(child<QPushButton>("stop")->isEnabled());
   EXPECT_FALSE(child<QPushButton>("save")->isEnabled());
+  screenshot("robustness-panel-stopped");
   // Ready: a small measurement now runs to its end.
   child<QSpinBox>("trials")->setValue(1);
   ASSERT_TRUE(m_panel->run());
@@ -316,6 +331,7 @@ TEST_F(WorkbenchRobustnessTest, RefusesAWorldWithoutPerturbationsAndABadFile) {
   EXPECT_THAT(m_panel->message().toStdString(), HasSubstr("bad_world.json"));
   EXPECT_THAT(m_panel->message().toStdString(), HasSubstr("ground.kind"));
   EXPECT_EQ(m_panel->worldFile(), before);
+  screenshot("robustness-panel-bad-world");
 
   // A file of one's own with a perturbation set is taken, and listed.
   const QString own = m_tmp.filePath("own.json");
