@@ -13,6 +13,7 @@
 #include <QElapsedTimer>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScreen>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -34,6 +35,7 @@
 #include "shell_run.h"
 #include "test_support.h"
 #include "viewport/elided_label.h"
+#include "viewport/viewport_panel.h"
 #include "workbench/charts_panel.h"
 #include "workbench/evolution_panel.h"
 #include "workbench/main_window.h"
@@ -250,7 +252,14 @@ TEST_F(WorkbenchRobustnessTest, MeasuresTheChampionAsTheCommandDoes) {
   for (int i = 0; i < figure->count(); ++i) {
     figure->setCurrentIndex(i);
     QTest::qWait(200);
-    if (i == 0) m_window->grab().save(dir + "/robustness-window-1280x800.png");
+    if (i == 0) {
+      // The champion replaying in the viewport beside it; the screen's pixels (the viewport's
+      // OpenGL frame included).
+      ASSERT_TRUE(m_window->replayChampion());
+      m_window->viewportPanel()->waitForReplay();
+      QTest::qWait(1500);
+      m_window->screen()->grabWindow(m_window->winId()).save(dir + "/robustness-window-1280x800.png");
+    }
     m_panel->grab().save(dir + QString("/robustness-panel-figure%1.png").arg(i));
   }
 }
