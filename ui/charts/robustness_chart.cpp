@@ -1,5 +1,6 @@
 #include "charts/robustness_chart.h"
 
+#include <QtCharts/QBarCategoryAxis>
 #include <QtCharts/QChart>
 #include <QtCharts/QScatterSeries>
 #include <QtCharts/QValueAxis>
@@ -54,7 +55,11 @@ QChart* createRobustnessBoxChart(const std::vector<RobustnessSubject>& subjects,
     boxes.push_back(
         {shortGroupName(groups[g]), b.lowerWhisker, b.q1, b.median, b.q3, b.upperWhisker, b.outliers});
   }
-  return createBoxPlotChart(boxes, "fitness F", title, "drawn worlds varying");
+  QChart* chart = createBoxPlotChart(boxes, "fitness F", title, "drawn worlds varying");
+  // A dozen groups side by side: slanted names keep whole.
+  for (QAbstractAxis* axis : chart->axes(Qt::Horizontal))
+    if (auto* categories = qobject_cast<QBarCategoryAxis*>(axis)) categories->setLabelsAngle(-60);
+  return chart;
 }
 
 QChart* createPerturbationSizeChart(const std::vector<RobustnessSubject>& subjects,
