@@ -232,13 +232,13 @@ std::vector<RobustnessComparison> compareRobustness(
 
 std::string robustnessWalksCsv(const std::vector<RobustnessSubject>& subjects,
                                const std::vector<RobustnessWalk>& walks) {
-  std::string csv = "champion,label,group,trial,size,outcome,distance,instability,contacts,fitness\n";
+  std::string csv = "champion,label,group,trial,size,outcome,distance,instability,contacts,fitness,reason\n";
   for (const RobustnessWalk& w : walks) {
     const RobustnessSubject& s = subjects.at(w.subject);
     csv += text(s.name) + "," + text(s.label) + "," + w.group + "," + std::to_string(w.trial) + "," +
            number(w.size) + "," + toString(w.result.outcome) + "," + number(w.result.distance) + "," +
            number(w.result.instability) + "," + number(w.result.contacts) + "," + number(w.result.fitness) +
-           "\n";
+           "," + text(w.result.reason) + "\n";
   }
   return csv;
 }
@@ -317,7 +317,7 @@ void readRobustnessWalks(const std::string& path, std::vector<RobustnessSubject>
     if (line.empty()) continue;
     const std::string where = path + ":" + std::to_string(number);
     const std::vector<std::string> c = csvCells(line);
-    if (c.size() != 10) throw InputError(where + ": expected 10 cells, got " + std::to_string(c.size()));
+    if (c.size() != 11) throw InputError(where + ": expected 11 cells, got " + std::to_string(c.size()));
     auto [it, added] = index.emplace(c[0], subjects.size());
     if (added) {
       RobustnessSubject s;
@@ -337,6 +337,7 @@ void readRobustnessWalks(const std::string& path, std::vector<RobustnessSubject>
     w.result.instability = cellNumber(c[7], where);
     w.result.contacts = cellNumber(c[8], where);
     w.result.fitness = cellNumber(c[9], where);
+    w.result.reason = c[10];
     walks.push_back(std::move(w));
   }
 }

@@ -167,6 +167,7 @@ TEST(RobustnessTest, TheWalksFileReadsBack) {
   walks[0].size = std::nan("");
   walks[1].size = 0.7;
   walks[1].trial = 4;
+  walks[1].result.reason = "every endpoint was off the ground for more than 1 s";
   const std::string dir = freshDir("robustness_csv", FreshDir::Empty);
   writeFileAtomically(dir + "/walks.csv", robustnessWalksCsv(subjects, walks));
   std::vector<RobustnessSubject> s;
@@ -181,6 +182,7 @@ TEST(RobustnessTest, TheWalksFileReadsBack) {
   EXPECT_EQ(w[1].trial, 4);
   EXPECT_EQ(w[1].result.fitness, 1.0 / 3.0);
   EXPECT_EQ(w[1].result.outcome, WalkOutcome::Fell);
+  EXPECT_EQ(w[1].result.reason, walks[1].result.reason);
   std::ofstream(dir + "/bad.csv") << "a,b\n";
   EXPECT_NE(testing::inputErrorOf([&] { readRobustnessWalks(dir + "/bad.csv", s, w); }).find("bad.csv"),
             std::string::npos);
