@@ -10,6 +10,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QFileInfo>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScreen>
@@ -22,6 +23,7 @@
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 
+#include <cctype>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -59,9 +61,13 @@ class WorkbenchRobustnessTest : public ::testing::Test {
  protected:
   // One tiny champion for every test: TetraL3J, Angles, 4 × 2 generations of 3 s walks.
   static void SetUpTestSuite() {
-    // (cleaned, as the window names a folder it opens)
-    s_run = QDir::cleanPath(QString::fromStdString(
-                                testing::freshDir("workbench_robustness_run", testing::FreshDir::Absent)))
+    // (cleaned, as the window names a folder it opens). CTest runs each test in a process of its
+    // own, several at once: the folder is named after the tests this process runs (the filter).
+    std::string tests = ::testing::GTEST_FLAG(filter);
+    for (char& ch : tests)
+      if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+    s_run = QDir::cleanPath(QString::fromStdString(testing::freshDir("workbench_robustness_run_" + tests,
+                                                                     testing::FreshDir::Absent)))
                 .toStdString();
     RunConfig c;
     c.setup.robot = robotPreset("TetraL3J");
@@ -165,7 +171,7 @@ TEST_F(WorkbenchRobustnessTest, MeasuresTheChampionAsTheCommandDoes) {
   EXPECT_EQ(m_panel->subject()->name, s_run);
   // Shown by the folder's name (the whole path in its tooltip), with its robot and method.
   auto* shown = m_panel->findChild<ElidedLabel*>("subject");
-  EXPECT_EQ(shown->text(), "leggen_workbench_robustness_run · TetraL3J angles");
+  EXPECT_EQ(shown->text(), QFileInfo(QString::fromStdString(s_run)).fileName() + " · TetraL3J angles");
   EXPECT_EQ(shown->toolTip(), QString::fromStdString(s_run));
   child<QSpinBox>("trials")->setValue(2);
   QSignalSpy pids(m_panel->controller(), &RobustnessController::workersStarted);
