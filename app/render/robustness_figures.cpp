@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 
 #include "charts/robustness_chart.h"
@@ -7,17 +6,6 @@
 #include "render/render_hooks.h"
 
 namespace leggen::render {
-namespace {
-
-// A label as part of a file name: letters, digits, '-' and '_' kept, anything else '_'.
-std::string fileNamePart(const std::string& label) {
-  std::string name = label;
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
-  return name;
-}
-
-}  // namespace
 
 std::vector<std::string> drawRobustnessFigures(const std::string& dir, const std::string& figuresDir) {
   std::vector<RobustnessSubject> subjects;
@@ -29,7 +17,7 @@ std::vector<std::string> drawRobustnessFigures(const std::string& dir, const std
   for (const std::string& label : ui::robustnessLabels(subjects))
     figures.write(ui::createRobustnessBoxChart(subjects, walks, label,
                                                QString::fromStdString("F on drawn worlds: " + label)),
-                  "fitness_by_perturbation_" + fileNamePart(label));
+                  "fitness_by_perturbation_" + ui::figureNamePart(label));
   // F against the size of each kind drawn (the terrain's seed has no size to speak of).
   for (int k = 0; k < kPerturbationKinds; ++k) {
     const auto kind = static_cast<PerturbationKind>(k);

@@ -6,6 +6,7 @@
 #include <QtCharts/QValueAxis>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "charts/box_plot_chart.h"
@@ -13,9 +14,7 @@
 #include "leggen/stats/descriptive.h"
 
 namespace leggen::ui {
-namespace {
 
-// A group's name short enough for a category axis under a dozen boxes.
 QString shortGroupName(const std::string& group) {
   static const std::pair<const char*, const char*> kShort[] = {
       {"body_mass", "body mass"}, {"leg_mass", "leg mass"},   {"motor_torque", "torque"},
@@ -25,7 +24,12 @@ QString shortGroupName(const std::string& group) {
   return QString::fromStdString(group);
 }
 
-}  // namespace
+std::string figureNamePart(const std::string& label) {
+  std::string name = label;
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  return name;
+}
 
 std::vector<std::string> robustnessLabels(const std::vector<RobustnessSubject>& subjects) {
   std::vector<std::string> labels;

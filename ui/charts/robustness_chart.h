@@ -13,6 +13,11 @@ class QChart;
 
 namespace leggen::ui {
 
+/// A group's name short enough for a category axis under a dozen boxes ("motor_torque": "torque").
+QString shortGroupName(const std::string& group);
+/// A label as part of a figure's file name: letters, digits, '-' and '_' kept, anything else '_'.
+std::string figureNamePart(const std::string& label);
+
 /// The labels of `subjects`, in their first order.
 std::vector<std::string> robustnessLabels(const std::vector<RobustnessSubject>& subjects);
 

@@ -22,7 +22,6 @@
 #include <QtCharts/QChartView>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -79,25 +78,7 @@ QChart* emptyFigure() {
   return chart;
 }
 
-// A label as part of a file name, as leggen-cli robustness names its figures.
-std::string fileNamePart(const std::string& label) {
-  std::string name = label;
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
-  return name;
-}
-
 QString number(double v) { return QString::number(v, 'f', 3); }
-
-// A group's name as the box plot's axis gives it (short enough for a 400 px column).
-QString shortGroup(const std::string& group) {
-  static const std::pair<const char*, const char*> kShort[] = {
-      {"body_mass", "body mass"}, {"leg_mass", "leg mass"},   {"motor_torque", "torque"},
-      {"motor_speed", "speed"},   {"encoder_noise", "noise"}, {"control_delay", "delay"}};
-  for (const auto& [name, brief] : kShort)
-    if (group == name) return brief;
-  return QString::fromStdString(group);
-}
 
 // The kinds of the figures of F against a drawn size: those walked, but the terrain's seed (it
 // has no size to speak of), as the command draws them.
@@ -448,7 +429,7 @@ void RobustnessPanel::showResults() {
   m_table->setRowCount(static_cast<int>(m_summaries.size()));
   for (int r = 0; r < static_cast<int>(m_summaries.size()); ++r) {
     const RobustnessSummary& s = m_summaries[static_cast<std::size_t>(r)];
-    const QStringList cells{shortGroup(s.group),
+    const QStringList cells{shortGroupName(s.group),
                             QString::number(s.walks),
                             QString("%1 %").arg(std::lround(s.fallRate * 100)),
                             number(s.fitness.median),
@@ -533,7 +514,7 @@ bool RobustnessPanel::save(const QString& dir) {
       ++written;
     };
     for (const std::string& label : robustnessLabels(m_measured))
-      write(boxFigure(m_measured, m_walks, label), "fitness_by_perturbation_" + fileNamePart(label));
+      write(boxFigure(m_measured, m_walks, label), "fitness_by_perturbation_" + figureNamePart(label));
     for (const PerturbationKind kind : sizedKinds(m_walks))
       write(sizeFigure(m_measured, m_walks, kind), "fitness_against_" + toString(kind));
     showMessage(
