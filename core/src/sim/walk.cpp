@@ -2,8 +2,8 @@
 
 #include <ode/ode.h>
 
+#include <algorithm>
 #include <cmath>
-#include <deque>
 #include <optional>
 #include <vector>
 
@@ -134,10 +134,11 @@ class Walk {
     m_touching.assign(legs, 0);
     m_feet.assign(legs, {});
     m_parts.assign(m_robot.all.size(), {});
+    m_command.assign(m_joints.size(), 0.0);
     if (options.disturbance) {
-      m_encoderNoise.emplace(options.disturbance->encoderSeed);
+      if (options.disturbance->encoderNoise > 0.0) m_encoderNoise.emplace(options.disturbance->encoderSeed);
       m_delayLine.assign(static_cast<std::size_t>(options.disturbance->controlDelay),
-                         std::vector<double>(legs * model.jointsPerLeg(), 0.0));
+                         std::vector<double>(m_joints.size(), 0.0));
     }
   }
 
@@ -165,8 +166,11 @@ class Walk {
   std::vector<PartPose> m_parts;
   // A drawn world's disturbances (none without one).
   std::optional<Rng> m_encoderNoise;
-  std::deque<std::vector<double>> m_delayLine;  // the commands still on their way, oldest first
-  std::vector<double> m_command;                // this period's commands, leg-major
+  // The commands still on their way: a ring of d periods, m_delayNext the oldest (sized once,
+  // so a delayed walk does not allocate either).
+  std::vector<std::vector<double>> m_delayLine;
+  std::size_t m_delayNext = 0;
+  std::vector<double> m_command;  // this period's commands, leg-major
   std::size_t m_nextPush = 0;
 };
 
@@ -202,7 +206,7 @@ void Walk::control(GaitController& controller, double t) {
   const double maxSpeed = m_model.spec().motors.maxSpeed;
   const double period = m_params.physics.controlPeriod;
   const int perLeg = m_model.jointsPerLeg();
-  m_command.assign(m_joints.size(), 0.0);
+  std::fill(m_command.begin(), m_command.end(), 0.0);
   for (std::size_t l = 0; l < m_robot.legs.size(); ++l) {
     auto limit = [&](double v) { return std::isfinite(v) ? std::clamp(v, -maxSpeed, maxSpeed) : 0.0; };
     m_command[perLeg * l] = limit(m_velocities[2 * l]);
@@ -214,14 +218,12 @@ void Walk::control(GaitController& controller, double t) {
       m_command[perLeg * l + 2] = servoVelocity(error, maxSpeed, period);
     }
   }
-  if (m_delayLine.empty()) {
-    setMotors(m_command);
-    return;
+  if (!m_delayLine.empty()) {
+    // A delay of d periods: the motors get the commands of d periods ago (at first, stand still).
+    std::swap(m_command, m_delayLine[m_delayNext]);
+    m_delayNext = (m_delayNext + 1) % m_delayLine.size();
   }
-  // A delay of d periods: the motors get the commands of d periods ago (at first, stand still).
-  m_delayLine.push_back(m_command);
-  setMotors(m_delayLine.front());
-  m_delayLine.pop_front();
+  setMotors(m_command);
 }
 
 void Walk::setMotors(const std::vector<double>& speeds) {

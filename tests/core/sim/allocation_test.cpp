@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "leggen/control/genome_file.h"
+#include "leggen/sim/perturbation.h"
 #include "leggen/sim/walk.h"
 #include "test_support.h"
 
@@ -98,6 +99,35 @@ TEST(AllocationTest, WalkAllocationsOnAWorldDoNotGrowWithItsLength) {
     EXPECT_EQ(longWalk, shortWalk) << name << ": 5 s walk: " << shortWalk << ", 20 s walk: " << longWalk;
     std::printf("%s: %ld allocations in a 5 s walk, %ld in a 20 s walk\n", name, shortWalk, longWalk);
   }
+}
+
+// A drawn world's disturbances (encoder noise, a control delay, pushes) allocate nothing as the
+// walk goes: the delay line is a ring sized before the loop.
+TEST(AllocationTest, AWalkOnADrawnWorldAllocatesNoMoreForBeingLonger) {
+  const WorldSpec world = readWorldSpec(testing::repoPath("resources/worlds/perturbed.json"));
+  const RobotModel m = loadRobot(testing::repoPath("robots/tetra_l3j.json"));
+  Params params = defaultParams();
+  Rng rng(4);
+  const std::vector<double> genome =
+      randomGenome(genomeLayout(GaitMethod::Angles, GaitPattern::Trot, m, params), rng);
+  PerturbationDraw draw = drawPerturbation(world.perturbations, 3);
+  draw.controlDelay = 2;
+  draw.encoderNoise = 0.02;
+  draw.pushes = {{2.0, {1.0, 0.0, 0.0}}, {4.0, {0.0, 0.0, 1.0}}};
+  WalkOptions options;
+  options.disturbance = &draw;
+  auto allocations = [&](double seconds) {
+    params.walk.time = seconds;
+    auto c = makeGaitController(GaitMethod::Angles, GaitPattern::Trot, m, params, genome);
+    const long before = g_allocations.load();
+    runWalk(m, params, *c, options);
+    return g_allocations.load() - before;
+  };
+  allocations(1.0);  // warm-up
+  const long shortWalk = allocations(5.0);
+  const long longWalk = allocations(20.0);
+  EXPECT_GT(shortWalk, 0);
+  EXPECT_EQ(longWalk, shortWalk) << "5 s walk: " << shortWalk << ", 20 s walk: " << longWalk;
 }
 
 }  // namespace
