@@ -26,12 +26,14 @@ testing::ShellRun cli(const std::string& arguments) {
   return testing::runInShell(std::string(LEG_CLI_PATH) + " " + arguments);
 }
 
+// A TetraL2J run of 4 individuals on one worker, with `flags`, into `out`.
+testing::ShellRun tinyEvolve(const std::string& out, const std::string& flags) {
+  return cli("evolve --robot tetra_l2j --set ga.population=4 --workers 1 " + flags + " --out " + out);
+}
+
 TEST(RobustnessCliTest, ARunMeasuredOnAPresetWritesItsFilesTheSameOnAnyWorkers) {
   const std::string dir = freshDir("robustness_cli", FreshDir::Empty);
-  const auto evolve =
-      cli("evolve --robot tetra_l2j --walk-time 3 --set ga.population=4 --set ga.generations=1 "
-          "--seed 2 --workers 1 --out " +
-          dir + "/run");
+  const auto evolve = tinyEvolve(dir + "/run", "--walk-time 3 --set ga.generations=1 --seed 2");
   ASSERT_EQ(evolve.status, 0) << evolve.output;
   const auto one = cli("robustness " + dir + "/run --world rough_perturbed --trials 2 --workers 1 --out " +
                        dir + "/one --compare \"TetraL2J angles,TetraL2J angles\"");
@@ -63,10 +65,7 @@ TEST(RobustnessCliTest, ARunMeasuredOnAPresetWritesItsFilesTheSameOnAnyWorkers) 
 
 TEST(RobustnessCliTest, BadInputIsRefusedWithTheReason) {
   const std::string dir = freshDir("robustness_cli_bad", FreshDir::Empty);
-  const auto evolve =
-      cli("evolve --robot tetra_l2j --walk-time 2 --set ga.population=4 --set ga.generations=0 "
-          "--workers 1 --out " +
-          dir + "/run");
+  const auto evolve = tinyEvolve(dir + "/run", "--walk-time 2 --set ga.generations=0");
   ASSERT_EQ(evolve.status, 0) << evolve.output;
   const auto noWorld = cli("robustness " + dir + "/run");
   EXPECT_EQ(noWorld.status, 2);
@@ -90,10 +89,8 @@ TEST(RobustnessCliTest, BadInputIsRefusedWithTheReason) {
 // default) drawn worlds; the champion's replay says so and reproduces its score.
 TEST(RobustnessCliTest, EvolvingOnAPerturbedWorldScoresEachGenomeOverItsDrawnWorlds) {
   const std::string dir = freshDir("robustness_cli_evolve", FreshDir::Empty);
-  const auto evolve =
-      cli("evolve --robot tetra_l2j --world perturbed --walk-time 2 --set ga.population=4 "
-          "--set ga.generations=0 --set verify.time_step=0 --workers 1 --out " +
-          dir + "/run");
+  const auto evolve = tinyEvolve(
+      dir + "/run", "--world perturbed --walk-time 2 --set ga.generations=0 --set verify.time_step=0");
   ASSERT_EQ(evolve.status, 0) << evolve.output;
   const auto replay = cli("replay " + dir + "/run/champion.json");
   ASSERT_EQ(replay.status, 0) << replay.output;

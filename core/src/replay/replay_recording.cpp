@@ -80,7 +80,8 @@ ReplayRecording recordReplay(const ReplayRequest& request,
     RunningFigures& last = rec.frames.back().figures;
     last = {rec.result.distance, rec.result.instability, rec.result.contacts, rec.result.fitness};
   }
-  if (walksPerGenome(request.setup) > 1) rec.score = scoreWalk(model, request.setup, request.genes);
+  if (!request.setup.trial && scoresOverDrawnWorlds(request.setup.params, &request.setup.world))
+    rec.score = scoreWalk(model, request.setup, request.genes);
   rec.hasRecorded = request.recorded.has_value();
   rec.matchesRecorded =
       rec.hasRecorded && sameFigures(rec.score ? *rec.score : rec.result, *request.recorded);

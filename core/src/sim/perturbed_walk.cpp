@@ -1,6 +1,5 @@
 #include "leggen/sim/perturbed_walk.h"
 
-#include <algorithm>
 #include <bit>
 #include <vector>
 
@@ -73,9 +72,12 @@ WalkResult runDrawnWalk(const RobotModel& model, const Params& params, GaitMetho
   return runWalk(drawn, params, *controller, genome, o);
 }
 
+bool scoresOverDrawnWorlds(const Params& params, const WorldSpec* world) {
+  return world && variesAnything(world->perturbations) && params.robustness.worlds > 0;
+}
+
 int walksPerGenome(const Params& params, const WorldSpec* world, const PerturbationTrial* trial) {
-  if (trial || !world || !variesAnything(world->perturbations)) return 1;
-  return std::max(1, params.robustness.worlds);
+  return !trial && scoresOverDrawnWorlds(params, world) ? params.robustness.worlds : 1;
 }
 
 WalkResult scoreGenome(const RobotModel& model, const Params& params, GaitMethod method, GaitPattern pattern,
@@ -88,8 +90,7 @@ WalkResult scoreGenome(const RobotModel& model, const Params& params, GaitMethod
         drawPerturbation(world->perturbations, trialSeed(trial->index), trial->kinds);
     return runDrawnWalk(model, params, method, pattern, genome, *world, draw, options);
   }
-  if (!world || !variesAnything(world->perturbations) || params.robustness.worlds == 0)
-    return runWalk(model, params, method, pattern, genome, options);
+  if (!scoresOverDrawnWorlds(params, world)) return runWalk(model, params, method, pattern, genome, options);
   std::vector<WalkResult> walks;
   for (int k = 0; k < params.robustness.worlds; ++k) {
     const PerturbationDraw draw = drawPerturbation(world->perturbations, genomeWorldSeed(genome, k));

@@ -218,6 +218,13 @@ TEST(RobustnessTest, EvolutionUnderPerturbationIsReproducibleAndRecordsItsWorlds
   ASSERT_TRUE(replay.score);
   EXPECT_TRUE(replay.matchesRecorded);
   EXPECT_NE(replay.result.fitness, champion.figures.fitness);  // the frames: the nominal world
+  // With one drawn world per genome, the score is that world's walk, and a replay checks it.
+  ReplayRequest oneWorld = request;
+  oneWorld.setup.params.robustness.worlds = 1;
+  oneWorld.recorded = drawn[0];
+  const ReplayRecording single = recordReplay(oneWorld);
+  ASSERT_TRUE(single.score);
+  EXPECT_TRUE(single.matchesRecorded);
 }
 
 }  // namespace

@@ -371,8 +371,11 @@ TEST(PerturbedScoreTest, TheScoreIsOverTheGenomesOwnDrawnWorlds) {
   s.params.robustness.score = RobustScore::Quantile;
   s.params.robustness.quantile = 0.0;
   EXPECT_EQ(s.score().fitness, std::min({walks[0].fitness, walks[1].fitness, walks[2].fitness}));
-  EXPECT_EQ(s.score().fitness, s.score().fitness);
   EXPECT_EQ(walksPerGenome(s.params, &s.world), 3);
+  // One drawn world is still a drawn world, not the nominal one.
+  s.params.robustness.worlds = 1;
+  EXPECT_TRUE(scoresOverDrawnWorlds(s.params, &s.world));
+  EXPECT_EQ(s.score().fitness, walks[0].fitness);
 }
 
 TEST(PerturbedScoreTest, NoSetOrNoWorldsIsTheNominalWalk) {

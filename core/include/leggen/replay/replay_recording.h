@@ -27,7 +27,7 @@ struct ReplayRecording {
   std::vector<RobotPart> parts;
   std::vector<SceneFrame> frames;  ///< frames[0] is the rest pose at t = 0; then every sample
   WalkResult result;               ///< what the re-walk gave
-  /// On a world whose perturbation set is drawn K > 1 times per genome: the genome's score over
+  /// On a world whose perturbation set is drawn K times per genome (K >= 1): the genome's score over
   /// those worlds (what a run records), while the frames and `result` are its walk on the
   /// nominal world. Unset otherwise.
   std::optional<WalkResult> score;

@@ -37,6 +37,9 @@ WalkResult runDrawnWalk(const RobotModel& model, const Params& params, GaitMetho
                         std::span<const double> genome, const WorldSpec& world, const PerturbationDraw& draw,
                         const WalkOptions& options = {});
 
+/// Whether scoreGenome scores a genome over drawn worlds (not a trial): `world` varies something
+/// and params.robustness.worlds > 0.
+bool scoresOverDrawnWorlds(const Params& params, const WorldSpec* world);
 /// The walks scoreGenome makes for one genome: 1, or K on a world that varies something.
 int walksPerGenome(const Params& params, const WorldSpec* world, const PerturbationTrial* trial = nullptr);
 
