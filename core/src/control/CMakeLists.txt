@@ -1,6 +1,7 @@
 target_sources(leggen_core PRIVATE
   angles_gait.cpp
   ellipse_gait.cpp
+  expressed_genome.cpp
   gait.cpp
   gait_pattern.cpp
   genome_file.cpp

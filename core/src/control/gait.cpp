@@ -1,11 +1,16 @@
 #include "leggen/control/gait.h"
 
+#include <algorithm>
+
 #include "control/angles_gait.h"
 #include "control/ellipse_gait.h"
 #include "control/leg_geometry.h"
 #include "control/locus_gait.h"
+#include "control/method_genome.h"
 #include "io/json_archive.h"
+#include "leggen/common/assert.h"
 #include "leggen/common/error.h"
+#include "leggen/robot/robot_design.h"
 
 namespace leggen {
 
@@ -52,6 +57,8 @@ void requireAvailable(GaitMethod method, GaitPattern pattern) {
                      ": not possible: " + why);
 }
 
+}  // namespace
+
 void checkGenome(const GenomeLayout& layout, std::span<const double> genome) {
   if (genome.size() != layout.size())
     throw InputError("genome: must have " + std::to_string(layout.size()) + " genes, got " +
@@ -67,10 +74,8 @@ void checkGenome(const GenomeLayout& layout, std::span<const double> genome) {
   if (!problems.empty()) throw InputError(problems);
 }
 
-}  // namespace
-
-GenomeLayout genomeLayout(GaitMethod method, GaitPattern pattern, const RobotModel& model,
-                          const Params& params) {
+GenomeLayout methodGenomeLayout(GaitMethod method, GaitPattern pattern, const RobotModel& model,
+                                const Params& params) {
   requireAvailable(method, pattern);
   switch (method) {
     case GaitMethod::Angles: return anglesGenomeLayout(model, params.gait);
@@ -80,9 +85,34 @@ GenomeLayout genomeLayout(GaitMethod method, GaitPattern pattern, const RobotMod
   return {};
 }
 
+GenomeLayout genomeLayout(GaitMethod method, GaitPattern pattern, const RobotModel& model,
+                          const Params& params) {
+  GenomeLayout gait = methodGenomeLayout(method, pattern, model, params);
+  if (!hasDesign(model.spec())) return gait;
+  GenomeLayout layout;
+  const std::vector<DesignDimension> dimensions = designDimensions(model.spec());
+  for (const DesignRange& r : orderedDesignRanges(model.spec())) {
+    const auto d = std::ranges::find(dimensions, r.dimension, &DesignDimension::key);
+    layout.push_back({"design." + r.dimension, r.range[0], r.range[1], d->unit, "design: " + d->meaning});
+  }
+  for (GeneInfo g : gait) {
+    if (g.unit == "m") {
+      g.meaning += " (as a fraction of its range on the designed robot: 0 = " + io::formatNumber(g.lo) +
+                   " m, 1 = " + io::formatNumber(g.hi) + " m on the nominal one)";
+      g.lo = 0.0;
+      g.hi = 1.0;
+      g.unit = "";
+    }
+    layout.push_back(std::move(g));
+  }
+  return layout;
+}
+
 std::unique_ptr<GaitController> makeGaitController(GaitMethod method, GaitPattern pattern,
                                                    const RobotModel& model, const Params& params,
                                                    std::span<const double> genome) {
+  LEG_DEMAND(!hasDesign(model.spec()),
+             "a robot with design ranges walks as the robot its genome designs (expressGenome)");
   checkGenome(genomeLayout(method, pattern, model, params), genome);
   const double maxSpeed = model.spec().motors.maxSpeed;
   const double period = params.physics.controlPeriod;

@@ -1,4 +1,5 @@
 #include "leggen/robot/robot_model.h"
+#include "leggen/robot/robot_design.h"
 
 #include <cmath>
 #include <numbers>
@@ -85,6 +86,7 @@ double RobotModel::totalMass() const {
 RobotModel buildRobotModel(const RobotSpec& spec, const std::string& source) {
   std::vector<InputProblem> problems = io::fieldProblems(spec, source);
   if (problems.empty()) problems = checkSpec(spec, source);
+  if (problems.empty() && hasDesign(spec)) problems = designProblems(spec, source);
   if (!problems.empty()) throw InputError(std::move(problems));
   RobotModel model;
   model.m_spec = spec;

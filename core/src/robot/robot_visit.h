@@ -65,12 +65,31 @@ void visit(A& a, MaterialSpec& s) {
 }
 
 template <class A>
+void visit(A& a, DesignRange& s) {
+  a.field("dimension", s.dimension, io::Need::Required);
+  a.field("range", s.range, io::Need::Required, io::within(-10.0, 100000.0, ""));
+}
+
+template <class A>
+void visit(A& a, DesignSpec& s) {
+  a.choice("masses", s.masses, io::Need::Required,
+           {{"density", DesignMasses::Density}, {"fixed", DesignMasses::Fixed}});
+  a.list("ranges", s.ranges, io::Need::Required);
+}
+
+template <class A>
 void visit(A& a, RobotSpec& s) {
   a.field("name", s.name, io::Need::Required);
   a.object("body", s.body, io::Need::Required);
   a.object("legs", s.legs, io::Need::Required);
   a.object("motors", s.motors, io::Need::Required);
   a.object("materials", s.materials, io::Need::Required);
+  // A fixed robot's file has no design section (files written before co-design are unchanged).
+  if constexpr (std::is_same_v<A, io::JsonWriter>) {
+    if (!s.design.ranges.empty()) a.object("design", s.design, io::Need::Optional);
+  } else {
+    a.object("design", s.design, io::Need::Optional);
+  }
 }
 
 }  // namespace leggen

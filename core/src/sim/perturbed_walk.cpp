@@ -6,6 +6,7 @@
 #include "leggen/common/assert.h"
 #include "leggen/common/error.h"
 #include "leggen/common/rng.h"
+#include "leggen/control/expressed_genome.h"
 #include "leggen/stats/descriptive.h"
 
 namespace leggen {
@@ -62,8 +63,11 @@ std::uint64_t genomeWorldSeed(std::span<const double> genome, int k) {
 WalkResult runDrawnWalk(const RobotModel& model, const Params& params, GaitMethod method, GaitPattern pattern,
                         std::span<const double> genome, const WorldSpec& world, const PerturbationDraw& draw,
                         const WalkOptions& options) {
-  std::unique_ptr<GaitController> controller = makeGaitController(method, pattern, model, params, genome);
-  const RobotModel drawn = buildRobotModel(perturbedRobot(model.spec(), draw), model.name() + " (perturbed)");
+  const ExpressedGenome expressed = expressGenome(method, pattern, model, params, genome);
+  const RobotModel& robot = expressed.robot(model);
+  std::unique_ptr<GaitController> controller =
+      makeGaitController(method, pattern, robot, params, expressed.gaitGenes);
+  const RobotModel drawn = buildRobotModel(perturbedRobot(robot.spec(), draw), robot.name() + " (perturbed)");
   const WorldSpec drawnWorld = perturbedWorld(world, draw);
   WalkOptions o = options;
   o.world = &drawnWorld;

@@ -1,5 +1,7 @@
 #include "leggen/sim/walk.h"
 
+#include "leggen/control/expressed_genome.h"
+
 #include <ode/ode.h>
 
 #include <algorithm>
@@ -368,8 +370,11 @@ WalkResult runWalk(const RobotModel& model, const Params& params, GaitController
 
 WalkResult runWalk(const RobotModel& model, const Params& params, GaitMethod method, GaitPattern pattern,
                    std::span<const double> genome, const WalkOptions& options) {
-  std::unique_ptr<GaitController> controller = makeGaitController(method, pattern, model, params, genome);
-  return runWalk(model, params, *controller, genome, options);
+  const ExpressedGenome expressed = expressGenome(method, pattern, model, params, genome);
+  const RobotModel& robot = expressed.robot(model);
+  std::unique_ptr<GaitController> controller =
+      makeGaitController(method, pattern, robot, params, expressed.gaitGenes);
+  return runWalk(robot, params, *controller, genome, options);
 }
 
 }  // namespace leggen

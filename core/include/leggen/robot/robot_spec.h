@@ -53,12 +53,30 @@ struct MaterialSpec {
   double friction = 1.0;  ///< Coulomb friction coefficient mu between robot and ground
 };
 
+/// One dimension the file lets evolution choose.
+struct DesignRange {
+  std::string dimension;  ///< a key of designDimensions() (robot_design.h), e.g. "legs.thigh.size.y"
+  std::array<double, 2> range{0, 0};  ///< [min, max], in the dimension's unit
+};
+
+enum class DesignMasses {
+  Density,  ///< each part keeps the nominal part's mass per unit volume
+  Fixed,    ///< each part keeps its nominal mass
+};
+
+struct DesignSpec {
+  DesignMasses masses = DesignMasses::Density;
+  std::vector<DesignRange> ranges;  ///< empty: a fixed robot (no design genes)
+};
+
 struct RobotSpec {
   std::string name = "robot";
   BoxSpec body{{0.45, 0.15, 0.25}, 4.0};
   LegsSpec legs;
   MotorSpec motors;
   MaterialSpec materials;
+  /// Co-design ranges (leggen/robot/robot_design.h); none by default.
+  DesignSpec design;
 };
 
 }  // namespace leggen
