@@ -24,7 +24,8 @@ ExpressedGenome expressGenome(GaitMethod method, GaitPattern pattern, const Robo
   const std::span<const double> gaitPart = genome.subspan(designGenes);
   for (std::size_t i = 0; i < gait.size(); ++i)
     // lerp is exact at 0 and 1 and stays within [lo, hi]: the gene meets the designed bounds.
-    out.gaitGenes.push_back(gait[i].unit == "m" ? std::lerp(gait[i].lo, gait[i].hi, gaitPart[i]) : gaitPart[i]);
+    out.gaitGenes.push_back(gait[i].unit == "m" ? std::lerp(gait[i].lo, gait[i].hi, gaitPart[i])
+                                                : gaitPart[i]);
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "leggen/replay/replay_recording.h"
 
+#include "leggen/control/expressed_genome.h"
+
 #include <algorithm>
 #include <mutex>
 
@@ -39,10 +41,14 @@ ReplayRecording recordReplay(const ReplayRequest& request,
   static std::mutex oneWalkAtATime;
   const RobotModel model = buildRobotModel(request.setup.robot, request.setup.robotSource);
   checkParams(request.setup.params, request.setup.robotSource);
+  // The robot on screen is the one the genome designs (the run's robot when it has no ranges).
+  const ExpressedGenome expressed =
+      expressGenome(request.setup.method, request.setup.pattern, model, request.setup.params, request.genes);
+  const RobotModel& robot = expressed.robot(model);
 
   ReplayRecording rec;
-  rec.parts = robotParts(model);
-  rec.frames.push_back(restFrame(model, request.setup.world));  // where the walk starts
+  rec.parts = robotParts(robot);
+  rec.frames.push_back(restFrame(robot, request.setup.world));  // where the walk starts
   const double startX = rec.frames.front().parts.front().p_W[0];
   const double steps = request.setup.params.walk.time / request.setup.params.physics.controlPeriod;
   rec.frames.reserve(static_cast<std::size_t>(std::max(0.0, steps)) + 2);
@@ -64,7 +70,7 @@ ReplayRecording recordReplay(const ReplayRequest& request,
     f.figures.instability = sensors.instability();
     f.figures.contacts = sensors.meanContacts();
     f.figures.fitness =
-        gaitFitness(f.figures.distance, f.figures.instability, f.figures.contacts, model.legCount());
+        gaitFitness(f.figures.distance, f.figures.instability, f.figures.contacts, robot.legCount());
     rec.frames.push_back(std::move(f));
     if (onSample) onSample(s);
   };

@@ -60,7 +60,9 @@ const Dimension& requireDimension(const std::vector<Dimension>& dims, const std:
 
 double volume(const BoxSpec& b) { return b.size[0] * b.size[1] * b.size[2]; }
 
-void scaleMass(BoxSpec& part, const BoxSpec& nominal) { part.mass = nominal.mass * volume(part) / volume(nominal); }
+void scaleMass(BoxSpec& part, const BoxSpec& nominal) {
+  part.mass = nominal.mass * volume(part) / volume(nominal);
+}
 
 bool isRange(const RobotSpec& spec, const std::string& key) {
   return std::ranges::any_of(spec.design.ranges, [&](const DesignRange& r) { return r.dimension == key; });
@@ -114,11 +116,14 @@ RobotSpec designedRobot(const RobotSpec& spec, std::span<const double> designGen
   const std::vector<Dimension> dims = dimensionsOf(spec);
   RobotSpec out = spec;
   out.design = {};
-  for (std::size_t i = 0; i < ranges.size(); ++i) requireDimension(dims, ranges[i].dimension).place(out) = designGenes[i];
+  for (std::size_t i = 0; i < ranges.size(); ++i)
+    requireDimension(dims, ranges[i].dimension).place(out) = designGenes[i];
   // Hips that are not ranges keep their place relative to the body.
   for (std::size_t p = 0; p < out.legs.attachX.size(); ++p)
-    if (!isRange(spec, attachKey(p))) out.legs.attachX[p] = spec.legs.attachX[p] * out.body.size[0] / spec.body.size[0];
-  if (!isRange(spec, "legs.attach_y")) out.legs.attachY = spec.legs.attachY * out.body.size[1] / spec.body.size[1];
+    if (!isRange(spec, attachKey(p)))
+      out.legs.attachX[p] = spec.legs.attachX[p] * out.body.size[0] / spec.body.size[0];
+  if (!isRange(spec, "legs.attach_y"))
+    out.legs.attachY = spec.legs.attachY * out.body.size[1] / spec.body.size[1];
   if (spec.design.masses == DesignMasses::Density) {
     scaleMass(out.body, spec.body);
     scaleMass(out.legs.thigh, spec.legs.thigh);
@@ -171,29 +176,33 @@ std::vector<InputProblem> designProblems(const RobotSpec& spec, const std::strin
     // A hip that is not a range keeps its place on every body; two such hips keep their order.
     const auto [lo, hi] = attachXSpan(spec, p);
     if (isRange(spec, attachKey(p)) && std::max(std::abs(lo), std::abs(hi)) > halfLengthMin)
-      problems.push_back({source, "design", attachKey(p) + " can reach " + io::formatNumber(std::max(std::abs(lo), std::abs(hi))) +
-                                                " m, off the shortest body (half length " +
-                                                io::formatNumber(halfLengthMin) + " m)"});
+      problems.push_back(
+          {source, "design",
+           attachKey(p) + " can reach " + io::formatNumber(std::max(std::abs(lo), std::abs(hi))) +
+               " m, off the shortest body (half length " + io::formatNumber(halfLengthMin) + " m)"});
     if (p > 0 && (isRange(spec, attachKey(p)) || isRange(spec, attachKey(p - 1))) &&
         !(hi < attachXSpan(spec, p - 1)[0]))
-      problems.push_back({source, "design", attachKey(p) + " can reach " + io::formatNumber(hi) + " m, not behind " +
-                                                attachKey(p - 1) + " (from " +
-                                                io::formatNumber(attachXSpan(spec, p - 1)[0]) + " m)"});
+      problems.push_back({source, "design",
+                          attachKey(p) + " can reach " + io::formatNumber(hi) + " m, not behind " +
+                              attachKey(p - 1) + " (from " + io::formatNumber(attachXSpan(spec, p - 1)[0]) +
+                              " m)"});
   }
   for (const DesignRange& r : spec.design.ranges) {
     const double reach = std::max(std::abs(r.range[0]), std::abs(r.range[1]));
     if (r.dimension == "legs.attach_y" && reach > smallest.body.size[1] / 2.0)
-      problems.push_back({source, "design", "legs.attach_y can reach " + io::formatNumber(reach) +
-                                                " m, off the lowest body (half height " +
-                                                io::formatNumber(smallest.body.size[1] / 2.0) + " m)"});
+      problems.push_back({source, "design",
+                          "legs.attach_y can reach " + io::formatNumber(reach) +
+                              " m, off the lowest body (half height " +
+                              io::formatNumber(smallest.body.size[1] / 2.0) + " m)"});
   }
   for (const auto* extreme : {&smallest, &largest}) {
     try {
       buildRobotModel(*extreme, source);
     } catch (const InputError& e) {
       for (InputProblem problem : e.details()) {
-        problem.message = std::string(extreme == &smallest ? "in the smallest design: " : "in the largest design: ") +
-                          problem.message;
+        problem.message =
+            std::string(extreme == &smallest ? "in the smallest design: " : "in the largest design: ") +
+            problem.message;
         problems.push_back(problem);
       }
     }

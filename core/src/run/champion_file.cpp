@@ -1,5 +1,7 @@
 #include "leggen/run/champion_file.h"
 
+#include "leggen/control/expressed_genome.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <limits>
@@ -120,6 +122,12 @@ ChampionFile readChampionFile(const std::string& path) {
 
 ChampionFile parseChampionFile(const std::string& text, const std::string& source) {
   return championFromJson(io::parseJson(text, source), source);
+}
+
+RobotSpec championRobot(const ChampionFile& champion) {
+  const WalkSetup& s = champion.setup;
+  const RobotModel model = buildRobotModel(s.robot, s.robotSource);
+  return expressGenome(s.method, s.pattern, model, s.params, champion.genes).robot(model).spec();
 }
 
 }  // namespace leggen

@@ -11,6 +11,7 @@
 #include "leggen/common/assert.h"
 #include "leggen/common/error.h"
 #include "leggen/io/atomic_file.h"
+#include "leggen/robot/robot_design.h"
 #include "leggen/run/champion_file.h"
 
 namespace leggen {
@@ -128,11 +129,12 @@ std::unique_ptr<EvolutionRun> EvolutionRun::open(const std::string& dir) {
   run->m_finished = checkpoint.finished;
   run->m_elapsedBefore = checkpoint.elapsedSeconds;
   const std::string championFile = path(dir, run_files::kChampion);
-  if (run->m_champion && !fs::exists(championFile)) {
-    run->writeChampion();  // derived from the checkpoint and the config: nothing is lost
-  } else if (run->m_finished && fs::exists(championFile)) {
+  const bool robotMissing =
+      hasDesign(run->m_config.setup.robot) && !fs::exists(path(dir, run_files::kChampionRobot));
+  if (run->m_finished && fs::exists(championFile))
     run->m_reference = readChampionFile(championFile).reference;
-  }
+  if (run->m_champion && (!fs::exists(championFile) || robotMissing))
+    run->writeChampion();  // derived from the checkpoint and the config: nothing is lost
   return run;
 }
 
@@ -264,6 +266,8 @@ void EvolutionRun::writeChampion() const {
   file.index = m_champion->index;
   file.seed = m_config.seed;
   file.reference = m_reference;
+  // The robot first: a champion.json on disk always has its robot beside it.
+  if (hasDesign(m_config.setup.robot)) saveRobot(championRobot(file), path(m_dir, run_files::kChampionRobot));
   writeFileAtomically(path(m_dir, run_files::kChampion), championToJsonText(file, m_layout));
 }
 

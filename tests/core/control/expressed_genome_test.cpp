@@ -45,8 +45,8 @@ TEST(ExpressedGenomeTest, DesignGenesComeFirstAndMetreGenesBecomeFractions) {
   const Params params = defaultParams();
   const RobotModel model = designedTetra();
   const GenomeLayout layout = genomeLayout(GaitMethod::Ellipse, GaitPattern::Trot, model, params);
-  const GenomeLayout plain =
-      genomeLayout(GaitMethod::Ellipse, GaitPattern::Trot, loadRobot(repoPath("robots/tetra_l3j.json")), params);
+  const GenomeLayout plain = genomeLayout(GaitMethod::Ellipse, GaitPattern::Trot,
+                                          loadRobot(repoPath("robots/tetra_l3j.json")), params);
   ASSERT_EQ(layout.size(), 2 + plain.size());
   // Gene order is the dimensions' order: thigh before shin.
   EXPECT_EQ(layout[0].name, "design.legs.thigh.size.y");
@@ -76,7 +76,8 @@ TEST(ExpressedGenomeTest, FractionsMapOntoTheDesignedRobotsBounds) {
   const GenomeLayout hand = genomeLayout(GaitMethod::Ellipse, GaitPattern::Trot, handBuiltTetra(), params);
   for (double u : {0.0, 1.0}) {
     std::vector<double> genome{0.21, 0.1};
-    for (std::size_t i = 2; i < layout.size(); ++i) genome.push_back(layout[i].unit.empty() && layout[i].hi == 1.0 ? u : layout[i].lo);
+    for (std::size_t i = 2; i < layout.size(); ++i)
+      genome.push_back(layout[i].unit.empty() && layout[i].hi == 1.0 ? u : layout[i].lo);
     const ExpressedGenome e = expressGenome(GaitMethod::Ellipse, GaitPattern::Trot, model, params, genome);
     ASSERT_TRUE(e.designed);
     EXPECT_EQ(e.designed->spec().legs.thigh.size[1], 0.21);
@@ -98,7 +99,8 @@ TEST(ExpressedGenomeTest, AWalkOfADesignGenomeIsTheWalkOfTheRobotItDesigns) {
   const RobotModel hand = handBuiltTetra();
   Rng rng(7);
   // Angles: the gait genes are the same numbers on both robots.
-  std::vector<double> gait = randomGenome(genomeLayout(GaitMethod::Angles, GaitPattern::Trot, hand, params), rng);
+  std::vector<double> gait =
+      randomGenome(genomeLayout(GaitMethod::Angles, GaitPattern::Trot, hand, params), rng);
   std::vector<double> genome{0.21, 0.1};
   genome.insert(genome.end(), gait.begin(), gait.end());
   const WalkResult designed = runWalk(model, params, GaitMethod::Angles, GaitPattern::Trot, genome);
@@ -109,7 +111,8 @@ TEST(ExpressedGenomeTest, AWalkOfADesignGenomeIsTheWalkOfTheRobotItDesigns) {
   EXPECT_EQ(designed.fitness, handWalk.fitness);
   // A different design is a different walk.
   genome[0] = 0.09;
-  EXPECT_NE(runWalk(model, params, GaitMethod::Angles, GaitPattern::Trot, genome).distance, designed.distance);
+  EXPECT_NE(runWalk(model, params, GaitMethod::Angles, GaitPattern::Trot, genome).distance,
+            designed.distance);
 }
 
 TEST(ExpressedGenomeTest, AFixedRobotsGenomeIsItsOwn) {
@@ -132,8 +135,10 @@ TEST(ExpressedGenomeTest, ADesignGeneOutOfItsRangeIsRefused) {
   std::vector<double> genome =
       randomGenome(genomeLayout(GaitMethod::Angles, GaitPattern::Trot, model, params), rng);
   genome[0] = 0.3;
-  EXPECT_THAT(testing::inputErrorOf([&] { expressGenome(GaitMethod::Angles, GaitPattern::Trot, model, params, genome); }),
-              ::testing::HasSubstr("genome: design.legs.thigh.size.y: must be within [0.09, 0.21] m, got 0.3"));
+  EXPECT_THAT(
+      testing::inputErrorOf(
+          [&] { expressGenome(GaitMethod::Angles, GaitPattern::Trot, model, params, genome); }),
+      ::testing::HasSubstr("genome: design.legs.thigh.size.y: must be within [0.09, 0.21] m, got 0.3"));
 }
 
 }  // namespace

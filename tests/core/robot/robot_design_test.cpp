@@ -44,12 +44,11 @@ TEST(RobotDesignTest, DimensionsOfTheRobotInGeneOrder) {
   std::vector<std::string> keys;
   for (const DesignDimension& d : designDimensions(tetra)) keys.push_back(d.key);
   // body 3, two pairs' attach_x, attach_y, thigh 3, shin 3, paw 3, two motor limits.
-  EXPECT_EQ(keys, (std::vector<std::string>{"body.size.x", "body.size.y", "body.size.z", "legs.attach_x[0]",
-                                            "legs.attach_x[1]", "legs.attach_y", "legs.thigh.size.x",
-                                            "legs.thigh.size.y", "legs.thigh.size.z", "legs.shin.size.x",
-                                            "legs.shin.size.y", "legs.shin.size.z", "legs.paw.size.x",
-                                            "legs.paw.size.y", "legs.paw.size.z", "motors.max_torque",
-                                            "motors.max_speed"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{
+                      "body.size.x", "body.size.y", "body.size.z", "legs.attach_x[0]", "legs.attach_x[1]",
+                      "legs.attach_y", "legs.thigh.size.x", "legs.thigh.size.y", "legs.thigh.size.z",
+                      "legs.shin.size.x", "legs.shin.size.y", "legs.shin.size.z", "legs.paw.size.x",
+                      "legs.paw.size.y", "legs.paw.size.z", "motors.max_torque", "motors.max_speed"}));
   // No paw, no paw dimensions; three pairs, three attach_x.
   const RobotSpec hexa2 = loadRobot(repoPath("robots/hexa_l2j.json")).spec();
   EXPECT_EQ(designDimensions(hexa2).size(), 17u - 3u + 1u);
@@ -120,22 +119,26 @@ TEST(RobotDesignTest, BadRangesAreNamed) {
   EXPECT_THAT(errorFor(withDesign(tetra, "density", {range("legs.thigh.size.y", 0.16, 0.2)})),
               HasSubstr("design.ranges[0]: range: must hold the robot's own legs.thigh.size.y (0.15 m), got "
                         "[0.16, 0.2]"));
-  EXPECT_THAT(errorFor(withDesign(tetra, "density",
-                                  {range("legs.thigh.size.y", 0.1, 0.2), range("legs.thigh.size.y", 0.1, 0.2)})),
-              HasSubstr("design.ranges[1]: dimension \"legs.thigh.size.y\": listed twice"));
+  EXPECT_THAT(
+      errorFor(withDesign(tetra, "density",
+                          {range("legs.thigh.size.y", 0.1, 0.2), range("legs.thigh.size.y", 0.1, 0.2)})),
+      HasSubstr("design.ranges[1]: dimension \"legs.thigh.size.y\": listed twice"));
   EXPECT_THAT(errorFor(withDesign(tetra, "heavy", {range("legs.thigh.size.y", 0.1, 0.2)})),
               HasSubstr("design.masses"));
   // A hip range that leaves the shortest body (half length 0.15 m).
-  EXPECT_THAT(errorFor(withDesign(tetra, "density",
-                                  {range("body.size.x", 0.3, 0.6), range("legs.attach_x[0]", 0.1, 0.2)})),
-              HasSubstr("design: legs.attach_x[0] can reach 0.2 m, off the shortest body (half length 0.15 m)"));
+  EXPECT_THAT(
+      errorFor(withDesign(tetra, "density",
+                          {range("body.size.x", 0.3, 0.6), range("legs.attach_x[0]", 0.1, 0.2)})),
+      HasSubstr("design: legs.attach_x[0] can reach 0.2 m, off the shortest body (half length 0.15 m)"));
   // Pairs that can swap places.
-  EXPECT_THAT(errorFor(withDesign(tetra, "density",
-                                  {range("legs.attach_x[0]", -0.1, 0.2), range("legs.attach_x[1]", -0.2, 0.0)})),
-              HasSubstr("legs.attach_x[1] can reach 0 m, not behind legs.attach_x[0] (from -0.1 m)"));
+  EXPECT_THAT(
+      errorFor(withDesign(tetra, "density",
+                          {range("legs.attach_x[0]", -0.1, 0.2), range("legs.attach_x[1]", -0.2, 0.0)})),
+      HasSubstr("legs.attach_x[1] can reach 0 m, not behind legs.attach_x[0] (from -0.1 m)"));
   // A field rule broken only by an extreme design.
-  EXPECT_THAT(errorFor(withDesign(tetra, "density", {range("legs.thigh.size.y", 0.0001, 0.2)})),
-              HasSubstr("legs.thigh.size[1]: in the smallest design: must be within [0.001, 10] m, got 0.0001"));
+  EXPECT_THAT(
+      errorFor(withDesign(tetra, "density", {range("legs.thigh.size.y", 0.0001, 0.2)})),
+      HasSubstr("legs.thigh.size[1]: in the smallest design: must be within [0.001, 10] m, got 0.0001"));
 }
 
 }  // namespace

@@ -24,6 +24,11 @@ struct ChampionFile {
   std::optional<ReferenceCheck> reference;
 };
 
+/// The robot the champion walks: the one its design genes describe when the run's robot has
+/// design ranges (co-design; no ranges of its own), else the run's robot.
+/// @throws InputError on a genome that does not fit the robot.
+RobotSpec championRobot(const ChampionFile& champion);
+
 std::string championToJsonText(const ChampionFile& champion, const GenomeLayout& layout);
 /// @throws InputError naming the file and the field.
 ChampionFile readChampionFile(const std::string& path);

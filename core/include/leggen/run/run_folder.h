@@ -26,6 +26,9 @@ inline constexpr const char* kGenerations = "generations.csv";
 inline constexpr const char* kIndividuals = "individuals.csv";
 inline constexpr const char* kChampion = "champion.json";
 inline constexpr const char* kCheckpoint = "checkpoint.json";
+/// The champion's robot as an ordinary robot file: written beside champion.json when the run's
+/// robot has design ranges (co-design), so the evolved body can be opened, replayed and exported.
+inline constexpr const char* kChampionRobot = "champion_robot.json";
 }  // namespace run_files
 
 /// A run's inputs (config.json).
