@@ -14,9 +14,11 @@
 #include "cli/setup.h"
 #include "cli/worker_pool.h"
 #include "leggen/common/error.h"
+#include "leggen/robot/robot_design.h"
 #include "leggen/run/evolution_run.h"
 #include "leggen/run/pool_evaluator.h"
 #include "leggen/run/reference_check.h"
+#include "leggen/run/run_folder.h"
 
 namespace leggen::cli {
 namespace {
@@ -35,6 +37,8 @@ void printChampion(const EvolutionRun& run) {
         100.0 * referenceGap(c.walk.distance, ref->reference().result.distance));
   std::printf("Run folder: %s\n  replay the champion: leggen-cli replay %s/champion.json\n",
               run.dir().c_str(), run.dir().c_str());
+  if (hasDesign(run.config().setup.robot))
+    std::printf("  the champion's robot (co-design): %s/%s\n", run.dir().c_str(), run_files::kChampionRobot);
 }
 
 // Runs `run` to its end with a progress display, then says where the results are.

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -30,10 +31,15 @@ int genomeCommand(const Args& rawArgs) {
   }
   std::printf("%s, %s %s: %zu genes\n", setup.robot.name().c_str(), toString(setup.method).c_str(),
               toString(setup.pattern).c_str(), layout.size());
-  std::printf("%-16s %10s %10s  %-4s %s\n", "gene", "min", "max", "unit", "meaning");
+  int nameWidth = 16, unitWidth = 4;  // wide enough for the longest name (design genes are long)
+  for (const GeneInfo& g : layout) {
+    nameWidth = std::max(nameWidth, static_cast<int>(g.name.size()));
+    unitWidth = std::max(unitWidth, static_cast<int>(g.unit.size()));
+  }
+  std::printf("%-*s %10s %10s  %-*s %s\n", nameWidth, "gene", "min", "max", unitWidth, "unit", "meaning");
   for (const GeneInfo& g : layout)
-    std::printf("%-16s %10.4f %10.4f  %-4s %s\n", g.name.c_str(), g.lo, g.hi, g.unit.c_str(),
-                g.meaning.c_str());
+    std::printf("%-*s %10.4f %10.4f  %-*s %s\n", nameWidth, g.name.c_str(), g.lo, g.hi, unitWidth,
+                g.unit.c_str(), g.meaning.c_str());
   return 0;
 }
 

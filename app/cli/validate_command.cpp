@@ -10,6 +10,7 @@
 #include "leggen/common/error.h"
 #include "leggen/control/genome_file.h"
 #include "leggen/robot/params.h"
+#include "leggen/robot/robot_design.h"
 #include "leggen/robot/robot_model.h"
 #include "leggen/sim/world_spec.h"
 
@@ -55,6 +56,13 @@ int validateCommand(const Args& rawArgs) {
       const RobotModel robot = loadRobot(path);
       std::cout << path << ": valid robot file (" << robot.name() << ", " << robot.legCount() << " legs, "
                 << robot.jointsPerLeg() << " joints per leg, " << robot.totalMass() << " kg)\n";
+      if (hasDesign(robot.spec())) {
+        const auto [smallest, largest] = designExtremes(robot.spec());
+        std::cout << "  design ranges: " << robot.spec().design.ranges.size() << " design genes, masses "
+                  << (robot.spec().design.masses == DesignMasses::Density ? "by density" : "fixed") << "; "
+                  << buildRobotModel(smallest, path).totalMass() << " to "
+                  << buildRobotModel(largest, path).totalMass() << " kg\n";
+      }
       break;
     }
     case FileKind::Params:

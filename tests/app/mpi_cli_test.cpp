@@ -70,6 +70,22 @@ TEST(MpiCliTest, EvolveAndResumeOnThreeRanksWriteTheFolderOfOneProcess) {
   testing::expectSameBatchFolders(local, ranks);
 }
 
+// A co-design run (design genes in front of the gait's) on the ranks: the folder of one process,
+// champion_robot.json included.
+TEST(MpiCliTest, ACodesignRunOnThreeRanksWritesTheFolderOfOneProcess) {
+  const std::string args = " --robot " + testing::repoPath("robots/tetra_l3j_codesign.json") +
+                           " --seed 5 --walk-time 1 --set ga.population=6 --set ga.generations=1"
+                           " --set verify.time_step=0.005 --set verify.steps=1 --out ";
+  const std::string local = freshDir("mpi_codesign_local", FreshDir::Absent);
+  const std::string ranks = freshDir("mpi_codesign_ranks", FreshDir::Absent);
+  const testing::ShellRun one = cli("evolve --workers 1" + args + local);
+  ASSERT_EQ(one.status, 0) << one.output;
+  const testing::ShellRun job = mpi("evolve" + args + ranks);
+  ASSERT_EQ(job.status, 0) << job.output;
+  ASSERT_TRUE(fs::exists(local + "/champion_robot.json"));
+  testing::expectSameBatchFolders(local, ranks);  // every file, the champion's robot too
+}
+
 // The pid of the process of MPI rank `rank` running `leggen-cli batch ... --out <out>`, or −1.
 pid_t rankProcess(const std::string& out, int rank) {
   for (const auto& entry : fs::directory_iterator("/proc")) {

@@ -97,8 +97,9 @@ GenomeLayout genomeLayout(GaitMethod method, GaitPattern pattern, const RobotMod
   }
   for (GeneInfo g : gait) {
     if (g.unit == "m") {
-      g.meaning += " (as a fraction of its range on the designed robot: 0 = " + io::formatNumber(g.lo) +
-                   " m, 1 = " + io::formatNumber(g.hi) + " m on the nominal one)";
+      g.meaning +=
+          "; a fraction of its range on the designed robot (nominal robot: " + io::formatNumber(g.lo) +
+          " to " + io::formatNumber(g.hi) + " m)";
       g.lo = 0.0;
       g.hi = 1.0;
       g.unit = "";

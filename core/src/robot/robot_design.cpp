@@ -22,9 +22,10 @@ std::vector<Dimension> dimensionsOf(const RobotSpec& spec) {
   std::vector<Dimension> dims;
   const char* axes[] = {"x", "y", "z"};
   const char* extents[] = {"length (forward extent)", "height", "width (lateral extent)"};
+  const char* legExtents[] = {"thickness (forward)", "length (along the leg)", "width (lateral)"};
   auto box = [&](const std::string& prefix, const std::string& what, BoxSpec LegsSpec::*part) {
     for (int a = 0; a < 3; ++a)
-      dims.push_back({{prefix + ".size." + axes[a], "m", what + " size " + axes[a]},
+      dims.push_back({{prefix + ".size." + axes[a], "m", what + " " + legExtents[a]},
                       [part, a](RobotSpec& s) -> double& { return (s.legs.*part).size[a]; }});
   };
   for (int a = 0; a < 3; ++a)

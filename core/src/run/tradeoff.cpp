@@ -55,8 +55,8 @@ double tradeoffHypervolume(std::span<const WalkResult> walks, const TradeoffRule
   for (std::size_t k = 0; k < front.size(); ++k) {
     const WalkResult& w = walks[front[k]];
     if (w.distance <= 0.0 || w.instability >= rule.referenceInstability) continue;
-    const double nextG =
-        k + 1 < front.size() ? std::min(walks[front[k + 1]].instability, rule.referenceInstability)
+    const double nextG = k + 1 < front.size()
+                             ? std::min(walks[front[k + 1]].instability, rule.referenceInstability)
                              : rule.referenceInstability;
     area += w.distance * (nextG - w.instability);
   }

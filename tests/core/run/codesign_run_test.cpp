@@ -72,16 +72,19 @@ TEST(CodesignChampionTest, TheChampionsRobotReplaysAndExportsItsWalk) {
   // The replay shows that robot and gives the recorded figures.
   GaitExportPaths paths;
   paths.genome = testing::freshDir("codesign_champion_gait", testing::FreshDir::Empty) + "/gait.json";
-  const GaitExport exported = exportGait({champion.setup, champion.genes, champion.figures, "champion"}, paths);
+  const GaitExport exported =
+      exportGait({champion.setup, champion.genes, champion.figures, "champion"}, paths);
   EXPECT_TRUE(exported.replay.matchesRecorded);
   ASSERT_GE(exported.replay.parts.size(), 2u);
   EXPECT_EQ(exported.replay.parts[1].size[1], champion.genes[0]);  // the first leg's thigh
 
   // The exported genome on the champion's robot, an ordinary pair of files, walks the same walk.
-  const GenomeLayout layout = genomeLayout(champion.setup.method, champion.setup.pattern, robot, champion.setup.params);
+  const GenomeLayout layout =
+      genomeLayout(champion.setup.method, champion.setup.pattern, robot, champion.setup.params);
   const std::vector<double> gait = genesInLayout(readGenomeFile(paths.genome), layout, paths.genome);
   EXPECT_EQ(gait.size(), champion.genes.size() - 2);
-  const WalkResult again = runWalk(robot, champion.setup.params, champion.setup.method, champion.setup.pattern, gait);
+  const WalkResult again =
+      runWalk(robot, champion.setup.params, champion.setup.method, champion.setup.pattern, gait);
   EXPECT_TRUE(sameFigures(again, champion.figures));
 
   // A run killed between its champion and its robot gets the robot back when it is opened.
@@ -91,7 +94,8 @@ TEST(CodesignChampionTest, TheChampionsRobotReplaysAndExportsItsWalk) {
 }
 
 TEST(CodesignChampionTest, AFixedRobotsRunWritesNoRobotFile) {
-  const std::string dir = testing::makeTinyRunFolder(testing::freshDir("fixed_robot_run", testing::FreshDir::Absent), 3);
+  const std::string dir =
+      testing::makeTinyRunFolder(testing::freshDir("fixed_robot_run", testing::FreshDir::Absent), 3);
   EXPECT_FALSE(std::filesystem::exists(dir + "/" + run_files::kChampionRobot));
 }
 

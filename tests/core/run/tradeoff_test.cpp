@@ -78,8 +78,8 @@ TEST(TradeoffTest, HypervolumeEqualsAGridCountOfTheDominatedArea) {
 
 TEST(TradeoffTest, HypervolumeByGenerationGrowsWithTheWalksSoFar) {
   const std::vector<WalkResult> w = handSet();
-  const std::vector<WalkRow> rows{{0, 0, w[0], {}}, {0, 1, w[2], {}}, {1, 0, w[1], {}},
-                                  {1, 1, w[3], {}}, {2, 0, w[5], {}}};
+  const std::vector<WalkRow> rows{
+      {0, 0, w[0], {}}, {0, 1, w[2], {}}, {1, 0, w[1], {}}, {1, 1, w[3], {}}, {2, 0, w[5], {}}};
   const std::vector<GenerationHypervolume> hv = hypervolumeByGeneration(rows, kRule);
   ASSERT_EQ(hv.size(), 3u);
   EXPECT_EQ(hv[0].generation, 0);
