@@ -54,15 +54,29 @@ bool Optimizer::generationComplete() const {
                      [](const Individual& ind) { return ind.evaluated; });
 }
 
-void Optimizer::setFitness(std::size_t index, double fitness) {
-  LEG_DEMAND(index < m_population.size(), "setFitness: index out of range");
-  LEG_DEMAND(!m_population[index].evaluated, "setFitness: this individual is already scored");
-  LEG_DEMAND(std::isfinite(fitness), "setFitness: fitness must be finite");
-  m_population[index].fitness = fitness;
-  m_population[index].evaluated = true;
+void Optimizer::setScore(std::size_t index, const Score& score) {
+  LEG_DEMAND(index < m_population.size(), "setScore: index out of range");
+  LEG_DEMAND(!m_population[index].evaluated, "setScore: this individual is already scored");
+  LEG_DEMAND(std::isfinite(score.fitness), "setScore: fitness must be finite");
+  const std::size_t wanted = objectiveCount();
+  LEG_DEMAND(wanted == 0 || score.objectives.size() == wanted,
+             "setScore: this optimizer needs a value for each of its objectives");
+  LEG_DEMAND(std::all_of(score.objectives.begin(), score.objectives.end(),
+                         [](double x) { return std::isfinite(x); }),
+             "setScore: objectives must be finite");
+  LEG_DEMAND(std::isfinite(score.violation) && score.violation >= 0.0,
+             "setScore: the constraint violation must be finite and >= 0");
+  Individual& ind = m_population[index];
+  ind.fitness = score.fitness;
+  ind.objectives = score.objectives;
+  // + 0.0 turns -0 into +0, so a state (which leaves out a zero violation) reloads it bit for bit.
+  ind.violation = score.violation + 0.0;
+  ind.evaluated = true;
   ++m_evaluations;
   closeIfComplete();
 }
+
+void Optimizer::setFitness(std::size_t index, double fitness) { setScore(index, Score{fitness, {}, 0.0}); }
 
 void Optimizer::advance() {
   LEG_DEMAND(generationComplete(), "advance: scores are still pending");

@@ -97,6 +97,9 @@ Json writeIndividual(const Individual& individual) {
   value["genes"] = numbersJson(individual.genes);
   value["fitness"] = individual.fitness;
   value["evaluated"] = individual.evaluated;
+  // Only when present, so that single-objective states stay as they were written before.
+  if (!individual.objectives.empty()) value["objectives"] = numbersJson(individual.objectives);
+  if (individual.violation != 0.0) value["violation"] = individual.violation;
   return value;
 }
 
@@ -105,6 +108,14 @@ Individual readIndividual(const Json& value, const std::string& path, std::size_
   individual.genes = readNumbers(stateField(value, "genes", path), path + "/genes", geneCount);
   individual.fitness = readFinite(stateField(value, "fitness", path), path + "/fitness");
   individual.evaluated = readBool(stateField(value, "evaluated", path), path + "/evaluated");
+  if (value.contains("objectives")) {
+    individual.objectives = readNumbers(value["objectives"], path + "/objectives");
+    if (individual.objectives.empty()) stateError(path + "/objectives", "must not be empty when present");
+  }
+  if (value.contains("violation")) {
+    individual.violation = readFinite(value["violation"], path + "/violation");
+    if (individual.violation <= 0.0) stateError(path + "/violation", "must be > 0 when present");
+  }
   return individual;
 }
 

@@ -48,18 +48,38 @@ void visit(A& a, CmaEsSettings& s) {
           "Initial step size as a fraction of each gene's range");
 }
 
-// The optimizer's kind and budget live in their own section; its settings in "ga" and "cmaes".
+template <class A>
+void visit(A& a, Nsga2Settings& s) {
+  a.field("population", s.population, kOpt, io::within(8, 100000, ""),
+          "Individuals per generation, a multiple of 4 (two binary tournaments per four parents)");
+  a.field("generations", s.generations, kOpt, io::within(0, 1000000, ""),
+          "Generations bred after the initial one: a run has generations + 1 populations");
+  a.field("crossover", s.crossover, kOpt, io::within(0.0, 1.0, ""),
+          "Probability that a pair of parents is recombined by simulated binary crossover (SBX)");
+  a.field("eta_c", s.etaC, kOpt, io::within(0.0, 100.0, ""),
+          "SBX distribution index: larger keeps children nearer their parents");
+  a.field("mutation", s.mutation, kOpt, io::within(0.0, 1.0, ""),
+          "Per-gene probability of polynomial mutation; 0 means 1 / genes");
+  a.field("eta_m", s.etaM, kOpt, io::within(0.0, 100.0, ""),
+          "Polynomial mutation distribution index: larger makes smaller steps");
+  a.field("objectives", s.objectives, kOpt, io::within(2, 3, ""), "Objectives each walk is scored on");
+}
+
+// The optimizer's kind and budget live in their own section; its settings in "ga", "cmaes" and
+// "nsga2".
 struct OptimizerChoice {
   OptimizerSettings& s;
 };
 
 template <class A>
 void visit(A& a, OptimizerChoice& c) {
-  a.choice("kind", c.s.kind, kOpt, {{"ga", OptimizerKind::Ga}, {"cmaes", OptimizerKind::CmaEs}},
-           "The paper's simple GA, or bounded CMA-ES");
+  a.choice("kind", c.s.kind, kOpt,
+           {{"ga", OptimizerKind::Ga}, {"cmaes", OptimizerKind::CmaEs}, {"nsga2", OptimizerKind::Nsga2}},
+           "The paper's simple GA, bounded CMA-ES, or multi-objective NSGA-II");
   double budget = static_cast<double>(c.s.maxEvaluations);
   a.field("max_evaluations", budget, kOpt, io::within(0, 1e12, ""),
-          "Walks a run may use; 0 means the GA's nominal budget, population × (generations + 1)");
+          "Walks a run may use; 0 means the nominal budget, population × (generations + 1) of the GA "
+          "(nsga2: of NSGA-II)");
   c.s.maxEvaluations = static_cast<std::int64_t>(budget);
 }
 
@@ -170,6 +190,7 @@ void visit(A& a, Params& s) {
   a.object("optimizer", choice, kOpt);
   a.object("ga", s.optimizer.ga, kOpt);
   a.object("cmaes", s.optimizer.cmaes, kOpt);
+  a.object("nsga2", s.optimizer.nsga2, kOpt);
   a.object("gait", s.gait, kOpt);
   a.object("walk", s.walk, kOpt);
   a.object("physics", s.physics, kOpt);

@@ -22,12 +22,20 @@ struct GeneBounds {
 /// The genes of one genome, one value per GeneBounds, in the same order.
 using Genes = std::vector<double>;
 
-/// One member of a population. `fitness` is meaningful only when `evaluated` is true; it is the
-/// raw score the evaluator reported (higher is better), not a scaled value.
+/// One member of a population. `fitness`, `objectives` and `violation` are meaningful only when
+/// `evaluated` is true; `fitness` is the raw score the evaluator reported (higher is better), not
+/// a scaled value. A multi-objective optimizer (Nsga2) selects on `objectives` (each MINIMISED) and
+/// `violation` (how far a constraint is broken: 0 feasible, larger worse) alone; `fitness` still
+/// drives the best-so-far, the statistics and the champion. Single-objective runs leave
+/// `objectives` empty and `violation` 0.
 struct Individual {
   Genes genes;
   double fitness = 0.0;
   bool evaluated = false;
+  // Both with a default initializer, so the brace-initialised {genes, fitness, evaluated} of the
+  // single-objective code stays clean under -Wmissing-field-initializers.
+  std::vector<double> objectives{};
+  double violation = 0.0;
 
   friend bool operator==(const Individual&, const Individual&) = default;
 };

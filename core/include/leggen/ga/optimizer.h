@@ -58,7 +58,7 @@ class Optimizer {
   Optimizer& operator=(const Optimizer&) = delete;
   virtual ~Optimizer();
 
-  /// "ga" or "cmaes": the kind a run records and a checkpoint checks.
+  /// "ga", "cmaes" or "nsga2": the kind a run records and a checkpoint checks.
   virtual std::string_view kindName() const = 0;
 
   /// The current generation. Genes of every member are within bounds(). Members that are already
@@ -70,14 +70,28 @@ class Optimizer {
   /// True once every member of the current generation has a score.
   bool generationComplete() const;
 
+  /// What an evaluation reports: the scalar fitness (maximised) and, for a multi-objective
+  /// optimizer, the objectives (minimised) and the constraint violation (0 feasible, > 0 worse).
+  struct Score {
+    double fitness = 0.0;
+    std::vector<double> objectives;
+    double violation = 0.0;
+  };
+
   /// Reports the score of population()[index]; each call counts as one evaluation. When the last
   /// pending score of a generation arrives, the generation is closed: the optimizer's end-of-
-  /// generation rule runs (the GA's elitism may replace its worst member) and the best-so-far is
-  /// updated, scanning the population in index order, so the result does not depend on the order
-  /// the scores arrived in.
-  /// Preconditions (LEG_DEMAND): index is pending, fitness is finite (a failed walk must be given
-  /// the failure fitness, never NaN).
+  /// generation rule runs (the GA's elitism may replace its worst member, NSGA-II's survival
+  /// selection) and the best-so-far is updated, scanning the population in index order, so the
+  /// result does not depend on the order the scores arrived in.
+  /// Preconditions (LEG_DEMAND): index is pending; fitness, every objective and the violation are
+  /// finite (a failed walk must be given the failure fitness, never NaN); violation >= 0; when
+  /// objectiveCount() > 0, exactly that many objectives.
+  void setScore(std::size_t index, const Score& score);
+  /// setScore with the fitness alone (no objectives, violation 0): the single-objective runs.
   void setFitness(std::size_t index, double fitness);
+
+  /// Objectives each score must carry: 0 for the single-objective optimizers (they ignore any).
+  virtual std::size_t objectiveCount() const { return 0; }
 
   /// Breeds the next generation from the scored current one and makes it current.
   /// Precondition (LEG_DEMAND): generationComplete().
@@ -90,7 +104,7 @@ class Optimizer {
 
   /// Generation number of population(); the initial one is 0.
   int generation() const { return m_generation; }
-  /// Evaluations reported so far (setFitness calls). Members that inherit a parent's score are
+  /// Evaluations reported so far (setScore / setFitness calls). Members that inherit a parent's score are
   /// not evaluated again and are not counted.
   std::size_t evaluationsUsed() const { return m_evaluations; }
   /// The best individual of all closed generations (ties: the first found); nullopt before the
