@@ -251,7 +251,8 @@ void Nsga2::loadOwnState(const nlohmann::json& own, const std::vector<Individual
     }
   }
   const auto size = static_cast<std::size_t>(m_settings.population);
-  if (population.size() != size) stateError("/population", "must hold " + std::to_string(size) + " individuals");
+  if (population.size() != size)
+    stateError("/population", "must hold " + std::to_string(size) + " individuals");
   const auto checkScore = [&](const Individual& ind, const std::string& at) {
     if (ind.evaluated && ind.objectives.size() != objectiveCount())
       stateError(at + "/objectives", "must hold " + std::to_string(objectiveCount()) + " values");

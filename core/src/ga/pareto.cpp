@@ -96,7 +96,8 @@ std::vector<double> crowdingDistance(const std::vector<ObjectiveVector>& points,
   for (std::size_t m = 0; m < objectives; ++m) {
     std::iota(order.begin(), order.end(), std::size_t{0});
     const auto value = [&](std::size_t k) { return points[front[k]][m]; };
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return value(a) < value(b); });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return value(a) < value(b); });
     distance[order.front()] = kInfinity;
     distance[order.back()] = kInfinity;
     const double span = value(order.back()) - value(order.front());

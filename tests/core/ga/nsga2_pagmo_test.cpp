@@ -54,7 +54,8 @@ double ourHypervolume(int problem, int generations, std::uint64_t seed) {
 double pagmoHypervolume(int problem, int generations, unsigned seed) {
   pagmo::problem prob{pagmo::zdt{static_cast<unsigned>(problem), kGenes}};
   pagmo::population pop{prob, static_cast<pagmo::population::size_type>(kPopulation), seed};
-  pagmo::algorithm algo{pagmo::nsga2{static_cast<unsigned>(generations), kCrossover, kEtaC, 1.0 / kGenes, kEtaM, seed}};
+  pagmo::algorithm algo{
+      pagmo::nsga2{static_cast<unsigned>(generations), kCrossover, kEtaC, 1.0 / kGenes, kEtaM, seed}};
   pop = algo.evolve(pop);
   return hypervolume(pop.get_f(), kReference);
 }

@@ -279,7 +279,8 @@ TEST(Nsga2Test, StateKeepsScoresExactly) {
   const std::vector<std::size_t> pending = opt.pendingEvaluations();
   for (std::size_t i : pending) {
     const double x = static_cast<double>(i);
-    opt.setScore(i, {0.1 + 0.2 * x, {1.0 / (3.0 + x), std::exp(-x) * 1e-300}, i % 2 ? 0.0 : std::sqrt(2.0) + x});
+    opt.setScore(i,
+                 {0.1 + 0.2 * x, {1.0 / (3.0 + x), std::exp(-x) * 1e-300}, i % 2 ? 0.0 : std::sqrt(2.0) + x});
   }
   const std::string text = opt.saveState().dump();
   Nsga2 copy = makeNsga(nsgaSettings(8, 2), 2, 2);
@@ -307,15 +308,17 @@ TEST(Nsga2Test, BadStatesAreRefused) {
     Nsga2 target = makeNsga(nsgaSettings(8, 2), 2, 1);
     return testing::inputErrorOf([&] { target.loadState(state); });
   };
-  EXPECT_NE(refusal([](nlohmann::json& s) { s["population"][0]["objectives"] = {1.0, 2.0, 3.0}; })
-                .find("/population/0/objectives: must hold 2 values"),
+  EXPECT_NE(refusal([](nlohmann::json& s) {
+              s["population"][0]["objectives"] = {1.0, 2.0, 3.0};
+            }).find("/population/0/objectives: must hold 2 values"),
             std::string::npos);
   EXPECT_NE(refusal([](nlohmann::json& s) { s["nsga2"]["parents"].erase(0); }).find("/nsga2/parents"),
             std::string::npos);
   EXPECT_NE(refusal([](nlohmann::json& s) { s["nsga2"]["etaC"] = 10.0; }).find("/nsga2/etaC: differs"),
             std::string::npos);
-  EXPECT_NE(refusal([](nlohmann::json& s) { s["population"][1]["violation"] = -1.0; })
-                .find("/population/1/violation: must be > 0"),
+  EXPECT_NE(refusal([](nlohmann::json& s) {
+              s["population"][1]["violation"] = -1.0;
+            }).find("/population/1/violation: must be > 0"),
             std::string::npos);
   Nsga2 ga = makeNsga(nsgaSettings(8, 2), 2, 1);
   nlohmann::json other = good;

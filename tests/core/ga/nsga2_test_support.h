@@ -35,7 +35,8 @@ inline MultiObjective zdt(int id) {
 /// Scores every pending genome, last index first (the order must not matter to the optimizer).
 inline void scorePendingObjectives(Optimizer& opt, const MultiObjective& f) {
   const std::vector<std::size_t> pending = opt.pendingEvaluations();
-  for (auto it = pending.rbegin(); it != pending.rend(); ++it) opt.setScore(*it, f(opt.population()[*it].genes));
+  for (auto it = pending.rbegin(); it != pending.rend(); ++it)
+    opt.setScore(*it, f(opt.population()[*it].genes));
 }
 
 inline void runToEnd(Optimizer& opt, const MultiObjective& f) {

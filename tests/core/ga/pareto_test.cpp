@@ -17,7 +17,7 @@ using Fronts = std::vector<std::vector<std::size_t>>;
 
 TEST(ParetoTest, Dominance) {
   EXPECT_TRUE(dominates({1, 2}, {2, 3}));
-  EXPECT_TRUE(dominates({1, 2}, {1, 3}));  // equal in one, better in the other
+  EXPECT_TRUE(dominates({1, 2}, {1, 3}));   // equal in one, better in the other
   EXPECT_FALSE(dominates({1, 2}, {1, 2}));  // equal points: neither
   EXPECT_FALSE(dominates({1, 3}, {2, 2}));  // a trade-off: neither way
   EXPECT_FALSE(dominates({2, 2}, {1, 3}));
@@ -192,7 +192,8 @@ TEST(HypervolumeTest, MatchesAGridCountOnIntegerPoints) {
           }
         }
       }
-      EXPECT_EQ(hypervolume(points, ObjectiveVector(m, 10.0)), static_cast<double>(cells)) << m << " " << trial;
+      EXPECT_EQ(hypervolume(points, ObjectiveVector(m, 10.0)), static_cast<double>(cells))
+          << m << " " << trial;
     }
   }
 }
