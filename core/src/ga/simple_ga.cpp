@@ -81,8 +81,9 @@ void SimpleGa::breedLastChild(const std::vector<Individual>& parents, const Roul
 
 Individual SimpleGa::finishChild(Genes genes, const Individual& mom, const Individual& dad) {
   // An unchanged copy of a parent keeps the parent's score; anything else must be evaluated.
-  if (genes == mom.genes) return {std::move(genes), mom.fitness, true};
-  if (genes == dad.genes) return {std::move(genes), dad.fitness, true};
+  // (The whole score: objectives and violation too, when the caller gave any.)
+  if (genes == mom.genes) return mom;
+  if (genes == dad.genes) return dad;
   return {std::move(genes), 0.0, false};
 }
 

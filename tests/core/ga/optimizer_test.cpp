@@ -1,9 +1,18 @@
+// GCC 12 reports a false -Warray-bounds inside nlohmann/json's parser when JSON_DIAGNOSTICS is on
+// (json::parse below); the library code is fine.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Warray-bounds"
+#endif
+
 #include "leggen/ga/optimizer.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <vector>
+
+#include "leggen/ga/optimizer_settings.h"
 
 namespace leggen {
 namespace {
@@ -31,6 +40,30 @@ TEST(GenerationStatsTest, BestSoFarCarriesOver) {
   EXPECT_EQ(s.stddev, 0.0);  // one individual
   const GenerationStats t = computeGenerationStats(pop, 0, 1, -std::numeric_limits<double>::infinity());
   EXPECT_EQ(t.best, -1.0);
+}
+
+// setScore on a single-objective optimizer: the fitness drives it, the objectives and violation
+// are kept with the individual and in its state (exactly), and setFitness leaves both out.
+TEST(OptimizerScoreTest, ObjectivesAreKeptAndSavedExactly) {
+  OptimizerSettings s;
+  s.ga.population = 3;
+  const auto ga = makeOptimizer(s, {{0.0, 1.0}}, 4);
+  EXPECT_EQ(ga->objectiveCount(), 0u);
+  ga->setScore(0, {2.0, {0.1 + 0.2, 1.0 / 3.0}, 1e-310});
+  ga->setFitness(1, 5.0);
+  ga->setScore(2, {-1.0, {}, -0.0});
+  EXPECT_EQ(ga->population()[0].objectives, (std::vector<double>{0.1 + 0.2, 1.0 / 3.0}));
+  EXPECT_EQ(ga->population()[0].violation, 1e-310);
+  EXPECT_TRUE(ga->population()[1].objectives.empty());
+  EXPECT_FALSE(std::signbit(ga->population()[2].violation));  // -0 stored as 0
+  EXPECT_EQ(ga->bestSoFar()->fitness, 5.0);
+  const nlohmann::json state = ga->saveState();
+  EXPECT_FALSE(state["population"][1].contains("objectives"));
+  EXPECT_FALSE(state["population"][1].contains("violation"));
+  EXPECT_FALSE(state["population"][2].contains("violation"));
+  const auto copy = makeOptimizer(s, {{0.0, 1.0}}, 5);
+  copy->loadState(nlohmann::json::parse(state.dump()));
+  EXPECT_EQ(copy->population(), ga->population());
 }
 
 }  // namespace

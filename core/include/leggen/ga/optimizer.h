@@ -90,7 +90,8 @@ class Optimizer {
   /// setScore with the fitness alone (no objectives, violation 0): the single-objective runs.
   void setFitness(std::size_t index, double fitness);
 
-  /// Objectives each score must carry: 0 for the single-objective optimizers (they ignore any).
+  /// Objectives each score must carry: 0 for the single-objective optimizers (they keep any they
+  /// are given with the individual, and select on the fitness alone).
   virtual std::size_t objectiveCount() const { return 0; }
 
   /// Breeds the next generation from the scored current one and makes it current.
