@@ -3,7 +3,7 @@
 //
 // Genome: bounded real genes. Generation 0: N individuals, each gene uniform in [lo, hi).
 // When generation 0 is scored, it becomes the parents P. Each later generation, from P with
-// its fronts ranks and crowding distances (pareto.h, under constrained domination):
+// the front rank and crowding distance of each member (pareto.h, under constrained domination):
 //
 //   s1, s2 = two random permutations of 0..N-1 (Fisher-Yates)
 //   for i = 0, 4, 8, ... < N, for s in (s1, s2):
