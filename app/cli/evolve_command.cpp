@@ -91,7 +91,9 @@ int evolveCommand(const Args& rawArgs) {
                    "champion.json, checkpoint.json). An interrupted run continues with\n"
                    "`leggen-cli resume DIR` to exactly the result it would have had.");
   addWalkOptions(parser);
-  parser.option("optimizer", "ga|cmaes", "Optimizer (default: the parameter file's, the paper's GA).");
+  parser.option("optimizer", "ga|cmaes|nsga2",
+                "Optimizer (default: the parameter file's, the paper's GA); nsga2: a front of distance\n"
+                "against instability (docs/method.md).");
   parser.option("seed", "N", "Seed of the run (default 1).");
   parser.option("workers", "N", "Walk worker processes (default: all cores).");
   parser.option("out", "DIR", "Run folder to create (required).");
@@ -104,7 +106,8 @@ int evolveCommand(const Args& rawArgs) {
   WalkFromFlags setup = loadWalkFromFlags(args);
   if (args.has("optimizer")) {
     const auto kind = parseOptimizerKind(args.value("optimizer"));
-    if (!kind) throw InputError("--optimizer: must be ga or cmaes, got '" + args.value("optimizer") + "'");
+    if (!kind)
+      throw InputError("--optimizer: must be ga, cmaes or nsga2, got '" + args.value("optimizer") + "'");
     setup.params.optimizer.kind = *kind;
   }
   const long seed = args.integer("seed", 1, 0, static_cast<long>(kMaxRunSeed));

@@ -1,6 +1,6 @@
 // Co-design as a user runs it: a robot file with design ranges validated, evolved, its champion's
 // robot written beside the champion, and the champion's gait replayed on that robot as an
-// ordinary pair of files.
+// ordinary pair of files. And NSGA-II from the command line.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -35,10 +35,13 @@ TEST(CodesignCliTest, ValidateTellsTheDesignGenesAndTheMassSpan) {
 
 TEST(CodesignCliTest, TheChampionsRobotAndGaitWalkTheChampionsWalk) {
   const std::string dir = freshDir("codesign_cli", FreshDir::Empty);
-  const auto evolve = cli("evolve --robot tetra_l3j_codesign --set ga.population=4 --set ga.generations=1 "
-                          "--walk-time 2 --seed 3 --workers 1 --out " + dir + "/run");
+  const auto evolve =
+      cli("evolve --robot tetra_l3j_codesign --set ga.population=4 --set ga.generations=1 "
+          "--walk-time 2 --seed 3 --workers 1 --out " +
+          dir + "/run");
   ASSERT_EQ(evolve.status, 0) << evolve.output;
-  EXPECT_THAT(evolve.output, HasSubstr("the champion's robot (co-design): " + dir + "/run/champion_robot.json"));
+  EXPECT_THAT(evolve.output,
+              HasSubstr("the champion's robot (co-design): " + dir + "/run/champion_robot.json"));
   const auto genome = cli("genome --robot tetra_l3j_codesign --method angles");
   // The design genes first, in dimension order, then the gait's.
   EXPECT_THAT(genome.output, ::testing::ContainsRegex("\ndesign\\.body\\.size\\.x +0\\.2700 +0\\.6300  m "));
@@ -69,6 +72,22 @@ TEST(CodesignCliTest, ABadRangeIsNamedAtItsField) {
   EXPECT_NE(out.status, 0);
   EXPECT_THAT(out.output, HasSubstr(dir + "/bad.json: design.ranges[0]: range: must hold the robot's own "
                                           "legs.thigh.size.y (0.15 m), got [0.2, 0.3]"));
+}
+
+TEST(Nsga2CliTest, EvolvesAFrontAndRefusesAPopulationItCannotPair) {
+  const std::string dir = freshDir("nsga2_cli", FreshDir::Empty);
+  const auto run =
+      cli("evolve --robot tetra_l2j --optimizer nsga2 --set nsga2.population=8 "
+          "--set nsga2.generations=1 --walk-time 1 --workers 1 --out " +
+          dir + "/run");
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("nsga2"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/run/champion.json"));
+  const auto bad =
+      cli("evolve --robot tetra_l2j --optimizer nsga2 --set nsga2.population=10 --out " + dir + "/bad");
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_THAT(bad.output, HasSubstr("nsga2.population: must be a multiple of 4 and >= 8, got 10"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad"));
 }
 
 }  // namespace

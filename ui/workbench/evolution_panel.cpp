@@ -127,12 +127,16 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   kind->setObjectName("optimizer.kind");
   addChoice(kind, tr("Genetic algorithm"), tr("The paper's simple genetic algorithm"));
   addChoice(kind, tr("CMA-ES"), tr("CMA-ES, bounded to the genes' ranges"));
+  addChoice(kind, tr("NSGA-II (speed against stability)"),
+            tr("NSGA-II: a front of walks trading distance against instability"));
+  static constexpr OptimizerKind kKinds[] = {OptimizerKind::Ga, OptimizerKind::CmaEs, OptimizerKind::Nsga2};
   connect(kind, &QComboBox::currentIndexChanged, this, [this](int i) {
-    m_params.optimizer.kind = i == 0 ? OptimizerKind::Ga : OptimizerKind::CmaEs;
+    m_params.optimizer.kind = kKinds[std::clamp(i, 0, 2)];
     changed();
   });
-  m_refreshers.push_back(
-      [this, kind] { kind->setCurrentIndex(m_params.optimizer.kind == OptimizerKind::Ga ? 0 : 1); });
+  m_refreshers.push_back([this, kind] {
+    kind->setCurrentIndex(static_cast<int>(std::ranges::find(kKinds, m_params.optimizer.kind) - kKinds));
+  });
   m_editors.push_back(kind);
   form->addRow(tr("Kind"), kind);
   auto& ga = m_params.optimizer.ga;
@@ -167,6 +171,13 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   auto* sigma = dbl("cmaes.sigma0", 3, 0.05, [&cma]() -> double& { return cma.sigma0; });
   form->addRow(tr("CMA-ES σ₀"), sigma);
   m_cmaEditors = {lambda, sigma};
+  auto& nsga = m_params.optimizer.nsga2;
+  auto* nsgaPopulation = integer("nsga2.population", [&nsga]() -> int& { return nsga.population; });
+  nsgaPopulation->setSingleStep(4);  // a multiple of 4
+  form->addRow(tr("NSGA-II population"), nsgaPopulation);
+  auto* nsgaGenerations = integer("nsga2.generations", [&nsga]() -> int& { return nsga.generations; });
+  form->addRow(tr("NSGA-II generations"), nsgaGenerations);
+  m_nsgaEditors = {nsgaPopulation, nsgaGenerations};
 
   // Gait.
   layout->addWidget(formGroup(tr("Gait"), &form));
@@ -354,9 +365,10 @@ void EvolutionPanel::updatePatternChoices() {
   if (!gaitCombinationAllowed(m_method, m_pattern) && firstAllowed >= 0)
     m_patternBox->setCurrentIndex(firstAllowed);  // (sets m_pattern through its signal)
   // Settings that belong to the other optimizer are greyed out.
-  const bool isGa = m_params.optimizer.kind == OptimizerKind::Ga;
-  for (QWidget* w : m_gaEditors) w->setEnabled(isGa && m_seed->isEnabled());
-  for (QWidget* w : m_cmaEditors) w->setEnabled(!isGa && m_seed->isEnabled());
+  const OptimizerKind k = m_params.optimizer.kind;
+  for (QWidget* w : m_gaEditors) w->setEnabled(k == OptimizerKind::Ga && m_seed->isEnabled());
+  for (QWidget* w : m_cmaEditors) w->setEnabled(k == OptimizerKind::CmaEs && m_seed->isEnabled());
+  for (QWidget* w : m_nsgaEditors) w->setEnabled(k == OptimizerKind::Nsga2 && m_seed->isEnabled());
 }
 
 void EvolutionPanel::changed() {

@@ -103,7 +103,7 @@ class EvolutionPanel : public QWidget {
   GaitPattern m_pattern = GaitPattern::Trot;
   std::vector<std::function<void()>> m_refreshers;
   std::vector<QWidget*> m_editors;
-  std::vector<QWidget*> m_gaEditors, m_cmaEditors;
+  std::vector<QWidget*> m_gaEditors, m_cmaEditors, m_nsgaEditors;
   QComboBox* m_methodBox = nullptr;
   QComboBox* m_patternBox = nullptr;
   QComboBox* m_worldBox = nullptr;

@@ -170,6 +170,15 @@ void visit(A& a, RobustnessParams& s) {
 }
 
 template <class A>
+void visit(A& a, TradeoffParams& s) {
+  a.field(
+      "contact_tolerance", s.contactTolerance, kOpt, io::within(0.0, 8.0, ""),
+      "Largest |B − L/2| of a walk on the speed–stability front (NSGA-II: larger is a constraint violation)");
+  a.field("reference_instability", s.referenceInstability, kOpt, io::Rule{0.0, 1000.0, true, false, "rad/s"},
+          "G of the hypervolume's reference point (with D = 0 m): walks less stable than this add nothing");
+}
+
+template <class A>
 void visit(A& a, VerifyParams& s) {
   a.field("time_step", s.timeStep, kOpt, io::within(0.0, 0.1, "s"),
           "The coarsest reference step of the champion's check (0: no check); it is walked again at this "
@@ -198,6 +207,7 @@ void visit(A& a, Params& s) {
   a.object("verify", s.verify, kOpt);
   a.object("noise", s.noise, kOpt);
   a.object("robustness", s.robustness, kOpt);
+  a.object("tradeoff", s.tradeoff, kOpt);
 }
 
 }  // namespace leggen

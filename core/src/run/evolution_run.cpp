@@ -13,6 +13,7 @@
 #include "leggen/io/atomic_file.h"
 #include "leggen/robot/robot_design.h"
 #include "leggen/run/champion_file.h"
+#include "leggen/run/tradeoff.h"
 
 namespace leggen {
 namespace {
@@ -192,6 +193,7 @@ GenerationStats EvolutionRun::recordGeneration(const std::vector<WalkResult>& re
   LEG_DEMAND(results.size() == pending.size(), "recordGeneration() with a result per pending walk");
 
   // Score them in index order, record every walk, and keep the champion (first best found).
+  const TradeoffRule rule = tradeoffRule(m_config.setup);
   std::vector<WalkRow> rows;
   std::string individuals;
   bool newChampion = false;
@@ -199,7 +201,7 @@ GenerationStats EvolutionRun::recordGeneration(const std::vector<WalkResult>& re
     const std::vector<double>& genes = m_optimizer->population()[pending[k]].genes;
     WalkRow row{generation, pending[k], results[k], genes};
     if (!std::isfinite(row.walk.fitness)) row.walk.fitness = failure;
-    m_optimizer->setFitness(pending[k], row.walk.fitness);
+    m_optimizer->setScore(pending[k], tradeoffScore(row.walk, rule, m_optimizer->objectiveCount()));
     individuals += formatWalkRow(row);
     if (!m_champion || row.walk.fitness > m_champion->walk.fitness) {
       m_champion = Champion{generation, pending[k], row.genes, row.walk};

@@ -30,9 +30,25 @@ std::vector<std::size_t> sweepFront(std::span<const WalkResult> walks, const Tra
 }  // namespace
 
 TradeoffRule tradeoffRule(const WalkSetup& setup) {
-  TradeoffRule rule;
-  rule.legCount = setup.robot.legs.count;
-  return rule;
+  return {setup.robot.legs.count, setup.params.tradeoff.contactTolerance,
+          setup.params.tradeoff.referenceInstability};
+}
+
+Optimizer::Score tradeoffScore(const WalkResult& walk, const TradeoffRule& rule, std::size_t objectives) {
+  Optimizer::Score score{walk.fitness, {}, 0.0};
+  if (objectives == 0) return score;
+  // A blown-up walk's figures may not be numbers; its violation already ranks it last.
+  const bool finite =
+      std::isfinite(walk.distance) && std::isfinite(walk.instability) && std::isfinite(walk.contacts);
+  const double offContacts = std::abs(walk.contacts - rule.legCount / 2.0);
+  score.objectives = {finite ? -walk.distance : 0.0, finite ? walk.instability : rule.referenceInstability};
+  if (objectives == 3) {
+    score.objectives.push_back(finite ? offContacts : rule.legCount);
+    score.violation = walk.outcome == WalkOutcome::Completed ? 0.0 : rule.legCount;
+  } else {
+    score.violation = finite ? tradeoffViolation(walk, rule) : 2.0 * rule.legCount;
+  }
+  return score;
 }
 
 double tradeoffViolation(const WalkResult& walk, const TradeoffRule& rule) {

@@ -126,6 +126,12 @@ struct RobustnessParams {
   double quantile = 0.25;
 };
 
+/// The speed–stability front of walks (leggen/run/tradeoff.h) and NSGA-II's scores.
+struct TradeoffParams {
+  double contactTolerance = 1.0;      ///< largest |B − L/2| of a walk on the front
+  double referenceInstability = 2.0;  ///< rad/s: G of the hypervolume's reference point (D = 0)
+};
+
 struct Params {
   /// The optimizer and its settings: the paper's GA by default, or CMA-ES.
   OptimizerSettings optimizer;
@@ -136,6 +142,7 @@ struct Params {
   VerifyParams verify;
   NoiseParams noise;
   RobustnessParams robustness;
+  TradeoffParams tradeoff;
 };
 
 }  // namespace leggen

@@ -13,6 +13,7 @@
 #include <span>
 #include <vector>
 
+#include "leggen/ga/optimizer.h"
 #include "leggen/run/run_folder.h"
 
 namespace leggen {
@@ -30,6 +31,11 @@ TradeoffRule tradeoffRule(const WalkSetup& setup);
 /// |B − L/2| over the tolerance, plus L when it did not complete (fell, blew up, crashed), so
 /// every unfinished walk ranks behind every finished one.
 double tradeoffViolation(const WalkResult& walk, const TradeoffRule& rule);
+
+/// A walk's score for the optimizer: F, and with `objectives` = 2 (NSGA-II's default) the
+/// objectives (−D, G) to minimise with tradeoffViolation as the constraint; with 3, (−D, G,
+/// |B − L/2|) with only an unfinished walk infeasible. No objectives for single-objective runs.
+Optimizer::Score tradeoffScore(const WalkResult& walk, const TradeoffRule& rule, std::size_t objectives);
 
 /// Indices (ascending) of the walks on the front: feasible, and no other feasible walk has
 /// D' >= D and G' <= G with one of them strict. Of walks with the same D and G, the first is kept.
