@@ -17,6 +17,7 @@ leg_set_warnings(leggen_ui_charts)
 # shared by the workbench and by `leggen-cli replay --video`.
 add_library(leggen_ui_viewport STATIC
   viewport/camera.cpp
+  viewport/design_ghosts.cpp
   viewport/elided_label.cpp
   viewport/flow_layout.cpp
   viewport/offscreen_renderer.cpp
@@ -41,6 +42,7 @@ add_library(leggen_ui STATIC
   workbench/batch_dialog.cpp
   workbench/charts_panel.cpp
   workbench/command_line.cpp
+  workbench/design_ranges.cpp
   workbench/dock_layout.cpp
   workbench/documentation.cpp
   workbench/evolution_controller.cpp

@@ -4,6 +4,7 @@
 #include <QFontMetrics>
 #include <QPainter>
 #include <QPainterPath>
+#include <QPen>
 #include <QQuaternion>
 
 #include <algorithm>
@@ -88,6 +89,19 @@ QMatrix4x4 partMatrix(const PartPose& pose, const Vec3& size) {
                        static_cast<float>(pose.q_W[2]), static_cast<float>(pose.q_W[3])));
   m.scale(static_cast<float>(size[0]), static_cast<float>(size[1]), static_cast<float>(size[2]));
   return m;
+}
+
+// The 12 edges of the unit cube centred at the origin, as pairs of corners mapped by `m`.
+std::vector<float> boxEdges(const QMatrix4x4& m) {
+  std::vector<float> xyz;
+  const auto corner = [&](int i) {
+    return m.map(QVector3D(i & 1 ? 0.5f : -0.5f, i & 2 ? 0.5f : -0.5f, i & 4 ? 0.5f : -0.5f));
+  };
+  for (int i = 0; i < 8; ++i)
+    for (int bit : {1, 2, 4})
+      if (!(i & bit))  // each edge once: from the corner without the bit to the one with it
+        for (const QVector3D& p : {corner(i), corner(i | bit)}) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
+  return xyz;
 }
 
 QMatrix4x4 groundBox(double x, double z, double sizeX, double sizeZ, double lift, double yawDeg = 0.0) {
@@ -473,9 +487,34 @@ void SceneRenderer::render(const SceneView& view, const OrbitCamera& camera, con
               static_cast<int>(i) == view.hoveredPart ? kHover : partColor(part.kind), true);
     }
   }
+  // The ghosts last, over the solid robot (see drawGhost).
+  if (view.ghosts)
+    for (const GhostRobot& ghost : *view.ghosts) drawGhost(viewProj, ghost);
   m_program->release();
   m_gl.glDisable(GL_BLEND);
   m_gl.glDisable(GL_DEPTH_TEST);
+}
+
+void SceneRenderer::drawGhost(const QMatrix4x4& viewProj, const GhostRobot& ghost) {
+  const std::size_t n = std::min(ghost.parts.size(), ghost.frame.parts.size());
+  // Fills: tested against the depth of what is drawn, never written, so a ghost is faint where it
+  // stands out of the robot and hides nothing of it.
+  QColor fill = ghost.tint;
+  fill.setAlpha(48);
+  m_gl.glDepthMask(GL_FALSE);
+  for (std::size_t i = 0; i < n; ++i) drawBox(viewProj, partMatrix(ghost.frame.parts[i], ghost.parts[i].size), fill, true);
+  // Edges: without the depth test, thin lines that show a design inside the robot too.
+  std::vector<float> edges;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::vector<float> e = boxEdges(partMatrix(ghost.frame.parts[i], ghost.parts[i].size));
+    edges.insert(edges.end(), e.begin(), e.end());
+  }
+  m_gl.glDisable(GL_DEPTH_TEST);
+  QColor edge = ghost.tint;
+  edge.setAlpha(220);
+  drawLines(viewProj, edges, edge, GL_LINES);
+  m_gl.glEnable(GL_DEPTH_TEST);
+  m_gl.glDepthMask(GL_TRUE);
 }
 
 QVector<QRect> SceneRenderer::paintLabels(QPainter& painter, const SceneView& view, const OrbitCamera& camera,
@@ -509,6 +548,35 @@ QVector<QRect> SceneRenderer::paintLabels(QPainter& painter, const SceneView& vi
     const auto& p = view.frame->parts.front().p_W;
     label(QVector3D(static_cast<float>(p[0]), 0, static_cast<float>(-side)),
           QStringLiteral("D %1 m").arg(view.frame->figures.distance, 0, 'f', 2), QColor(150, 100, 0));
+  }
+  // The ghosts' legend, in the bottom left corner: a swatch of each tint and what it is.
+  if (view.ghosts && !view.ghosts->empty()) {
+    const QFontMetrics metrics = painter.fontMetrics();
+    QStringList names{QStringLiteral("solid: the robot as written")};
+    for (const GhostRobot& g : *view.ghosts) names << g.label;
+    int width = 0;
+    for (const QString& name : names) width = std::max(width, metrics.horizontalAdvance(name));
+    const int line = metrics.height(), swatch = metrics.ascent();
+    const QRect box(8, size.height() - 8 - (line * static_cast<int>(names.size()) + 10),
+                    width + swatch + 22, line * static_cast<int>(names.size()) + 10);
+    painter.fillRect(box, QColor(255, 255, 255, 200));
+    for (int i = 0; i < names.size(); ++i) {
+      const int top = box.top() + 5 + i * line;
+      const QRect square(box.left() + 8, top + (line - swatch) / 2, swatch, swatch);
+      if (i == 0) {
+        painter.fillRect(square, partColor(PartKind::Body));
+      } else {
+        QColor fill = (*view.ghosts)[static_cast<std::size_t>(i - 1)].tint;
+        painter.setPen(QPen(fill, 2));
+        fill.setAlpha(70);
+        painter.setBrush(fill);
+        painter.drawRect(square.adjusted(1, 1, -1, -1));
+        painter.setBrush(Qt::NoBrush);
+      }
+      painter.setPen(QColor(30, 36, 42));
+      painter.drawText(QPoint(square.right() + 7, top + metrics.ascent()), names[i]);
+    }
+    boxes.push_back(box.adjusted(-1, -1, 1, 1));
   }
   // The readout.
   if (!view.hud.isEmpty()) {

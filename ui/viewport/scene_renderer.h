@@ -30,6 +30,7 @@
 #include "leggen/replay/scene_frame.h"
 #include "leggen/sim/terrain.h"
 #include "viewport/camera.h"
+#include "viewport/design_ghosts.h"
 
 class QPainter;
 
@@ -49,6 +50,9 @@ struct SceneView {
   /// The ground walked on, when it is not flat ground (a slope, rough ground, steps, obstacles,
   /// friction patches: leggen/sim/terrain.h); null: the flat plane.
   const Terrain* terrain = nullptr;
+  /// Other designs drawn translucent around the robot (the design preview of a co-designed
+  /// robot: its smallest and largest designs), with a legend; null or empty: none.
+  const std::vector<GhostRobot>* ghosts = nullptr;
 };
 
 /// The colours of the parts (tests look for them in the picture).
@@ -88,6 +92,9 @@ class SceneRenderer {
   void drawBox(const QMatrix4x4& viewProj, const QMatrix4x4& model, const QColor& color, bool lit);
   void drawLines(const QMatrix4x4& viewProj, const std::vector<float>& xyz, const QColor& color,
                  unsigned mode);
+  // A ghost: its boxes filled faintly where nothing solid is in front, and their edges in full
+  // tint over everything, so a design inside the solid robot still shows its outline.
+  void drawGhost(const QMatrix4x4& viewProj, const GhostRobot& ghost);
   void drawGround(const QMatrix4x4& viewProj, double centreX, double centreZ);
   // The terrain: the ground (tilted for a slope, with its grid), the rough ground's surface,
   // friction patches, steps and obstacles.

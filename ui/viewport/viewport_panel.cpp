@@ -11,6 +11,7 @@
 
 #include "leggen/common/error.h"
 #include "leggen/robot/robot_model.h"
+#include "viewport/design_ghosts.h"
 #include "viewport/readout.h"
 #include "viewport/replay_bar.h"
 #include "viewport/viewport_widget.h"
@@ -96,6 +97,10 @@ void ViewportPanel::showDesign(const RobotSpec& spec) {
                           .arg(model.totalMass(), 0, 'f', 2);
     if (m_designTerrain) m_designSummary += tr(" · on %1").arg(QString::fromStdString(m_designWorld.name));
     m_designFrame = restFrame(model, m_designWorld);
+    m_designGhosts = ui::designGhosts(spec, m_designWorld);
+    if (!m_designGhosts.empty())
+      m_designSummary += tr(" · %n design gene(s): ghosts show its smallest and largest designs", nullptr,
+                            static_cast<int>(spec.design.ranges.size()));
     m_designSpec = spec;
   } catch (const InputError&) {
     note = tr("(the robot has problems: showing the last valid shape)");
@@ -126,6 +131,7 @@ void ViewportPanel::showDesignScene() {
   m_viewport->setRobot(m_designParts);
   m_viewport->setTerrain(m_designTerrain);
   m_viewport->setFrame(m_designFrame);
+  m_viewport->setGhosts(m_designGhosts);
   m_viewport->setTrails({});
   m_viewport->setShowDistance(false);
   m_viewport->setFollow(false);
@@ -196,6 +202,7 @@ void ViewportPanel::replayWalked() {
   m_bar->showChosen(m_shown->generation, m_shown->index);
   if (m_viewport) {
     m_viewport->setRobot(rec->parts);
+    m_viewport->setGhosts({});  // a walk is one design
     // A walk on a world is shown on its terrain.
     m_viewport->setTerrain(
         isFlat(m_shown->setup.world) ? nullptr : std::make_shared<const Terrain>(m_shown->setup.world));

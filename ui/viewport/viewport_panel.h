@@ -17,6 +17,7 @@
 #include "leggen/replay/replay_recording.h"
 #include "leggen/robot/robot_spec.h"
 #include "leggen/sim/terrain.h"
+#include "viewport/design_ghosts.h"
 #include "viewport/replay_player.h"
 
 class QLabel;
@@ -61,6 +62,8 @@ class ViewportPanel : public QWidget {
   /// The design robot at rest as shown, and the terrain under it (null: the flat plane).
   const SceneFrame& designFrame() const { return m_designFrame; }
   const Terrain* designTerrain() const { return m_designTerrain.get(); }
+  /// The smallest and largest designs ghosted around a co-designed robot (none for a fixed one).
+  const std::vector<GhostRobot>& designGhosts() const { return m_designGhosts; }
 
   /// Re-walks `request` and plays it from the start (replay mode). A request made while one is
   /// being walked replaces any waiting one; the newest wins.
@@ -94,6 +97,7 @@ class ViewportPanel : public QWidget {
   bool m_replaying = false;
   std::vector<RobotPart> m_designParts;
   SceneFrame m_designFrame;               // the design robot at rest
+  std::vector<GhostRobot> m_designGhosts;  // its smallest and largest designs, if it has ranges
   std::optional<RobotSpec> m_designSpec;  // the last valid design
   WorldSpec m_designWorld;
   std::shared_ptr<const Terrain> m_designTerrain;  // null for a flat world

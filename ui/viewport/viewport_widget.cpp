@@ -50,6 +50,7 @@ ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent) {
   m_view.parts = &m_parts;
   m_view.frame = &m_frame;
   m_view.trails = &m_trails;
+  m_view.ghosts = &m_ghosts;
   m_window = new ViewportGlWindow(this);
   QWidget* container = QWidget::createWindowContainer(m_window, this);
   container->setFocusPolicy(Qt::StrongFocus);
@@ -176,6 +177,11 @@ void ViewportWidget::setTrails(std::vector<std::vector<std::array<double, 3>>> t
   refresh();
 }
 
+void ViewportWidget::setGhosts(std::vector<GhostRobot> ghosts) {
+  m_ghosts = std::move(ghosts);
+  refresh();
+}
+
 void ViewportWidget::setHud(const QStringList& lines) {
   m_view.hud = lines;
   refresh();
@@ -208,6 +214,12 @@ float ViewportWidget::sceneSize() const {
   for (const PartPose& p : m_frame.parts)
     radius = std::max(radius, std::hypot(static_cast<float>(p.p_W[0] - m_frame.parts[0].p_W[0]),
                                          static_cast<float>(p.p_W[2] - m_frame.parts[0].p_W[2])));
+  // The ghosts too: the view holds the largest design.
+  for (const GhostRobot& g : m_ghosts)
+    for (const PartPose& p : g.frame.parts)
+      if (!m_frame.parts.empty())
+        radius = std::max(radius, std::hypot(static_cast<float>(p.p_W[0] - m_frame.parts[0].p_W[0]),
+                                             static_cast<float>(p.p_W[2] - m_frame.parts[0].p_W[2])));
   return std::max(0.5f, 2.0f * radius + 0.3f);
 }
 

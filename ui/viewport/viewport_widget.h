@@ -46,6 +46,8 @@ class ViewportWidget : public QWidget {
   void setRobot(std::vector<RobotPart> parts);
   void setFrame(const SceneFrame& frame);
   void setTrails(std::vector<std::vector<std::array<double, 3>>> trails);
+  /// Designs drawn translucent around the robot, with a legend (none: empty).
+  void setGhosts(std::vector<GhostRobot> ghosts);
   void setHud(const QStringList& lines);
   void setShowDistance(bool on);
   void setShowContacts(bool on);
@@ -99,6 +101,7 @@ class ViewportWidget : public QWidget {
   std::vector<RobotPart> m_parts;
   SceneFrame m_frame;
   std::vector<std::vector<std::array<double, 3>>> m_trails;
+  std::vector<GhostRobot> m_ghosts;
   SceneView m_view;
   std::shared_ptr<const Terrain> m_terrain;
   bool m_follow = false;

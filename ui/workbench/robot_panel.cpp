@@ -12,11 +12,14 @@
 #include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <memory>
 
+#include "leggen/robot/robot_design.h"
 #include "leggen/robot/robot_model.h"
+#include "workbench/design_ranges.h"
 #include "workbench/form_panel.h"
 #include "workbench/robot_presets.h"
 
@@ -98,6 +101,7 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
   m_summary->setWordWrap(true);
   m_summary->setObjectName("robotProblems");
   layout->addWidget(m_summary);
+  layout->addWidget(designGroup());
 
   QFormLayout* form = nullptr;
   // Body.
@@ -128,6 +132,7 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
           // Keep one hip position per pair: spread the pairs evenly along the body.
           if (count % 2 == 0 && static_cast<int>(s.legs.attachX.size()) != count / 2)
             s.legs.attachX = spreadPairs(count / 2, s.body.size[0]);
+          dropRangesOfMissingDimensions(s);
         },
         "legs.count");
   });
@@ -168,7 +173,10 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
   addChoice(m_pawMode, tr("none (2 joints)"), tr("None: 2 joints, the shin's end is the foot"));
   connect(m_pawMode, &QComboBox::currentIndexChanged, this, [this](int i) {
     m_document->edit(tr("Change paw mode"),
-                     [i](RobotSpec& s) { s.legs.pawMode = i == 0 ? PawMode::Parallel : PawMode::None; });
+                     [i](RobotSpec& s) {
+                       s.legs.pawMode = i == 0 ? PawMode::Parallel : PawMode::None;
+                       dropRangesOfMissingDimensions(s);
+                     });
   });
   m_refreshers.push_back(
       [this] { m_pawMode->setCurrentIndex(m_document->spec().legs.pawMode == PawMode::Parallel ? 0 : 1); });
@@ -208,6 +216,7 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
              [](RobotSpec& s) -> double& { return s.materials.friction; }, 0.0, 10.0, 2, 0.05)},
          {}, tr("Coulomb friction between robot and ground, within [0, 10]"));
   layout->addStretch(1);
+  addRangeControls();
   placeInScrollArea(this, content, 10);
 
   connect(m_document, &RobotDocument::changed, this, &RobotPanel::refresh);
@@ -239,9 +248,12 @@ QDoubleSpinBox* RobotPanel::doubleEditor(const QString& key, const QString& labe
 void RobotPanel::addRow(QFormLayout* form, const QString& label, const QString& path,
                         std::vector<QWidget*> editors, const QString& unit, const QString& tip) {
   auto* field = new QWidget;
-  auto* h = new QHBoxLayout(field);
-  h->setContentsMargins(0, 0, 0, 0);
+  auto* lines = new QVBoxLayout(field);
+  lines->setContentsMargins(0, 0, 0, 0);
+  lines->setSpacing(2);
+  auto* h = new QHBoxLayout;
   h->setSpacing(4);
+  lines->addLayout(h);
   for (QWidget* e : editors) {
     if (!tip.isEmpty() && e->toolTip().isEmpty()) e->setToolTip(tip);
     h->addWidget(e, 1);
@@ -255,6 +267,9 @@ void RobotPanel::addRow(QFormLayout* form, const QString& label, const QString& 
   Row row;
   row.path = path;
   row.editors = std::move(editors);
+  row.values = h;
+  row.lines = lines;
+  row.unit = unit;
   row.error = new QLabel;
   row.error->setObjectName("error:" + path);
   row.error->setWordWrap(true);
@@ -313,6 +328,7 @@ void RobotPanel::refresh() {
     m_attachX[static_cast<std::size_t>(p)]->setVisible(used);
   }
   for (QWidget* w : m_pawEditors) w->setEnabled(spec.legs.pawMode == PawMode::Parallel);
+  refreshRanges();
   followDocument();
   showProblems();
 }
@@ -328,21 +344,33 @@ void RobotPanel::followDocument() {
 void RobotPanel::showProblems() {
   const bool wasValid = m_problems.empty();
   m_problems = m_document->problems();
+  std::vector<ProblemPlace> places;
+  for (const SpecProblem& p : m_problems) places.push_back(placeOf(p));
   QStringList unplaced;
   for (Row& row : m_rows) {
     QStringList messages;
-    for (const SpecProblem& p : m_problems)
-      if (!p.path.isEmpty() && pathMatches(p.path, row.path)) messages << p.message;
+    bool valueProblem = false;
+    for (const ProblemPlace& p : places)
+      if (!p.rowPath.isEmpty() && pathMatches(p.rowPath, row.path)) {
+        messages << p.message;
+        valueProblem = valueProblem || p.dimension.empty();
+      }
     row.error->setText(messages.join("\n"));
     row.error->setVisible(!messages.isEmpty());
-    for (QWidget* w : row.editors) {
-      w->setStyleSheet(messages.isEmpty() ? QString() : QStringLiteral("background: #fde7ea;"));
-    }
+    for (QWidget* w : row.editors)
+      w->setStyleSheet(valueProblem ? QStringLiteral("background: #fde7ea;") : QString());
   }
-  for (const SpecProblem& p : m_problems) {
+  // A range's problem marks its min and max, not the value.
+  for (const RangeControl& c : m_ranges) {
+    const bool marked =
+        std::ranges::any_of(places, [&](const ProblemPlace& p) { return p.dimension == c.dimension; });
+    for (QWidget* w : {c.min, c.max})
+      w->setStyleSheet(marked ? QStringLiteral("background: #fde7ea;") : QString());
+  }
+  for (const ProblemPlace& p : places) {
     bool placed = false;
-    for (const Row& row : m_rows) placed = placed || (!p.path.isEmpty() && pathMatches(p.path, row.path));
-    if (!placed) unplaced << (p.path.isEmpty() ? p.message : p.path + ": " + p.message);
+    for (const Row& row : m_rows) placed = placed || (!p.rowPath.isEmpty() && pathMatches(p.rowPath, row.path));
+    if (!placed) unplaced << (p.rowPath.isEmpty() ? p.message : p.rowPath + ": " + p.message);
   }
   if (m_problems.empty()) {
     m_summary->setText(tr("<span style='color:#2e7d32'>✔ The robot is valid.</span>"));
@@ -355,6 +383,183 @@ void RobotPanel::showProblems() {
   }
   if (wasValid != m_problems.empty()) emit validityChanged(m_problems.empty());
 }
+
+// The engine names a range's problem by its place in the list ("design.ranges[2]") or, for the
+// rules across ranges, by "design" with the dimension first in the message; both go to the row
+// of the dimension. Everything else is at its own field's row.
+RobotPanel::ProblemPlace RobotPanel::placeOf(const SpecProblem& problem) const {
+  const auto controlOf = [this](const std::string& dimension) -> const RangeControl* {
+    for (const RangeControl& c : m_ranges)
+      if (c.dimension == dimension) return &c;
+    return nullptr;
+  };
+  const QString listed = QStringLiteral("design.ranges[");
+  const auto& ranges = m_document->spec().design.ranges;
+  if (problem.path.startsWith(listed)) {
+    const int i = problem.path.mid(listed.size()).section(']', 0, 0).toInt();
+    if (i >= 0 && i < static_cast<int>(ranges.size()))
+      if (const RangeControl* c = controlOf(ranges[static_cast<std::size_t>(i)].dimension)) {
+        const QString key = QString::fromStdString(c->dimension);
+        return {c->rowPath, c->dimension,
+                problem.message.contains(key) ? problem.message : key + ": " + problem.message};
+      }
+    return {QStringLiteral("design"), {}, problem.message};
+  }
+  if (problem.path == QLatin1String("design"))
+    for (const RangeControl& c : m_ranges)
+      if (problem.message.startsWith(QString::fromStdString(c.dimension) + ' '))
+        return {c.rowPath, c.dimension, problem.message};
+  return {problem.path, {}, problem.message};
+}
+
+QWidget* RobotPanel::designGroup() {
+  auto* box = formGroup(tr("Design ranges (co-design)"), &m_designForm);
+  box->setObjectName("designGroup");
+  m_designSummary = new QLabel;
+  m_designSummary->setObjectName("designSummary");
+  m_designSummary->setWordWrap(true);
+  m_designForm->addRow(m_designSummary);
+  m_masses = new QComboBox;
+  m_masses->setObjectName("design.masses");
+  addChoice(m_masses, tr("density"),
+            tr("Density: each part keeps the nominal part's mass per unit volume, so a longer thigh "
+               "is heavier"));
+  addChoice(m_masses, tr("fixed"),
+            tr("Fixed: each part keeps the mass written here, whatever its size (the motors and "
+               "what the body carries weigh the same)"));
+  connect(m_masses, &QComboBox::currentIndexChanged, this, [this](int i) {
+    m_document->edit(tr("Change design masses"), [i](RobotSpec& s) {
+      s.design.masses = i == 0 ? DesignMasses::Density : DesignMasses::Fixed;
+    });
+  });
+  addRow(m_designForm, tr("Masses"), "design", {m_masses}, {},
+         tr("How the masses follow a design's sizes: density (each part keeps its mass per unit "
+            "volume) or fixed (each part keeps its mass). Hips that are not ranges keep their "
+            "place as a fraction of the body."));
+  return box;
+}
+
+void RobotPanel::addRangeControls() {
+  // Every dimension the engine can design on any robot the form can make: four pairs, a paw.
+  RobotSpec widest = m_document->spec();
+  widest.legs.count = 2 * kMaxPairs;
+  widest.legs.attachX.resize(kMaxPairs, 0.0);
+  widest.legs.pawMode = PawMode::Parallel;
+  for (const DesignDimension& d : designDimensions(widest)) {
+    // The key's value box: "legs.thigh.size.y" is the box "legs.thigh.size[1]".
+    QString name = QString::fromStdString(d.key);
+    QString what = tr("range");
+    for (const auto& [axis, index] : {std::pair{".x", 0}, std::pair{".y", 1}, std::pair{".z", 2}})
+      if (name.contains(".size") && name.endsWith(axis)) {
+        name = name.chopped(2) + QStringLiteral("[%1]").arg(index);
+        what = tr("%1 range").arg(QLatin1String(axis + 1));
+      }
+    if (name.startsWith("legs.attach_x["))
+      what = tr("pair %1 range").arg(name.section('[', 1).chopped(1));
+    for (Row& row : m_rows)
+      for (QWidget* editor : row.editors)
+        if (editor->objectName() == name)
+          if (auto* spin = qobject_cast<QDoubleSpinBox*>(editor)) addRangeControl(row, spin, d.key, what);
+  }
+}
+
+void RobotPanel::addRangeControl(Row& row, QDoubleSpinBox* value, const std::string& dimension,
+                                 const QString& what) {
+  const QString key = QString::fromStdString(dimension);
+  RangeControl c;
+  c.dimension = dimension;
+  c.rowPath = row.path;
+  c.value = value;
+  c.toggle = new QToolButton;
+  c.toggle->setObjectName("range:" + key);
+  c.toggle->setText(QStringLiteral("↔"));
+  c.toggle->setCheckable(true);
+  c.toggle->setToolTip(tr("Make %1 a range [min, max] that evolution searches with the gait (one design "
+                          "gene); off: the value as written")
+                           .arg(key));
+  row.values->insertWidget(row.values->indexOf(value) + 1, c.toggle);
+  c.line = new QWidget;
+  auto* h = new QHBoxLayout(c.line);
+  h->setContentsMargins(0, 0, 0, 0);
+  h->setSpacing(4);
+  auto* label = new QLabel(what);
+  label->setStyleSheet("color: #555;");
+  h->addWidget(label);
+  for (int end = 0; end < 2; ++end) {
+    auto* spin = new QDoubleSpinBox;
+    spin->setObjectName(QStringLiteral("range:%1:%2").arg(key, end == 0 ? "min" : "max"));
+    spin->setRange(value->minimum(), value->maximum());
+    spin->setDecimals(value->decimals());
+    spin->setSingleStep(value->singleStep());
+    spin->setAccelerated(true);
+    spin->setPrefix(end == 0 ? tr("min ") : tr("max "));
+    spin->setToolTip(tr("The %1 design of %2 evolution may choose; the value above must lie in the range")
+                         .arg(end == 0 ? tr("smallest") : tr("largest"), key));
+    leaveUndoKeysToTheDocument(spin);
+    connect(spin, &QDoubleSpinBox::valueChanged, this, [this, dimension, end](double v) {
+      m_document->edit(
+          tr("Change the range of %1").arg(QString::fromStdString(dimension)),
+          [&](RobotSpec& s) {
+            const int i = rangeIndex(s, dimension);
+            if (i >= 0) s.design.ranges[static_cast<std::size_t>(i)].range[static_cast<std::size_t>(end)] = v;
+          },
+          QStringLiteral("range:%1:%2").arg(QString::fromStdString(dimension)).arg(end));
+    });
+    h->addWidget(spin, 1);
+    (end == 0 ? c.min : c.max) = spin;
+  }
+  if (!row.unit.isEmpty()) {
+    auto* u = new QLabel(row.unit);
+    u->setMinimumWidth(34);
+    h->addWidget(u);
+  }
+  row.lines->addWidget(c.line);
+  c.line->hide();
+  connect(c.toggle, &QToolButton::toggled, this, [this, dimension](bool on) {
+    const QString key = QString::fromStdString(dimension);
+    m_document->edit(on ? tr("Make %1 a range").arg(key) : tr("Fix %1 at its value").arg(key),
+                     [&](RobotSpec& s) { setRange(s, dimension, on); });
+  });
+  m_ranges.push_back(c);
+}
+
+void RobotPanel::refreshRanges() {
+  const RobotSpec& spec = m_document->spec();
+  const std::vector<DesignDimension> dims = designDimensions(spec);
+  for (const RangeControl& c : m_ranges) {
+    const QSignalBlocker blockToggle(c.toggle), blockMin(c.min), blockMax(c.max);
+    const int i = rangeIndex(spec, c.dimension);
+    const bool exists =
+        std::ranges::any_of(dims, [&](const DesignDimension& d) { return d.key == c.dimension; });
+    c.toggle->setChecked(i >= 0);
+    c.toggle->setEnabled(exists);
+    c.toggle->setVisible(!c.value->isHidden());  // an unused pair's hip goes with its box
+    c.line->setVisible(i >= 0);
+    if (i >= 0) {
+      const DesignRange& r = spec.design.ranges[static_cast<std::size_t>(i)];
+      c.min->setValue(r.range[0]);
+      c.max->setValue(r.range[1]);
+    }
+  }
+  const QSignalBlocker blockMasses(m_masses);
+  m_masses->setCurrentIndex(spec.design.masses == DesignMasses::Density ? 0 : 1);
+  m_designForm->setRowVisible(m_masses->parentWidget(), hasDesign(spec));
+  if (!hasDesign(spec)) {
+    m_designSummary->setText(
+        tr("A fixed robot: no design genes. The ↔ button beside a dimension makes it a range "
+           "[min, max] that evolution searches together with the gait."));
+    return;
+  }
+  QStringList names;
+  for (const DesignRange& r : orderedDesignRanges(spec))
+    for (const DesignDimension& d : dims)
+      if (d.key == r.dimension) names << QString::fromStdString(d.meaning);
+  m_designSummary->setText(tr("<b>%n design gene(s)</b>, searched with the gait's: %1.", nullptr,
+                              static_cast<int>(spec.design.ranges.size()))
+                               .arg(names.join(", ").toHtmlEscaped()));
+}
+
+QString RobotPanel::designSummary() const { return m_designSummary->text(); }
 
 QString RobotPanel::errorAt(const QString& path) const {
   for (const Row& row : m_rows)

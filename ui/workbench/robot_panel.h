@@ -1,6 +1,8 @@
 // The Robot panel: a form for every field of the robot file, grouped (body, legs, segments,
 // joints, motors, materials), with units and ranges. It edits only through RobotDocument::edit
-// and shows each problem of the spec at its field.
+// and shows each problem of the spec at its field. Every dimension evolution can design
+// (designDimensions) has a switch beside its value that makes it a range [min, max], shown under
+// the value (co-design: leggen/robot/robot_design.h, docs/robot-file.md).
 #pragma once
 
 #include <QWidget>
@@ -16,6 +18,9 @@ class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QSpinBox;
+class QToolButton;
+class QVBoxLayout;
+class QHBoxLayout;
 
 namespace leggen::ui {
 
@@ -29,6 +34,8 @@ class RobotPanel : public QWidget {
   const std::vector<SpecProblem>& problems() const { return m_problems; }
   /// The error text shown at the row of `path` (empty if none); for tests.
   QString errorAt(const QString& path) const;
+  /// The line that says how many design genes the robot has; for tests.
+  QString designSummary() const;
 
  signals:
   void validityChanged(bool valid);
@@ -40,6 +47,25 @@ class RobotPanel : public QWidget {
     QString path;
     QLabel* error = nullptr;
     std::vector<QWidget*> editors;
+    QHBoxLayout* values = nullptr;  // the editors and the unit
+    QVBoxLayout* lines = nullptr;   // the values, then the range lines under them
+    QString unit;
+  };
+  // A dimension's switch to a range, and the range's line under its row (shown when on).
+  struct RangeControl {
+    std::string dimension;  // a designDimensions() key, e.g. "legs.thigh.size.y"
+    QString rowPath;        // the row it sits in, e.g. "legs.thigh.size"
+    QWidget* value = nullptr;
+    QToolButton* toggle = nullptr;
+    QWidget* line = nullptr;
+    QDoubleSpinBox* min = nullptr;
+    QDoubleSpinBox* max = nullptr;
+  };
+  // Where a problem is shown: the row, and the range's dimension when it is about a range.
+  struct ProblemPlace {
+    QString rowPath;
+    std::string dimension;
+    QString message;
   };
 
   void refresh();
@@ -55,6 +81,13 @@ class RobotPanel : public QWidget {
   void addMassRow(QFormLayout* form, const QString& path, std::function<double&(RobotSpec&)> ref);
   void addLimitsRow(QFormLayout* form, const QString& label, const QString& path,
                     std::function<std::array<double, 2>&(RobotSpec&)> ref);
+  /// The design group: the number of design genes and the masses rule.
+  QWidget* designGroup();
+  /// A range switch beside the value box of each dimension the engine can design.
+  void addRangeControls();
+  void addRangeControl(Row& row, QDoubleSpinBox* value, const std::string& dimension, const QString& what);
+  void refreshRanges();
+  ProblemPlace placeOf(const SpecProblem& problem) const;
 
   RobotDocument* m_document;
   std::vector<std::pair<QString, std::string>> m_presetTexts;  // name, canonical robot file text
@@ -68,6 +101,10 @@ class RobotPanel : public QWidget {
   QComboBox* m_pawMode = nullptr;
   std::vector<QDoubleSpinBox*> m_attachX;
   std::vector<QWidget*> m_pawEditors;
+  std::vector<RangeControl> m_ranges;
+  QLabel* m_designSummary = nullptr;
+  QComboBox* m_masses = nullptr;
+  QFormLayout* m_designForm = nullptr;
 };
 
 }  // namespace leggen::ui

@@ -23,3 +23,8 @@ add_dependencies(workbench_follow_test leggen-cli)
 leg_add_test(workbench_robustness_test SOURCES robustness_test.cpp workbench_test_main.cpp
              LIBS leggen::ui Qt6::Test GTest::gmock OWN_MAIN)
 add_dependencies(workbench_robustness_test leggen-cli)
+# Co-design in the workbench: design ranges in the Robot panel (undo, problems at their rows, saved
+# and reopened) and the preview's ghosts of the smallest and largest designs. Offscreen here; under
+# xvfb-run with QT_QPA_PLATFORM=xcb it also checks the ghosts' pixels (and takes the screenshot).
+leg_add_test(workbench_design_test SOURCES design_test.cpp workbench_test_main.cpp
+             LIBS leggen::ui Qt6::Test GTest::gmock OWN_MAIN)
