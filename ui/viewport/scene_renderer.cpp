@@ -502,18 +502,22 @@ void SceneRenderer::drawGhost(const QMatrix4x4& viewProj, const GhostRobot& ghos
   QColor fill = ghost.tint;
   fill.setAlpha(48);
   m_gl.glDepthMask(GL_FALSE);
-  for (std::size_t i = 0; i < n; ++i) drawBox(viewProj, partMatrix(ghost.frame.parts[i], ghost.parts[i].size), fill, true);
-  // Edges: without the depth test, thin lines that show a design inside the robot too.
+  for (std::size_t i = 0; i < n; ++i)
+    drawBox(viewProj, partMatrix(ghost.frame.parts[i], ghost.parts[i].size), fill, true);
+  // Edges: strong where nothing is in front of them, faint where the solid robot is (x-ray), so
+  // a design inside the robot shows its outline without covering it.
   std::vector<float> edges;
   for (std::size_t i = 0; i < n; ++i) {
     const std::vector<float> e = boxEdges(partMatrix(ghost.frame.parts[i], ghost.parts[i].size));
     edges.insert(edges.end(), e.begin(), e.end());
   }
-  m_gl.glDisable(GL_DEPTH_TEST);
   QColor edge = ghost.tint;
-  edge.setAlpha(220);
+  edge.setAlpha(230);
   drawLines(viewProj, edges, edge, GL_LINES);
-  m_gl.glEnable(GL_DEPTH_TEST);
+  m_gl.glDepthFunc(GL_GREATER);
+  edge.setAlpha(80);
+  drawLines(viewProj, edges, edge, GL_LINES);
+  m_gl.glDepthFunc(GL_LEQUAL);
   m_gl.glDepthMask(GL_TRUE);
 }
 
@@ -557,8 +561,8 @@ QVector<QRect> SceneRenderer::paintLabels(QPainter& painter, const SceneView& vi
     int width = 0;
     for (const QString& name : names) width = std::max(width, metrics.horizontalAdvance(name));
     const int line = metrics.height(), swatch = metrics.ascent();
-    const QRect box(8, size.height() - 8 - (line * static_cast<int>(names.size()) + 10),
-                    width + swatch + 22, line * static_cast<int>(names.size()) + 10);
+    const QRect box(8, size.height() - 8 - (line * static_cast<int>(names.size()) + 10), width + swatch + 22,
+                    line * static_cast<int>(names.size()) + 10);
     painter.fillRect(box, QColor(255, 255, 255, 200));
     for (int i = 0; i < names.size(); ++i) {
       const int top = box.top() + 5 + i * line;

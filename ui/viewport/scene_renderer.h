@@ -92,8 +92,8 @@ class SceneRenderer {
   void drawBox(const QMatrix4x4& viewProj, const QMatrix4x4& model, const QColor& color, bool lit);
   void drawLines(const QMatrix4x4& viewProj, const std::vector<float>& xyz, const QColor& color,
                  unsigned mode);
-  // A ghost: its boxes filled faintly where nothing solid is in front, and their edges in full
-  // tint over everything, so a design inside the solid robot still shows its outline.
+  // A ghost: its boxes filled faintly where nothing solid is in front, their edges in full tint
+  // there and faint behind solid parts, so a design inside the robot still shows its outline.
   void drawGhost(const QMatrix4x4& viewProj, const GhostRobot& ghost);
   void drawGround(const QMatrix4x4& viewProj, double centreX, double centreZ);
   // The terrain: the ground (tilted for a slope, with its grid), the rough ground's surface,

@@ -98,9 +98,9 @@ void ViewportPanel::showDesign(const RobotSpec& spec) {
     if (m_designTerrain) m_designSummary += tr(" · on %1").arg(QString::fromStdString(m_designWorld.name));
     m_designFrame = restFrame(model, m_designWorld);
     m_designGhosts = ui::designGhosts(spec, m_designWorld);
-    if (!m_designGhosts.empty())
-      m_designSummary += tr(" · %n design gene(s): ghosts show its smallest and largest designs", nullptr,
-                            static_cast<int>(spec.design.ranges.size()));
+    m_designSpan = m_designGhosts.empty()
+                       ? QString()
+                       : tr("design ranges: the ghosts are its smallest and largest designs");
     m_designSpec = spec;
   } catch (const InputError&) {
     note = tr("(the robot has problems: showing the last valid shape)");
@@ -140,9 +140,11 @@ void ViewportPanel::showDesignScene() {
 
 void ViewportPanel::setDesignHud() {
   const QString hover = m_viewport ? tr("hover a part for its name and size") : QString();
-  m_bar->setReadout(m_designSummary);
+  m_bar->setReadout(m_designSpan.isEmpty() ? m_designSummary : m_designSummary + " · " + m_designSpan);
   m_bar->setTitle(tr("Design preview"));
-  if (m_viewport) m_viewport->setHud({m_designSummary, hover});
+  QStringList hud{m_designSummary};
+  if (!m_designSpan.isEmpty()) hud << m_designSpan;
+  if (m_viewport) m_viewport->setHud(hud << hover);
 }
 
 void ViewportPanel::startReplay(ReplayRequest request) {

@@ -96,12 +96,13 @@ class ViewportPanel : public QWidget {
   ReplayBar* m_bar = nullptr;
   bool m_replaying = false;
   std::vector<RobotPart> m_designParts;
-  SceneFrame m_designFrame;               // the design robot at rest
+  SceneFrame m_designFrame;                // the design robot at rest
   std::vector<GhostRobot> m_designGhosts;  // its smallest and largest designs, if it has ranges
-  std::optional<RobotSpec> m_designSpec;  // the last valid design
+  std::optional<RobotSpec> m_designSpec;   // the last valid design
   WorldSpec m_designWorld;
   std::shared_ptr<const Terrain> m_designTerrain;  // null for a flat world
   QString m_designSummary;
+  QString m_designSpan;        // what the ghosts are, when there are some
   QThreadPool m_replayThread;  // one thread, at a lower priority: see launchNext
   QFutureWatcher<std::shared_ptr<ReplayRecording>> m_watcher;
   std::optional<ReplayRequest> m_running;  // being walked

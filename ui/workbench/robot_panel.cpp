@@ -1,5 +1,6 @@
 #include "workbench/robot_panel.h"
 
+#include <QAction>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -8,6 +9,7 @@
 #include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
@@ -15,6 +17,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <memory>
 
 #include "leggen/robot/robot_design.h"
@@ -55,7 +58,8 @@ void leaveUndoKeysToTheDocument(QAbstractSpinBox* spin) {
   if (auto* text = spin->findChild<QLineEdit*>()) text->installEventFilter(filter);
 }
 
-constexpr int kMaxPairs = 4;  // legs.count is at most 8
+constexpr int kMaxPairs = 4;            // legs.count is at most 8
+constexpr int kNarrowNumberWidth = 58;  // px: "0.450" and the arrows
 
 // Hips of `pairs` leg pairs spread evenly along a body `length` long, front to back.
 std::vector<double> spreadPairs(int pairs, double length) {
@@ -151,7 +155,7 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
     m_attachX.push_back(spin);
     attach.push_back(spin);
   }
-  addRow(form, tr("Hip x per pair"), "legs.attach_x", attach, "m",
+  addRow(form, tr("Hip x"), "legs.attach_x", attach, "m",
          tr("Hip position of each pair along the body (front first), within the body's length"));
   addRow(form, tr("Hip height"), "legs.attach_y",
          {doubleEditor(
@@ -161,10 +165,9 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
 
   // Segments.
   layout->addWidget(formGroup(tr("Segments"), &form));
-  addSizeRow(form, tr("Thigh size"), "legs.thigh.size",
-             [](RobotSpec& s) -> Vec3& { return s.legs.thigh.size; });
+  addSizeRow(form, tr("Thigh"), "legs.thigh.size", [](RobotSpec& s) -> Vec3& { return s.legs.thigh.size; });
   addMassRow(form, "legs.thigh.mass", [](RobotSpec& s) -> double& { return s.legs.thigh.mass; });
-  addSizeRow(form, tr("Shin size"), "legs.shin.size", [](RobotSpec& s) -> Vec3& { return s.legs.shin.size; });
+  addSizeRow(form, tr("Shin"), "legs.shin.size", [](RobotSpec& s) -> Vec3& { return s.legs.shin.size; });
   addMassRow(form, "legs.shin.mass", [](RobotSpec& s) -> double& { return s.legs.shin.mass; });
   m_pawMode = new QComboBox;
   m_pawMode->setObjectName("legs.paw_mode");
@@ -172,11 +175,10 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
             tr("Parallel: 3 joints, the paw held parallel to the ground"));
   addChoice(m_pawMode, tr("none (2 joints)"), tr("None: 2 joints, the shin's end is the foot"));
   connect(m_pawMode, &QComboBox::currentIndexChanged, this, [this](int i) {
-    m_document->edit(tr("Change paw mode"),
-                     [i](RobotSpec& s) {
-                       s.legs.pawMode = i == 0 ? PawMode::Parallel : PawMode::None;
-                       dropRangesOfMissingDimensions(s);
-                     });
+    m_document->edit(tr("Change paw mode"), [i](RobotSpec& s) {
+      s.legs.pawMode = i == 0 ? PawMode::Parallel : PawMode::None;
+      dropRangesOfMissingDimensions(s);
+    });
   });
   m_refreshers.push_back(
       [this] { m_pawMode->setCurrentIndex(m_document->spec().legs.pawMode == PawMode::Parallel ? 0 : 1); });
@@ -217,6 +219,11 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
          {}, tr("Coulomb friction between robot and ground, within [0, 10]"));
   layout->addStretch(1);
   addRangeControls();
+  // A number box asks for room for its widest value (100000.000 N·m); the form's values are
+  // short, and a size row holds three boxes and ↔: they may shrink so that the column fits the
+  // dock at 1280 × 800 (a longer value scrolls in its box; a wider dock widens them).
+  for (QAbstractSpinBox* spin : content->findChildren<QAbstractSpinBox*>())
+    spin->setMinimumWidth(std::min(spin->minimumSizeHint().width(), kNarrowNumberWidth));
   placeInScrollArea(this, content, 10);
 
   connect(m_document, &RobotDocument::changed, this, &RobotPanel::refresh);
@@ -258,10 +265,11 @@ void RobotPanel::addRow(QFormLayout* form, const QString& label, const QString& 
     if (!tip.isEmpty() && e->toolTip().isEmpty()) e->setToolTip(tip);
     h->addWidget(e, 1);
   }
+  QLabel* unitLabel = nullptr;
   if (!unit.isEmpty()) {
-    auto* u = new QLabel(unit);
-    u->setMinimumWidth(34);
-    h->addWidget(u);
+    unitLabel = new QLabel(unit);
+    unitLabel->setMinimumWidth(34);
+    h->addWidget(unitLabel);
   }
   form->addRow(label, field);
   Row row;
@@ -270,6 +278,7 @@ void RobotPanel::addRow(QFormLayout* form, const QString& label, const QString& 
   row.values = h;
   row.lines = lines;
   row.unit = unit;
+  row.unitLabel = unitLabel;
   row.error = new QLabel;
   row.error->setObjectName("error:" + path);
   row.error->setWordWrap(true);
@@ -369,7 +378,8 @@ void RobotPanel::showProblems() {
   }
   for (const ProblemPlace& p : places) {
     bool placed = false;
-    for (const Row& row : m_rows) placed = placed || (!p.rowPath.isEmpty() && pathMatches(p.rowPath, row.path));
+    for (const Row& row : m_rows)
+      placed = placed || (!p.rowPath.isEmpty() && pathMatches(p.rowPath, row.path));
     if (!placed) unplaced << (p.rowPath.isEmpty() ? p.message : p.rowPath + ": " + p.message);
   }
   if (m_problems.empty()) {
@@ -454,13 +464,13 @@ void RobotPanel::addRangeControls() {
         name = name.chopped(2) + QStringLiteral("[%1]").arg(index);
         what = tr("%1 range").arg(QLatin1String(axis + 1));
       }
-    if (name.startsWith("legs.attach_x["))
-      what = tr("pair %1 range").arg(name.section('[', 1).chopped(1));
+    if (name.startsWith("legs.attach_x[")) what = tr("pair %1 range").arg(name.section('[', 1).chopped(1));
     for (Row& row : m_rows)
       for (QWidget* editor : row.editors)
         if (editor->objectName() == name)
           if (auto* spin = qobject_cast<QDoubleSpinBox*>(editor)) addRangeControl(row, spin, d.key, what);
   }
+  for (Row& row : m_rows) addRangeButton(row);
 }
 
 void RobotPanel::addRangeControl(Row& row, QDoubleSpinBox* value, const std::string& dimension,
@@ -470,14 +480,13 @@ void RobotPanel::addRangeControl(Row& row, QDoubleSpinBox* value, const std::str
   c.dimension = dimension;
   c.rowPath = row.path;
   c.value = value;
-  c.toggle = new QToolButton;
+  c.toggle = new QAction(what, this);
   c.toggle->setObjectName("range:" + key);
-  c.toggle->setText(QStringLiteral("↔"));
   c.toggle->setCheckable(true);
-  c.toggle->setToolTip(tr("Make %1 a range [min, max] that evolution searches with the gait (one design "
-                          "gene); off: the value as written")
-                           .arg(key));
-  row.values->insertWidget(row.values->indexOf(value) + 1, c.toggle);
+  c.toggle->setToolTip(
+      tr("Make %1 a range [min, max] that evolution searches with the gait (one design gene); off: the "
+         "value as written")
+          .arg(key));
   c.line = new QWidget;
   auto* h = new QHBoxLayout(c.line);
   h->setContentsMargins(0, 0, 0, 0);
@@ -492,9 +501,8 @@ void RobotPanel::addRangeControl(Row& row, QDoubleSpinBox* value, const std::str
     spin->setDecimals(value->decimals());
     spin->setSingleStep(value->singleStep());
     spin->setAccelerated(true);
-    spin->setPrefix(end == 0 ? tr("min ") : tr("max "));
-    spin->setToolTip(tr("The %1 design of %2 evolution may choose; the value above must lie in the range")
-                         .arg(end == 0 ? tr("smallest") : tr("largest"), key));
+    spin->setToolTip(tr("The %1 of %2 evolution may choose; the value above must lie in the range")
+                         .arg(end == 0 ? tr("least") : tr("most"), key));
     leaveUndoKeysToTheDocument(spin);
     connect(spin, &QDoubleSpinBox::valueChanged, this, [this, dimension, end](double v) {
       m_document->edit(
@@ -505,22 +513,49 @@ void RobotPanel::addRangeControl(Row& row, QDoubleSpinBox* value, const std::str
           },
           QStringLiteral("range:%1:%2").arg(QString::fromStdString(dimension)).arg(end));
     });
+    if (end == 1) h->addWidget(new QLabel(QStringLiteral("–")));
     h->addWidget(spin, 1);
     (end == 0 ? c.min : c.max) = spin;
   }
-  if (!row.unit.isEmpty()) {
-    auto* u = new QLabel(row.unit);
-    u->setMinimumWidth(34);
-    h->addWidget(u);
-  }
+  if (!row.unit.isEmpty()) h->addWidget(new QLabel(row.unit));
   row.lines->addWidget(c.line);
   c.line->hide();
-  connect(c.toggle, &QToolButton::toggled, this, [this, dimension](bool on) {
+  connect(c.toggle, &QAction::toggled, this, [this, dimension](bool on) {
     const QString key = QString::fromStdString(dimension);
     m_document->edit(on ? tr("Make %1 a range").arg(key) : tr("Fix %1 at its value").arg(key),
                      [&](RobotSpec& s) { setRange(s, dimension, on); });
   });
   m_ranges.push_back(c);
+}
+
+// One ↔ per row, after the unit (a row of three boxes has no room for three): it switches the
+// row's one dimension, or opens a menu of the row's dimensions (x, y, z; each pair).
+void RobotPanel::addRangeButton(Row& row) {
+  std::vector<QAction*> actions;
+  for (const RangeControl& c : m_ranges)
+    if (c.rowPath == row.path) actions.push_back(c.toggle);
+  if (actions.empty()) return;
+  auto* button = new QToolButton;
+  button->setObjectName("rangeButton:" + row.path);
+  if (actions.size() == 1) {
+    button->setDefaultAction(actions.front());
+  } else {
+    auto* menu = new QMenu(button);
+    for (QAction* a : actions) menu->addAction(a);
+    button->setMenu(menu);
+    button->setPopupMode(QToolButton::InstantPopup);
+    button->setCheckable(true);
+    button->setToolTip(
+        tr("Make some of these dimensions ranges [min, max] that evolution searches with "
+           "the gait (a design gene each)"));
+  }
+  button->setText(QStringLiteral("↔"));
+  button->setMaximumWidth(22);
+  // No menu arrow: ↔ means the same on every row, and the room goes to the numbers.
+  button->setStyleSheet(QStringLiteral("QToolButton::menu-indicator { image: none; width: 0; }"));
+  if (row.unitLabel) row.unitLabel->setMinimumWidth(0);  // the unit and ↔ take the unit's room
+  row.values->addWidget(button);
+  row.rangeButton = button;
 }
 
 void RobotPanel::refreshRanges() {
@@ -541,6 +576,15 @@ void RobotPanel::refreshRanges() {
       c.max->setValue(r.range[1]);
     }
   }
+  // A row's ↔ is down while one of its dimensions is a range, and off when none can be one.
+  for (const Row& row : m_rows) {
+    if (!row.rangeButton) continue;
+    bool any = false, on = false;
+    for (const RangeControl& c : m_ranges)
+      if (c.rowPath == row.path) any = any || c.toggle->isEnabled(), on = on || c.toggle->isChecked();
+    row.rangeButton->setEnabled(any);
+    if (row.rangeButton->isCheckable()) row.rangeButton->setChecked(on);
+  }
   const QSignalBlocker blockMasses(m_masses);
   m_masses->setCurrentIndex(spec.design.masses == DesignMasses::Density ? 0 : 1);
   m_designForm->setRowVisible(m_masses->parentWidget(), hasDesign(spec));
@@ -554,9 +598,12 @@ void RobotPanel::refreshRanges() {
   for (const DesignRange& r : orderedDesignRanges(spec))
     for (const DesignDimension& d : dims)
       if (d.key == r.dimension) names << QString::fromStdString(d.meaning);
-  m_designSummary->setText(tr("<b>%n design gene(s)</b>, searched with the gait's: %1.", nullptr,
-                              static_cast<int>(spec.design.ranges.size()))
-                               .arg(names.join(", ").toHtmlEscaped()));
+  const int genes = static_cast<int>(spec.design.ranges.size());
+  const QString listed = names.join(", ").toHtmlEscaped();
+  m_designSummary->setText(
+      genes == 1
+          ? tr("<b>1 design gene</b>: %1 (evolution searches it with the gait).").arg(listed)
+          : tr("<b>%1 design genes</b>: %2 (evolution searches them with the gait).").arg(genes).arg(listed));
 }
 
 QString RobotPanel::designSummary() const { return m_designSummary->text(); }

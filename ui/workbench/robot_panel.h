@@ -18,6 +18,7 @@ class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QSpinBox;
+class QAction;
 class QToolButton;
 class QVBoxLayout;
 class QHBoxLayout;
@@ -50,13 +51,16 @@ class RobotPanel : public QWidget {
     QHBoxLayout* values = nullptr;  // the editors and the unit
     QVBoxLayout* lines = nullptr;   // the values, then the range lines under them
     QString unit;
+    QLabel* unitLabel = nullptr;
+    QToolButton* rangeButton = nullptr;  // ↔: its dimensions' switches (a menu when several)
   };
-  // A dimension's switch to a range, and the range's line under its row (shown when on).
+  // A dimension's switch to a range (a checkable action of its row's ↔ button), and the range's
+  // line under its row (shown when on).
   struct RangeControl {
     std::string dimension;  // a designDimensions() key, e.g. "legs.thigh.size.y"
     QString rowPath;        // the row it sits in, e.g. "legs.thigh.size"
     QWidget* value = nullptr;
-    QToolButton* toggle = nullptr;
+    QAction* toggle = nullptr;
     QWidget* line = nullptr;
     QDoubleSpinBox* min = nullptr;
     QDoubleSpinBox* max = nullptr;
@@ -86,6 +90,7 @@ class RobotPanel : public QWidget {
   /// A range switch beside the value box of each dimension the engine can design.
   void addRangeControls();
   void addRangeControl(Row& row, QDoubleSpinBox* value, const std::string& dimension, const QString& what);
+  void addRangeButton(Row& row);
   void refreshRanges();
   ProblemPlace placeOf(const SpecProblem& problem) const;
 

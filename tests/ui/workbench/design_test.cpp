@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
@@ -14,6 +15,7 @@
 #include <QFormLayout>
 #include <QGuiApplication>
 #include <QLabel>
+#include <QMenu>
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
@@ -58,10 +60,12 @@ class DesignTest : public ::testing::Test {
 
   RobotPanel* panel() { return m_window->robotPanel(); }
   const RobotSpec& spec() { return m_window->document()->spec(); }
-  QToolButton* rangeSwitch(const std::string& key) {
-    auto* button = panel()->findChild<QToolButton*>(QString::fromStdString("range:" + key));
-    EXPECT_NE(button, nullptr) << key;
-    return button;
+  // The switch of dimension `key`: an action of its row's ↔ button (the button itself for a row
+  // of one dimension, its menu for a row of several).
+  QAction* rangeSwitch(const std::string& key) {
+    auto* action = panel()->findChild<QAction*>(QString::fromStdString("range:" + key));
+    EXPECT_NE(action, nullptr) << key;
+    return action;
   }
   QDoubleSpinBox* rangeEnd(const std::string& key, const char* end) {
     auto* spin = panel()->findChild<QDoubleSpinBox*>(QString::fromStdString("range:" + key + ":" + end));
@@ -78,15 +82,27 @@ TEST_F(DesignTest, EveryDimensionTheEngineCanDesignHasASwitch) {
   for (const QString& preset : {QStringLiteral("TetraL3J"), QStringLiteral("HexaL2J")}) {
     loadPreset(preset);
     for (const DesignDimension& d : designDimensions(spec())) {
-      QToolButton* button = rangeSwitch(d.key);
-      ASSERT_NE(button, nullptr);
-      EXPECT_TRUE(button->isEnabled()) << d.key;
-      EXPECT_FALSE(button->isChecked()) << d.key;
-      EXPECT_FALSE(button->isHidden()) << d.key;
+      QAction* action = rangeSwitch(d.key);
+      ASSERT_NE(action, nullptr);
+      EXPECT_TRUE(action->isEnabled()) << d.key;
+      EXPECT_FALSE(action->isChecked()) << d.key;
+      EXPECT_TRUE(action->isVisible()) << d.key;
     }
   }
-  // HexaL2J has no paw: its paw's switches are off, as its paw's boxes are.
+  // HexaL2J has no paw: its paw's switches are off, as its paw's boxes are; its fourth pair's is
+  // not there.
   EXPECT_FALSE(rangeSwitch("legs.paw.size.y")->isEnabled());
+  EXPECT_FALSE(panel()->findChild<QToolButton*>("rangeButton:legs.paw.size")->isEnabled());
+  EXPECT_FALSE(rangeSwitch("legs.attach_x[3]")->isVisible());
+  EXPECT_TRUE(rangeSwitch("legs.attach_x[2]")->isVisible());
+  // A row of one dimension switches it at a click; a row of three opens the menu of its axes.
+  auto* torque = panel()->findChild<QToolButton*>("rangeButton:motors.max_torque");
+  ASSERT_NE(torque, nullptr);
+  EXPECT_EQ(torque->defaultAction(), rangeSwitch("motors.max_torque"));
+  auto* thigh = panel()->findChild<QToolButton*>("rangeButton:legs.thigh.size");
+  ASSERT_NE(thigh, nullptr);
+  ASSERT_NE(thigh->menu(), nullptr);
+  EXPECT_EQ(thigh->menu()->actions().size(), 3);
   // A fixed robot: no masses choice, and the summary says so.
   EXPECT_THAT(panel()->designSummary().toStdString(), HasSubstr("no design genes"));
   EXPECT_TRUE(panel()->findChild<QComboBox*>("design.masses")->isHidden() ||
@@ -96,9 +112,10 @@ TEST_F(DesignTest, EveryDimensionTheEngineCanDesignHasASwitch) {
 // TetraL3J's thigh is 0.15 m long: ±20 % is [0.12, 0.18]; its motors' 12 N·m: [9.6, 14.4].
 TEST_F(DesignTest, ASwitchPutsTheRangeAroundTheValueInTheSpecAndUndoTakesItAway) {
   ASSERT_EQ(spec().legs.thigh.size[1], 0.15);
-  rangeSwitch("legs.thigh.size.y")->click();
+  rangeSwitch("legs.thigh.size.y")->trigger();
   EXPECT_TRUE(sameRanges(rangesOf(spec()), {{"legs.thigh.size.y", {0.12, 0.18}}}));
   EXPECT_EQ(spec().legs.thigh.size[1], 0.15);  // the value stays: the nominal design
+  EXPECT_TRUE(panel()->findChild<QToolButton*>("rangeButton:legs.thigh.size")->isChecked());
   EXPECT_TRUE(m_window->document()->isModified());
   EXPECT_TRUE(rangeSwitch("legs.thigh.size.y")->isChecked());
   EXPECT_EQ(rangeEnd("legs.thigh.size.y", "min")->value(), 0.12);
@@ -108,25 +125,26 @@ TEST_F(DesignTest, ASwitchPutsTheRangeAroundTheValueInTheSpecAndUndoTakesItAway)
   EXPECT_THAT(panel()->designSummary().toStdString(), HasSubstr("1 design gene"));
   EXPECT_TRUE(panel()->problems().empty());
 
-  rangeSwitch("motors.max_torque")->click();
-  EXPECT_TRUE(
-      sameRanges(rangesOf(spec()), {{"legs.thigh.size.y", {0.12, 0.18}}, {"motors.max_torque", {9.6, 14.4}}}));
+  rangeSwitch("motors.max_torque")->trigger();
+  EXPECT_TRUE(sameRanges(rangesOf(spec()),
+                         {{"legs.thigh.size.y", {0.12, 0.18}}, {"motors.max_torque", {9.6, 14.4}}}));
   EXPECT_THAT(panel()->designSummary().toStdString(), HasSubstr("2 design genes"));
 
   // Switching off removes exactly that range.
-  rangeSwitch("legs.thigh.size.y")->click();
+  rangeSwitch("legs.thigh.size.y")->trigger();
   EXPECT_TRUE(sameRanges(rangesOf(spec()), {{"motors.max_torque", {9.6, 14.4}}}));
   EXPECT_FALSE(rangeEnd("legs.thigh.size.y", "min")->isVisibleTo(panel()));
 
   // Undo, one switch at a time, and redo.
   QUndoStack* undo = m_window->document()->undoStack();
   undo->undo();
-  EXPECT_TRUE(
-      sameRanges(rangesOf(spec()), {{"legs.thigh.size.y", {0.12, 0.18}}, {"motors.max_torque", {9.6, 14.4}}}));
+  EXPECT_TRUE(sameRanges(rangesOf(spec()),
+                         {{"legs.thigh.size.y", {0.12, 0.18}}, {"motors.max_torque", {9.6, 14.4}}}));
   EXPECT_TRUE(rangeSwitch("legs.thigh.size.y")->isChecked());
   undo->undo();
   undo->undo();
   EXPECT_TRUE(spec().design.ranges.empty());
+  EXPECT_FALSE(panel()->findChild<QToolButton*>("rangeButton:legs.thigh.size")->isChecked());
   EXPECT_FALSE(rangeSwitch("legs.thigh.size.y")->isChecked());
   EXPECT_FALSE(m_window->document()->isModified());
   undo->redo();
@@ -155,22 +173,23 @@ TEST_F(DesignTest, ASwitchPutsTheRangeAroundTheValueInTheSpecAndUndoTakesItAway)
 TEST_F(DesignTest, AStartingRangeKeepsTheHipsOnTheBody) {
   loadPreset("HexaL3J");
   ASSERT_EQ(spec().legs.attachX[1], 0.0);
-  rangeSwitch("legs.attach_x[1]")->click();
+  rangeSwitch("legs.attach_x[1]")->trigger();
   EXPECT_TRUE(sameRanges(rangesOf(spec()), {{"legs.attach_x[1]", {-0.08, 0.08}}}));
 
   loadPreset("TetraL3J");
   // Body 0.45 m ±20 %: [0.36, 0.54]; the shortest body's half length is 0.18 m.
-  rangeSwitch("body.size.x")->click();
+  rangeSwitch("body.size.x")->trigger();
   ASSERT_TRUE(sameRanges(rangesOf(spec()), {{"body.size.x", {0.36, 0.54}}}));
   // The front hip at 0.175 m: ±0.035 reaches 0.21, ±0.0175 0.193, ±0.00875 0.184 (off the body);
   // ±0.004375 gives [0.170625, 0.179375], outwards to the millimetre [0.17, 0.18]: on it.
-  rangeSwitch("legs.attach_x[0]")->click();
-  EXPECT_TRUE(sameRanges(rangesOf(spec()), {{"body.size.x", {0.36, 0.54}}, {"legs.attach_x[0]", {0.17, 0.18}}}));
+  rangeSwitch("legs.attach_x[0]")->trigger();
+  EXPECT_TRUE(
+      sameRanges(rangesOf(spec()), {{"body.size.x", {0.36, 0.54}}, {"legs.attach_x[0]", {0.17, 0.18}}}));
   EXPECT_TRUE(panel()->problems().empty()) << panel()->problems().front().message.toStdString();
 }
 
 TEST_F(DesignTest, ARangeThatBreaksARuleShowsTheEnginesMessageAtItsRow) {
-  rangeSwitch("legs.thigh.size.y")->click();
+  rangeSwitch("legs.thigh.size.y")->trigger();
   EXPECT_TRUE(panel()->errorAt("legs.thigh.size").isEmpty());
   rangeEnd("legs.thigh.size.y", "min")->setValue(0.16);  // above the thigh's own 0.15 m
   const std::vector<InputProblem> expected = designProblems(spec(), "robot");
@@ -188,7 +207,7 @@ TEST_F(DesignTest, ARangeThatBreaksARuleShowsTheEnginesMessageAtItsRow) {
   EXPECT_TRUE(m_window->startProblems().isEmpty());
 
   // A rule across the design ("design": a hip off the shortest body) goes to the hip's row.
-  rangeSwitch("legs.attach_x[0]")->click();
+  rangeSwitch("legs.attach_x[0]")->trigger();
   rangeEnd("legs.attach_x[0]", "max")->setValue(0.3);  // the body is 0.45 m: half 0.225
   const std::vector<InputProblem> across = designProblems(spec(), "robot");
   ASSERT_FALSE(across.empty());
@@ -199,8 +218,8 @@ TEST_F(DesignTest, ARangeThatBreaksARuleShowsTheEnginesMessageAtItsRow) {
 
 // Dimensions that go with the leg count or the paw take their ranges with them.
 TEST_F(DesignTest, ARangeOfAPartThatGoesGoesWithIt) {
-  rangeSwitch("legs.paw.size.y")->click();
-  rangeSwitch("legs.thigh.size.y")->click();
+  rangeSwitch("legs.paw.size.y")->trigger();
+  rangeSwitch("legs.thigh.size.y")->trigger();
   ASSERT_EQ(spec().design.ranges.size(), 2u);
   auto* pawMode = panel()->findChild<QComboBox*>("legs.paw_mode");
   pawMode->setCurrentIndex(1);  // no paw
@@ -211,8 +230,8 @@ TEST_F(DesignTest, ARangeOfAPartThatGoesGoesWithIt) {
 }
 
 TEST_F(DesignTest, SavingAndReopeningARobotWithRangesGivesTheSameSpec) {
-  rangeSwitch("legs.shin.size.y")->click();
-  rangeSwitch("motors.max_speed")->click();
+  rangeSwitch("legs.shin.size.y")->trigger();
+  rangeSwitch("motors.max_speed")->trigger();
   panel()->findChild<QComboBox*>("design.masses")->setCurrentIndex(1);
   const RobotSpec saved = spec();
   const QString path = m_tmp.filePath("designed.json");
@@ -228,13 +247,13 @@ TEST_F(DesignTest, SavingAndReopeningARobotWithRangesGivesTheSameSpec) {
   EXPECT_EQ(robotToJsonText(other.document()->spec()), robotToJsonText(saved));
   EXPECT_TRUE(sameRanges(other.document()->spec().design.ranges, saved.design.ranges));
   RobotPanel* reopened = other.robotPanel();
-  auto* toggle = reopened->findChild<QToolButton*>("range:legs.shin.size.y");
+  auto* toggle = reopened->findChild<QAction*>("range:legs.shin.size.y");
   ASSERT_NE(toggle, nullptr);
   EXPECT_TRUE(toggle->isChecked());
   EXPECT_EQ(reopened->findChild<QDoubleSpinBox*>("range:motors.max_speed:min")->value(), 4.8);
   EXPECT_EQ(reopened->findChild<QDoubleSpinBox*>("range:motors.max_speed:max")->value(), 7.2);
   EXPECT_EQ(reopened->findChild<QComboBox*>("design.masses")->currentText(), "fixed");
-  EXPECT_FALSE(reopened->findChild<QToolButton*>("range:legs.thigh.size.y")->isChecked());
+  EXPECT_FALSE(reopened->findChild<QAction*>("range:legs.thigh.size.y")->isChecked());
 }
 
 // The ghosts are the engine's extremes at rest: part for part the sizes of designExtremes'
@@ -242,7 +261,7 @@ TEST_F(DesignTest, SavingAndReopeningARobotWithRangesGivesTheSameSpec) {
 TEST_F(DesignTest, ThePreviewGhostsTheSmallestAndLargestDesignsExactlyWhenThereAreRanges) {
   ViewportPanel* preview = m_window->viewportPanel();
   EXPECT_TRUE(preview->designGhosts().empty());
-  rangeSwitch("legs.thigh.size.y")->click();
+  rangeSwitch("legs.thigh.size.y")->trigger();
   ASSERT_EQ(preview->designGhosts().size(), 2u);
   const auto extremes = designExtremes(spec());
   for (std::size_t k = 0; k < 2; ++k) {
@@ -260,7 +279,7 @@ TEST_F(DesignTest, ThePreviewGhostsTheSmallestAndLargestDesignsExactlyWhenThereA
   EXPECT_EQ(preview->designGhosts()[1].label, "largest design");
   EXPECT_NE(preview->designGhosts()[0].tint, preview->designGhosts()[1].tint);
 
-  rangeSwitch("legs.thigh.size.y")->click();
+  rangeSwitch("legs.thigh.size.y")->trigger();
   EXPECT_TRUE(preview->designGhosts().empty());
   m_window->document()->undoStack()->undo();
   EXPECT_EQ(preview->designGhosts().size(), 2u);
@@ -283,18 +302,31 @@ int largestTintPixels(const QImage& image) {
 }
 
 // The body's orange, whatever its shading (as in viewport_gl_test).
-int bodyPixels(const QImage& image) {
-  int n = 0;
-  for (int y = 0; y < image.height(); ++y)
-    for (int x = 0; x < image.width(); ++x) {
-      const QRgb c = image.pixel(x, y);
-      if (qRed(c) > 60 && qRed(c) > 1.3 * qGreen(c) && qGreen(c) > 1.5 * qBlue(c)) ++n;
-    }
-  return n;
+bool isBodyColour(QRgb c) { return qRed(c) > 60 && qRed(c) > 1.3 * qGreen(c) && qGreen(c) > 1.5 * qBlue(c); }
+
+int distance(QRgb a, const QColor& b) {
+  return std::abs(qRed(a) - b.red()) + std::abs(qGreen(a) - b.green()) + std::abs(qBlue(a) - b.blue());
+}
+
+// Of the body's pixels in `without` (no ghosts), the share that `with` still shows nearer their
+// own colour than either ghost's tint: what the ghosts leave of the solid robot.
+double bodyKept(const QImage& without, const QImage& with) {
+  int body = 0, kept = 0;
+  for (int y = 0; y < without.height(); ++y)
+    for (int x = 0; x < without.width(); ++x)
+      if (isBodyColour(without.pixel(x, y))) {
+        ++body;
+        const QRgb c = with.pixel(x, y);
+        if (distance(c, QColor(without.pixel(x, y))) <
+            std::min(distance(c, smallestDesignTint()), distance(c, largestDesignTint())))
+          ++kept;
+      }
+  return body > 500 ? static_cast<double>(kept) / body : 0.0;  // a body of too few pixels: fail
 }
 
 TEST_F(DesignTest, TheGhostsAreDrawnInTheViewportAndTheirLegendSaysWhichIsWhich) {
-  if (!ViewportWidget::openGlProblem().isEmpty()) GTEST_SKIP() << ViewportWidget::openGlProblem().toStdString();
+  if (!ViewportWidget::openGlProblem().isEmpty())
+    GTEST_SKIP() << ViewportWidget::openGlProblem().toStdString();
   const QSize size = QGuiApplication::primaryScreen()->size();
   m_window->resize(size);
   m_window->show();
@@ -308,15 +340,15 @@ TEST_F(DesignTest, TheGhostsAreDrawnInTheViewportAndTheirLegendSaysWhichIsWhich)
   };
   const QImage fixed = shown();
   EXPECT_EQ(largestTintPixels(fixed), 0);
-  for (const char* key : {"body.size.x", "legs.thigh.size.y", "legs.shin.size.y"}) rangeSwitch(key)->click();
+  for (const char* key : {"body.size.x", "legs.thigh.size.y", "legs.shin.size.y"})
+    rangeSwitch(key)->trigger();
   ASSERT_NE(viewport->view().ghosts, nullptr);
   EXPECT_EQ(viewport->view().ghosts->size(), 2u);
   const QImage designed = shown();
   EXPECT_GT(largestTintPixels(designed), 50);
   // The ghosts hide nothing of the robot: its body shows as much as without them (but for the
   // ghosts' thin edges across it).
-  EXPECT_GT(bodyPixels(designed), 0.85 * bodyPixels(fixed));
-  EXPECT_GT(bodyPixels(fixed), 500);
+  EXPECT_GT(bodyKept(fixed, designed), 0.9);
   viewport->resetView();
 
   // For looking at (LEGGEN_SCREENSHOT_DIR=DIR): the window with the ranges, the masses choice and
@@ -328,8 +360,8 @@ TEST_F(DesignTest, TheGhostsAreDrawnInTheViewportAndTheirLegendSaysWhichIsWhich)
     scroll->ensureWidgetVisible(rangeEnd("legs.shin.size.y", "max"), 10, 60);
   QTest::qWait(300);  // time on purpose: the window repaints for the picture
   const QImage shot = m_window->screen()->grabWindow(m_window->winId()).toImage();
-  ASSERT_TRUE(shot.save(
-      QDir(dir).filePath(QStringLiteral("screenshot-design-%1x%2.png").arg(size.width()).arg(size.height()))));
+  ASSERT_TRUE(shot.save(QDir(dir).filePath(
+      QStringLiteral("screenshot-design-%1x%2.png").arg(size.width()).arg(size.height()))));
 }
 
 }  // namespace
