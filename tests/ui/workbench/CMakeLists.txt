@@ -28,3 +28,12 @@ add_dependencies(workbench_robustness_test leggen-cli)
 # xvfb-run with QT_QPA_PLATFORM=xcb it also checks the ghosts' pixels (and takes the screenshot).
 leg_add_test(workbench_design_test SOURCES design_test.cpp workbench_test_main.cpp
              LIBS leggen::ui Qt6::Test GTest::gmock OWN_MAIN)
+# The same tests with OpenGL: the ghosts' pixels in the window's viewport.
+find_program(LEG_XVFB_RUN xvfb-run)
+if(LEG_XVFB_RUN)
+  add_test(NAME workbench_design_gl_test
+           COMMAND ${LEG_XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:workbench_design_test>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(workbench_design_gl_test PROPERTIES TIMEOUT 120
+                       ENVIRONMENT "QT_QPA_PLATFORM=xcb;TEST_TMPDIR=${LEG_TEST_TMPDIR}")
+endif()
