@@ -11,10 +11,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
-#include <QFile>
-#include <QFormLayout>
 #include <QGuiApplication>
-#include <QLabel>
 #include <QMenu>
 #include <QScreen>
 #include <QScrollArea>
@@ -23,7 +20,8 @@
 #include <QTest>
 #include <QToolButton>
 
-#include <fstream>
+#include <algorithm>
+#include <cstdlib>
 
 #include "leggen/robot/robot_design.h"
 #include "leggen/robot/robot_model.h"
