@@ -1,5 +1,6 @@
 #include "workbench/robot_panel.h"
 
+#include <QAction>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -8,15 +9,20 @@
 #include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <memory>
 
+#include "leggen/robot/robot_design.h"
 #include "leggen/robot/robot_model.h"
+#include "workbench/design_ranges.h"
 #include "workbench/form_panel.h"
 #include "workbench/robot_presets.h"
 
@@ -52,7 +58,8 @@ void leaveUndoKeysToTheDocument(QAbstractSpinBox* spin) {
   if (auto* text = spin->findChild<QLineEdit*>()) text->installEventFilter(filter);
 }
 
-constexpr int kMaxPairs = 4;  // legs.count is at most 8
+constexpr int kMaxPairs = 4;            // legs.count is at most 8
+constexpr int kNarrowNumberWidth = 58;  // px: "0.450" and the arrows
 
 // Hips of `pairs` leg pairs spread evenly along a body `length` long, front to back.
 std::vector<double> spreadPairs(int pairs, double length) {
@@ -98,6 +105,7 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
   m_summary->setWordWrap(true);
   m_summary->setObjectName("robotProblems");
   layout->addWidget(m_summary);
+  layout->addWidget(designGroup());
 
   QFormLayout* form = nullptr;
   // Body.
@@ -128,6 +136,7 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
           // Keep one hip position per pair: spread the pairs evenly along the body.
           if (count % 2 == 0 && static_cast<int>(s.legs.attachX.size()) != count / 2)
             s.legs.attachX = spreadPairs(count / 2, s.body.size[0]);
+          dropRangesOfMissingDimensions(s);
         },
         "legs.count");
   });
@@ -146,7 +155,7 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
     m_attachX.push_back(spin);
     attach.push_back(spin);
   }
-  addRow(form, tr("Hip x per pair"), "legs.attach_x", attach, "m",
+  addRow(form, tr("Hip x"), "legs.attach_x", attach, "m",
          tr("Hip position of each pair along the body (front first), within the body's length"));
   addRow(form, tr("Hip height"), "legs.attach_y",
          {doubleEditor(
@@ -156,10 +165,9 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
 
   // Segments.
   layout->addWidget(formGroup(tr("Segments"), &form));
-  addSizeRow(form, tr("Thigh size"), "legs.thigh.size",
-             [](RobotSpec& s) -> Vec3& { return s.legs.thigh.size; });
+  addSizeRow(form, tr("Thigh"), "legs.thigh.size", [](RobotSpec& s) -> Vec3& { return s.legs.thigh.size; });
   addMassRow(form, "legs.thigh.mass", [](RobotSpec& s) -> double& { return s.legs.thigh.mass; });
-  addSizeRow(form, tr("Shin size"), "legs.shin.size", [](RobotSpec& s) -> Vec3& { return s.legs.shin.size; });
+  addSizeRow(form, tr("Shin"), "legs.shin.size", [](RobotSpec& s) -> Vec3& { return s.legs.shin.size; });
   addMassRow(form, "legs.shin.mass", [](RobotSpec& s) -> double& { return s.legs.shin.mass; });
   m_pawMode = new QComboBox;
   m_pawMode->setObjectName("legs.paw_mode");
@@ -167,8 +175,10 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
             tr("Parallel: 3 joints, the paw held parallel to the ground"));
   addChoice(m_pawMode, tr("none (2 joints)"), tr("None: 2 joints, the shin's end is the foot"));
   connect(m_pawMode, &QComboBox::currentIndexChanged, this, [this](int i) {
-    m_document->edit(tr("Change paw mode"),
-                     [i](RobotSpec& s) { s.legs.pawMode = i == 0 ? PawMode::Parallel : PawMode::None; });
+    m_document->edit(tr("Change paw mode"), [i](RobotSpec& s) {
+      s.legs.pawMode = i == 0 ? PawMode::Parallel : PawMode::None;
+      dropRangesOfMissingDimensions(s);
+    });
   });
   m_refreshers.push_back(
       [this] { m_pawMode->setCurrentIndex(m_document->spec().legs.pawMode == PawMode::Parallel ? 0 : 1); });
@@ -208,6 +218,12 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
              [](RobotSpec& s) -> double& { return s.materials.friction; }, 0.0, 10.0, 2, 0.05)},
          {}, tr("Coulomb friction between robot and ground, within [0, 10]"));
   layout->addStretch(1);
+  addRangeControls();
+  // A number box asks for room for its widest value (100000.000 N·m); the form's values are
+  // short, and a size row holds three boxes and ↔: they may shrink so that the column fits the
+  // dock at 1280 × 800 (a longer value scrolls in its box; a wider dock widens them).
+  for (QAbstractSpinBox* spin : content->findChildren<QAbstractSpinBox*>())
+    spin->setMinimumWidth(std::min(spin->minimumSizeHint().width(), kNarrowNumberWidth));
   placeInScrollArea(this, content, 10);
 
   connect(m_document, &RobotDocument::changed, this, &RobotPanel::refresh);
@@ -239,22 +255,30 @@ QDoubleSpinBox* RobotPanel::doubleEditor(const QString& key, const QString& labe
 void RobotPanel::addRow(QFormLayout* form, const QString& label, const QString& path,
                         std::vector<QWidget*> editors, const QString& unit, const QString& tip) {
   auto* field = new QWidget;
-  auto* h = new QHBoxLayout(field);
-  h->setContentsMargins(0, 0, 0, 0);
+  auto* lines = new QVBoxLayout(field);
+  lines->setContentsMargins(0, 0, 0, 0);
+  lines->setSpacing(2);
+  auto* h = new QHBoxLayout;
   h->setSpacing(4);
+  lines->addLayout(h);
   for (QWidget* e : editors) {
     if (!tip.isEmpty() && e->toolTip().isEmpty()) e->setToolTip(tip);
     h->addWidget(e, 1);
   }
+  QLabel* unitLabel = nullptr;
   if (!unit.isEmpty()) {
-    auto* u = new QLabel(unit);
-    u->setMinimumWidth(34);
-    h->addWidget(u);
+    unitLabel = new QLabel(unit);
+    unitLabel->setMinimumWidth(34);
+    h->addWidget(unitLabel);
   }
   form->addRow(label, field);
   Row row;
   row.path = path;
   row.editors = std::move(editors);
+  row.values = h;
+  row.lines = lines;
+  row.unit = unit;
+  row.unitLabel = unitLabel;
   row.error = new QLabel;
   row.error->setObjectName("error:" + path);
   row.error->setWordWrap(true);
@@ -313,6 +337,7 @@ void RobotPanel::refresh() {
     m_attachX[static_cast<std::size_t>(p)]->setVisible(used);
   }
   for (QWidget* w : m_pawEditors) w->setEnabled(spec.legs.pawMode == PawMode::Parallel);
+  refreshRanges();
   followDocument();
   showProblems();
 }
@@ -328,21 +353,34 @@ void RobotPanel::followDocument() {
 void RobotPanel::showProblems() {
   const bool wasValid = m_problems.empty();
   m_problems = m_document->problems();
+  std::vector<ProblemPlace> places;
+  for (const SpecProblem& p : m_problems) places.push_back(placeOf(p));
   QStringList unplaced;
   for (Row& row : m_rows) {
     QStringList messages;
-    for (const SpecProblem& p : m_problems)
-      if (!p.path.isEmpty() && pathMatches(p.path, row.path)) messages << p.message;
+    bool valueProblem = false;
+    for (const ProblemPlace& p : places)
+      if (!p.rowPath.isEmpty() && pathMatches(p.rowPath, row.path)) {
+        messages << p.message;
+        valueProblem = valueProblem || p.dimension.empty();
+      }
     row.error->setText(messages.join("\n"));
     row.error->setVisible(!messages.isEmpty());
-    for (QWidget* w : row.editors) {
-      w->setStyleSheet(messages.isEmpty() ? QString() : QStringLiteral("background: #fde7ea;"));
-    }
+    for (QWidget* w : row.editors)
+      w->setStyleSheet(valueProblem ? QStringLiteral("background: #fde7ea;") : QString());
   }
-  for (const SpecProblem& p : m_problems) {
+  // A range's problem marks its min and max, not the value.
+  for (const RangeControl& c : m_ranges) {
+    const bool marked =
+        std::ranges::any_of(places, [&](const ProblemPlace& p) { return p.dimension == c.dimension; });
+    for (QWidget* w : {c.min, c.max})
+      w->setStyleSheet(marked ? QStringLiteral("background: #fde7ea;") : QString());
+  }
+  for (const ProblemPlace& p : places) {
     bool placed = false;
-    for (const Row& row : m_rows) placed = placed || (!p.path.isEmpty() && pathMatches(p.path, row.path));
-    if (!placed) unplaced << (p.path.isEmpty() ? p.message : p.path + ": " + p.message);
+    for (const Row& row : m_rows)
+      placed = placed || (!p.rowPath.isEmpty() && pathMatches(p.rowPath, row.path));
+    if (!placed) unplaced << (p.rowPath.isEmpty() ? p.message : p.rowPath + ": " + p.message);
   }
   if (m_problems.empty()) {
     m_summary->setText(tr("<span style='color:#2e7d32'>✔ The robot is valid.</span>"));
@@ -355,6 +393,220 @@ void RobotPanel::showProblems() {
   }
   if (wasValid != m_problems.empty()) emit validityChanged(m_problems.empty());
 }
+
+// The engine names a range's problem by its place in the list ("design.ranges[2]") or, for the
+// rules across ranges, by "design" with the dimension first in the message; both go to the row
+// of the dimension. Everything else is at its own field's row.
+RobotPanel::ProblemPlace RobotPanel::placeOf(const SpecProblem& problem) const {
+  const auto controlOf = [this](const std::string& dimension) -> const RangeControl* {
+    for (const RangeControl& c : m_ranges)
+      if (c.dimension == dimension) return &c;
+    return nullptr;
+  };
+  const QString listed = QStringLiteral("design.ranges[");
+  const auto& ranges = m_document->spec().design.ranges;
+  if (problem.path.startsWith(listed)) {
+    const int i = problem.path.mid(listed.size()).section(']', 0, 0).toInt();
+    if (i >= 0 && i < static_cast<int>(ranges.size()))
+      if (const RangeControl* c = controlOf(ranges[static_cast<std::size_t>(i)].dimension)) {
+        const QString key = QString::fromStdString(c->dimension);
+        return {c->rowPath, c->dimension,
+                problem.message.contains(key) ? problem.message : key + ": " + problem.message};
+      }
+    return {QStringLiteral("design"), {}, problem.message};
+  }
+  if (problem.path == QLatin1String("design"))
+    for (const RangeControl& c : m_ranges)
+      if (problem.message.startsWith(QString::fromStdString(c.dimension) + ' '))
+        return {c.rowPath, c.dimension, problem.message};
+  return {problem.path, {}, problem.message};
+}
+
+QWidget* RobotPanel::designGroup() {
+  auto* box = formGroup(tr("Design ranges (co-design)"), &m_designForm);
+  box->setObjectName("designGroup");
+  m_designSummary = new QLabel;
+  m_designSummary->setObjectName("designSummary");
+  m_designSummary->setWordWrap(true);
+  m_designForm->addRow(m_designSummary);
+  m_masses = new QComboBox;
+  m_masses->setObjectName("design.masses");
+  addChoice(m_masses, tr("density"),
+            tr("Density: each part keeps the nominal part's mass per unit volume, so a longer thigh "
+               "is heavier"));
+  addChoice(m_masses, tr("fixed"),
+            tr("Fixed: each part keeps the mass written here, whatever its size (the motors and "
+               "what the body carries weigh the same)"));
+  connect(m_masses, &QComboBox::currentIndexChanged, this, [this](int i) {
+    m_document->edit(tr("Change design masses"), [i](RobotSpec& s) {
+      s.design.masses = i == 0 ? DesignMasses::Density : DesignMasses::Fixed;
+    });
+  });
+  addRow(m_designForm, tr("Masses"), "design", {m_masses}, {},
+         tr("How the masses follow a design's sizes: density (each part keeps its mass per unit "
+            "volume) or fixed (each part keeps its mass). Hips that are not ranges keep their "
+            "place as a fraction of the body."));
+  return box;
+}
+
+void RobotPanel::addRangeControls() {
+  // Every dimension the engine can design on any robot the form can make: four pairs, a paw.
+  RobotSpec widest = m_document->spec();
+  widest.legs.count = 2 * kMaxPairs;
+  widest.legs.attachX.resize(kMaxPairs, 0.0);
+  widest.legs.pawMode = PawMode::Parallel;
+  for (const DesignDimension& d : designDimensions(widest)) {
+    // The key's value box: "legs.thigh.size.y" is the box "legs.thigh.size[1]".
+    QString name = QString::fromStdString(d.key);
+    QString what = tr("range");
+    for (const auto& [axis, index] : {std::pair{".x", 0}, std::pair{".y", 1}, std::pair{".z", 2}})
+      if (name.contains(".size") && name.endsWith(axis)) {
+        name = name.chopped(2) + QStringLiteral("[%1]").arg(index);
+        what = tr("%1 range").arg(QLatin1String(axis + 1));
+      }
+    if (name.startsWith("legs.attach_x[")) what = tr("pair %1 range").arg(name.section('[', 1).chopped(1));
+    for (Row& row : m_rows)
+      for (QWidget* editor : row.editors)
+        if (editor->objectName() == name)
+          if (auto* spin = qobject_cast<QDoubleSpinBox*>(editor)) addRangeControl(row, spin, d.key, what);
+  }
+  for (Row& row : m_rows) addRangeButton(row);
+}
+
+void RobotPanel::addRangeControl(Row& row, QDoubleSpinBox* value, const std::string& dimension,
+                                 const QString& what) {
+  const QString key = QString::fromStdString(dimension);
+  RangeControl c;
+  c.dimension = dimension;
+  c.rowPath = row.path;
+  c.value = value;
+  c.toggle = new QAction(what, this);
+  c.toggle->setObjectName("range:" + key);
+  c.toggle->setCheckable(true);
+  c.toggle->setToolTip(
+      tr("Make %1 a range [min, max] that evolution searches with the gait (one design gene); off: the "
+         "value as written")
+          .arg(key));
+  c.line = new QWidget;
+  auto* h = new QHBoxLayout(c.line);
+  h->setContentsMargins(0, 0, 0, 0);
+  h->setSpacing(4);
+  auto* label = new QLabel(what);
+  label->setStyleSheet("color: #555;");
+  h->addWidget(label);
+  for (int end = 0; end < 2; ++end) {
+    auto* spin = new QDoubleSpinBox;
+    spin->setObjectName(QStringLiteral("range:%1:%2").arg(key, end == 0 ? "min" : "max"));
+    spin->setRange(value->minimum(), value->maximum());
+    spin->setDecimals(value->decimals());
+    spin->setSingleStep(value->singleStep());
+    spin->setAccelerated(true);
+    spin->setToolTip(tr("The %1 of %2 evolution may choose; the value above must lie in the range")
+                         .arg(end == 0 ? tr("least") : tr("most"), key));
+    leaveUndoKeysToTheDocument(spin);
+    connect(spin, &QDoubleSpinBox::valueChanged, this, [this, dimension, end](double v) {
+      m_document->edit(
+          tr("Change the range of %1").arg(QString::fromStdString(dimension)),
+          [&](RobotSpec& s) {
+            const int i = rangeIndex(s, dimension);
+            if (i >= 0) s.design.ranges[static_cast<std::size_t>(i)].range[static_cast<std::size_t>(end)] = v;
+          },
+          QStringLiteral("range:%1:%2").arg(QString::fromStdString(dimension)).arg(end));
+    });
+    if (end == 1) h->addWidget(new QLabel(QStringLiteral("–")));
+    h->addWidget(spin, 1);
+    (end == 0 ? c.min : c.max) = spin;
+  }
+  if (!row.unit.isEmpty()) h->addWidget(new QLabel(row.unit));
+  row.lines->addWidget(c.line);
+  c.line->hide();
+  connect(c.toggle, &QAction::toggled, this, [this, dimension](bool on) {
+    const QString key = QString::fromStdString(dimension);
+    m_document->edit(on ? tr("Make %1 a range").arg(key) : tr("Fix %1 at its value").arg(key),
+                     [&](RobotSpec& s) { setRange(s, dimension, on); });
+  });
+  m_ranges.push_back(c);
+}
+
+// One ↔ per row, after the unit (a row of three boxes has no room for three): it switches the
+// row's one dimension, or opens a menu of the row's dimensions (x, y, z; each pair).
+void RobotPanel::addRangeButton(Row& row) {
+  std::vector<QAction*> actions;
+  for (const RangeControl& c : m_ranges)
+    if (c.rowPath == row.path) actions.push_back(c.toggle);
+  if (actions.empty()) return;
+  auto* button = new QToolButton;
+  button->setObjectName("rangeButton:" + row.path);
+  if (actions.size() == 1) {
+    button->setDefaultAction(actions.front());
+  } else {
+    auto* menu = new QMenu(button);
+    for (QAction* a : actions) menu->addAction(a);
+    button->setMenu(menu);
+    button->setPopupMode(QToolButton::InstantPopup);
+    button->setCheckable(true);
+    button->setToolTip(
+        tr("Make some of these dimensions ranges [min, max] that evolution searches with "
+           "the gait (a design gene each)"));
+  }
+  button->setText(QStringLiteral("↔"));
+  button->setMaximumWidth(22);
+  // No menu arrow: ↔ means the same on every row, and the room goes to the numbers.
+  button->setStyleSheet(QStringLiteral("QToolButton::menu-indicator { image: none; width: 0; }"));
+  if (row.unitLabel) row.unitLabel->setMinimumWidth(0);  // the unit and ↔ take the unit's room
+  row.values->addWidget(button);
+  row.rangeButton = button;
+}
+
+void RobotPanel::refreshRanges() {
+  const RobotSpec& spec = m_document->spec();
+  const std::vector<DesignDimension> dims = designDimensions(spec);
+  for (const RangeControl& c : m_ranges) {
+    const QSignalBlocker blockToggle(c.toggle), blockMin(c.min), blockMax(c.max);
+    const int i = rangeIndex(spec, c.dimension);
+    const bool exists =
+        std::ranges::any_of(dims, [&](const DesignDimension& d) { return d.key == c.dimension; });
+    c.toggle->setChecked(i >= 0);
+    c.toggle->setEnabled(exists);
+    c.toggle->setVisible(!c.value->isHidden());  // an unused pair's hip goes with its box
+    c.line->setVisible(i >= 0);
+    if (i >= 0) {
+      const DesignRange& r = spec.design.ranges[static_cast<std::size_t>(i)];
+      c.min->setValue(r.range[0]);
+      c.max->setValue(r.range[1]);
+    }
+  }
+  // A row's ↔ is down while one of its dimensions is a range, and off when none can be one.
+  for (const Row& row : m_rows) {
+    if (!row.rangeButton) continue;
+    bool any = false, on = false;
+    for (const RangeControl& c : m_ranges)
+      if (c.rowPath == row.path) any = any || c.toggle->isEnabled(), on = on || c.toggle->isChecked();
+    row.rangeButton->setEnabled(any);
+    if (row.rangeButton->isCheckable()) row.rangeButton->setChecked(on);
+  }
+  const QSignalBlocker blockMasses(m_masses);
+  m_masses->setCurrentIndex(spec.design.masses == DesignMasses::Density ? 0 : 1);
+  m_designForm->setRowVisible(m_masses->parentWidget(), hasDesign(spec));
+  if (!hasDesign(spec)) {
+    m_designSummary->setText(
+        tr("A fixed robot: no design genes. The ↔ button beside a dimension makes it a range "
+           "[min, max] that evolution searches together with the gait."));
+    return;
+  }
+  QStringList names;
+  for (const DesignRange& r : orderedDesignRanges(spec))
+    for (const DesignDimension& d : dims)
+      if (d.key == r.dimension) names << QString::fromStdString(d.meaning);
+  const int genes = static_cast<int>(spec.design.ranges.size());
+  const QString listed = names.join(", ").toHtmlEscaped();
+  m_designSummary->setText(
+      genes == 1
+          ? tr("<b>1 design gene</b>: %1 (evolution searches it with the gait).").arg(listed)
+          : tr("<b>%1 design genes</b>: %2 (evolution searches them with the gait).").arg(genes).arg(listed));
+}
+
+QString RobotPanel::designSummary() const { return m_designSummary->text(); }
 
 QString RobotPanel::errorAt(const QString& path) const {
   for (const Row& row : m_rows)
