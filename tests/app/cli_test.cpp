@@ -507,7 +507,7 @@ TEST(CliTest, ARobotByNameIsTheOneThatComesWithTheProgram) {
   EXPECT_EQ(unknown.status, 2);
   EXPECT_THAT(unknown.output,
               HasSubstr("--robot tetra_x: no such file, and no robot of that name comes with the "
-                        "program (hexa_l2j, hexa_l3j, tetra_l2j, tetra_l3j)"));
+                        "program (hexa_l2j, hexa_l3j, tetra_l2j, tetra_l3j, tetra_l3j_codesign)"));
 }
 
 }  // namespace
