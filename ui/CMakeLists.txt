@@ -5,6 +5,8 @@ add_library(leggen_ui_charts STATIC
   charts/chart_export.cpp
   charts/chart_style.cpp
   charts/fitness_chart.cpp
+  charts/front_chart.cpp
+  charts/hypervolume_chart.cpp
   charts/reference_chart.cpp
   charts/robustness_chart.cpp
   charts/scatter_chart.cpp)

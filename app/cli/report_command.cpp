@@ -1,6 +1,10 @@
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <vector>
 
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -8,6 +12,8 @@
 #include "leggen/common/error.h"
 #include "leggen/io/atomic_file.h"
 #include "leggen/run/batch_report.h"
+#include "leggen/run/run_folder.h"
+#include "leggen/run/tradeoff.h"
 
 namespace leggen::cli {
 namespace {
@@ -22,6 +28,51 @@ void writeFigures(const BatchReport& report, const std::string& dir) {
               {dir, "--figures-only"});
 }
 
+// A double in its shortest text that reads back exactly.
+std::string number(double v) {
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
+  return std::string(buffer, end);
+}
+
+// fronts.csv: per experiment, the walks on each run's speed–stability front (tradeoff.h, the
+// run's own rule), and whether each is on the front of the union of those fronts (a walk on the
+// union's front is on its own run's, so these rows hold the union's front too). The union keeps
+// the first of equal walks, in seed order. Runs without a walk log (published) are left out.
+std::string frontsCsv(const BatchReport& report) {
+  std::string csv = "experiment,seed,generation,index,distance,instability,contacts,fitness,on_union_front\n";
+  for (const ExperimentRecord& e : report.experiments) {
+    struct FrontRow {
+      std::uint64_t seed;
+      WalkRow row;
+    };
+    std::vector<FrontRow> rows;
+    std::optional<TradeoffRule> rule;  // the experiment's runs share their robot and parameters
+    for (const RunRecord& r : e.runs) {
+      if (!fs::exists(fs::path(r.dir) / run_files::kIndividuals)) continue;
+      const TradeoffRule own = tradeoffRule(readRunConfig(r.dir).setup);
+      if (!rule) rule = own;
+      const std::vector<WalkRow> log = readWalkLog(r.dir);
+      std::vector<WalkResult> walks;
+      for (const WalkRow& w : log) walks.push_back(w.walk);
+      for (std::size_t i : tradeoffFront(walks, own)) rows.push_back({r.seed, log[i]});
+    }
+    if (!rule) continue;
+    std::vector<WalkResult> walks;
+    for (const FrontRow& f : rows) walks.push_back(f.row.walk);
+    std::vector<bool> onUnion(rows.size(), false);
+    for (std::size_t i : tradeoffFront(walks, *rule)) onUnion[i] = true;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const WalkRow& w = rows[i].row;
+      csv += e.label + "," + std::to_string(rows[i].seed) + "," + std::to_string(w.generation) + "," +
+             std::to_string(w.index) + "," + number(w.walk.distance) + "," + number(w.walk.instability) +
+             "," + number(w.walk.contacts) + "," + number(w.walk.fitness) + "," +
+             (onUnion[i] ? "true" : "false") + "\n";
+    }
+  }
+  return csv;
+}
+
 }  // namespace
 
 int reportCommand(const Args& rawArgs) {
@@ -29,8 +80,9 @@ int reportCommand(const Args& rawArgs) {
                    "Writes DIR/summary.csv and DIR/summary.md for a batch folder: per experiment the\n"
                    "mean and standard deviation of the champions' F, D, G and B, and Mann-Whitney\n"
                    "comparisons of F (methods within each robot, robots within each method, and the\n"
-                   "pairs named with --compare) with Holm-adjusted p-values; and the figures in\n"
-                   "DIR/figures/ (PNG and SVG), drawn without a display.");
+                   "pairs named with --compare) with Holm-adjusted p-values; DIR/fronts.csv, the\n"
+                   "walks on each run's speed-stability front and on their union's; and the figures\n"
+                   "in DIR/figures/ (PNG and SVG), drawn without a display.");
   parser.positional("DIR", "The batch folder.");
   parser.option("compare", "A:B", "Also compare experiments A and B (labels).", true);
   parser.flag("no-figures", "Write the tables only.");
@@ -53,7 +105,8 @@ int reportCommand(const Args& rawArgs) {
     const std::vector<ComparisonFamily> families = compareExperiments(report, named);
     writeFileAtomically((fs::path(dir) / "summary.csv").string(), summaryCsv(report));
     writeFileAtomically((fs::path(dir) / "summary.md").string(), summaryMarkdown(report, families));
-    std::printf("%s/summary.csv, %s/summary.md\n", dir.c_str(), dir.c_str());
+    writeFileAtomically((fs::path(dir) / "fronts.csv").string(), frontsCsv(report));
+    std::printf("%s/summary.csv, %s/summary.md, %s/fronts.csv\n", dir.c_str(), dir.c_str(), dir.c_str());
   }
   if (!args.has("no-figures")) writeFigures(report, dir);
   return 0;

@@ -5,13 +5,16 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include "charts/box_plot_chart.h"
 #include "charts/chart_export.h"
 #include "charts/fitness_chart.h"
+#include "charts/front_chart.h"
 #include "charts/reference_chart.h"
 #include "charts/scatter_chart.h"
 #include "leggen/run/run_folder.h"
+#include "leggen/run/tradeoff.h"
 #include "render/figure_writer.h"
 
 namespace leggen::render {
@@ -25,6 +28,32 @@ std::vector<ui::WalkPoint> walksOf(const RunRecord& run) {
   for (const WalkRow& row : readWalkLog(run.dir))
     points.push_back({row.walk.distance, row.walk.instability, row.generation});
   return points;
+}
+
+// The front of each run of `e` (its own rule, tradeoff.h) and of their union, as fronts.csv has
+// them; nothing when no run has a walk log (a published batch).
+void writeFrontsFigure(const ExperimentRecord& e, const QString& name, FigureWriter& out) {
+  std::vector<ui::NamedFront> fronts;
+  std::vector<WalkResult> frontWalks;  // every run's front, in seed order
+  std::optional<TradeoffRule> rule;
+  for (const RunRecord& r : e.runs) {
+    if (!fs::exists(fs::path(r.dir) / run_files::kIndividuals)) continue;
+    const TradeoffRule own = tradeoffRule(readRunConfig(r.dir).setup);
+    if (!rule) rule = own;
+    std::vector<WalkResult> walks;
+    for (const WalkRow& row : readWalkLog(r.dir)) walks.push_back(row.walk);
+    ui::NamedFront front{QString("seed %1").arg(r.seed), {}};
+    for (std::size_t i : tradeoffFront(walks, own)) {
+      front.points.append(QPointF(walks[i].distance, walks[i].instability));
+      frontWalks.push_back(walks[i]);
+    }
+    fronts.push_back(std::move(front));
+  }
+  if (!rule) return;
+  QList<QPointF> all;
+  for (std::size_t i : tradeoffFront(frontWalks, *rule))
+    all.append(QPointF(frontWalks[i].distance, frontWalks[i].instability));
+  out.write(ui::createFrontsChart(fronts, all, name + ": speed–stability fronts"), "fronts_" + e.label);
 }
 
 void drawFigures(const BatchReport& report, FigureWriter& out) {
@@ -58,6 +87,7 @@ void drawFigures(const BatchReport& report, FigureWriter& out) {
                                      name + QString(", seed %1: every walk").arg(first.seed),
                                      ui::WalkPoint{first.distance, first.instability, 0}),
               "scatter_" + e.label + "_" + seed);
+    writeFrontsFigure(e, name, out);
   }
   // The champions of the whole batch, one colour per experiment; and at the reference step.
   out.write(ui::createChampionsChart(report, "Champions: instability against distance"), "champions");

@@ -9,3 +9,7 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
   target_compile_definitions(mpi_cli_test PRIVATE LEG_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(mpi_cli_test leggen-cli)
 endif()
+
+# The report's speed-stability fronts: fronts.csv and the fronts figures.
+leg_add_test(report_fronts_test SOURCES report_fronts_test.cpp LIBS GTest::gmock)
+add_dependencies(report_fronts_test leggen-cli)

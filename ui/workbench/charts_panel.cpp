@@ -5,6 +5,7 @@
 #include <QMouseEvent>
 #include <QSplitter>
 #include <QStackedWidget>
+#include <QTabWidget>
 #include <QTimer>
 #include <QToolTip>
 #include <QVBoxLayout>
@@ -26,6 +27,8 @@
 #include "charts/box_plot_chart.h"
 #include "charts/chart_style.h"
 #include "charts/fitness_chart.h"
+#include "charts/front_chart.h"
+#include "charts/hypervolume_chart.h"
 #include "charts/scatter_chart.h"
 #include "leggen/common/error.h"
 #include "leggen/run/batch_report.h"
@@ -72,6 +75,14 @@ QStringList distinguishingLabels(const QStringList& names) {
   QStringList out;
   for (const QString& n : names) out << QStringLiteral("…") + n.mid(cut);
   return out;
+}
+
+const QColor kFrontColor(255, 140, 0);
+
+// A batch or a comparison is not one run: its fitness chart alone, no tab of a run's front.
+void hideHypervolumeTab(QTabWidget* tabs) {
+  tabs->setCurrentIndex(0);
+  tabs->setTabVisible(1, false);
 }
 
 void labelMarkers(QChart* chart, const QStringList& names, const QStringList& labels) {
@@ -144,6 +155,30 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   m_selectedSeries->setPen(QPen(Qt::black, 2.0));
   attach(m_scatter, m_selectedSeries, m_dAxis, m_gAxis);
   for (QLegendMarker* m : m_scatter->legend()->markers(m_selectedSeries)) m->setVisible(false);
+  // The front: a dark step line through its walks, drawn as large orange dots (a colour the
+  // generations' ramp does not have); a click on one replays that walk.
+  m_frontLine = createLineSeries("front", QColor(40, 40, 40), 2.0);
+  attach(m_scatter, m_frontLine, m_dAxis, m_gAxis);
+  m_frontSeries = new QScatterSeries;
+  m_frontSeries->setName("front walks");
+  m_frontSeries->setMarkerSize(10.0);
+  m_frontSeries->setColor(kFrontColor);
+  m_frontSeries->setBorderColor(QColor(40, 40, 40));
+  attach(m_scatter, m_frontSeries, m_dAxis, m_gAxis);
+  connect(m_frontSeries, &QScatterSeries::clicked, this, [this](const QPointF& p) {
+    // The front walk drawn nearest (the series' points are frontWalks() in order), each axis
+    // scaled by its range: a front walk, not another walk under its dot.
+    const double sx = std::max(1e-9, m_dAxis->max() - m_dAxis->min());
+    const double sy = std::max(1e-9, m_gAxis->max() - m_gAxis->min());
+    std::size_t best = 0;
+    double bestSquared = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < m_frontWalks.size(); ++i) {
+      const double dx = (m_frontWalks[i].distance - p.x()) / sx,
+                   dy = (m_frontWalks[i].instability - p.y()) / sy;
+      if (dx * dx + dy * dy < bestSquared) std::tie(best, bestSquared) = std::pair{i, dx * dx + dy * dy};
+    }
+    selectFrontWalk(best);
+  });
   styleChart(m_scatter, tr("Instability against distance"));
   m_scatter->legend()->setAlignment(Qt::AlignRight);
   // A point smaller than the figures' legend: on screen the panel is narrow (400 px at 1280).
@@ -153,7 +188,19 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
 
   m_fitnessView = new QChartView(m_fitness);
   m_fitnessView->setRenderHint(QPainter::Antialiasing);
+  // The front's hypervolume per generation: a tab beside the fitness chart, so that both keep
+  // the upper half of the narrow panel.
+  m_hypervolume = createHypervolumeChart({}, TradeoffRule{}, 1, tr("Front hypervolume"));
+  m_hypervolumeView = new QChartView(m_hypervolume);
+  m_hypervolumeView->setObjectName("hypervolumeView");
+  m_hypervolumeView->setRenderHint(QPainter::Antialiasing);
+  m_upperTabs = new QTabWidget;
+  m_upperTabs->setObjectName("chartTabs");
+  m_upperTabs->setDocumentMode(true);
+  m_upperTabs->addTab(m_fitnessView, tr("Fitness"));
+  m_upperTabs->addTab(m_hypervolumeView, tr("Front hypervolume"));
   m_scatterView = new QChartView(m_scatter);
+  m_scatterView->setObjectName("scatterView");
   m_scatterView->setRenderHint(QPainter::Antialiasing);
   // Hover is found here, from the pointer's distance to the points drawn (the series' own hover
   // signal needs the pointer on a 7-px marker itself).
@@ -169,7 +216,7 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   scatterLayout->setSpacing(0);
   scatterLayout->addWidget(m_scatterView, 1);
   scatterLayout->addWidget(m_legendStrip);
-  m_splitter->addWidget(m_fitnessView);
+  m_splitter->addWidget(m_upperTabs);
   m_splitter->addWidget(scatterBox);
   m_splitter->setChildrenCollapsible(false);
   // Half the height each: the scatter's box (its legend under it) would otherwise ask for more
@@ -203,6 +250,7 @@ ChartsPanel::~ChartsPanel() {
 
 void ChartsPanel::showRunCharts() {
   m_pages->setCurrentIndex(0);
+  m_upperTabs->setTabVisible(1, true);
   if (!m_batchFitness && !m_compareFitness) return;
   // setChart deletes nothing; the batch's (or comparison's) charts go with their data.
   m_fitnessView->setChart(m_fitness);
@@ -259,7 +307,8 @@ bool ChartsPanel::showComparison(const QStringList& dirs, const QStringList& nam
   m_comparison = std::move(c);
   m_fitnessView->setChart(m_compareFitness);
   m_scatterView->setChart(m_compareScatter);
-  placeLegend();  // (the comparison's own legend, under its plot)
+  hideHypervolumeTab(m_upperTabs);  // (of one run)
+  placeLegend();                    // (the comparison's own legend, under its plot)
   return true;
 }
 
@@ -276,6 +325,7 @@ void ChartsPanel::showBatch(const BatchReport& report) {
       createChampionsChart(report, tr("Champions: instability against distance — %1").arg(name));
   m_fitnessView->setChart(m_batchFitness);
   m_scatterView->setChart(m_batchChampions);
+  hideHypervolumeTab(m_upperTabs);  // (of one run)
   placeLegend();
 }
 
@@ -327,6 +377,13 @@ void ChartsPanel::clear(int generations, const QString& title) {
   m_championSeries->clear();
   m_referenceSeries->clear();
   m_selectedSeries->clear();
+  m_frontRule.reset();
+  m_frontLog.reset();
+  m_frontRows.clear();
+  m_rowsAhead.clear();
+  m_recordedGeneration = -1;
+  m_frontProblem.clear();
+  updateFront();
   m_fitness->setTitle(title.isEmpty() ? tr("Fitness per generation")
                                       : tr("Fitness per generation — %1").arg(title));
   m_scatter->setTitle(title.isEmpty() ? tr("Instability against distance")
@@ -395,6 +452,10 @@ void ChartsPanel::updateLegends() {
   // the status bar; a long entry here took half the scatter's width at 1280 px.
   show(m_scatter, m_championSeries, m_championSeries->count() > 0, tr("champion"));
   show(m_scatter, m_referenceSeries, m_referenceSeries->count() > 0, tr("reference"));
+  const QString front =
+      m_frontWalks.size() == 1 ? tr("front (1 walk)") : tr("front (%1 walks)").arg(m_frontWalks.size());
+  show(m_scatter, m_frontLine, !m_frontWalks.empty(), front);
+  show(m_scatter, m_frontSeries, false, {});
   // The same entries for the legend in rows: a bunch's first generation carries its entry.
   QList<LegendStrip::Entry> entries;
   const int groups = static_cast<int>(m_generationSeries.size());
@@ -406,6 +467,7 @@ void ChartsPanel::updateLegends() {
   const QColor champion(220, 20, 60);
   if (m_championSeries->count() > 0) entries.append({tr("champion"), champion, true, false});
   if (m_referenceSeries->count() > 0) entries.append({tr("reference"), champion, true, true});
+  if (!m_frontWalks.empty()) entries.append({front, kFrontColor, false, false});
   m_legendStrip->setEntries(entries);
 }
 
@@ -484,6 +546,98 @@ void ChartsPanel::discardProvisionalWalks() {
 }
 
 void ChartsPanel::addWalks(const QVector<WalkRecord>& walks) {
+  addWalkPoints(walks);
+  int recorded = m_recordedGeneration;
+  for (const WalkRecord& w : walks) recorded = std::max(recorded, w.generation);
+  if (!m_frontLog || recorded == m_recordedGeneration) {
+    m_recordedGeneration = recorded;
+    return;
+  }
+  takeFollowedRows(recorded);
+  updateFront();
+}
+
+void ChartsPanel::followRunFolder(const QString& dir) {
+  // Read from the start: a resumed run's earlier generations are in the log too.
+  m_frontRows.clear();
+  m_rowsAhead.clear();
+  m_frontProblem.clear();
+  try {
+    m_frontRule = tradeoffRule(readRunConfig(dir.toStdString()).setup);
+    m_frontLog = std::make_unique<WalkLogReader>(dir.toStdString());
+  } catch (const std::exception& e) {
+    m_frontRule.reset();
+    m_frontLog.reset();
+    m_frontProblem = QString::fromUtf8(e.what());
+  }
+  if (m_frontLog) takeFollowedRows(m_recordedGeneration);
+  updateFront();
+}
+
+void ChartsPanel::takeFollowedRows(int generation) {
+  m_recordedGeneration = generation;
+  try {
+    for (WalkRow& row : m_frontLog->readNew()) {
+      row.genes = {};  // (the front needs the figures only; 5050 rows of genes are 1 MB)
+      m_rowsAhead.push_back(std::move(row));
+    }
+  } catch (const std::exception& e) {
+    // A log that does not read (yet, or any more): the front stays as it was, and says why.
+    m_frontProblem = QString::fromUtf8(e.what());
+  }
+  // Rows of a generation not yet shown wait for it: the front is of the walks on the scatter.
+  const auto later = std::stable_partition(m_rowsAhead.begin(), m_rowsAhead.end(),
+                                           [&](const WalkRow& r) { return r.generation <= generation; });
+  std::move(m_rowsAhead.begin(), later, std::back_inserter(m_frontRows));
+  m_rowsAhead.erase(m_rowsAhead.begin(), later);
+}
+
+void ChartsPanel::updateFront() {
+  std::vector<WalkResult> walks;
+  walks.reserve(m_frontRows.size());
+  for (const WalkRow& row : m_frontRows) walks.push_back(row.walk);
+  m_frontWalks.clear();
+  std::vector<GenerationHypervolume> growth;
+  if (m_frontRule) {
+    for (std::size_t i : tradeoffFront(walks, *m_frontRule))
+      m_frontWalks.push_back(walkRecordOf(m_frontRows[i]));
+    growth = hypervolumeByGeneration(m_frontRows, *m_frontRule);
+  }
+  std::ranges::sort(m_frontWalks, {}, &WalkRecord::distance);
+  QList<QPointF> points;
+  for (const WalkRecord& w : m_frontWalks) points.append(QPointF(w.distance, w.instability));
+  m_frontSeries->replace(points);
+  m_frontLine->replace(frontStepPoints(points));
+  // The hypervolume chart is a few dozen points: drawn anew, by the figures' code.
+  QChart* old = m_hypervolume;
+  m_hypervolume = createHypervolumeChart(
+      growth, m_frontRule.value_or(TradeoffRule{}), std::max(1, m_expectedGenerations - 1),
+      m_title.isEmpty() ? tr("Front hypervolume") : tr("Front hypervolume — %1").arg(m_title));
+  m_hypervolumeView->setChart(m_hypervolume);
+  delete old;
+  const TradeoffRule rule = m_frontRule.value_or(TradeoffRule{});
+  m_hypervolumeView->setToolTip(
+      tr("The area of the (D, G) plane the front of the walks so far dominates, up to the reference point "
+         "D = 0 m, G = %1 rad/s. A walk is on the front when it completed with |B − L/2| ≤ %2 (L = %3 legs) "
+         "and no such walk went further with less instability.")
+          .arg(rule.referenceInstability)
+          .arg(rule.contactTolerance)
+          .arg(rule.legCount));
+  raiseOverlays();
+  updateLegends();
+}
+
+void ChartsPanel::raiseOverlays() {
+  for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{m_frontLine, m_frontSeries,
+                                                                    m_championSeries, m_referenceSeries}) {
+    m_scatter->removeSeries(s);
+    m_scatter->addSeries(s);
+    s->attachAxis(m_dAxis);
+    s->attachAxis(m_gAxis);
+  }
+}
+
+void ChartsPanel::addWalkPoints(const QVector<WalkRecord>& walks) {
   // The usual case of a live run: the recorded rows are the provisional walks in row order, with
   // the same figures. Then the points stay (drawing them again would cost the run walks/s) and
   // only the list takes the rows' order.
@@ -511,13 +665,7 @@ void ChartsPanel::addWalks(const QVector<WalkRecord>& walks) {
     points[w.generation].append(QPointF(w.distance, w.instability));
   }
   for (const auto& [generation, list] : points) seriesForGeneration(generation)->append(list);
-  // The champion's stars on top.
-  for (QScatterSeries* s : {m_championSeries, m_referenceSeries}) {
-    m_scatter->removeSeries(s);
-    m_scatter->addSeries(s);
-    s->attachAxis(m_dAxis);
-    s->attachAxis(m_gAxis);
-  }
+  raiseOverlays();  // (the front and the champion's stars on top)
   fitAxes();
 }
 
@@ -565,12 +713,46 @@ const WalkRecord* ChartsPanel::nearest(double distance, double instability) cons
 }
 
 void ChartsPanel::selectNearest(double distance, double instability) {
-  const WalkRecord* w = nearest(distance, instability);
-  if (!w) return;
-  m_selectedSeries->clear();
-  m_selectedSeries->append(w->distance, w->instability);
-  emit walkSelected(w->generation, w->index);
+  if (const WalkRecord* w = nearest(distance, instability)) selectWalk(*w);
 }
+
+void ChartsPanel::selectWalk(const WalkRecord& w) {
+  m_selectedSeries->clear();
+  m_selectedSeries->append(w.distance, w.instability);
+  emit walkSelected(w.generation, w.index);
+}
+
+void ChartsPanel::selectFrontWalk(std::size_t i) {
+  if (i < m_frontWalks.size()) selectWalk(m_frontWalks[i]);
+}
+
+QList<QPointF> ChartsPanel::frontPoints() const { return m_frontSeries->points(); }
+
+QList<QPointF> ChartsPanel::frontLinePoints() const { return m_frontLine->points(); }
+
+QString ChartsPanel::frontLabel() const {
+  for (QLegendMarker* m : m_scatter->legend()->markers(m_frontLine))
+    if (!m_frontWalks.empty()) return m->label();
+  return {};
+}
+
+QList<QPointF> ChartsPanel::hypervolumePoints() const {
+  for (QAbstractSeries* s : m_hypervolume->series())
+    if (s->objectName() == "hypervolume") return static_cast<QLineSeries*>(s)->points();
+  return {};
+}
+
+QString ChartsPanel::hypervolumeName() const {
+  const QList<QAbstractSeries*> series = m_hypervolume->series();
+  return series.isEmpty() ? QString() : series.front()->name();
+}
+
+QString ChartsPanel::hypervolumeAxisText() const {
+  const QList<QAbstractAxis*> axes = m_hypervolume->axes(Qt::Vertical);
+  return axes.isEmpty() ? QString() : axes.front()->titleText();
+}
+
+void ChartsPanel::showHypervolumeTab(bool on) { m_upperTabs->setCurrentIndex(on ? 1 : 0); }
 
 void ChartsPanel::fitAxes() {
   // Fitness: generation 0..expected-1, F fitted to min..max with a margin.
@@ -641,14 +823,18 @@ bool ChartsPanel::showRunFolder(const QString& dir, QString* error) {
                                       QFileInfo(dir).fileName()));
   for (const GenerationRow& row : log) addGeneration(row.stats);
   addWalks(QVector<WalkRecord>(walks.begin(), walks.end()));
-  if (const std::optional<WalkRow> champion = championOf(rows)) setChampion(walkRecordOf(*champion));
+  m_frontRule = tradeoffRule(info.config.setup);
+  m_frontRows = std::move(rows);
+  for (WalkRow& row : m_frontRows) row.genes = {};
+  updateFront();
+  if (const std::optional<WalkRow> champion = championOf(m_frontRows)) setChampion(walkRecordOf(*champion));
   // The champion file: the champion when the walk log is left out, and its walks at the reference
   // steps once it has been checked.
   const QString championFile = QDir(dir).filePath(run_files::kChampion);
   if (QFileInfo::exists(championFile)) {
     try {
       const ChampionFile c = readChampionFile(championFile.toStdString());
-      if (rows.empty()) setChampion(walkRecordOf(c.generation, static_cast<int>(c.index), c.figures));
+      if (m_frontRows.empty()) setChampion(walkRecordOf(c.generation, static_cast<int>(c.index), c.figures));
       if (c.reference) {
         const WalkResult& r = c.reference->reference().result;
         setReferenceCheck(c.reference->reference().timeStep, walkRecordOf(-1, -1, r));

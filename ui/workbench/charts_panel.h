@@ -4,18 +4,25 @@
 // a click selects it (for the replay viewport). For a batch folder it shows the batch instead:
 // box plots of the champions' F per experiment and the champions' G against D. Two runs can be
 // compared: their fitness curves overlaid and their walks side by side, a colour per run.
+// Over a run's walks it draws their speed–stability front (leggen/run/tradeoff.h), and beside the
+// fitness chart, in a tab, how the front's hypervolume grew per generation.
 #pragma once
 
+#include <QList>
+#include <QPointF>
 #include <QWidget>
 
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include "leggen/run/run_folder.h"
+#include "leggen/run/tradeoff.h"
 #include "workbench/evolution_types.h"
 
 class QChart;
 class QChartView;
+class QTabWidget;
 class QLineSeries;
 class QScatterSeries;
 class QValueAxis;
@@ -48,8 +55,14 @@ class ChartsPanel : public QWidget {
   /// most every kWalkPlotIntervalMs: a redraw per walk cost a live run a fifth of its walks/s.
   void addWalk(const WalkRecord& walk);
   static constexpr int kWalkPlotIntervalMs = 250;
-  /// Walks as recorded in individuals.csv (a finished generation, or a run folder).
+  /// Walks as recorded in individuals.csv (a finished generation, or a run folder). With a run
+  /// folder followed, the front and the hypervolume take in the generations recorded.
   void addWalks(const QVector<WalkRecord>& walks);
+  /// The run writing `dir` (the live run, from its start): its rule (config.json) and its walk
+  /// log, read as addWalks brings each recorded generation, give the front and the hypervolume.
+  /// (The walks' outcomes, which the front needs, are in the log, not in the records.) Until the
+  /// next clear(); showRunFolder() takes its folder's rows itself.
+  void followRunFolder(const QString& dir);
   /// Removes the provisional walks (a generation stopped before it was recorded).
   void discardProvisionalWalks();
   int provisionalWalkCount() const { return m_provisional; }
@@ -69,6 +82,24 @@ class ChartsPanel : public QWidget {
   /// Points plotted: per generation in the fitness chart (best series), per walk in the scatter.
   int fitnessPointCount() const;
   int scatterPointCount() const;
+
+  /// The walks on the front of the walks recorded so far, D ascending, as the scatter draws them
+  /// (its highlighted points), and its step line's corners.
+  const std::vector<WalkRecord>& frontWalks() const { return m_frontWalks; }
+  QList<QPointF> frontPoints() const;
+  QList<QPointF> frontLinePoints() const;
+  /// The front's legend label ("front (n walks)"; empty when it is not shown) and the reason
+  /// there is none when the folder's rule or log could not be read.
+  QString frontLabel() const;
+  QString frontProblem() const { return m_frontProblem; }
+  /// Selects the i-th walk of frontWalks(), as a click on its point does.
+  void selectFrontWalk(std::size_t i);
+  /// The hypervolume chart's points (generation, m·rad/s), its line's name and its y axis' title.
+  QList<QPointF> hypervolumePoints() const;
+  QString hypervolumeName() const;
+  QString hypervolumeAxisText() const;
+  /// Brings the hypervolume tab (or the fitness tab) to the front.
+  void showHypervolumeTab(bool on);
 
   /// Shows the run folder `dir` as it is on disk (it may be being written, or published without
   /// its logs): its generations, walks, champion and reference check. Returns false, with the
@@ -118,6 +149,15 @@ class ChartsPanel : public QWidget {
 
  private:
   QScatterSeries* seriesForGeneration(int generation);
+  /// The recorded walks' points (addWalks without the front).
+  void addWalkPoints(const QVector<WalkRecord>& walks);
+  /// The followed log's rows of the generations recorded up to `generation`, into the front.
+  void takeFollowedRows(int generation);
+  /// Front, step line and hypervolume chart from m_frontRows.
+  void updateFront();
+  /// The front's series, then the champion's stars, above the generations' points.
+  void raiseOverlays();
+  void selectWalk(const WalkRecord& walk);
   const WalkRecord* nearest(double distance, double instability) const;
   void fitAxes();
   /// Colours and legend entries of the generations as the exported scatter has them: at most 8
@@ -166,6 +206,20 @@ class ChartsPanel : public QWidget {
   std::optional<WalkRecord> m_champion;
   std::optional<WalkRecord> m_reference;  // the champion walked at the reference step
   void plotProvisionalWalks();
+
+  // The front: the rule of the run shown, its recorded rows (genes dropped) and, for a run being
+  // written, its log read as generations are recorded (rows read ahead of them wait).
+  QTabWidget* m_upperTabs = nullptr;  // fitness | hypervolume
+  QChartView* m_hypervolumeView = nullptr;
+  QChart* m_hypervolume = nullptr;  // rebuilt per generation (a few dozen points)
+  QLineSeries* m_frontLine = nullptr;
+  QScatterSeries* m_frontSeries = nullptr;
+  std::optional<TradeoffRule> m_frontRule;
+  std::unique_ptr<WalkLogReader> m_frontLog;
+  std::vector<WalkRow> m_frontRows, m_rowsAhead;
+  int m_recordedGeneration = -1;
+  std::vector<WalkRecord> m_frontWalks;
+  QString m_frontProblem;
 
   int m_provisional = 0;  // the last walks of m_walks, not yet recorded
   int m_plotted = 0;      // of those, the first ones already in the scatter

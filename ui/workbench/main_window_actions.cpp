@@ -55,6 +55,13 @@ void MainWindow::createActions() {
   const QStyle* s = style();
   m_openRobot = new QAction(s->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open robot…"), this);
   m_openRobot->setShortcut(QKeySequence::Open);
+  // A co-design run's evolved robot, from the Runs panel: opened as File → Open robot opens one.
+  connect(m_runsPanel, &RunsPanel::championRobotRequested, this, [this](const QString& path) {
+    if (maybeSaveRobot()) openRobot(path);
+  });
+  // The run going (or a batch's run in the charts): its log gives the charts' front.
+  connect(&m_controller, &EvolutionController::started, m_chartsPanel,
+          [this](const RunStatus& s) { m_chartsPanel->followRunFolder(s.dir); });
   connect(m_openRobot, &QAction::triggered, this, [this] {
     if (!maybeSaveRobot()) return;
     QSettings settings;

@@ -97,8 +97,15 @@ RunsPanel::RunsPanel(QWidget* parent) : QWidget(parent) {
   m_resume = new QPushButton(tr("Resume"));
   m_resume->setObjectName("resumeRun");
   m_resume->setToolTip(tr("Continue the selected unfinished run to exactly the result it would have had"));
+  // One click from a co-design run to the body it evolved (hidden for the other runs).
+  m_championRobot = new QPushButton(tr("Champion's robot"));
+  m_championRobot->setObjectName("openChampionRobot");
+  m_championRobot->setToolTip(
+      tr("Open the robot this co-design run evolved (its champion_robot.json) in the Robot panel"));
+  m_championRobot->setVisible(false);
   buttons->addWidget(open);
   buttons->addWidget(m_resume);
+  buttons->addWidget(m_championRobot);
   buttons->addStretch(1);
   layout->addLayout(buttons);
   m_list = new QTreeWidget;
@@ -139,6 +146,9 @@ RunsPanel::RunsPanel(QWidget* parent) : QWidget(parent) {
   connect(m_resume, &QPushButton::clicked, this, [this] {
     if (!selectedRun().isEmpty() && !selectedIsBatch()) emit resumeRequested(selectedRun());
   });
+  connect(m_championRobot, &QPushButton::clicked, this, [this] {
+    if (!selectedRun().isEmpty() && !selectedIsBatch()) openChampionRobot(selectedRun());
+  });
   connect(m_list, &QTreeWidget::currentItemChanged, this, [this] { updateButtons(); });
   connect(m_list, &QTreeWidget::itemSelectionChanged, this, &RunsPanel::announceSelection);
   connect(m_list, &QWidget::customContextMenuRequested, this, [this](const QPoint& pos) {
@@ -155,6 +165,23 @@ RunsPanel::RunsPanel(QWidget* parent) : QWidget(parent) {
 
 bool RunsPanel::isBatchFolder(const QString& dir) {
   return QFileInfo(QDir(dir).filePath("batch.json")).isFile();
+}
+
+QString RunsPanel::championRobotFile(const QString& dir) {
+  const QString file = QDir(dir).filePath(run_files::kChampionRobot);
+  return QFileInfo(file).isFile() ? file : QString();
+}
+
+bool RunsPanel::openChampionRobot(const QString& dir) {
+  const QString file = championRobotFile(dir);
+  if (file.isEmpty()) {
+    tell(tr("No champion's robot"),
+         tr("%1 has no %2: only a co-design run (a robot file with design ranges) evolves a robot.")
+             .arg(QDir::toNativeSeparators(dir), run_files::kChampionRobot));
+    return false;
+  }
+  emit championRobotRequested(file);
+  return true;
 }
 
 QTreeWidgetItem* RunsPanel::topLevelItem(const QString& dir) const {
@@ -462,6 +489,9 @@ QMenu* RunsPanel::createContextMenu(const QString& dirIn) {
   const bool batch = item->data(0, kBatchRole).toBool();
   if (!batch && !m_busy && !item->data(0, kFinishedRole).toBool())
     menu->addAction(tr("Resume"), this, [this, dir] { emit resumeRequested(dir); });
+  if (!batch && !championRobotFile(dir).isEmpty())
+    menu->addAction(tr("Open champion's robot"), this, [this, dir] { openChampionRobot(dir); })
+        ->setObjectName("openChampionRobotAction");
   QAction* show = menu->addAction(tr("Show in file manager"), this, [this, dir] { reveal(dir); });
   show->setObjectName("revealRunAction");
   if (!batch) {
@@ -501,6 +531,8 @@ void RunsPanel::updateButtons() {
   const QTreeWidgetItem* item = m_list->currentItem();
   const bool batch = item && item->data(0, kBatchRole).toBool();
   m_resume->setEnabled(!m_busy && item && !batch && !item->data(0, kFinishedRole).toBool());
+  m_championRobot->setVisible(item && !batch &&
+                              !championRobotFile(item->data(0, kDirRole).toString()).isEmpty());
   m_trash->setEnabled(item != nullptr);
   const QStringList selected = selectedRuns();
   const auto isRun = [this](const QString& d) { return !itemOf(d)->data(0, kBatchRole).toBool(); };

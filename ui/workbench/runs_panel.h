@@ -3,7 +3,8 @@
 // selecting a batch shows the batch's figures; an unfinished run can be resumed. Two runs selected
 // together (Ctrl+click, or Compare with…) are compared in the charts. An entry's folder can be
 // moved to the trash (asking first; never the run or batch going), shown in the file manager, or
-// the entry taken off the list.
+// the entry taken off the list. A co-design run's evolved robot (champion_robot.json) opens in the
+// Robot panel with one click.
 #pragma once
 
 #include <QWidget>
@@ -84,12 +85,20 @@ class RunsPanel : public QWidget {
 
   /// Whether `dir` is a batch folder (holds batch.json).
   static bool isBatchFolder(const QString& dir);
+  /// The champion's robot file of the run folder `dir` (a co-design run's champion_robot.json),
+  /// or empty when it has none.
+  static QString championRobotFile(const QString& dir);
+  /// Asks for the champion's robot of the run `dir` to be opened (championRobotRequested);
+  /// false, told, when the run has none.
+  bool openChampionRobot(const QString& dir);
 
  signals:
   void openRequested();
   void runSelected(const QString& dir);
   void batchSelected(const QString& dir);
   void resumeRequested(const QString& dir);
+  /// The robot file `file` (a run's champion_robot.json) is to be opened in the Robot panel.
+  void championRobotRequested(const QString& file);
   /// Two runs selected together: their folders and the names to show them by.
   void compareRequested(const QStringList& dirs, const QStringList& names);
   /// The entry `dir` left the list (trashed or taken off), with any entries under it.
@@ -113,7 +122,8 @@ class RunsPanel : public QWidget {
 
   QTreeWidget* m_list = nullptr;
   QPushButton* m_resume = nullptr;
-  QAction* m_trash = nullptr;  // Delete
+  QPushButton* m_championRobot = nullptr;  // shown for a run with champion_robot.json
+  QAction* m_trash = nullptr;              // Delete
   QLabel* m_details = nullptr;
   bool m_busy = false;
   QString m_inProgress;  // the run being walked

@@ -23,3 +23,8 @@ add_dependencies(workbench_follow_test leggen-cli)
 leg_add_test(workbench_robustness_test SOURCES robustness_test.cpp workbench_test_main.cpp
              LIBS leggen::ui Qt6::Test GTest::gmock OWN_MAIN)
 add_dependencies(workbench_robustness_test leggen-cli)
+# The speed–stability front in the window: the scatter's front, the hypervolume chart, a front
+# point replayed, a co-design run's champion robot opened from the Runs panel.
+leg_add_test(workbench_front_test SOURCES front_test.cpp workbench_test_main.cpp
+             LIBS leggen::ui Qt6::Test OWN_MAIN)
+add_dependencies(workbench_front_test leggen-cli)

@@ -1,0 +1,102 @@
+// `leggen-cli report`'s speed–stability fronts: fronts.csv of a tiny batch whose walk logs are
+// replaced by hand-written ones (each run's front and the union's worked out by hand), and the
+// fronts figure of each experiment as PNG and SVG.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "leggen/run/run_folder.h"
+#include "shell_run.h"
+#include "test_support.h"
+
+namespace leggen {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+struct HandWalk {
+  int generation;
+  std::size_t index;
+  double distance, instability, contacts;
+  WalkOutcome outcome = WalkOutcome::Completed;
+};
+
+// The run's walk log replaced by `walks` (F = D), with the genes of its first real walk.
+void writeWalkLog(const fs::path& run, const std::vector<HandWalk>& walks) {
+  const fs::path file = run / run_files::kIndividuals;
+  std::string header;
+  std::getline(std::ifstream(file), header);
+  const std::vector<double> genes = readWalkLog(run.string()).front().genes;
+  std::string text = header + "\n";
+  for (const HandWalk& w : walks) {
+    WalkRow row;
+    row.generation = w.generation;
+    row.index = w.index;
+    row.walk.outcome = w.outcome;
+    if (w.outcome != WalkOutcome::Completed) row.walk.reason = "fell";
+    row.walk.distance = w.distance;
+    row.walk.instability = w.instability;
+    row.walk.contacts = w.contacts;
+    row.walk.fitness = w.distance;
+    row.genes = genes;
+    text += formatWalkRow(row);
+  }
+  std::ofstream(file, std::ios::trunc) << text;
+}
+
+// Width and height from a PNG's IHDR chunk (big-endian at bytes 16..23).
+std::pair<std::uint32_t, std::uint32_t> pngSize(const fs::path& file) {
+  const std::string b = testing::readFile(file);
+  if (b.size() < 24 || b.compare(1, 3, "PNG") != 0) return {0, 0};
+  auto be = [&](int at) {
+    return (std::uint32_t(std::uint8_t(b[at])) << 24) | (std::uint32_t(std::uint8_t(b[at + 1])) << 16) |
+           (std::uint32_t(std::uint8_t(b[at + 2])) << 8) | std::uint32_t(std::uint8_t(b[at + 3]));
+  };
+  return {be(16), be(20)};
+}
+
+TEST(ReportFrontsTest, FrontsCsvHoldsEachRunsFrontAndMarksTheUnionsFront) {
+  const fs::path set = fs::path(::testing::TempDir()) / "fronts_set.json";
+  std::ofstream(set) << R"({"schema": "leggen.experiments/1", "seeds": 2,
+    "set": {"ga.population": 4, "ga.generations": 1, "walk.time": 1},
+    "experiments": [{"label": "a", "robot": ")"
+                     << testing::repoPath("robots/tetra_l3j.json") << R"(", "method": "angles"}]})";
+  const std::string dir = testing::freshDir("report_fronts", testing::FreshDir::Absent);
+  const std::string cli = LEG_CLI_PATH;
+  const testing::ShellRun batch =
+      testing::runInShell(cli + " batch " + set.string() + " --out " + dir + " --workers 2 --no-report");
+  ASSERT_EQ(batch.status, 0) << batch.output;
+  // TetraL3J: L = 4, a walk may be on a front when it completed with B in [1, 3].
+  // Seed 1's front: (1, 0.5) and (2, 1); (3, 0.4) stands on 4 legs.
+  writeWalkLog(fs::path(dir) / "a" / "seed-1",
+               {{0, 0, 1.0, 0.5, 2.0}, {0, 1, 2.0, 1.0, 2.0}, {0, 2, 3.0, 0.4, 4.0}});
+  // Seed 2's front: (1.5, 0.6) and (2, 0.8); (0.5, 0.3) fell.
+  writeWalkLog(fs::path(dir) / "a" / "seed-2",
+               {{0, 0, 0.5, 0.3, 2.0, WalkOutcome::Fell}, {1, 0, 1.5, 0.6, 2.0}, {1, 1, 2.0, 0.8, 2.0}});
+  // The union's front: (1, 0.5), (1.5, 0.6), (2, 0.8); seed 1's (2, 1) is beaten by (2, 0.8).
+  const testing::ShellRun report = testing::runInShell(cli + " report " + dir);
+  ASSERT_EQ(report.status, 0) << report.output;
+  EXPECT_THAT(report.output, HasSubstr("fronts.csv"));
+  EXPECT_EQ(testing::readFile(fs::path(dir) / "fronts.csv"),
+            "experiment,seed,generation,index,distance,instability,contacts,fitness,on_union_front\n"
+            "a,1,0,0,1,0.5,2,1,true\n"
+            "a,1,0,1,2,1,2,2,false\n"
+            "a,2,1,0,1.5,0.6,2,1.5,true\n"
+            "a,2,1,1,2,0.8,2,2,true\n");
+  if (!LEG_HAS_UI) return;  // (no figures without Qt)
+  const fs::path png = fs::path(dir) / "figures" / "fronts_a.png";
+  EXPECT_EQ(pngSize(png), (std::pair<std::uint32_t, std::uint32_t>{900, 560})) << png;
+  const std::string svg = testing::readFile(fs::path(dir) / "figures" / "fronts_a.svg");
+  EXPECT_THAT(svg, HasSubstr("<svg"));
+  EXPECT_THAT(svg, HasSubstr("</svg>"));
+  EXPECT_THAT(svg, HasSubstr("seed 2"));  // its legend
+}
+
+}  // namespace
+}  // namespace leggen

@@ -1,0 +1,378 @@
+// The speed–stability front in the window (ui/workbench/charts_panel.*, ui/charts/front_chart.*,
+// ui/charts/hypervolume_chart.*): the scatter's front and the hypervolume per generation of a walk
+// log written by hand, worked out by hand; the front growing as generations are recorded, live
+// in a run of the window too; a click on a front point replaying that walk; and a co-design run's
+// champion robot opened from the Runs panel. With LEGGEN_SCREENSHOT_DIR set it saves the window
+// with the front and the hypervolume chart.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "leggen/run/evolution_run.h"
+#include "leggen/run/run_folder.h"
+#include "leggen/run/tradeoff.h"
+#include "test_support.h"
+#include "tiny_run.h"
+#include "viewport/replay_bar.h"
+#include "viewport/viewport_panel.h"
+#include "workbench/charts_panel.h"
+#include "workbench/evolution_panel.h"
+#include "workbench/main_window.h"
+#include "workbench/robot_panel.h"
+#include "workbench/runs_panel.h"
+
+namespace leggen::ui {
+namespace {
+
+namespace fs = std::filesystem;
+
+// One hand-written row: generation, index, D, G, B and how the walk ended (F = D, unused here).
+struct HandWalk {
+  int generation;
+  int index;
+  double distance, instability, contacts;
+  WalkOutcome outcome = WalkOutcome::Completed;
+};
+
+// TetraL3J has L = 4 legs: a walk may be on the front when it completed with B in [1, 3].
+//   generation 0: (1.0, 0.5) and (2.0, 1.0) are the front; (3.0, 0.4) stands on 4 legs
+//                 (|4 − 2| > 1); (1.5, 1.5) is dominated by (2.0, 1.0).
+//   generation 1: (0.8, 0.2) is the most stable; (2.5, 0.9) fell, and then completed as index 2,
+//                 which beats (2.0, 1.0); (1.0, 0.5) again ties generation 0's, which stays.
+const std::vector<HandWalk> kGeneration0 = {
+    {0, 0, 1.0, 0.5, 2.0}, {0, 1, 2.0, 1.0, 2.5}, {0, 2, 3.0, 0.4, 4.0}, {0, 3, 1.5, 1.5, 2.0}};
+const std::vector<HandWalk> kGeneration1 = {{1, 0, 0.8, 0.2, 2.0},
+                                            {1, 1, 2.5, 0.9, 1.5, WalkOutcome::Fell},
+                                            {1, 2, 2.5, 0.9, 1.5},
+                                            {1, 3, 1.0, 0.5, 2.0}};
+
+// The hypervolume up to (D = 0, G = 2), strips from the most stable walk up:
+//   after generation 0: 1.0 × (1.0 − 0.5) + 2.0 × (2 − 1.0) = 2.5
+//   after generation 1: 0.8 × (0.5 − 0.2) + 1.0 × (0.9 − 0.5) + 2.5 × (2 − 0.9) = 3.39
+constexpr double kHypervolume0 = 2.5, kHypervolume1 = 3.39;
+
+// A tiny TetraL3J run folder (its config and logs real) whose walk log is then replaced by
+// `walks`, each with the genes of its first real walk.
+std::string handWrittenRun(const std::string& name) {
+  const std::string dir = testing::makeTinyRunFolder(testing::freshDir(name, testing::FreshDir::Absent), 1);
+  fs::remove(fs::path(dir) / run_files::kCheckpoint);  // (it vouches for the real log's bytes)
+  return dir;
+}
+
+void writeWalkLog(const std::string& dir, const std::vector<HandWalk>& walks) {
+  const fs::path file = fs::path(dir) / run_files::kIndividuals;
+  std::string header;
+  std::getline(std::ifstream(file), header);
+  const std::vector<double> genes = readWalkLog(dir).front().genes;
+  std::string text = header + "\n";
+  for (const HandWalk& w : walks) {
+    WalkRow row;
+    row.generation = w.generation;
+    row.index = static_cast<std::size_t>(w.index);
+    row.walk.outcome = w.outcome;
+    if (w.outcome != WalkOutcome::Completed) row.walk.reason = "fell";
+    row.walk.distance = w.distance;
+    row.walk.instability = w.instability;
+    row.walk.contacts = w.contacts;
+    row.walk.fitness = w.distance;
+    row.genes = genes;
+    text += formatWalkRow(row);
+  }
+  std::ofstream(file, std::ios::trunc) << text;
+}
+
+std::vector<HandWalk> both() {
+  std::vector<HandWalk> all = kGeneration0;
+  all.insert(all.end(), kGeneration1.begin(), kGeneration1.end());
+  return all;
+}
+
+QVector<WalkRecord> recordsOf(const std::vector<HandWalk>& walks) {
+  QVector<WalkRecord> out;
+  for (const HandWalk& w : walks)
+    out.append({w.generation, w.index, w.distance, w.distance, w.instability, w.contacts});
+  return out;
+}
+
+// (generation, index) of the front's walks as the panel holds them.
+std::vector<std::pair<int, int>> frontIds(const ChartsPanel& panel) {
+  std::vector<std::pair<int, int>> out;
+  for (const WalkRecord& w : panel.frontWalks()) out.emplace_back(w.generation, w.index);
+  return out;
+}
+
+// The engine's front of the folder's log, as (generation, index) in D order.
+std::vector<std::pair<int, int>> engineFront(const std::string& dir) {
+  const std::vector<WalkRow> rows = readWalkLog(dir);
+  std::vector<WalkResult> walks;
+  for (const WalkRow& r : rows) walks.push_back(r.walk);
+  std::vector<std::pair<double, std::pair<int, int>>> byDistance;
+  for (std::size_t i : tradeoffFront(walks, tradeoffRule(readRunConfig(dir).setup)))
+    byDistance.push_back({rows[i].walk.distance, {rows[i].generation, static_cast<int>(rows[i].index)}});
+  std::sort(byDistance.begin(), byDistance.end());
+  std::vector<std::pair<int, int>> out;
+  for (const auto& [d, id] : byDistance) out.push_back(id);
+  return out;
+}
+
+using Ids = std::vector<std::pair<int, int>>;
+
+TEST(FrontTest, TheScatterDrawsTheFrontOfARunFolderAndItsHypervolumePerGeneration) {
+  const std::string dir = handWrittenRun("front_folder");
+  writeWalkLog(dir, kGeneration0);
+  ChartsPanel panel;
+  QString error;
+  ASSERT_TRUE(panel.showRunFolder(QString::fromStdString(dir), &error)) << error.toStdString();
+  EXPECT_EQ(frontIds(panel), (Ids{{0, 0}, {0, 1}}));
+  EXPECT_EQ(frontIds(panel), engineFront(dir));
+  EXPECT_EQ(panel.frontPoints(), (QList<QPointF>{{1.0, 0.5}, {2.0, 1.0}}));
+  // The step line: up from (1, 0.5) to the next walk's G, then right to it.
+  EXPECT_EQ(panel.frontLinePoints(), (QList<QPointF>{{1.0, 0.5}, {1.0, 1.0}, {2.0, 1.0}}));
+  EXPECT_EQ(panel.frontLabel(), "front (2 walks)");
+  ASSERT_EQ(panel.hypervolumePoints().size(), 1);
+  EXPECT_EQ(panel.hypervolumePoints()[0].x(), 0.0);
+  EXPECT_NEAR(panel.hypervolumePoints()[0].y(), kHypervolume0, 1e-12);
+  EXPECT_TRUE(panel.hypervolumeAxisText().contains("G = 2")) << panel.hypervolumeAxisText().toStdString();
+
+  // Generation 1 lands (as the folder follower shows it again).
+  writeWalkLog(dir, both());
+  ASSERT_TRUE(panel.showRunFolder(QString::fromStdString(dir), &error)) << error.toStdString();
+  EXPECT_EQ(frontIds(panel), (Ids{{1, 0}, {0, 0}, {1, 2}}));
+  EXPECT_EQ(frontIds(panel), engineFront(dir));
+  EXPECT_EQ(panel.frontLabel(), "front (3 walks)");
+  const QList<QPointF> hv = panel.hypervolumePoints();
+  ASSERT_EQ(hv.size(), 2);
+  EXPECT_EQ(hv[1].x(), 1.0);
+  EXPECT_NEAR(hv[0].y(), kHypervolume0, 1e-12);
+  EXPECT_NEAR(hv[1].y(), kHypervolume1, 1e-12);
+}
+
+// The live path: a followed folder's log may be ahead of the generations recorded on screen; the
+// front is of the walks shown, and grows with each generation recorded.
+TEST(FrontTest, AFollowedRunsFrontGrowsWithEachGenerationRecorded) {
+  const std::string dir = handWrittenRun("front_live");
+  writeWalkLog(dir, both());  // (both generations on disk already)
+  ChartsPanel panel;
+  panel.clear(2, "live");
+  panel.followRunFolder(QString::fromStdString(dir));
+  EXPECT_TRUE(panel.frontWalks().empty());  // nothing recorded on screen yet
+  EXPECT_TRUE(panel.frontProblem().isEmpty()) << panel.frontProblem().toStdString();
+  panel.addWalks(recordsOf(kGeneration0));
+  EXPECT_EQ(frontIds(panel), (Ids{{0, 0}, {0, 1}}));
+  ASSERT_EQ(panel.hypervolumePoints().size(), 1);
+  EXPECT_NEAR(panel.hypervolumePoints()[0].y(), kHypervolume0, 1e-12);
+  panel.addWalks(recordsOf(kGeneration1));
+  EXPECT_EQ(frontIds(panel), (Ids{{1, 0}, {0, 0}, {1, 2}}));
+  ASSERT_EQ(panel.hypervolumePoints().size(), 2);
+  EXPECT_NEAR(panel.hypervolumePoints()[1].y(), kHypervolume1, 1e-12);
+  // A new run: no front until its folder is followed.
+  panel.clear(1, {});
+  EXPECT_TRUE(panel.frontWalks().empty());
+  EXPECT_TRUE(panel.hypervolumePoints().isEmpty());
+  EXPECT_EQ(panel.frontLabel(), "");
+}
+
+TEST(FrontTest, ARunWithoutAFeasibleWalkHasAnEmptyFrontAndZeroHypervolume) {
+  const std::string dir = handWrittenRun("front_empty");
+  writeWalkLog(dir, {{0, 0, 1.0, 0.5, 4.0}, {0, 1, 2.0, 0.3, 2.0, WalkOutcome::Fell}, {0, 2, 0.5, 0.1, 0.0}});
+  ChartsPanel panel;
+  QString error;
+  ASSERT_TRUE(panel.showRunFolder(QString::fromStdString(dir), &error)) << error.toStdString();
+  EXPECT_TRUE(panel.frontWalks().empty());
+  EXPECT_TRUE(panel.frontLinePoints().isEmpty());
+  EXPECT_EQ(panel.frontLabel(), "");  // no legend entry for nothing
+  ASSERT_EQ(panel.hypervolumePoints().size(), 1);
+  EXPECT_EQ(panel.hypervolumePoints()[0].y(), 0.0);
+  EXPECT_EQ(panel.hypervolumeName(), "0: no walk on the front yet");
+}
+
+// A click on a front point selects that walk, not another one drawn under it: generation 1's
+// index 1 fell at the same D and G as index 2, which is on the front (and comes first in the log,
+// so the scatter's nearest-walk rule would pick it).
+TEST(FrontTest, ClickingAFrontPointSelectsThatWalk) {
+  const std::string dir = handWrittenRun("front_click");
+  writeWalkLog(dir, both());
+  ChartsPanel panel;
+  QString error;
+  ASSERT_TRUE(panel.showRunFolder(QString::fromStdString(dir), &error)) << error.toStdString();
+  panel.resize(400, 760);
+  panel.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
+  auto* view = panel.findChild<QChartView*>("scatterView");
+  ASSERT_NE(view, nullptr);
+  QApplication::processEvents();
+  QChart* chart = view->chart();
+  const QPointF at = view->mapFromScene(chart->mapToScene(chart->mapToPosition(QPointF(2.5, 0.9))));
+  QSignalSpy selected(&panel, &ChartsPanel::walkSelected);
+  QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at.toPoint());
+  ASSERT_EQ(selected.count(), 1);
+  EXPECT_EQ(selected.at(0).at(0).toInt(), 1);
+  EXPECT_EQ(selected.at(0).at(1).toInt(), 2);
+}
+
+// Cheap enough per generation: a 50 × 100 run's log (5050 walks) drawn and its front found.
+TEST(FrontTest, TheFrontOfA5050WalkRunIsQuickToRedraw) {
+  const std::string dir = handWrittenRun("front_large");
+  std::vector<HandWalk> walks;
+  for (int g = 0; g <= 50; ++g)
+    for (int i = 0; i < (g == 0 ? 100 : 99); ++i) {
+      const double u = std::fmod(0.618034 * (g * 100 + i), 1.0);
+      walks.push_back({g, i, 3.0 * u + 0.01 * g, 0.2 + std::fmod(7.3 * u, 1.5), 1.0 + 2.5 * u});
+    }
+  ASSERT_EQ(walks.size(), 5050u);
+  writeWalkLog(dir, walks);
+  ChartsPanel panel;
+  QElapsedTimer whole;
+  whole.start();
+  QString error;
+  ASSERT_TRUE(panel.showRunFolder(QString::fromStdString(dir), &error)) << error.toStdString();
+  const qint64 wholeMs = whole.elapsed();
+  EXPECT_EQ(frontIds(panel), engineFront(dir));
+  ASSERT_EQ(panel.hypervolumePoints().size(), 51);
+  // One more generation recorded live: the same path as a run's (followed log, all rows).
+  panel.clear(52, "live");
+  panel.followRunFolder(QString::fromStdString(dir));
+  std::vector<HandWalk> upTo49(walks.begin(), walks.end() - 99), last(walks.end() - 99, walks.end());
+  panel.addWalks(recordsOf(upTo49));
+  QElapsedTimer one;
+  one.start();
+  panel.addWalks(recordsOf(last));
+  const qint64 oneMs = one.elapsed();
+  EXPECT_EQ(frontIds(panel), engineFront(dir));
+  std::printf("[ front 5050     ] opening the folder %lld ms; one generation recorded %lld ms\n",
+              static_cast<long long>(wholeMs), static_cast<long long>(oneMs));
+}
+
+class FrontWindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(m_tmp.isValid());
+    QSettings().clear();
+    m_window = std::make_unique<MainWindow>();
+    m_window->setAskOnClose(false);
+    m_window->setRunsDirectory(m_tmp.filePath("runs"));
+    m_window->controller()->setWorkerProgram(QStringLiteral(LEG_CLI_PATH));
+  }
+  void TearDown() override { m_window.reset(); }
+
+  QTemporaryDir m_tmp;
+  std::unique_ptr<MainWindow> m_window;
+};
+
+// The click's walk is replayed: the viewport's request and the chooser under it name it.
+TEST_F(FrontWindowTest, AFrontPointClickedReplaysThatWalk) {
+  const std::string dir = handWrittenRun("front_window_replay");
+  writeWalkLog(dir, both());
+  ASSERT_TRUE(m_window->openRunFolder(QString::fromStdString(dir)));
+  ChartsPanel* charts = m_window->chartsPanel();
+  ASSERT_EQ(frontIds(*charts), (Ids{{1, 0}, {0, 0}, {1, 2}}));
+  charts->selectFrontWalk(2);
+  ViewportPanel* viewport = m_window->viewportPanel();
+  viewport->waitForReplay();
+  ASSERT_TRUE(viewport->replayRequest());
+  EXPECT_EQ(viewport->replayRequest()->generation, 1);
+  EXPECT_EQ(viewport->replayRequest()->index, 2);
+  EXPECT_EQ(viewport->bar()->generationBox()->value(), 1);
+  EXPECT_EQ(viewport->bar()->indexBox()->value(), 2);
+}
+
+// A run of the window: its front at the end is the engine's front of the log it wrote.
+TEST_F(FrontWindowTest, ALiveRunsFrontIsTheFrontOfItsLog) {
+  QWidget* p = m_window->evolutionPanel();
+  p->findChild<QSpinBox*>("ga.population")->setValue(6);
+  p->findChild<QSpinBox*>("ga.generations")->setValue(2);
+  p->findChild<QDoubleSpinBox*>("walk.time")->setValue(1.0);
+  p->findChild<QSpinBox*>("workers")->setValue(2);
+  ASSERT_TRUE(m_window->startRun()) << m_window->lastMessage().toStdString();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !m_window->controller()->busy(); }, 120000));
+  const std::string dir = m_window->currentRunDir().toStdString();
+  ChartsPanel* charts = m_window->chartsPanel();
+  ASSERT_FALSE(engineFront(dir).empty()) << "no walk of the run is on its front: nothing tested";
+  EXPECT_EQ(frontIds(*charts), engineFront(dir));
+  EXPECT_TRUE(charts->frontProblem().isEmpty()) << charts->frontProblem().toStdString();
+  const std::vector<GenerationHypervolume> expected =
+      hypervolumeByGeneration(readWalkLog(dir), tradeoffRule(readRunConfig(dir).setup));
+  const QList<QPointF> shown = charts->hypervolumePoints();
+  ASSERT_EQ(shown.size(), static_cast<qsizetype>(expected.size()));
+  for (std::size_t g = 0; g < expected.size(); ++g) {
+    EXPECT_EQ(shown[static_cast<qsizetype>(g)].x(), expected[g].generation);
+    EXPECT_EQ(shown[static_cast<qsizetype>(g)].y(), expected[g].hypervolume);
+  }
+}
+
+// A co-design run's champion_robot.json (by hand: TetraL3J with 0.2 m thighs) opens in the Robot
+// panel with one click on the Runs panel's button.
+TEST_F(FrontWindowTest, TheRunsPanelOpensAChampionsRobot) {
+  const std::string dir =
+      testing::makeTinyRunFolder(testing::freshDir("front_champion_robot", testing::FreshDir::Absent), 2);
+  auto robot = nlohmann::json::parse(testing::readFile(testing::repoPath("robots/tetra_l3j.json")));
+  robot["legs"]["thigh"]["size"][1] = 0.2;
+  std::ofstream(fs::path(dir) / run_files::kChampionRobot) << robot.dump(2);
+  ASSERT_DOUBLE_EQ(m_window->document()->spec().legs.thigh.size[1], 0.15);
+  ASSERT_TRUE(m_window->openRunFolder(QString::fromStdString(dir)));
+  auto* button = m_window->findChild<QPushButton*>("openChampionRobot");
+  ASSERT_NE(button, nullptr);
+  ASSERT_FALSE(button->isHidden());
+  QTest::mouseClick(button, Qt::LeftButton);
+  EXPECT_DOUBLE_EQ(m_window->document()->spec().legs.thigh.size[1], 0.2);
+  EXPECT_EQ(QFileInfo(m_window->document()->filePath()).fileName(), "champion_robot.json");
+  // A run without one has no such button.
+  const std::string plain =
+      testing::makeTinyRunFolder(testing::freshDir("front_plain_run", testing::FreshDir::Absent), 3);
+  ASSERT_TRUE(m_window->openRunFolder(QString::fromStdString(plain)));
+  EXPECT_TRUE(button->isHidden());
+}
+
+// For looking at (LEGGEN_SCREENSHOT_DIR=DIR): the window at its size with a run's front in the
+// scatter, and the hypervolume tab brought up; the panel alone with each.
+TEST_F(FrontWindowTest, Screenshot) {
+  const QString shots = qEnvironmentVariable("LEGGEN_SCREENSHOT_DIR");
+  if (shots.isEmpty()) GTEST_SKIP() << "LEGGEN_SCREENSHOT_DIR not set";
+  const std::string dir = handWrittenRun("front_screenshot");
+  std::vector<HandWalk> walks;
+  for (int g = 0; g <= 20; ++g)
+    for (int i = 0; i < 12; ++i) {
+      const double u = std::fmod(0.618034 * (g * 12 + i) + 0.1, 1.0),
+                   v = std::fmod(0.414214 * (g * 12 + i), 1.0);
+      const double d = (0.4 + 0.06 * g) * (0.3 + 1.7 * u);
+      walks.push_back({g, i, d, 0.25 + 0.5 * d * (0.6 + v) + 0.3 * v, 1.2 + 1.6 * v,
+                       v > 0.92 ? WalkOutcome::Fell : WalkOutcome::Completed});
+    }
+  writeWalkLog(dir, walks);
+  m_window->showMaximized();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+  ASSERT_TRUE(m_window->openRunFolder(QString::fromStdString(dir)));
+  QTest::qWait(300);  // (the layout settles: for the picture, not a test)
+  m_window->grab().save(shots + "/front-window.png");
+  m_window->chartsPanel()->grab().save(shots + "/front-panel.png");
+  m_window->chartsPanel()->showHypervolumeTab(true);
+  QTest::qWait(100);
+  m_window->chartsPanel()->grab().save(shots + "/front-hypervolume-panel.png");
+  m_window->grab().save(shots + "/front-hypervolume-window.png");
+}
+
+}  // namespace
+}  // namespace leggen::ui

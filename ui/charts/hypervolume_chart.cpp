@@ -1,0 +1,55 @@
+#include "charts/hypervolume_chart.h"
+
+#include <QtCharts/QChart>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QValueAxis>
+
+#include <algorithm>
+
+#include "charts/chart_style.h"
+
+namespace leggen::ui {
+
+QString hypervolumeAxisTitle(const TradeoffRule& rule) {
+  return QStringLiteral("hypervolume (m·rad/s), ref. D = 0, G = %1").arg(rule.referenceInstability);
+}
+
+QChart* createHypervolumeChart(const std::vector<GenerationHypervolume>& points, const TradeoffRule& rule,
+                               int lastGeneration, const QString& title) {
+  auto* chart = new QChart;
+  double top = 0.0;
+  std::size_t frontSize = 0;
+  for (const GenerationHypervolume& p : points) {
+    top = std::max(top, p.hypervolume);
+    lastGeneration = std::max(lastGeneration, p.generation);
+    frontSize = p.frontSize;
+  }
+  // The legend says what the line is now: an empty front is not a bug of the chart.
+  const QString name = points.empty()  ? QStringLiteral("no walks yet")
+                       : top > 0.0     ? QStringLiteral("hypervolume (front of %1 walks)").arg(frontSize)
+                       : frontSize > 0 ? QStringLiteral("0: the front's walks reach past the reference")
+                                       : QStringLiteral("0: no walk on the front yet");
+  QLineSeries* line = createLineSeries(name, seriesColor(2), 2.5);
+  line->setObjectName("hypervolume");
+  line->setPointsVisible(true);
+  for (const GenerationHypervolume& p : points) line->append(p.generation, p.hypervolume);
+  chart->addSeries(line);
+  auto* x = new QValueAxis;
+  x->setTitleText("generation");
+  x->setLabelFormat("%d");
+  x->setRange(0, std::max(1, lastGeneration));
+  x->setTickType(QValueAxis::TicksDynamic);
+  x->setTickAnchor(0.0);
+  x->setTickInterval(generationTickStep(std::max(1, lastGeneration)));
+  auto* y = new QValueAxis;
+  y->setTitleText(hypervolumeAxisTitle(rule));
+  chart->addAxis(x, Qt::AlignBottom);
+  chart->addAxis(y, Qt::AlignLeft);
+  line->attachAxis(x);
+  line->attachAxis(y);
+  setRoundTicks(y, 0.0, top > 0.0 ? 1.05 * top : 1.0);  // (before the style: it rounds fixed ticks)
+  styleChart(chart, title);
+  return chart;
+}
+
+}  // namespace leggen::ui
