@@ -10,8 +10,8 @@
 
 namespace leggen::ui {
 
-QString hypervolumeAxisTitle(const TradeoffRule& rule) {
-  return QStringLiteral("hypervolume (m·rad/s), ref. D = 0, G = %1").arg(rule.referenceInstability);
+QString hypervolumeReference(const TradeoffRule& rule) {
+  return QStringLiteral("ref. D = 0, G = %1 rad/s").arg(rule.referenceInstability);
 }
 
 QChart* createHypervolumeChart(const std::vector<GenerationHypervolume>& points, const TradeoffRule& rule,
@@ -25,10 +25,13 @@ QChart* createHypervolumeChart(const std::vector<GenerationHypervolume>& points,
     frontSize = p.frontSize;
   }
   // The legend says what the line is now: an empty front is not a bug of the chart.
-  const QString name = points.empty()  ? QStringLiteral("no walks yet")
-                       : top > 0.0     ? QStringLiteral("hypervolume (front of %1 walks)").arg(frontSize)
-                       : frontSize > 0 ? QStringLiteral("0: the front's walks reach past the reference")
-                                       : QStringLiteral("0: no walk on the front yet");
+  // (The axis title keeps to the unit: at 1280 px the panel's chart is 250 px high.)
+  const QString name =
+      points.empty() ? QStringLiteral("no walks yet")
+      : top > 0.0 ? QStringLiteral("%1 · front of %2 walks").arg(hypervolumeReference(rule)).arg(frontSize)
+      : frontSize > 0
+          ? QStringLiteral("0: no front walk with D > 0, G < %1 rad/s").arg(rule.referenceInstability)
+          : QStringLiteral("0: no walk on the front yet");
   QLineSeries* line = createLineSeries(name, seriesColor(2), 2.5);
   line->setObjectName("hypervolume");
   line->setPointsVisible(true);
@@ -42,7 +45,7 @@ QChart* createHypervolumeChart(const std::vector<GenerationHypervolume>& points,
   x->setTickAnchor(0.0);
   x->setTickInterval(generationTickStep(std::max(1, lastGeneration)));
   auto* y = new QValueAxis;
-  y->setTitleText(hypervolumeAxisTitle(rule));
+  y->setTitleText("hypervolume (m·rad/s)");
   chart->addAxis(x, Qt::AlignBottom);
   chart->addAxis(y, Qt::AlignLeft);
   line->attachAxis(x);

@@ -12,11 +12,12 @@ class QChart;
 
 namespace leggen::ui {
 
-/// The y axis' title, naming the unit and the reference point (D = 0, G = the rule's).
-QString hypervolumeAxisTitle(const TradeoffRule& rule);
+/// The reference point (D = 0, G = the rule's) as the chart's legend names it.
+QString hypervolumeReference(const TradeoffRule& rule);
 
 /// Hypervolume against generation, a line with its points, the generation axis from 0 to
-/// `lastGeneration` (at least the last one in `points`). When the front is still empty (no walk
+/// `lastGeneration` (at least the last one in `points`); the legend names the reference point and
+/// the front's size, the y axis the unit. When the front is still empty (no walk
 /// completed on about half its legs) the line is flat at 0 and the legend says why.
 QChart* createHypervolumeChart(const std::vector<GenerationHypervolume>& points, const TradeoffRule& rule,
                                int lastGeneration, const QString& title);

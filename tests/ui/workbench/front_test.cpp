@@ -12,6 +12,7 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QPushButton>
+#include <QScreen>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -155,7 +156,8 @@ TEST(FrontTest, TheScatterDrawsTheFrontOfARunFolderAndItsHypervolumePerGeneratio
   ASSERT_EQ(panel.hypervolumePoints().size(), 1);
   EXPECT_EQ(panel.hypervolumePoints()[0].x(), 0.0);
   EXPECT_NEAR(panel.hypervolumePoints()[0].y(), kHypervolume0, 1e-12);
-  EXPECT_TRUE(panel.hypervolumeAxisText().contains("G = 2")) << panel.hypervolumeAxisText().toStdString();
+  EXPECT_EQ(panel.hypervolumeAxisText(), "hypervolume (m·rad/s)");
+  EXPECT_EQ(panel.hypervolumeName(), "ref. D = 0, G = 2 rad/s · front of 2 walks");
 
   // Generation 1 lands (as the folder follower shows it again).
   writeWalkLog(dir, both());
@@ -346,32 +348,32 @@ TEST_F(FrontWindowTest, TheRunsPanelOpensAChampionsRobot) {
   EXPECT_TRUE(button->isHidden());
 }
 
-// For looking at (LEGGEN_SCREENSHOT_DIR=DIR): the window at its size with a run's front in the
-// scatter, and the hypervolume tab brought up; the panel alone with each.
+// For looking at (LEGGEN_SCREENSHOT_DIR=DIR, QT_QPA_PLATFORM=xcb under xvfb-run for the 3D view):
+// the 1280 × 800 window with a real run's front in the scatter and its champion replaying, then
+// with the hypervolume tab brought up; and the panel alone with each.
 TEST_F(FrontWindowTest, Screenshot) {
   const QString shots = qEnvironmentVariable("LEGGEN_SCREENSHOT_DIR");
   if (shots.isEmpty()) GTEST_SKIP() << "LEGGEN_SCREENSHOT_DIR not set";
-  const std::string dir = handWrittenRun("front_screenshot");
-  std::vector<HandWalk> walks;
-  for (int g = 0; g <= 20; ++g)
-    for (int i = 0; i < 12; ++i) {
-      const double u = std::fmod(0.618034 * (g * 12 + i) + 0.1, 1.0),
-                   v = std::fmod(0.414214 * (g * 12 + i), 1.0);
-      const double d = (0.4 + 0.06 * g) * (0.3 + 1.7 * u);
-      walks.push_back({g, i, d, 0.25 + 0.5 * d * (0.6 + v) + 0.3 * v, 1.2 + 1.6 * v,
-                       v > 0.92 ? WalkOutcome::Fell : WalkOutcome::Completed});
-    }
-  writeWalkLog(dir, walks);
-  m_window->showMaximized();
+  const std::string dir = testing::freshDir("front_screenshot", testing::FreshDir::Absent);
+  {
+    RunConfig c = testing::tinyRunConfig("robots/tetra_l3j.json", 16, 15, 4);
+    c.setup.params.walk.time = 4.0;
+    ProcessPoolEvaluator evaluator(c.setup, {LEG_CLI_PATH, "worker"}, 2);
+    EvolutionRun::create(dir, c)->run(evaluator);
+  }
+  m_window->resize(1280, 800);
+  m_window->show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
   ASSERT_TRUE(m_window->openRunFolder(QString::fromStdString(dir)));
-  QTest::qWait(300);  // (the layout settles: for the picture, not a test)
-  m_window->grab().save(shots + "/front-window.png");
+  ASSERT_TRUE(m_window->replayChampion());
+  m_window->viewportPanel()->waitForReplay();
+  QTest::qWait(1500);  // (the replay under way and the layout settled: for the picture, not a test)
+  m_window->screen()->grabWindow(m_window->winId()).save(shots + "/front-window-1280x800.png");
   m_window->chartsPanel()->grab().save(shots + "/front-panel.png");
   m_window->chartsPanel()->showHypervolumeTab(true);
-  QTest::qWait(100);
+  QTest::qWait(300);
+  m_window->screen()->grabWindow(m_window->winId()).save(shots + "/front-hypervolume-window-1280x800.png");
   m_window->chartsPanel()->grab().save(shots + "/front-hypervolume-panel.png");
-  m_window->grab().save(shots + "/front-hypervolume-window.png");
 }
 
 }  // namespace
