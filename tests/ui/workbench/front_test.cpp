@@ -11,6 +11,7 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QMenu>
 #include <QPushButton>
 #include <QScreen>
 #include <QSettings>
@@ -341,11 +342,24 @@ TEST_F(FrontWindowTest, TheRunsPanelOpensAChampionsRobot) {
   QTest::mouseClick(button, Qt::LeftButton);
   EXPECT_DOUBLE_EQ(m_window->document()->spec().legs.thigh.size[1], 0.2);
   EXPECT_EQ(QFileInfo(m_window->document()->filePath()).fileName(), "champion_robot.json");
+  // The same from the entry's right-click menu, after the robot was changed back.
+  m_window->loadPreset("TetraL3J");
+  ASSERT_DOUBLE_EQ(m_window->document()->spec().legs.thigh.size[1], 0.15);
+  RunsPanel* runs = m_window->findChild<RunsPanel*>();
+  std::unique_ptr<QMenu> menu(runs->createContextMenu(QString::fromStdString(dir)));
+  ASSERT_NE(menu, nullptr);
+  auto* entry = menu->findChild<QAction*>("openChampionRobotAction");
+  ASSERT_NE(entry, nullptr);
+  entry->trigger();
+  EXPECT_DOUBLE_EQ(m_window->document()->spec().legs.thigh.size[1], 0.2);
   // A run without one has no such button.
   const std::string plain =
       testing::makeTinyRunFolder(testing::freshDir("front_plain_run", testing::FreshDir::Absent), 3);
   ASSERT_TRUE(m_window->openRunFolder(QString::fromStdString(plain)));
   EXPECT_TRUE(button->isHidden());
+  std::unique_ptr<QMenu> plainMenu(runs->createContextMenu(QString::fromStdString(plain)));
+  ASSERT_NE(plainMenu, nullptr);
+  EXPECT_EQ(plainMenu->findChild<QAction*>("openChampionRobotAction"), nullptr);
 }
 
 // For looking at (LEGGEN_SCREENSHOT_DIR=DIR, QT_QPA_PLATFORM=xcb under xvfb-run for the 3D view):
