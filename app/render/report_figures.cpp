@@ -30,30 +30,42 @@ std::vector<ui::WalkPoint> walksOf(const RunRecord& run) {
   return points;
 }
 
-// The front of each run of `e` (its own rule, tradeoff.h) and of their union, as fronts.csv has
-// them; nothing when no run has a walk log (a published batch).
+// The walks on the front of `run` (tradeoff.h, with its own rule); none without a walk log (a
+// published run).
+std::vector<WalkResult> frontOf(const RunRecord& run) {
+  if (!fs::exists(fs::path(run.dir) / run_files::kIndividuals)) return {};
+  std::vector<WalkResult> walks;
+  for (const WalkRow& row : readWalkLog(run.dir)) walks.push_back(row.walk);
+  std::vector<WalkResult> front;
+  for (std::size_t i : tradeoffFront(walks, tradeoffRule(readRunConfig(run.dir).setup)))
+    front.push_back(walks[i]);
+  return front;
+}
+
+QList<QPointF> pointsOf(const std::vector<WalkResult>& walks) {
+  QList<QPointF> points;
+  for (const WalkResult& w : walks) points.append(QPointF(w.distance, w.instability));
+  return points;
+}
+
+// The front of each run of `e` and of their union, as fronts.csv has them (the union of the
+// runs' fronts, in seed order, under the experiment's rule); nothing when no run has a walk log.
 void writeFrontsFigure(const ExperimentRecord& e, const QString& name, FigureWriter& out) {
   std::vector<ui::NamedFront> fronts;
   std::vector<WalkResult> frontWalks;  // every run's front, in seed order
   std::optional<TradeoffRule> rule;
   for (const RunRecord& r : e.runs) {
     if (!fs::exists(fs::path(r.dir) / run_files::kIndividuals)) continue;
-    const TradeoffRule own = tradeoffRule(readRunConfig(r.dir).setup);
-    if (!rule) rule = own;
-    std::vector<WalkResult> walks;
-    for (const WalkRow& row : readWalkLog(r.dir)) walks.push_back(row.walk);
-    ui::NamedFront front{QString("seed %1").arg(r.seed), {}};
-    for (std::size_t i : tradeoffFront(walks, own)) {
-      front.points.append(QPointF(walks[i].distance, walks[i].instability));
-      frontWalks.push_back(walks[i]);
-    }
-    fronts.push_back(std::move(front));
+    if (!rule) rule = tradeoffRule(readRunConfig(r.dir).setup);
+    const std::vector<WalkResult> front = frontOf(r);
+    fronts.push_back({QString("seed %1").arg(r.seed), pointsOf(front)});
+    frontWalks.insert(frontWalks.end(), front.begin(), front.end());
   }
   if (!rule) return;
-  QList<QPointF> all;
-  for (std::size_t i : tradeoffFront(frontWalks, *rule))
-    all.append(QPointF(frontWalks[i].distance, frontWalks[i].instability));
-  out.write(ui::createFrontsChart(fronts, all, name + ": speed–stability fronts"), "fronts_" + e.label);
+  std::vector<WalkResult> all;
+  for (std::size_t i : tradeoffFront(frontWalks, *rule)) all.push_back(frontWalks[i]);
+  out.write(ui::createFrontsChart(fronts, pointsOf(all), name + ": speed–stability fronts"),
+            "fronts_" + e.label);
 }
 
 void drawFigures(const BatchReport& report, FigureWriter& out) {
@@ -83,10 +95,11 @@ void drawFigures(const BatchReport& report, FigureWriter& out) {
     const std::string seed = "seed" + std::to_string(first.seed);
     out.write(ui::createFitnessChart(first.generations, name + QString(", seed %1").arg(first.seed)),
               "generations_" + e.label + "_" + seed);
-    out.write(ui::createScatterChart(walksOf(first), "generation",
-                                     name + QString(", seed %1: every walk").arg(first.seed),
-                                     ui::WalkPoint{first.distance, first.instability, 0}),
-              "scatter_" + e.label + "_" + seed);
+    QChart* scatter = ui::createScatterChart(walksOf(first), "generation",
+                                             name + QString(", seed %1: every walk").arg(first.seed),
+                                             ui::WalkPoint{first.distance, first.instability, 0});
+    ui::addFrontToChart(scatter, pointsOf(frontOf(first)));  // (as the window draws it)
+    out.write(scatter, "scatter_" + e.label + "_" + seed);
     writeFrontsFigure(e, name, out);
   }
   // The champions of the whole batch, one colour per experiment; and at the reference step.

@@ -24,6 +24,41 @@ QList<QPointF> frontStepPoints(QList<QPointF> front) {
   return steps;
 }
 
+QColor frontDotColor() { return QColor(255, 140, 0); }
+
+QColor frontLineColor() { return QColor(40, 40, 40); }
+
+QString frontName(qsizetype walks) {
+  return walks == 1 ? QStringLiteral("front (1 walk)") : QStringLiteral("front (%1 walks)").arg(walks);
+}
+
+void addFrontToChart(QChart* chart, const QList<QPointF>& front) {
+  const QList<QAbstractAxis*> x = chart->axes(Qt::Horizontal), y = chart->axes(Qt::Vertical);
+  if (front.isEmpty() || x.isEmpty() || y.isEmpty()) return;
+  QLineSeries* line = createLineSeries(frontName(front.size()), frontLineColor(), 2.0);
+  line->append(frontStepPoints(front));
+  auto* dots = new QScatterSeries;
+  dots->setMarkerSize(10.0);
+  dots->setColor(frontDotColor());
+  dots->setBorderColor(frontLineColor());
+  dots->append(front);
+  for (QXYSeries* s : std::initializer_list<QXYSeries*>{line, dots}) {
+    chart->addSeries(s);
+    s->attachAxis(x.front());
+    s->attachAxis(y.front());
+  }
+  for (QLegendMarker* m : chart->legend()->markers(dots)) m->setVisible(false);
+  // The champion's star stays on top (a front walk it often is).
+  for (QAbstractSeries* s : chart->series())
+    if (auto* star = qobject_cast<QScatterSeries*>(s);
+        star && star->markerShape() == QScatterSeries::MarkerShapeStar) {
+      chart->removeSeries(star);
+      chart->addSeries(star);
+      star->attachAxis(x.front());
+      star->attachAxis(y.front());
+    }
+}
+
 QChart* createFrontsChart(const std::vector<NamedFront>& runs, const QList<QPointF>& unionFront,
                           const QString& title) {
   auto* chart = new QChart;

@@ -3,6 +3,7 @@
 // figure of an experiment's fronts (one line per seed, their union's bold).
 #pragma once
 
+#include <QColor>
 #include <QList>
 #include <QPointF>
 #include <QString>
@@ -17,6 +18,16 @@ namespace leggen::ui {
 /// point joined to the next by going up to its G, then right to its D, so that the line is the
 /// edge of what the front dominates (less D and more G than one of its walks).
 QList<QPointF> frontStepPoints(QList<QPointF> front);
+
+/// Draws `front` (D, G) over `chart`'s plot, on its first horizontal and vertical axes: a dark
+/// step line named "front (n walks)" and its walks as large orange dots (a colour the
+/// generations' ramp does not have), as the Charts panel draws it over the scatter.
+void addFrontToChart(QChart* chart, const QList<QPointF>& front);
+/// The front's colours: its dots, and its line (the dots' border).
+QColor frontDotColor();
+QColor frontLineColor();
+/// "front (n walks)".
+QString frontName(qsizetype walks);
 
 /// One run's front, named (e.g. "seed 3").
 struct NamedFront {

@@ -77,8 +77,6 @@ QStringList distinguishingLabels(const QStringList& names) {
   return out;
 }
 
-const QColor kFrontColor(255, 140, 0);
-
 // A batch or a comparison is not one run: its fitness chart alone, no tab of a run's front.
 void hideHypervolumeTab(QTabWidget* tabs) {
   tabs->setCurrentIndex(0);
@@ -157,13 +155,13 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   for (QLegendMarker* m : m_scatter->legend()->markers(m_selectedSeries)) m->setVisible(false);
   // The front: a dark step line through its walks, drawn as large orange dots (a colour the
   // generations' ramp does not have); a click on one replays that walk.
-  m_frontLine = createLineSeries("front", QColor(40, 40, 40), 2.0);
+  m_frontLine = createLineSeries("front", frontLineColor(), 2.0);
   attach(m_scatter, m_frontLine, m_dAxis, m_gAxis);
   m_frontSeries = new QScatterSeries;
   m_frontSeries->setName("front walks");
   m_frontSeries->setMarkerSize(10.0);
-  m_frontSeries->setColor(kFrontColor);
-  m_frontSeries->setBorderColor(QColor(40, 40, 40));
+  m_frontSeries->setColor(frontDotColor());
+  m_frontSeries->setBorderColor(frontLineColor());
   attach(m_scatter, m_frontSeries, m_dAxis, m_gAxis);
   connect(m_frontSeries, &QScatterSeries::clicked, this, [this](const QPointF& p) {
     // The front walk drawn nearest (the series' points are frontWalks() in order), each axis
@@ -452,8 +450,7 @@ void ChartsPanel::updateLegends() {
   // the status bar; a long entry here took half the scatter's width at 1280 px.
   show(m_scatter, m_championSeries, m_championSeries->count() > 0, tr("champion"));
   show(m_scatter, m_referenceSeries, m_referenceSeries->count() > 0, tr("reference"));
-  const QString front =
-      m_frontWalks.size() == 1 ? tr("front (1 walk)") : tr("front (%1 walks)").arg(m_frontWalks.size());
+  const QString front = frontName(static_cast<qsizetype>(m_frontWalks.size()));
   show(m_scatter, m_frontLine, !m_frontWalks.empty(), front);
   show(m_scatter, m_frontSeries, false, {});
   // The same entries for the legend in rows: a bunch's first generation carries its entry.
@@ -467,7 +464,7 @@ void ChartsPanel::updateLegends() {
   const QColor champion(220, 20, 60);
   if (m_championSeries->count() > 0) entries.append({tr("champion"), champion, true, false});
   if (m_referenceSeries->count() > 0) entries.append({tr("reference"), champion, true, true});
-  if (!m_frontWalks.empty()) entries.append({front, kFrontColor, false, false});
+  if (!m_frontWalks.empty()) entries.append({front, frontDotColor(), false, false});
   m_legendStrip->setEntries(entries);
 }
 
@@ -597,7 +594,8 @@ void ChartsPanel::updateFront() {
   walks.reserve(m_frontRows.size());
   for (const WalkRow& row : m_frontRows) walks.push_back(row.walk);
   m_frontWalks.clear();
-  std::vector<GenerationHypervolume> growth;
+  std::vector<GenerationHypervolume>& growth = m_growth;
+  growth.clear();
   if (m_frontRule) {
     for (std::size_t i : tradeoffFront(walks, *m_frontRule))
       m_frontWalks.push_back(walkRecordOf(m_frontRows[i]));
@@ -788,6 +786,9 @@ QChart* ChartsPanel::createFitnessFigure() const {
   if (m_comparison)
     return createComparisonFitnessChart(m_comparison->logs, m_comparison->names, m_comparison->fitnessTitle);
   if (m_batch) return createFitnessBoxPlotChart(m_batch->experiments, m_batchFitness->title());
+  if (m_upperTabs->currentIndex() == 1)  // (the upper chart shown: the hypervolume's tab)
+    return createHypervolumeChart(m_growth, m_frontRule.value_or(TradeoffRule{}),
+                                  std::max(1, m_expectedGenerations - 1), m_hypervolume->title());
   return createFitnessChart(m_log, m_fitness->title());
 }
 
@@ -799,7 +800,9 @@ QChart* ChartsPanel::createScatterFigure() const {
   for (const WalkRecord& w : m_walks) points.push_back({w.distance, w.instability, w.generation});
   std::optional<WalkPoint> champion;
   if (m_champion) champion = WalkPoint{m_champion->distance, m_champion->instability, m_champion->generation};
-  return createScatterChart(points, "generation", m_scatter->title(), champion);
+  QChart* chart = createScatterChart(points, "generation", m_scatter->title(), champion);
+  addFrontToChart(chart, frontPoints());  // (over the walks, as on screen)
+  return chart;
 }
 
 bool ChartsPanel::showRunFolder(const QString& dir, QString* error) {

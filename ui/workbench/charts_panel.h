@@ -127,8 +127,9 @@ class ChartsPanel : public QWidget {
   int batchChampionCount() const;
 
   /// Fresh charts of the current data, drawn by the report code (ui/charts), for export: the
-  /// upper chart (fitness per generation, or the batch's F per experiment) and the lower one
-  /// (the walks' scatter, or the batch's champions).
+  /// upper chart (fitness per generation, or the hypervolume when its tab is shown, or the
+  /// batch's F per experiment) and the lower one (the walks' scatter with their front, or the
+  /// batch's champions).
   QChart* createFitnessFigure() const;
   QChart* createScatterFigure() const;
 
@@ -219,6 +220,7 @@ class ChartsPanel : public QWidget {
   std::vector<WalkRow> m_frontRows, m_rowsAhead;
   int m_recordedGeneration = -1;
   std::vector<WalkRecord> m_frontWalks;
+  std::vector<GenerationHypervolume> m_growth;  // the hypervolume per generation
   QString m_frontProblem;
 
   int m_provisional = 0;  // the last walks of m_walks, not yet recorded

@@ -22,6 +22,7 @@
 #include <QTest>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
+#include <QtCharts/QXYSeries>
 
 #include <algorithm>
 #include <cmath>
@@ -171,6 +172,18 @@ TEST(FrontTest, TheScatterDrawsTheFrontOfARunFolderAndItsHypervolumePerGeneratio
   EXPECT_EQ(hv[1].x(), 1.0);
   EXPECT_NEAR(hv[0].y(), kHypervolume0, 1e-12);
   EXPECT_NEAR(hv[1].y(), kHypervolume1, 1e-12);
+
+  // Exported as shown: the scatter with its front's step line, the hypervolume when its tab is up.
+  std::unique_ptr<QChart> scatter(panel.createScatterFigure());
+  QList<QPointF> exportedFront;
+  for (QAbstractSeries* series : scatter->series())
+    if (series->name() == "front (3 walks)") exportedFront = static_cast<QXYSeries*>(series)->points();
+  EXPECT_EQ(exportedFront, panel.frontLinePoints());
+  EXPECT_EQ(exportedFront.size(), 5);  // three walks, two corners
+  panel.showHypervolumeTab(true);
+  std::unique_ptr<QChart> upper(panel.createFitnessFigure());
+  ASSERT_EQ(upper->series().size(), 1);
+  EXPECT_EQ(static_cast<QXYSeries*>(upper->series().front())->points(), hv);
 }
 
 // The live path: a followed folder's log may be ahead of the generations recorded on screen; the
