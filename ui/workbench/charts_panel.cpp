@@ -729,9 +729,10 @@ QList<QPointF> ChartsPanel::frontPoints() const { return m_frontSeries->points()
 QList<QPointF> ChartsPanel::frontLinePoints() const { return m_frontLine->points(); }
 
 QString ChartsPanel::frontLabel() const {
-  for (QLegendMarker* m : m_scatter->legend()->markers(m_frontLine))
-    if (!m_frontWalks.empty()) return m->label();
-  return {};
+  // What the legend shows: its marker's label, when the marker is on.
+  if (m_frontWalks.empty()) return {};
+  const QList<QLegendMarker*> markers = m_scatter->legend()->markers(m_frontLine);
+  return markers.isEmpty() ? QString() : markers.front()->label();
 }
 
 QList<QPointF> ChartsPanel::hypervolumePoints() const {
