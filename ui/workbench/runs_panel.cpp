@@ -105,7 +105,6 @@ RunsPanel::RunsPanel(QWidget* parent) : QWidget(parent) {
   m_championRobot->setVisible(false);
   buttons->addWidget(open);
   buttons->addWidget(m_resume);
-  buttons->addWidget(m_championRobot);
   buttons->addStretch(1);
   layout->addLayout(buttons);
   m_list = new QTreeWidget;
@@ -117,6 +116,11 @@ RunsPanel::RunsPanel(QWidget* parent) : QWidget(parent) {
   m_list->setSelectionMode(QAbstractItemView::ExtendedSelection);
   m_list->setContextMenuPolicy(Qt::CustomContextMenu);
   layout->addWidget(m_list, 1);
+  // (Under the list, not beside Resume: a third button there widened the left column at 1280 px.)
+  auto* championRow = new QHBoxLayout;
+  championRow->addWidget(m_championRobot);
+  championRow->addStretch(1);
+  layout->addLayout(championRow);
   m_details = new QLabel(emptyText());
   m_details->setWordWrap(true);
   m_details->setTextInteractionFlags(Qt::TextSelectableByMouse);  // (paths to copy)

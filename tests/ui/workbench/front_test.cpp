@@ -401,6 +401,11 @@ TEST_F(FrontWindowTest, Screenshot) {
   QTest::qWait(300);
   m_window->screen()->grabWindow(m_window->winId()).save(shots + "/front-hypervolume-window-1280x800.png");
   m_window->chartsPanel()->grab().save(shots + "/front-hypervolume-panel.png");
+  // The Runs panel with its Champion's robot button (a champion_robot.json put there by hand).
+  fs::copy_file(testing::repoPath("robots/tetra_l3j.json"), fs::path(dir) / run_files::kChampionRobot);
+  ASSERT_TRUE(m_window->openRunFolder(QString::fromStdString(dir)));
+  QTest::qWait(200);
+  m_window->runsPanel()->grab().save(shots + "/front-runs-panel.png");
 }
 
 }  // namespace
