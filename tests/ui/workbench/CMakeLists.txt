@@ -37,3 +37,8 @@ if(LEG_XVFB_RUN)
   set_tests_properties(workbench_design_gl_test PROPERTIES TIMEOUT 120
                        ENVIRONMENT "QT_QPA_PLATFORM=xcb;TEST_TMPDIR=${LEG_TEST_TMPDIR}")
 endif()
+# The speed–stability front in the window: the scatter's front, the hypervolume chart, a front
+# point replayed, a co-design run's champion robot opened from the Runs panel.
+leg_add_test(workbench_front_test SOURCES front_test.cpp workbench_test_main.cpp
+             LIBS leggen::ui Qt6::Test OWN_MAIN)
+add_dependencies(workbench_front_test leggen-cli)
