@@ -127,8 +127,7 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   kind->setObjectName("optimizer.kind");
   addChoice(kind, tr("Genetic algorithm"), tr("The paper's simple genetic algorithm"));
   addChoice(kind, tr("CMA-ES"), tr("CMA-ES, bounded to the genes' ranges"));
-  addChoice(kind, tr("NSGA-II (speed against stability)"),
-            tr("NSGA-II: a front of walks trading distance against instability"));
+  addChoice(kind, tr("NSGA-II"), tr("NSGA-II: a front of walks trading distance against instability"));
   static constexpr OptimizerKind kKinds[] = {OptimizerKind::Ga, OptimizerKind::CmaEs, OptimizerKind::Nsga2};
   connect(kind, &QComboBox::currentIndexChanged, this, [this](int i) {
     m_params.optimizer.kind = kKinds[std::clamp(i, 0, 2)];
