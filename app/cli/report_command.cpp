@@ -104,7 +104,8 @@ int reportCommand(const Args& rawArgs) {
   if (!args.has("figures-only")) {
     const std::vector<ComparisonFamily> families = compareExperiments(report, named);
     writeFileAtomically((fs::path(dir) / "summary.csv").string(), summaryCsv(report));
-    writeFileAtomically((fs::path(dir) / "summary.md").string(), summaryMarkdown(report, families));
+    writeFileAtomically((fs::path(dir) / "summary.md").string(),
+                        summaryMarkdown(report, families, compareFrontHypervolumes(report, named)));
     writeFileAtomically((fs::path(dir) / "fronts.csv").string(), frontsCsv(report));
     std::printf("%s/summary.csv, %s/summary.md, %s/fronts.csv\n", dir.c_str(), dir.c_str(), dir.c_str());
   }

@@ -48,10 +48,10 @@ QList<QPointF> pointsOf(const std::vector<WalkResult>& walks) {
   return points;
 }
 
-// The front of each run of `e` and of their union, as fronts.csv has them (the union of the
-// runs' fronts, in seed order, under the experiment's rule); nothing when no run has a walk log.
-void writeFrontsFigure(const ExperimentRecord& e, const QString& name, FigureWriter& out) {
-  std::vector<ui::NamedFront> fronts;
+// The front of each run of `e` (named by seed) and of their union, as fronts.csv has them (the
+// union of the runs' fronts, in seed order, under the experiment's rule); false when no run has
+// a walk log.
+bool frontsOf(const ExperimentRecord& e, std::vector<ui::NamedFront>& fronts, QList<QPointF>& unionFront) {
   std::vector<WalkResult> frontWalks;  // every run's front, in seed order
   std::optional<TradeoffRule> rule;
   for (const RunRecord& r : e.runs) {
@@ -61,11 +61,25 @@ void writeFrontsFigure(const ExperimentRecord& e, const QString& name, FigureWri
     fronts.push_back({QString("seed %1").arg(r.seed), pointsOf(front)});
     frontWalks.insert(frontWalks.end(), front.begin(), front.end());
   }
-  if (!rule) return;
+  if (!rule) return false;
   std::vector<WalkResult> all;
   for (std::size_t i : tradeoffFront(frontWalks, *rule)) all.push_back(frontWalks[i]);
-  out.write(ui::createFrontsChart(fronts, pointsOf(all), name + ": speed–stability fronts"),
-            "fronts_" + e.label);
+  unionFront = pointsOf(all);
+  return true;
+}
+
+void writeFrontsFigure(const ExperimentRecord& e, const QString& name, FigureWriter& out) {
+  std::vector<ui::NamedFront> fronts;
+  QList<QPointF> unionFront;
+  if (frontsOf(e, fronts, unionFront))
+    out.write(ui::createFrontsChart(fronts, unionFront, name + ": speed–stability fronts"),
+              "fronts_" + e.label);
+}
+
+// Whether `e`'s runs evolved a front (NSGA-II) rather than one champion.
+bool evolvesAFront(const ExperimentRecord& e) {
+  return !e.runs.empty() &&
+         readRunConfig(e.runs.front().dir).setup.params.optimizer.kind == OptimizerKind::Nsga2;
 }
 
 void drawFigures(const BatchReport& report, FigureWriter& out) {
@@ -103,7 +117,15 @@ void drawFigures(const BatchReport& report, FigureWriter& out) {
     writeFrontsFigure(e, name, out);
   }
   // The champions of the whole batch, one colour per experiment; and at the reference step.
-  out.write(ui::createChampionsChart(report, "Champions: instability against distance"), "champions");
+  // The union front of each NSGA-II experiment on the same axes: the trade-off against the
+  // single champions of the other experiments.
+  QChart* champions = ui::createChampionsChart(report, "Champions: instability against distance");
+  for (const ExperimentRecord& e : report.experiments) {
+    std::vector<ui::NamedFront> fronts;
+    QList<QPointF> unionFront;
+    if (evolvesAFront(e) && frontsOf(e, fronts, unionFront)) ui::addFrontToChart(champions, unionFront);
+  }
+  out.write(champions, "champions");
   if (hasReferenceChecks(report))
     out.write(ui::createReferenceChart(report, "Champions at the reference step against evolved"),
               "reference");

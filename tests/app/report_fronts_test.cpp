@@ -89,6 +89,10 @@ TEST(ReportFrontsTest, FrontsCsvHoldsEachRunsFrontAndMarksTheUnionsFront) {
             "a,1,0,1,2,1,2,2,false\n"
             "a,2,1,0,1.5,0.6,2,1.5,true\n"
             "a,2,1,1,2,0.8,2,2,true\n");
+  // summary.md: each run's front and hypervolume up to (D = 0, G = 2 rad/s), strips from the
+  // stable end: seed 1, 1 × (1 − 0.5) + 2 × (2 − 1) = 2.5; seed 2, 1.5 × 0.2 + 2 × 1.2 = 2.7.
+  EXPECT_THAT(testing::readFile(fs::path(dir) / "summary.md"),
+              HasSubstr("| a | 2 | 2.0 ± 0.0 | 2.600 ± 0.141 | 2.600 |"));
   if (!LEG_HAS_UI) return;  // (no figures without Qt)
   const fs::path png = fs::path(dir) / "figures" / "fronts_a.png";
   EXPECT_EQ(pngSize(png), (std::pair<std::uint32_t, std::uint32_t>{900, 560})) << png;

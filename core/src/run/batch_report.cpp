@@ -1,5 +1,7 @@
 #include "leggen/run/batch_report.h"
 
+#include "leggen/run/tradeoff.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -32,6 +34,9 @@ std::string meanSd(const std::vector<double>& v, const char* pattern = "%.3f") {
 }
 
 std::string formatP(double p) { return p < 0.0001 ? "< 0.0001" : format("%.4f", p); }
+
+// The tables of `families`, one per family, appended to `md`.
+void comparisonTables(std::string& md, const std::vector<ComparisonFamily>& families);
 
 }  // namespace
 
@@ -89,6 +94,14 @@ BatchReport readBatchReport(const std::string& dir) {
           r.referenceDistance = ref.result.distance;
           r.referenceTimeStep = ref.timeStep;
           r.referenceGap = leggen::referenceGap(r.distance, r.referenceDistance);
+        }
+        if (fs::exists(runDir / run_files::kIndividuals)) {
+          std::vector<WalkResult> walks;
+          for (const WalkRow& w : readWalkLog(runDir.string())) walks.push_back(w.walk);
+          const TradeoffRule rule = tradeoffRule(champion.setup);
+          r.hasFront = true;
+          r.frontSize = static_cast<double>(tradeoffFront(walks, rule).size());
+          r.frontHypervolume = tradeoffHypervolume(walks, rule);
         }
         x.runs.push_back(std::move(r));
       }
@@ -153,6 +166,33 @@ std::vector<ComparisonFamily> compareExperiments(
   return families;
 }
 
+std::vector<ComparisonFamily> compareFrontHypervolumes(
+    const BatchReport& report, const std::vector<std::pair<std::string, std::string>>& named) {
+  auto finishedHypervolumes = [](const ExperimentRecord& e) {
+    std::vector<double> v;
+    for (const RunRecord& r : e.runs)
+      if (r.finished && r.hasFront) v.push_back(r.frontHypervolume);
+    return v;
+  };
+  ComparisonFamily family{"front hypervolume", {}};
+  for (const auto& [first, second] : named) {
+    const ExperimentRecord* a = nullptr;
+    const ExperimentRecord* b = nullptr;
+    for (const ExperimentRecord& e : report.experiments) {
+      if (e.label == first && finishedHypervolumes(e).size() >= 2) a = &e;
+      if (e.label == second && finishedHypervolumes(e).size() >= 2) b = &e;
+    }
+    if (!a || !b)
+      throw InputError("--compare " + first + ":" + second + ": " + (!a ? first : second) +
+                       " is not an experiment of this batch with at least 2 finished runs with walk logs");
+    family.comparisons.push_back(
+        compareGroups(a->label, finishedHypervolumes(*a), b->label, finishedHypervolumes(*b)));
+  }
+  if (family.comparisons.empty()) return {};
+  adjustHolm(family.comparisons);
+  return {family};
+}
+
 std::string summaryCsv(const BatchReport& report) {
   std::string csv =
       "label,robot,method,pattern,runs,F_mean,F_sd,D_mean,D_sd,G_mean,G_sd,B_mean,B_sd,"
@@ -179,7 +219,8 @@ std::string summaryCsv(const BatchReport& report) {
   return csv;
 }
 
-std::string summaryMarkdown(const BatchReport& report, const std::vector<ComparisonFamily>& families) {
+std::string summaryMarkdown(const BatchReport& report, const std::vector<ComparisonFamily>& families,
+                            const std::vector<ComparisonFamily>& frontFamilies) {
   std::string md = "# Batch " + report.dir + "\n\n";
   md += "Champions of every run (mean ± sample standard deviation over the runs).\n\n";
   md += "| Exp | Robot | Method | Gait | Runs | F | D (m) | G (rad/s) | B |\n";
@@ -215,6 +256,36 @@ std::string summaryMarkdown(const BatchReport& report, const std::vector<Compari
       "runs per side, otherwise the normal approximation with tie and continuity corrections); "
       "p adjusted by Holm's method within each family. Effect sizes: A = P(F of the first > F of "
       "the second) + ½ P(tie), and the rank-biserial correlation r = 2A − 1.\n";
+  comparisonTables(md, families);
+  bool anyFront = false;
+  for (const ExperimentRecord& e : report.experiments)
+    for (const RunRecord& r : e.runs) anyFront |= r.hasFront;
+  if (anyFront) {
+    md +=
+        "\n## Speed–stability fronts\n\nPer run, the front of all its walks (distance against "
+        "instability, the walks that completed on about half their legs; docs/params-file.md, "
+        "`tradeoff`) and the area it dominates up to the reference point (mean ± sd over the runs).\n\n";
+    md += "| Exp | Runs | front walks | hypervolume (m·rad/s) | median |\n|---|---|---|---|---|\n";
+    for (const ExperimentRecord& e : report.experiments) {
+      std::vector<double> size, volume;
+      for (const RunRecord& r : e.runs)
+        if (r.hasFront) size.push_back(r.frontSize), volume.push_back(r.frontHypervolume);
+      if (volume.empty()) continue;
+      md += "| " + e.label + " | " + std::to_string(volume.size()) + " | " + meanSd(size, "%.1f") + " | " +
+            meanSd(volume) + " | " + format("%.3f", median(volume)) + " |\n";
+    }
+    if (!frontFamilies.empty()) {
+      md +=
+          "\n## Comparisons of the front hypervolume\n\nThe same test as for F, on the runs' hypervolumes.\n";
+      comparisonTables(md, frontFamilies);
+    }
+  }
+  return md;
+}
+
+namespace {
+
+void comparisonTables(std::string& md, const std::vector<ComparisonFamily>& families) {
   for (const ComparisonFamily& f : families) {
     md += "\n### " + f.name + "\n\n| first | second | n | U | p | p (Holm) | A | r | larger median |\n";
     md += "|---|---|---|---|---|---|---|---|---|\n";
@@ -226,7 +297,8 @@ std::string summaryMarkdown(const BatchReport& report, const std::vector<Compari
             format("%+.2f", c.test.rankBiserial) + " | " + std::string(largerGroupName(c)) + " |\n";
     }
   }
-  return md;
 }
+
+}  // namespace
 
 }  // namespace leggen

@@ -321,5 +321,37 @@ TEST(BatchComparisonsTest, TheMarkdownTablesPrintTheComparisons) {
               HasSubstr("| lo | hi | 10+10 | 0 | < 0.0001 (exact) | < 0.0001 | 0.00 | -1.00 | hi |\n"));
 }
 
+// The front hypervolumes of the chosen pairs, compared as F is: 3 + 3 separated runs give U = 0
+// and the exact two-sided p = 2 / C(6, 3) = 0.1; a run without a walk log is left out.
+TEST(BatchComparisonsTest, FrontHypervolumesOfTheChosenPairs) {
+  BatchReport report;
+  report.experiments = {experiment("ga", "R", "angles", {1, 1, 1, 1}),
+                        experiment("mo", "R", "angles", {1, 1, 1})};
+  const double volumes[2][4] = {{1.0, 2.0, 3.0, 99.0}, {4.0, 5.0, 6.0, 0.0}};
+  for (int e = 0; e < 2; ++e)
+    for (std::size_t i = 0; i < report.experiments[e].runs.size(); ++i) {
+      RunRecord& r = report.experiments[e].runs[i];
+      r.hasFront = i < 3;  // ga's fourth run is published: no walk log
+      r.frontHypervolume = volumes[e][i];
+      r.frontSize = 2.0;
+    }
+  EXPECT_TRUE(compareFrontHypervolumes(report, {}).empty());
+  const std::vector<ComparisonFamily> families = compareFrontHypervolumes(report, {{"ga", "mo"}});
+  ASSERT_EQ(families.size(), 1u);
+  EXPECT_EQ(families[0].name, "front hypervolume");
+  const PairwiseComparison& c = families[0].comparisons.at(0);
+  EXPECT_EQ(c.test.n1, 3u);
+  EXPECT_EQ(c.test.u, 0.0);
+  EXPECT_NEAR(c.test.p, 0.1, kTight);
+  const std::string md = summaryMarkdown(report, {}, families);
+  EXPECT_THAT(md, HasSubstr("| ga | 3 | 2.0 ± 0.0 | 2.000 ± 1.000 | 2.000 |\n"));
+  EXPECT_THAT(md, HasSubstr("| mo | 3 | 2.0 ± 0.0 | 5.000 ± 1.000 | 5.000 |\n"));
+  EXPECT_THAT(md, HasSubstr("| ga | mo | 3+3 | 0 | 0.1000 (exact) | 0.1000 | 0.00 | -1.00 | mo |\n"));
+  EXPECT_THAT(testing::inputErrorOf([&] {
+                compareFrontHypervolumes(report, {{"ga", "nope"}});
+              }),
+              HasSubstr("--compare ga:nope: nope is not an experiment"));
+}
+
 }  // namespace
 }  // namespace leggen

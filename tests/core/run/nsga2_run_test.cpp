@@ -56,8 +56,8 @@ TEST(Nsga2RunTest, EveryWalkIsScoredOnDistanceAndInstabilityWithTheContactRule) 
     EXPECT_EQ(p.at("objectives")[1].get<double>(), w.instability);
     EXPECT_EQ(p.at("fitness").get<double>(), w.fitness);
     // TetraL3J: L/2 = 2, tolerance 1; a walk that did not complete adds L = 4.
-    const double expected = std::max(0.0, std::abs(w.contacts - 2.0) - 1.0) +
-                            (w.outcome == WalkOutcome::Completed ? 0.0 : 4.0);
+    const double expected =
+        std::max(0.0, std::abs(w.contacts - 2.0) - 1.0) + (w.outcome == WalkOutcome::Completed ? 0.0 : 4.0);
     EXPECT_DOUBLE_EQ(p.value("violation", 0.0), expected);
     ++checked;
   }

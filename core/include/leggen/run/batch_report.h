@@ -25,6 +25,10 @@ struct RunRecord {
   double referenceFitness = 0.0, referenceDistance = 0.0, referenceTimeStep = 0.0;
   /// |D_ref / D − 1| (0 when unchecked).
   double referenceGap = 0.0;
+  /// The speed–stability front of every walk of the run (leggen/run/tradeoff.h, its own rule):
+  /// its size and hypervolume; hasFront is false for a run without a walk log (published).
+  bool hasFront = false;
+  double frontSize = 0.0, frontHypervolume = 0.0;
 };
 
 struct ExperimentRecord {
@@ -61,11 +65,20 @@ struct ComparisonFamily {
 std::vector<ComparisonFamily> compareExperiments(
     const BatchReport& report, const std::vector<std::pair<std::string, std::string>>& named);
 
+/// The `named` pairs of labels compared on their finished runs' front hypervolumes (two-sided
+/// Mann–Whitney U, Holm within the family "front hypervolume"). Empty without pairs.
+/// @throws InputError naming a label of `named` that is not in the report.
+std::vector<ComparisonFamily> compareFrontHypervolumes(
+    const BatchReport& report, const std::vector<std::pair<std::string, std::string>>& named);
+
 /// summary.csv: one row per experiment (label, robot, method, pattern, runs, mean and sd of F,
 /// D, G, B; then the runs whose champion has a reference check, the mean and sd of their F and D
 /// at the reference, and the median and largest gap |D_ref / D − 1|; empty cells without one).
 std::string summaryCsv(const BatchReport& report);
 /// summary.md: the results table and the comparisons.
-std::string summaryMarkdown(const BatchReport& report, const std::vector<ComparisonFamily>& families);
+/// With runs that have walk logs, also the table of their fronts (size and hypervolume) and the
+/// `frontFamilies` comparisons.
+std::string summaryMarkdown(const BatchReport& report, const std::vector<ComparisonFamily>& families,
+                            const std::vector<ComparisonFamily>& frontFamilies = {});
 
 }  // namespace leggen
