@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "hand_walk_log.h"
 #include "leggen/run/run_folder.h"
 #include "shell_run.h"
 #include "test_support.h"
@@ -20,35 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct HandWalk {
-  int generation;
-  std::size_t index;
-  double distance, instability, contacts;
-  WalkOutcome outcome = WalkOutcome::Completed;
-};
-
-// The run's walk log replaced by `walks` (F = D), with the genes of its first real walk.
-void writeWalkLog(const fs::path& run, const std::vector<HandWalk>& walks) {
-  const fs::path file = run / run_files::kIndividuals;
-  std::string header;
-  std::getline(std::ifstream(file), header);
-  const std::vector<double> genes = readWalkLog(run.string()).front().genes;
-  std::string text = header + "\n";
-  for (const HandWalk& w : walks) {
-    WalkRow row;
-    row.generation = w.generation;
-    row.index = w.index;
-    row.walk.outcome = w.outcome;
-    if (w.outcome != WalkOutcome::Completed) row.walk.reason = "fell";
-    row.walk.distance = w.distance;
-    row.walk.instability = w.instability;
-    row.walk.contacts = w.contacts;
-    row.walk.fitness = w.distance;
-    row.genes = genes;
-    text += formatWalkRow(row);
-  }
-  std::ofstream(file, std::ios::trunc) << text;
-}
+using testing::writeWalkLog;
 
 // Width and height from a PNG's IHDR chunk (big-endian at bytes 16..23).
 std::pair<std::uint32_t, std::uint32_t> pngSize(const fs::path& file) {

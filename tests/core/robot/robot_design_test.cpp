@@ -9,6 +9,7 @@
 
 #include "leggen/robot/robot_design.h"
 #include "leggen/robot/robot_model.h"
+#include "paper_robot_json.h"
 #include "test_support.h"
 
 namespace leggen {
@@ -19,10 +20,7 @@ using testing::inputErrorOf;
 using testing::repoPath;
 using Json = nlohmann::ordered_json;
 
-Json paperRobotJson(const char* name) {
-  std::ifstream in(repoPath(std::string("robots/") + name + ".json"));
-  return Json::parse(in);
-}
+using testing::paperRobotJson;
 
 Json withDesign(Json robot, const std::string& masses, const std::vector<Json>& ranges) {
   Json list = Json::array();

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "leggen/robot/robot_model.h"
+#include "paper_robot_json.h"
 #include "test_support.h"
 
 namespace leggen {
@@ -20,10 +21,7 @@ using testing::inputErrorOf;
 using testing::repoPath;
 using Json = nlohmann::ordered_json;
 
-Json paperRobotJson(const char* name) {
-  std::ifstream in(repoPath(std::string("robots/") + name + ".json"));
-  return Json::parse(in);
-}
+using testing::paperRobotJson;
 
 std::string errorFor(const Json& robot) {
   return inputErrorOf([&] { parseRobot(robot.dump(), "robots/x.json"); });

@@ -34,6 +34,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hand_walk_log.h"
 #include "leggen/run/evolution_run.h"
 #include "leggen/run/run_folder.h"
 #include "leggen/run/tradeoff.h"
@@ -52,13 +53,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// One hand-written row: generation, index, D, G, B and how the walk ended (F = D, unused here).
-struct HandWalk {
-  int generation;
-  int index;
-  double distance, instability, contacts;
-  WalkOutcome outcome = WalkOutcome::Completed;
-};
+using testing::HandWalk;
+using testing::writeWalkLog;
 
 // TetraL3J has L = 4 legs: a walk may be on the front when it completed with B in [1, 3].
 //   generation 0: (1.0, 0.5) and (2.0, 1.0) are the front; (3.0, 0.4) stands on 4 legs
@@ -83,28 +79,6 @@ std::string handWrittenRun(const std::string& name) {
   const std::string dir = testing::makeTinyRunFolder(testing::freshDir(name, testing::FreshDir::Absent), 1);
   fs::remove(fs::path(dir) / run_files::kCheckpoint);  // (it vouches for the real log's bytes)
   return dir;
-}
-
-void writeWalkLog(const std::string& dir, const std::vector<HandWalk>& walks) {
-  const fs::path file = fs::path(dir) / run_files::kIndividuals;
-  std::string header;
-  std::getline(std::ifstream(file), header);
-  const std::vector<double> genes = readWalkLog(dir).front().genes;
-  std::string text = header + "\n";
-  for (const HandWalk& w : walks) {
-    WalkRow row;
-    row.generation = w.generation;
-    row.index = static_cast<std::size_t>(w.index);
-    row.walk.outcome = w.outcome;
-    if (w.outcome != WalkOutcome::Completed) row.walk.reason = "fell";
-    row.walk.distance = w.distance;
-    row.walk.instability = w.instability;
-    row.walk.contacts = w.contacts;
-    row.walk.fitness = w.distance;
-    row.genes = genes;
-    text += formatWalkRow(row);
-  }
-  std::ofstream(file, std::ios::trunc) << text;
 }
 
 std::vector<HandWalk> both() {
