@@ -35,6 +35,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hand_walk_log.h"
+#include "leggen/run/champion_file.h"
 #include "leggen/run/evolution_run.h"
 #include "leggen/run/run_folder.h"
 #include "leggen/run/tradeoff.h"
@@ -311,6 +312,37 @@ TEST_F(FrontWindowTest, ALiveRunsFrontIsTheFrontOfItsLog) {
     EXPECT_EQ(shown[static_cast<qsizetype>(g)].x(), expected[g].generation);
     EXPECT_EQ(shown[static_cast<qsizetype>(g)].y(), expected[g].hypervolume);
   }
+}
+
+// What a designer does: a range in the Robot panel's robot, Start, and the run evolves the body
+// with the gait: its champion's robot is written, the viewport replays the champion with that
+// body, and the Runs panel opens it in the Robot panel.
+TEST_F(FrontWindowTest, ADesignersRunEvolvesTheBodyAndOpensTheEvolvedRobot) {
+  m_window->document()->edit("thigh range", [](RobotSpec& s) {
+    s.design.ranges = {{"legs.thigh.size.y", {0.09, 0.21}}};
+  });
+  QWidget* p = m_window->evolutionPanel();
+  p->findChild<QSpinBox*>("ga.population")->setValue(6);
+  p->findChild<QSpinBox*>("ga.generations")->setValue(1);
+  p->findChild<QDoubleSpinBox*>("walk.time")->setValue(1.0);
+  p->findChild<QSpinBox*>("workers")->setValue(2);
+  ASSERT_TRUE(m_window->startRun()) << m_window->lastMessage().toStdString();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !m_window->controller()->busy(); }, 120000));
+  const std::string dir = m_window->currentRunDir().toStdString();
+  const ChampionFile champion = readChampionFile(dir + "/" + run_files::kChampion);
+  const RobotSpec evolved = loadRobot(dir + "/" + run_files::kChampionRobot).spec();
+  EXPECT_EQ(evolved.legs.thigh.size[1], champion.genes[0]);  // the design gene comes first
+  // The viewport's replay of the champion shows the evolved thighs.
+  ASSERT_TRUE(QTest::qWaitFor([&] { return m_window->viewportPanel()->recording() != nullptr; }, 60000));
+  const std::vector<RobotPart>& parts = m_window->viewportPanel()->recording()->parts;
+  ASSERT_GE(parts.size(), 2u);
+  EXPECT_EQ(parts[1].size[1], champion.genes[0]);
+  ASSERT_TRUE(m_window->openRunFolder(QString::fromStdString(dir)));
+  auto* button = m_window->findChild<QPushButton*>("openChampionRobot");
+  ASSERT_NE(button, nullptr);
+  QTest::mouseClick(button, Qt::LeftButton);
+  EXPECT_EQ(m_window->document()->spec().legs.thigh.size[1], champion.genes[0]);
+  EXPECT_TRUE(m_window->document()->spec().design.ranges.empty());
 }
 
 // A co-design run's champion_robot.json (by hand: TetraL3J with 0.2 m thighs) opens in the Robot
