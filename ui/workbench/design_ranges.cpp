@@ -46,7 +46,8 @@ std::array<double, 2> dimensionLimits(const std::string& key) {
 
 DesignRange startingRange(const RobotSpec& spec, const std::string& key) {
   const double value = dimensionValue(spec, key);
-  const auto [lowest, highest] = dimensionLimits(key);
+  const std::array<double, 2> limits = dimensionLimits(key);
+  const double lowest = limits[0], highest = limits[1];  // (a lambda may not capture a binding)
   const auto around = [&](double r) {
     return DesignRange{key,
                        {std::max(lowest, std::min(value, roundDown(value - r))),
