@@ -51,18 +51,27 @@ TEST(MpiCliTest, BatchOnThreeRanksWritesTheFoldersOfOneProcess) {
   testing::expectSameBatchFolders(local, ranks);
 }
 
+// `evolve ARGS DIR` in one process and on the ranks, into `<name>_local` and `<name>_ranks`;
+// whether both succeeded (a failure is reported with its output).
+bool evolveHereAndOnRanks(const std::string& args, const std::string& name, std::string& local,
+                          std::string& ranks) {
+  local = freshDir(name + "_local", FreshDir::Absent);
+  ranks = freshDir(name + "_ranks", FreshDir::Absent);
+  const testing::ShellRun one = cli("evolve --workers 1" + args + local);
+  EXPECT_EQ(one.status, 0) << one.output;
+  const testing::ShellRun job = mpi("evolve" + args + ranks);
+  EXPECT_EQ(job.status, 0) << job.output;
+  EXPECT_THAT(job.output, HasSubstr("2 MPI walker ranks"));
+  return one.status == 0 && job.status == 0;
+}
+
 TEST(MpiCliTest, EvolveAndResumeOnThreeRanksWriteTheFolderOfOneProcess) {
   const std::string args =
       " --robot " + testing::repoPath("robots/tetra_l2j.json") +
       " --seed 7 --walk-time 1 --set optimizer.kind=cmaes --set optimizer.max_evaluations=40"
       " --set verify.time_step=0.005 --set verify.steps=1 --out ";
-  const std::string local = freshDir("mpi_evolve_local", FreshDir::Absent);
-  const std::string ranks = freshDir("mpi_evolve_ranks", FreshDir::Absent);
-  const testing::ShellRun one = cli("evolve --workers 1" + args + local);
-  ASSERT_EQ(one.status, 0) << one.output;
-  const testing::ShellRun job = mpi("evolve" + args + ranks);
-  ASSERT_EQ(job.status, 0) << job.output;
-  EXPECT_THAT(job.output, HasSubstr("2 MPI walker ranks"));
+  std::string local, ranks;
+  ASSERT_TRUE(evolveHereAndOnRanks(args, "mpi_evolve", local, ranks));
   testing::expectSameBatchFolders(local, ranks);
   // resume on a finished run walks nothing and changes nothing.
   const testing::ShellRun again = mpi("resume " + ranks);
@@ -76,12 +85,8 @@ TEST(MpiCliTest, ACodesignRunOnThreeRanksWritesTheFolderOfOneProcess) {
   const std::string args = " --robot " + testing::repoPath("robots/tetra_l3j_codesign.json") +
                            " --seed 5 --walk-time 1 --set ga.population=6 --set ga.generations=1"
                            " --set verify.time_step=0.005 --set verify.steps=1 --out ";
-  const std::string local = freshDir("mpi_codesign_local", FreshDir::Absent);
-  const std::string ranks = freshDir("mpi_codesign_ranks", FreshDir::Absent);
-  const testing::ShellRun one = cli("evolve --workers 1" + args + local);
-  ASSERT_EQ(one.status, 0) << one.output;
-  const testing::ShellRun job = mpi("evolve" + args + ranks);
-  ASSERT_EQ(job.status, 0) << job.output;
+  std::string local, ranks;
+  ASSERT_TRUE(evolveHereAndOnRanks(args, "mpi_codesign", local, ranks));
   ASSERT_TRUE(fs::exists(local + "/champion_robot.json"));
   testing::expectSameBatchFolders(local, ranks);  // every file, the champion's robot too
 }
