@@ -1,11 +1,4 @@
-# Under AddressSanitizer, what draws with Mesa's OpenGL is not checked for leaks: Mesa's driver
-# and libdbus leave allocations behind at exit (the driver is unloaded by then, so its frames
-# cannot even be named for a suppression). Memory errors and undefined behaviour still fail.
-set(leg_gl_test_environment)
-if(LEG_SANITIZE AND NOT LEG_SANITIZE STREQUAL "thread")
-  set(leg_gl_test_environment ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
-endif()
-
+# (leg_gl_test_environment: tests/ui/CMakeLists.txt)
 # The viewport: camera math, picking, replay and video settings without OpenGL (any platform).
 leg_add_test(viewport_test SOURCES camera_test.cpp replay_test.cpp viewport_test_main.cpp
              LIBS leggen::ui_viewport Qt6::Test OWN_MAIN)

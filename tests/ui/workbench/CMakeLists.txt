@@ -35,7 +35,7 @@ if(LEG_XVFB_RUN)
            COMMAND ${LEG_XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:workbench_design_test>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(workbench_design_gl_test PROPERTIES TIMEOUT 120
-                       ENVIRONMENT "QT_QPA_PLATFORM=xcb;TEST_TMPDIR=${LEG_TEST_TMPDIR}")
+                       ENVIRONMENT "QT_QPA_PLATFORM=xcb;TEST_TMPDIR=${LEG_TEST_TMPDIR}" ${leg_gl_test_environment})
 endif()
 # The speed–stability front in the window: the scatter's front, the hypervolume chart, a front
 # point replayed, a co-design run's champion robot opened from the Runs panel.
