@@ -49,13 +49,9 @@ std::string frontsCsv(const BatchReport& report) {
     std::vector<FrontRow> rows;
     std::optional<TradeoffRule> rule;  // the experiment's runs share their robot and parameters
     for (const RunRecord& r : e.runs) {
-      if (!fs::exists(fs::path(r.dir) / run_files::kIndividuals)) continue;
-      const TradeoffRule own = tradeoffRule(readRunConfig(r.dir).setup);
-      if (!rule) rule = own;
-      const std::vector<WalkRow> log = readWalkLog(r.dir);
-      std::vector<WalkResult> walks;
-      for (const WalkRow& w : log) walks.push_back(w.walk);
-      for (std::size_t i : tradeoffFront(walks, own)) rows.push_back({r.seed, log[i]});
+      if (!r.hasFront) continue;
+      if (!rule) rule = r.rule;
+      for (const WalkRow& w : r.front) rows.push_back({r.seed, w});
     }
     if (!rule) continue;
     std::vector<WalkResult> walks;

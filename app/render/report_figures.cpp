@@ -30,15 +30,10 @@ std::vector<ui::WalkPoint> walksOf(const RunRecord& run) {
   return points;
 }
 
-// The walks on the front of `run` (tradeoff.h, with its own rule); none without a walk log (a
-// published run).
+// The walks on the front of `run` (readBatchReport found them); none without a walk log.
 std::vector<WalkResult> frontOf(const RunRecord& run) {
-  if (!fs::exists(fs::path(run.dir) / run_files::kIndividuals)) return {};
-  std::vector<WalkResult> walks;
-  for (const WalkRow& row : readWalkLog(run.dir)) walks.push_back(row.walk);
   std::vector<WalkResult> front;
-  for (std::size_t i : tradeoffFront(walks, tradeoffRule(readRunConfig(run.dir).setup)))
-    front.push_back(walks[i]);
+  for (const WalkRow& row : run.front) front.push_back(row.walk);
   return front;
 }
 
@@ -55,8 +50,8 @@ bool frontsOf(const ExperimentRecord& e, std::vector<ui::NamedFront>& fronts, QL
   std::vector<WalkResult> frontWalks;  // every run's front, in seed order
   std::optional<TradeoffRule> rule;
   for (const RunRecord& r : e.runs) {
-    if (!fs::exists(fs::path(r.dir) / run_files::kIndividuals)) continue;
-    if (!rule) rule = tradeoffRule(readRunConfig(r.dir).setup);
+    if (!r.hasFront) continue;
+    if (!rule) rule = r.rule;
     const std::vector<WalkResult> front = frontOf(r);
     fronts.push_back({QString("seed %1").arg(r.seed), pointsOf(front)});
     frontWalks.insert(frontWalks.end(), front.begin(), front.end());

@@ -96,12 +96,14 @@ BatchReport readBatchReport(const std::string& dir) {
           r.referenceGap = leggen::referenceGap(r.distance, r.referenceDistance);
         }
         if (fs::exists(runDir / run_files::kIndividuals)) {
+          const std::vector<WalkRow> log = readWalkLog(runDir.string());
           std::vector<WalkResult> walks;
-          for (const WalkRow& w : readWalkLog(runDir.string())) walks.push_back(w.walk);
-          const TradeoffRule rule = tradeoffRule(champion.setup);
+          for (const WalkRow& w : log) walks.push_back(w.walk);
+          r.rule = tradeoffRule(champion.setup);
           r.hasFront = true;
-          r.frontSize = static_cast<double>(tradeoffFront(walks, rule).size());
-          r.frontHypervolume = tradeoffHypervolume(walks, rule);
+          for (std::size_t i : tradeoffFront(walks, r.rule)) r.front.push_back(log[i]);
+          r.frontSize = static_cast<double>(r.front.size());
+          r.frontHypervolume = tradeoffHypervolume(walks, r.rule);
         }
         x.runs.push_back(std::move(r));
       }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "leggen/ga/optimizer.h"
+#include "leggen/run/tradeoff.h"
 #include "leggen/stats/pairwise_comparison.h"
 
 namespace leggen {
@@ -29,6 +30,8 @@ struct RunRecord {
   /// its size and hypervolume; hasFront is false for a run without a walk log (published).
   bool hasFront = false;
   double frontSize = 0.0, frontHypervolume = 0.0;
+  std::vector<WalkRow> front{};  ///< the walks on it, in log order
+  TradeoffRule rule{};           ///< the run's own rule (its robot and parameters)
 };
 
 struct ExperimentRecord {
