@@ -176,14 +176,19 @@ void ViewportPanel::launchNext() {
 }
 
 void ViewportPanel::waitForReplay() {
-  while (m_watcher.isRunning() || m_next) {
+  // On what was asked, not on the thread: a short walk can be done before this is called, its
+  // result still to be shown.
+  while (m_running || m_next) {
+    if (!m_running) launchNext();
     m_watcher.waitForFinished();
     replayWalked();
   }
 }
 
 void ViewportPanel::replayWalked() {
-  if (!m_running) return;  // already handled (waitForReplay)
+  // Already handled (waitForReplay), or the signal of a walk a newer request replaced: the
+  // newer one's own signal follows.
+  if (!m_running || !m_watcher.future().isFinished()) return;
   const std::shared_ptr<ReplayRecording> rec = m_watcher.result();
   ReplayRequest request = std::move(*m_running);
   m_running.reset();

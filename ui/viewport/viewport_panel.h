@@ -68,8 +68,10 @@ class ViewportPanel : public QWidget {
   /// Re-walks `request` and plays it from the start (replay mode). A request made while one is
   /// being walked replaces any waiting one; the newest wins.
   void startReplay(ReplayRequest request);
-  /// Blocks until no replay is being walked (tests).
+  /// Blocks until every replay asked for is walked and the newest is shown (tests).
   void waitForReplay();
+  /// A replay is being walked on the replay thread now.
+  bool replayWalking() const { return m_watcher.isRunning(); }
   /// The replay on screen, if any, and what it is.
   const std::shared_ptr<const ReplayRecording>& recording() const { return m_player.recording(); }
   const std::optional<ReplayRequest>& replayRequest() const { return m_shown; }

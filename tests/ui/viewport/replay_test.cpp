@@ -12,8 +12,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "leggen/replay/replay_source.h"
 #include "leggen/run/evolution_run.h"
@@ -179,6 +181,33 @@ TEST(ViewportPanelTest, WithoutOpenGlShowsAMessageAndStillReplays) {
   panel.player()->pause();
   panel.player()->seek(60.0);
   EXPECT_EQ(panel.player()->frameIndex(), panel.recording()->frames.size() - 1);
+}
+
+// A replay walked to its end before anyone waits for it (a short walk on an idle core) is still
+// shown; of two asked for in a row, the newer is.
+TEST(ViewportPanelTest, AReplayWalkedBeforeItIsWaitedForIsShownAndTheNewestRequestWins) {
+  ViewportPanel panel;
+  ReplayRequest trot = championReplay(kTrot);
+  panel.startReplay(trot);
+  while (panel.replayWalking()) std::this_thread::sleep_for(std::chrono::milliseconds(5));  // no events
+  panel.waitForReplay();
+  ASSERT_TRUE(panel.recording());
+  ASSERT_TRUE(panel.replayRequest());
+  EXPECT_EQ(panel.replayRequest()->label, trot.label);
+
+  ReplayRequest shorter = trot;
+  shorter.label = "the same trot, 5 s";
+  shorter.setup.params.walk.time = 5.0;
+  panel.startReplay(trot);
+  panel.startReplay(shorter);  // waits for the first to end, which is then not shown
+  while (panel.replayWalking()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  panel.waitForReplay();
+  ASSERT_TRUE(panel.replayRequest());
+  EXPECT_EQ(panel.replayRequest()->label, shorter.label);
+  EXPECT_NEAR(panel.recording()->frames.back().time, 5.0, 0.05);
+  // The signals of both walks, delivered now, change nothing.
+  QCoreApplication::processEvents();
+  EXPECT_EQ(panel.replayRequest()->label, shorter.label);
 }
 
 // While a replay plays, the bar's readout changes at most every 250 ms (the viewport's own readout
