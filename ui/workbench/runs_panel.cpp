@@ -159,7 +159,7 @@ RunsPanel::RunsPanel(QWidget* parent) : QWidget(parent) {
     QTreeWidgetItem* item = m_list->itemAt(pos);
     if (!item) return;
     // A right click outside the selection acts on the entry clicked (as a file manager does).
-    if (!item->isSelected()) m_list->setCurrentItem(item);
+    if (!item->isSelected()) selectAlone(item);
     QMenu* menu = createContextMenu(item->data(0, kDirRole).toString());
     menu->setAttribute(Qt::WA_DeleteOnClose);
     menu->popup(m_list->viewport()->mapToGlobal(pos));
@@ -261,7 +261,7 @@ bool RunsPanel::addRun(const QString& dirIn, QString* error) {
     describeRun(item, *info, dir, QFileInfo(dir).fileName(), dir == m_inProgress, false);
   }
   if (isNew) m_list->insertTopLevelItem(0, item);
-  m_list->setCurrentItem(item);
+  selectAlone(item);
   updateButtons();
   return true;
 }
@@ -390,7 +390,7 @@ bool RunsPanel::compare(const QString& a, const QString& b) {
     return false;
   {
     const QSignalBlocker quiet(m_list);  // one announcement, of the two
-    m_list->setCurrentItem(first);
+    selectAlone(first);
   }
   m_list->setCurrentItem(second, 0, QItemSelectionModel::Select);
   return true;
@@ -442,7 +442,7 @@ bool RunsPanel::moveToTrash(const QString& dirIn) {
     // A batch's run: the batch's entry follows (its run is gone from it) and is selected.
     if (QTreeWidgetItem* parent = item->parent()) {
       describeBatch(parent, parent->data(0, kDirRole).toString(), nullptr);
-      m_list->setCurrentItem(parent);
+      selectAlone(parent);
     }
     dropEntriesUnder(dir);
   }
@@ -467,6 +467,12 @@ bool RunsPanel::removeFromList(const QString& dirIn) {
 void RunsPanel::dropEntriesUnder(const QString& dir) {
   for (int i = m_list->topLevelItemCount() - 1; i >= 0; --i)
     if (within(m_list->topLevelItem(i)->data(0, kDirRole).toString(), dir)) delete m_list->topLevelItem(i);
+}
+
+void RunsPanel::selectAlone(QTreeWidgetItem* item) {
+  // Explicitly: without a command the view takes one from the keyboard modifiers held now, and a
+  // Ctrl or Shift still down (the shortcut that opened a run) would add to the selection.
+  m_list->setCurrentItem(item, 0, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
 }
 
 void RunsPanel::selectCurrentAlone() {

@@ -115,6 +115,7 @@ class RunsPanel : public QWidget {
   /// Drops the top-level entries at or under `dir` (after its folder went).
   void dropEntriesUnder(const QString& dir);
   /// After an entry went: the current entry selected alone, and announced.
+  void selectAlone(QTreeWidgetItem* item);
   void selectCurrentAlone();
   bool describeBatch(QTreeWidgetItem* item, const QString& dir, QString* error);
   void updateButtons();

@@ -1196,6 +1196,21 @@ TEST_F(WorkbenchTest, OpeningARunFolderFillsTheCharts) {
   EXPECT_FALSE(m_window->openRunFolder(m_tmp.filePath("no-such-run")));
 }
 
+// A folder opened while Ctrl is still held (the shortcut that opened it) is selected alone: the
+// list does not take the held key for a Ctrl-click that adds to the selection.
+TEST_F(WorkbenchTest, ARunOpenedWithCtrlHeldIsSelectedAlone) {
+  const QString ref = referenceRun(expectedConfig(4, 1, 1.0));
+  const QString published =
+      QString::fromStdString(testing::repoPath("docs/results/tetra_l3j_angles_seed1/ga"));
+  ASSERT_TRUE(m_window->openRunFolder(published));
+  QTest::keyPress(m_window.get(), Qt::Key_Control, Qt::ControlModifier);
+  ASSERT_EQ(QGuiApplication::keyboardModifiers(), Qt::ControlModifier);
+  ASSERT_TRUE(m_window->openRunFolder(ref));
+  const QStringList selected = m_window->runsPanel()->selectedRuns();
+  QTest::keyRelease(m_window.get(), Qt::Key_Control, Qt::ControlModifier);
+  EXPECT_EQ(selected.join(" | ").toStdString(), QDir(ref).absolutePath().toStdString());
+}
+
 // A published run keeps config.json, generations.csv and champion.json only (the committed
 // showcase run): it opens as a finished run, with its 101 generations and its champion.
 TEST_F(WorkbenchTest, APublishedRunWithoutCheckpointOrWalkLogOpens) {
