@@ -476,6 +476,7 @@ void RobotPanel::addRangeControls() {
 void RobotPanel::addRangeControl(Row& row, QDoubleSpinBox* value, const std::string& dimension,
                                  const QString& what) {
   const QString key = QString::fromStdString(dimension);
+  const QString named = tr("%1 (%2)").arg(QString::fromStdString(dimensionTitle(dimension)), key);
   RangeControl c;
   c.dimension = dimension;
   c.rowPath = row.path;
@@ -486,7 +487,7 @@ void RobotPanel::addRangeControl(Row& row, QDoubleSpinBox* value, const std::str
   c.toggle->setToolTip(
       tr("Make %1 a range [min, max] that evolution searches with the gait (one design gene); off: the "
          "value as written")
-          .arg(key));
+          .arg(named));
   c.line = new QWidget;
   auto* h = new QHBoxLayout(c.line);
   h->setContentsMargins(0, 0, 0, 0);
@@ -502,11 +503,11 @@ void RobotPanel::addRangeControl(Row& row, QDoubleSpinBox* value, const std::str
     spin->setSingleStep(value->singleStep());
     spin->setAccelerated(true);
     spin->setToolTip(tr("The %1 of %2 evolution may choose; the value above must lie in the range")
-                         .arg(end == 0 ? tr("least") : tr("most"), key));
+                         .arg(end == 0 ? tr("least") : tr("most"), named));
     leaveUndoKeysToTheDocument(spin);
     connect(spin, &QDoubleSpinBox::valueChanged, this, [this, dimension, end](double v) {
       m_document->edit(
-          tr("Change the range of %1").arg(QString::fromStdString(dimension)),
+          tr("Change the range of %1").arg(QString::fromStdString(dimensionTitle(dimension))),
           [&](RobotSpec& s) {
             const int i = rangeIndex(s, dimension);
             if (i >= 0) s.design.ranges[static_cast<std::size_t>(i)].range[static_cast<std::size_t>(end)] = v;
@@ -521,8 +522,8 @@ void RobotPanel::addRangeControl(Row& row, QDoubleSpinBox* value, const std::str
   row.lines->addWidget(c.line);
   c.line->hide();
   connect(c.toggle, &QAction::toggled, this, [this, dimension](bool on) {
-    const QString key = QString::fromStdString(dimension);
-    m_document->edit(on ? tr("Make %1 a range").arg(key) : tr("Fix %1 at its value").arg(key),
+    const QString title = QString::fromStdString(dimensionTitle(dimension));
+    m_document->edit(on ? tr("Make %1 a range").arg(title) : tr("Fix %1 at its value").arg(title),
                      [&](RobotSpec& s) { setRange(s, dimension, on); });
   });
   m_ranges.push_back(c);
