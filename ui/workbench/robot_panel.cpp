@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QKeyEvent>
@@ -157,6 +158,12 @@ RobotPanel::RobotPanel(RobotDocument* document, QWidget* parent) : QWidget(paren
   }
   addRow(form, tr("Hip x"), "legs.attach_x", attach, "m",
          tr("Hip position of each pair along the body (front first), within the body's length"));
+  // The pairs' boxes go in a grid of their own (laid out by refresh, as the pairs change).
+  m_attachGrid = new QGridLayout;
+  m_attachGrid->setSpacing(4);
+  m_attachGrid->setContentsMargins(0, 0, 0, 0);
+  for (QDoubleSpinBox* spin : m_attachX) m_rows.back().values->removeWidget(spin);
+  m_rows.back().values->insertLayout(0, m_attachGrid, 1);
   addRow(form, tr("Hip height"), "legs.attach_y",
          {doubleEditor(
              "legs.attach_y", tr("Hip height"), [](RobotSpec& s) -> double& { return s.legs.attachY; }, -5.0,
@@ -331,15 +338,27 @@ void RobotPanel::refresh() {
     for (const auto& put : m_refreshers) put();
   }
   const RobotSpec& spec = m_document->spec();
-  const int pairs = spec.legs.count / 2;
-  for (int p = 0; p < kMaxPairs; ++p) {
-    const bool used = p < pairs && p < static_cast<int>(spec.legs.attachX.size());
-    m_attachX[static_cast<std::size_t>(p)]->setVisible(used);
-  }
+  layOutHipBoxes();
   for (QWidget* w : m_pawEditors) w->setEnabled(spec.legs.pawMode == PawMode::Parallel);
   refreshRanges();
   followDocument();
   showProblems();
+}
+
+// One line for one or two pairs; more go two to a line, front pairs first, so that a box keeps
+// room for a value such as -0.200 in a dock of 330 pixels (four on a line had widened the whole
+// form past the dock, its units and ↔ buttons out of sight).
+void RobotPanel::layOutHipBoxes() {
+  const RobotSpec& spec = m_document->spec();
+  const int pairs = std::min(spec.legs.count / 2, static_cast<int>(spec.legs.attachX.size()));
+  const int perLine = std::min(std::max(pairs, 1), 2);
+  for (QDoubleSpinBox* spin : m_attachX) m_attachGrid->removeWidget(spin);
+  for (int p = 0; p < kMaxPairs; ++p) {
+    QDoubleSpinBox* spin = m_attachX[static_cast<std::size_t>(p)];
+    const bool used = p < pairs;
+    if (used) m_attachGrid->addWidget(spin, p / perLine, p % perLine);
+    spin->setVisible(used);
+  }
 }
 
 void RobotPanel::followDocument() {

@@ -15,6 +15,7 @@
 class QComboBox;
 class QDoubleSpinBox;
 class QFormLayout;
+class QGridLayout;
 class QLabel;
 class QLineEdit;
 class QSpinBox;
@@ -75,6 +76,7 @@ class RobotPanel : public QWidget {
   void refresh();
   void showProblems();
   /// Shows the preset the document is, exactly, or none (a robot of its own).
+  void layOutHipBoxes();
   void followDocument();
   QDoubleSpinBox* doubleEditor(const QString& key, const QString& label, DoubleRef ref, double lo, double hi,
                                int decimals, double step);
@@ -105,6 +107,7 @@ class RobotPanel : public QWidget {
   QSpinBox* m_legCount = nullptr;
   QComboBox* m_pawMode = nullptr;
   std::vector<QDoubleSpinBox*> m_attachX;
+  QGridLayout* m_attachGrid = nullptr;  // the pairs' hip x boxes
   std::vector<QWidget*> m_pawEditors;
   std::vector<RangeControl> m_ranges;
   QLabel* m_designSummary = nullptr;

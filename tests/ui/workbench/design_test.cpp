@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QApplication>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
@@ -109,6 +110,45 @@ TEST_F(DesignTest, EveryDimensionTheEngineCanDesignHasASwitch) {
   EXPECT_THAT(panel()->designSummary().toStdString(), HasSubstr("no design genes"));
   EXPECT_TRUE(panel()->findChild<QComboBox*>("design.masses")->isHidden() ||
               !panel()->findChild<QComboBox*>("design.masses")->isVisibleTo(panel()));
+}
+
+// At 1280 x 800 the Robot panel fits its dock for any leg count: every ↔ button is inside the
+// scroll area's view (no scrolling sideways), and each hip x box is as wide as its text needs.
+// Four hip boxes on one line had widened the whole form past the dock.
+TEST_F(DesignTest, AtTheDefaultSizeEveryRowsRangeButtonIsInsideTheDockForAnyLegCount) {
+  m_window->resize(1280, 800);
+  m_window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+  QDockWidget* dock = nullptr;
+  for (QWidget* w = panel(); w && !dock; w = w->parentWidget()) dock = qobject_cast<QDockWidget*>(w);
+  ASSERT_NE(dock, nullptr);
+  dock->raise();
+  auto* scroll = panel()->findChild<QScrollArea*>();
+  ASSERT_NE(scroll, nullptr);
+  for (int legs : {4, 6, 8}) {
+    m_window->document()->edit("legs", [legs](RobotSpec& s) {
+      s.legs.count = legs;
+      s.legs.attachX.clear();
+      for (int p = 0; p < legs / 2; ++p) s.legs.attachX.push_back(0.2 - 0.4 * p / (legs / 2 - 1));
+    });
+    ASSERT_TRUE(panel()->problems().empty()) << legs;
+    QApplication::processEvents();  // the layout follows
+    const int viewWidth = scroll->viewport()->width();
+    int buttons = 0;
+    for (QToolButton* button : panel()->findChildren<QToolButton*>()) {
+      if (!button->objectName().startsWith("rangeButton:") || !button->isVisibleTo(panel())) continue;
+      ++buttons;
+      const int right = button->mapTo(scroll->viewport(), QPoint(button->width(), 0)).x();
+      EXPECT_LE(right, viewWidth) << legs << " legs: " << button->objectName().toStdString();
+    }
+    EXPECT_GE(buttons, 8) << legs;
+    for (int p = 0; p < legs / 2; ++p) {
+      auto* spin = panel()->findChild<QDoubleSpinBox*>(QStringLiteral("legs.attach_x[%1]").arg(p));
+      ASSERT_NE(spin, nullptr);
+      EXPECT_TRUE(spin->isVisibleTo(panel()));
+      EXPECT_GE(spin->width(), spin->sizeHint().width()) << legs << " legs, pair " << p;
+    }
+  }
 }
 
 // Undo texts and tool tips name a dimension in words, one name per dimension.
