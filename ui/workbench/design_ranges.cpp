@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 #include <vector>
 
 #include "leggen/common/error.h"
@@ -64,24 +63,6 @@ DesignRange startingRange(const RobotSpec& spec, const std::string& key) {
     if (problemCount(with) <= before) return with.design.ranges.back();
   }
   return around(first);  // no narrowing helps: the panel shows why at the row
-}
-
-std::string dimensionTitle(const std::string& key) {
-  static const std::vector<std::pair<std::string, std::string>> named = {
-      {"body.size.x", "body length"},        {"body.size.y", "body height"},
-      {"body.size.z", "body width"},         {"legs.attach_y", "hip height"},
-      {"legs.thigh.size.y", "thigh length"}, {"legs.shin.size.y", "shin length"},
-      {"motors.max_torque", "motor torque"}, {"motors.max_speed", "motor speed"}};
-  for (const auto& [k, title] : named)
-    if (k == key) return title;
-  const std::string pair = "legs.attach_x[";
-  if (key.rfind(pair, 0) == 0)
-    return "hip x of pair " + key.substr(pair.size(), key.size() - pair.size() - 1);
-  for (const char* part : {"thigh", "shin", "paw"}) {
-    const std::string prefix = std::string("legs.") + part + ".size.";
-    if (key.rfind(prefix, 0) == 0) return std::string(part) + " size " + key.substr(prefix.size());
-  }
-  return key;
 }
 
 int rangeIndex(const RobotSpec& spec, const std::string& key) {

@@ -24,10 +24,6 @@ std::array<double, 2> dimensionLimits(const std::string& key);
 /// that is no robot), it is narrowed towards the value, halving its reach, until it does not.
 DesignRange startingRange(const RobotSpec& spec, const std::string& key);
 
-/// Dimension `key` in words, for undo texts and tool tips: "body length" (body.size.x), "thigh
-/// length" (legs.thigh.size.y), "shin size z", "hip x of pair 1" (legs.attach_x[1]), "motor torque".
-std::string dimensionTitle(const std::string& key);
-
 /// The index of `key`'s range in spec.design.ranges, or -1 when it is a value.
 int rangeIndex(const RobotSpec& spec, const std::string& key);
 

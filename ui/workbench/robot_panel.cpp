@@ -492,10 +492,17 @@ void RobotPanel::addRangeControls() {
   for (Row& row : m_rows) addRangeButton(row);
 }
 
+// A dimension in words, for undo texts and tool tips ("thigh length (along the leg)").
+QString RobotPanel::meaningOf(const std::string& dimension) const {
+  for (const DesignDimension& d : designDimensions(m_document->spec()))
+    if (d.key == dimension) return QString::fromStdString(d.meaning);
+  return QString::fromStdString(dimension);  // a part the robot no longer has
+}
+
 void RobotPanel::addRangeControl(Row& row, QDoubleSpinBox* value, const std::string& dimension,
                                  const QString& what) {
   const QString key = QString::fromStdString(dimension);
-  const QString named = tr("%1 (%2)").arg(QString::fromStdString(dimensionTitle(dimension)), key);
+  const QString named = tr("%1 (%2)").arg(meaningOf(dimension), key);
   RangeControl c;
   c.dimension = dimension;
   c.rowPath = row.path;
@@ -526,7 +533,7 @@ void RobotPanel::addRangeControl(Row& row, QDoubleSpinBox* value, const std::str
     leaveUndoKeysToTheDocument(spin);
     connect(spin, &QDoubleSpinBox::valueChanged, this, [this, dimension, end](double v) {
       m_document->edit(
-          tr("Change the range of %1").arg(QString::fromStdString(dimensionTitle(dimension))),
+          tr("Change the range of %1").arg(meaningOf(dimension)),
           [&](RobotSpec& s) {
             const int i = rangeIndex(s, dimension);
             if (i >= 0) s.design.ranges[static_cast<std::size_t>(i)].range[static_cast<std::size_t>(end)] = v;
@@ -541,7 +548,7 @@ void RobotPanel::addRangeControl(Row& row, QDoubleSpinBox* value, const std::str
   row.lines->addWidget(c.line);
   c.line->hide();
   connect(c.toggle, &QAction::toggled, this, [this, dimension](bool on) {
-    const QString title = QString::fromStdString(dimensionTitle(dimension));
+    const QString title = meaningOf(dimension);
     m_document->edit(on ? tr("Make %1 a range").arg(title) : tr("Fix %1 at its value").arg(title),
                      [&](RobotSpec& s) { setRange(s, dimension, on); });
   });

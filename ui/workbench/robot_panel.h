@@ -77,6 +77,7 @@ class RobotPanel : public QWidget {
   void showProblems();
   /// Shows the preset the document is, exactly, or none (a robot of its own).
   void layOutHipBoxes();
+  QString meaningOf(const std::string& dimension) const;
   void followDocument();
   QDoubleSpinBox* doubleEditor(const QString& key, const QString& label, DoubleRef ref, double lo, double hi,
                                int decimals, double step);

@@ -23,9 +23,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <set>
-#include <string>
-#include <vector>
 
 #include "leggen/robot/robot_design.h"
 #include "leggen/robot/robot_model.h"
@@ -33,7 +30,6 @@
 #include "viewport/design_ghosts.h"
 #include "viewport/viewport_panel.h"
 #include "viewport/viewport_widget.h"
-#include "workbench/design_ranges.h"
 #include "workbench/main_window.h"
 #include "workbench/robot_panel.h"
 #include "workbench/robot_presets.h"
@@ -151,23 +147,6 @@ TEST_F(DesignTest, AtTheDefaultSizeEveryRowsRangeButtonIsInsideTheDockForAnyLegC
   }
 }
 
-// Undo texts and tool tips name a dimension in words, one name per dimension.
-TEST(DimensionTitleTest, EveryDimensionHasAWordedNameOfItsOwn) {
-  EXPECT_EQ(dimensionTitle("body.size.x"), "body length");
-  EXPECT_EQ(dimensionTitle("legs.thigh.size.y"), "thigh length");
-  EXPECT_EQ(dimensionTitle("legs.paw.size.z"), "paw size z");
-  EXPECT_EQ(dimensionTitle("legs.attach_x[2]"), "hip x of pair 2");
-  EXPECT_EQ(dimensionTitle("motors.max_speed"), "motor speed");
-  std::set<std::string> titles;
-  const std::vector<DesignDimension> all = designDimensions(robotPreset("HexaL3J"));  // a paw, 3 pairs
-  for (const DesignDimension& d : all) {
-    const std::string title = dimensionTitle(d.key);
-    EXPECT_EQ(title.find_first_of("._[]"), std::string::npos) << d.key << ": " << title;
-    titles.insert(title);
-  }
-  EXPECT_EQ(titles.size(), all.size());
-}
-
 // TetraL3J's thigh is 0.15 m long: ±20 % is [0.12, 0.18]; its motors' 12 N·m: [9.6, 14.4].
 TEST_F(DesignTest, ASwitchPutsTheRangeAroundTheValueInTheSpecAndUndoTakesItAway) {
   ASSERT_EQ(spec().legs.thigh.size[1], 0.15);
@@ -196,8 +175,8 @@ TEST_F(DesignTest, ASwitchPutsTheRangeAroundTheValueInTheSpecAndUndoTakesItAway)
 
   // Undo, one switch at a time, and redo; each step named in words.
   QUndoStack* undo = m_window->document()->undoStack();
-  EXPECT_EQ(undo->undoText(), "Fix thigh length at its value");
-  EXPECT_EQ(undo->text(undo->index() - 2), "Make motor torque a range");
+  EXPECT_EQ(undo->undoText(), "Fix thigh length (along the leg) at its value");
+  EXPECT_EQ(undo->text(undo->index() - 2), "Make the motors' maximum torque a range");
   undo->undo();
   EXPECT_TRUE(sameRanges(rangesOf(spec()),
                          {{"legs.thigh.size.y", {0.12, 0.18}}, {"motors.max_torque", {9.6, 14.4}}}));
@@ -214,7 +193,7 @@ TEST_F(DesignTest, ASwitchPutsTheRangeAroundTheValueInTheSpecAndUndoTakesItAway)
   // The ends are edited in their boxes; typing into one is one undo step.
   rangeEnd("legs.thigh.size.y", "max")->setValue(0.2);
   rangeEnd("legs.thigh.size.y", "max")->setValue(0.21);
-  EXPECT_EQ(undo->undoText(), "Change the range of thigh length");
+  EXPECT_EQ(undo->undoText(), "Change the range of thigh length (along the leg)");
   EXPECT_TRUE(sameRanges(rangesOf(spec()), {{"legs.thigh.size.y", {0.12, 0.21}}}));
   undo->undo();
   EXPECT_TRUE(sameRanges(rangesOf(spec()), {{"legs.thigh.size.y", {0.12, 0.18}}}));
