@@ -43,6 +43,7 @@
 #include "tiny_run.h"
 #include "viewport/replay_bar.h"
 #include "viewport/viewport_panel.h"
+#include "window_test_fixture.h"
 #include "workbench/charts_panel.h"
 #include "workbench/evolution_panel.h"
 #include "workbench/main_window.h"
@@ -257,20 +258,8 @@ TEST(FrontTest, TheFrontOfA5050WalkRunIsQuickToRedraw) {
               static_cast<long long>(wholeMs), static_cast<long long>(oneMs));
 }
 
-class FrontWindowTest : public ::testing::Test {
+class FrontWindowTest : public WindowTest {
  protected:
-  void SetUp() override {
-    ASSERT_TRUE(m_tmp.isValid());
-    QSettings().clear();
-    m_window = std::make_unique<MainWindow>();
-    m_window->setAskOnClose(false);
-    m_window->setRunsDirectory(m_tmp.filePath("runs"));
-    m_window->controller()->setWorkerProgram(QStringLiteral(LEG_CLI_PATH));
-  }
-  void TearDown() override { m_window.reset(); }
-
-  QTemporaryDir m_tmp;
-  std::unique_ptr<MainWindow> m_window;
 };
 
 // The click's walk is replayed: the viewport's request and the chooser under it name it.

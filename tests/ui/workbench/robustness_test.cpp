@@ -37,6 +37,7 @@
 #include "test_support.h"
 #include "viewport/elided_label.h"
 #include "viewport/viewport_panel.h"
+#include "window_test_fixture.h"
 #include "workbench/charts_panel.h"
 #include "workbench/evolution_panel.h"
 #include "workbench/main_window.h"
@@ -57,7 +58,7 @@ std::string worldPath(const char* name) {
 // A process that has ended and been reaped is gone; one still running (or a zombie) is not.
 bool processGone(qint64 pid) { return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH; }
 
-class WorkbenchRobustnessTest : public ::testing::Test {
+class WorkbenchRobustnessTest : public WindowTest {
  protected:
   // One tiny champion for every test: TetraL3J, Angles, 4 × 2 generations of 3 s walks.
   static void SetUpTestSuite() {
@@ -83,18 +84,13 @@ class WorkbenchRobustnessTest : public ::testing::Test {
   }
 
   void SetUp() override {
-    ASSERT_TRUE(m_tmp.isValid());
-    QSettings().clear();
-    m_window = std::make_unique<MainWindow>();
-    m_window->setAskOnClose(false);
-    m_window->setRunsDirectory(m_tmp.filePath("runs"));
-    m_window->controller()->setWorkerProgram(QStringLiteral(LEG_CLI_PATH));
+    WindowTest::SetUp();
+    if (HasFatalFailure()) return;
     m_panel = m_window->robustnessPanel();
     ASSERT_NE(m_panel, nullptr);
     m_panel->controller()->setWorkerProgram(QStringLiteral(LEG_CLI_PATH));
     m_window->evolutionPanel()->findChild<QSpinBox*>("workers")->setValue(2);
   }
-  void TearDown() override { m_window.reset(); }
 
   template <class W>
   W* child(const char* name) {
@@ -125,8 +121,6 @@ class WorkbenchRobustnessTest : public ::testing::Test {
   }
 
   static std::string s_run;
-  QTemporaryDir m_tmp;
-  std::unique_ptr<MainWindow> m_window;
   RobustnessPanel* m_panel = nullptr;
 };
 std::string WorkbenchRobustnessTest::s_run;

@@ -73,6 +73,7 @@
 #include "viewport/replay_bar.h"
 #include "viewport/replay_player.h"
 #include "viewport/viewport_panel.h"
+#include "window_test_fixture.h"
 #include "workbench/batch_dialog.h"
 #include "workbench/charts_panel.h"
 #include "workbench/command_line.h"
@@ -116,19 +117,8 @@ bool saysRunning(const QString& entry, int atLeast) {
   return m.hasMatch() && m.captured(1).toInt() >= atLeast;
 }
 
-class WorkbenchTest : public ::testing::Test {
+class WorkbenchTest : public WindowTest {
  protected:
-  void SetUp() override {
-    ASSERT_TRUE(m_tmp.isValid());
-    QSettings().clear();  // each test starts as a first session (SizeAndRecentRuns... makes two)
-    ASSERT_TRUE(QSettings().fileName().startsWith(QDir::tempPath())) << QSettings().fileName().toStdString();
-    m_window = std::make_unique<MainWindow>();
-    m_window->setAskOnClose(false);
-    m_window->setRunsDirectory(m_tmp.filePath("runs"));
-    m_window->controller()->setWorkerProgram(QStringLiteral(LEG_CLI_PATH));
-  }
-  void TearDown() override { m_window.reset(); }
-
   // The window shown and active (it takes the keys), replaying a reference run's champion.
   void replayTheReferenceChampionInTheActiveWindow() {
     ASSERT_TRUE(m_window->openRunFolder(referenceRun(expectedConfig(4, 1, 1.0))));
@@ -179,9 +169,6 @@ class WorkbenchTest : public ::testing::Test {
   bool waitForIdle(int timeoutMs) {
     return QTest::qWaitFor([&] { return !m_window->controller()->busy(); }, timeoutMs);
   }
-
-  QTemporaryDir m_tmp;
-  std::unique_ptr<MainWindow> m_window;
 };
 
 TEST_F(WorkbenchTest, StartsWithTheDefaultRobotAndThePapersParameters) {

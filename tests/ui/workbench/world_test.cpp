@@ -27,6 +27,7 @@
 #include "leggen/sim/start_height.h"
 #include "test_support.h"
 #include "viewport/viewport_panel.h"
+#include "window_test_fixture.h"
 #include "workbench/evolution_controller.h"
 #include "workbench/evolution_panel.h"
 #include "workbench/main_window.h"
@@ -42,19 +43,14 @@ QString worldFile(const char* name) {
   return QString::fromStdString(testing::repoPath(std::string("resources/worlds/") + name + ".json"));
 }
 
-class WorkbenchWorldTest : public ::testing::Test {
+class WorkbenchWorldTest : public WindowTest {
  protected:
   void SetUp() override {
-    ASSERT_TRUE(m_tmp.isValid());
-    QSettings().clear();
-    m_window = std::make_unique<MainWindow>();
-    m_window->setAskOnClose(false);
-    m_window->setRunsDirectory(m_tmp.filePath("runs"));
-    m_window->controller()->setWorkerProgram(QStringLiteral(LEG_CLI_PATH));
+    WindowTest::SetUp();
+    if (HasFatalFailure()) return;
     m_box = m_window->evolutionPanel()->findChild<QComboBox*>("world");
     ASSERT_NE(m_box, nullptr);
   }
-  void TearDown() override { m_window.reset(); }
 
   // Picks the World choice's item shown as `text`, as a click in its list does.
   void choose(const QString& text) {
@@ -74,8 +70,6 @@ class WorkbenchWorldTest : public ::testing::Test {
     return path;
   }
 
-  QTemporaryDir m_tmp;
-  std::unique_ptr<MainWindow> m_window;
   QComboBox* m_box = nullptr;
 };
 
