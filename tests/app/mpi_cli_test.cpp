@@ -124,13 +124,19 @@ TEST(MpiCliTest, AKilledRankEndsTheJobAndTheSameCommandResumesToTheUninterrupted
     ::execl("/bin/sh", "sh", "-c", line.c_str(), nullptr);
     ::_exit(127);
   }
-  // Kill walker rank 2 (SIGKILL, as the machine or the kernel would) once a run is 4 generations in.
-  for (int i = 0; i < 3000 && testing::mostGenerations(ranks) < 5; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  const pid_t victim = rankProcess(ranks, 2);
-  ASSERT_GT(victim, 0) << "no rank 2 found";
-  ::kill(victim, SIGKILL);
+  // Kill walker rank 2 (SIGKILL, as the machine or the kernel would) once a run is 4 generations
+  // in: waited for by what the job has done, not by a time (a loaded machine starts ranks slowly).
   int status = 0;
+  pid_t victim = -1;
+  for (int i = 0; i < 60000 && victim <= 0; ++i) {
+    if (::waitpid(launcher, &status, WNOHANG) == launcher)
+      FAIL() << "the job ended before rank 2 could be killed:\n" << testing::readFile(log);
+    if (testing::mostGenerations(ranks) >= 5) victim = rankProcess(ranks, 2);
+    if (victim <= 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (victim <= 0) ::kill(launcher, SIGKILL), ::waitpid(launcher, &status, 0);
+  ASSERT_GT(victim, 0) << "no rank 2 found in 5 minutes";
+  ::kill(victim, SIGKILL);
   ::waitpid(launcher, &status, 0);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) != 0) << "the job did not fail: " << status;
   const std::string said = testing::readFile(log);
