@@ -4,6 +4,7 @@ add_library(leggen_ui_charts STATIC
   charts/box_plot_chart.cpp
   charts/chart_export.cpp
   charts/chart_style.cpp
+  charts/design_chart.cpp
   charts/fitness_chart.cpp
   charts/front_chart.cpp
   charts/hypervolume_chart.cpp

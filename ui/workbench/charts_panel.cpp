@@ -26,11 +26,13 @@
 
 #include "charts/box_plot_chart.h"
 #include "charts/chart_style.h"
+#include "charts/design_chart.h"
 #include "charts/fitness_chart.h"
 #include "charts/front_chart.h"
 #include "charts/hypervolume_chart.h"
 #include "charts/scatter_chart.h"
 #include "leggen/common/error.h"
+#include "leggen/robot/robot_design.h"
 #include "leggen/run/batch_report.h"
 #include "leggen/run/champion_file.h"
 #include "leggen/run/run_folder.h"
@@ -77,10 +79,14 @@ QStringList distinguishingLabels(const QStringList& names) {
   return out;
 }
 
-// A batch or a comparison is not one run: its fitness chart alone, no tab of a run's front.
+// The upper tabs: fitness | front hypervolume | design (a co-design run's).
+constexpr int kFitnessTab = 0, kHypervolumeTab = 1, kDesignTab = 2;
+
+// A batch or a comparison is not one run: its fitness chart alone, no tab of a run's front or design.
 void hideHypervolumeTab(QTabWidget* tabs) {
-  tabs->setCurrentIndex(0);
-  tabs->setTabVisible(1, false);
+  tabs->setCurrentIndex(kFitnessTab);
+  tabs->setTabVisible(kHypervolumeTab, false);
+  tabs->setTabVisible(kDesignTab, false);
 }
 
 void labelMarkers(QChart* chart, const QStringList& names, const QStringList& labels) {
@@ -197,6 +203,14 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   m_upperTabs->setDocumentMode(true);
   m_upperTabs->addTab(m_fitnessView, tr("Fitness"));
   m_upperTabs->addTab(m_hypervolumeView, tr("Front hypervolume"));
+  // A co-design run's body as it evolves: the champion's design per generation (its tab shown
+  // only for such a run).
+  m_design = createDesignChart({}, RobotSpec{}, 1, tr("Champion's design"));
+  m_designView = new QChartView(m_design);
+  m_designView->setObjectName("designView");
+  m_designView->setRenderHint(QPainter::Antialiasing);
+  m_upperTabs->addTab(m_designView, tr("Design"));
+  m_upperTabs->setTabVisible(kDesignTab, false);
   m_scatterView = new QChartView(m_scatter);
   m_scatterView->setObjectName("scatterView");
   m_scatterView->setRenderHint(QPainter::Antialiasing);
@@ -248,7 +262,8 @@ ChartsPanel::~ChartsPanel() {
 
 void ChartsPanel::showRunCharts() {
   m_pages->setCurrentIndex(0);
-  m_upperTabs->setTabVisible(1, true);
+  m_upperTabs->setTabVisible(kHypervolumeTab, true);
+  m_upperTabs->setTabVisible(kDesignTab, designGeneCount() > 0);
   if (!m_batchFitness && !m_compareFitness) return;
   // setChart deletes nothing; the batch's (or comparison's) charts go with their data.
   m_fitnessView->setChart(m_fitness);
@@ -377,6 +392,7 @@ void ChartsPanel::clear(int generations, const QString& title) {
   m_selectedSeries->clear();
   m_frontRule.reset();
   m_frontLog.reset();
+  m_designSpec.reset();
   m_frontRows.clear();
   m_rowsAhead.clear();
   m_recordedGeneration = -1;
@@ -560,10 +576,13 @@ void ChartsPanel::followRunFolder(const QString& dir) {
   m_rowsAhead.clear();
   m_frontProblem.clear();
   try {
-    m_frontRule = tradeoffRule(readRunConfig(dir.toStdString()).setup);
+    const RunConfig config = readRunConfig(dir.toStdString());
+    m_frontRule = tradeoffRule(config.setup);
+    m_designSpec = config.setup.robot;
     m_frontLog = std::make_unique<WalkLogReader>(dir.toStdString());
   } catch (const std::exception& e) {
     m_frontRule.reset();
+    m_designSpec.reset();
     m_frontLog.reset();
     m_frontProblem = QString::fromUtf8(e.what());
   }
@@ -575,7 +594,7 @@ void ChartsPanel::takeFollowedRows(int generation) {
   m_recordedGeneration = generation;
   try {
     for (WalkRow& row : m_frontLog->readNew()) {
-      row.genes = {};  // (the front needs the figures only; 5050 rows of genes are 1 MB)
+      keepDesignGenes(row);
       m_rowsAhead.push_back(std::move(row));
     }
   } catch (const std::exception& e) {
@@ -621,6 +640,7 @@ void ChartsPanel::updateFront() {
           .arg(rule.referenceInstability)
           .arg(rule.contactTolerance)
           .arg(rule.legCount));
+  updateDesign();
   raiseOverlays();
   updateLegends();
 }
@@ -751,7 +771,65 @@ QString ChartsPanel::hypervolumeAxisText() const {
   return axes.isEmpty() ? QString() : axes.front()->titleText();
 }
 
-void ChartsPanel::showHypervolumeTab(bool on) { m_upperTabs->setCurrentIndex(on ? 1 : 0); }
+void ChartsPanel::showHypervolumeTab(bool on) {
+  m_upperTabs->setCurrentIndex(on ? kHypervolumeTab : kFitnessTab);
+}
+
+std::size_t ChartsPanel::designGeneCount() const {
+  return m_designSpec ? orderedDesignRanges(*m_designSpec).size() : 0;
+}
+
+void ChartsPanel::keepDesignGenes(WalkRow& row) const {
+  // The front needs the figures only, the design chart the design genes (first in the genome):
+  // the gait's genes of 5050 walks are 1 MB.
+  row.genes.resize(std::min(row.genes.size(), designGeneCount()));
+}
+
+void ChartsPanel::updateDesign() {
+  std::vector<GenerationDesign> history;
+  try {
+    history = championDesignByGeneration(m_frontRows, designGeneCount());
+  } catch (const InputError& e) {
+    m_frontProblem = QString::fromUtf8(e.what());  // a log that is not this robot's
+  }
+  m_designHistory = std::move(history);
+  QChart* old = m_design;
+  m_design = createDesignChart(
+      m_designHistory, m_designSpec.value_or(RobotSpec{}), std::max(1, m_expectedGenerations - 1),
+      m_title.isEmpty() ? tr("Champion's design") : tr("Champion's design — %1").arg(m_title));
+  m_designView->setChart(m_design);
+  delete old;
+  QStringList ranges;
+  if (m_designSpec)
+    for (const DesignRange& r : orderedDesignRanges(*m_designSpec))
+      ranges << designRangeText(*m_designSpec, r);
+  m_designView->setToolTip(
+      tr("The design of the champion so far, per generation: each design dimension's value as its place in "
+         "its range (0 % its least, 100 % its most).\n%1")
+          .arg(ranges.join('\n')));
+  const bool shown = designGeneCount() > 0 && !m_batch && !m_comparison;
+  if (!shown && m_upperTabs->currentIndex() == kDesignTab) m_upperTabs->setCurrentIndex(kFitnessTab);
+  m_upperTabs->setTabVisible(kDesignTab, shown);
+}
+
+bool ChartsPanel::designTabShown() const { return m_upperTabs->isTabVisible(kDesignTab); }
+
+void ChartsPanel::showDesignTab() {
+  if (designTabShown()) m_upperTabs->setCurrentIndex(kDesignTab);
+}
+
+QStringList ChartsPanel::designLineNames() const {
+  QStringList names;
+  for (QAbstractSeries* s : m_design->series()) names << s->name();
+  return names;
+}
+
+QList<QPointF> ChartsPanel::designPoints(const std::string& dimension) const {
+  for (QAbstractSeries* s : m_design->series())
+    if (s->objectName() == QString::fromStdString("design:" + dimension))
+      return static_cast<QLineSeries*>(s)->points();
+  return {};
+}
 
 void ChartsPanel::fitAxes() {
   // Fitness: generation 0..expected-1, F fitted to min..max with a margin.
@@ -787,9 +865,12 @@ QChart* ChartsPanel::createFitnessFigure() const {
   if (m_comparison)
     return createComparisonFitnessChart(m_comparison->logs, m_comparison->names, m_comparison->fitnessTitle);
   if (m_batch) return createFitnessBoxPlotChart(m_batch->experiments, m_batchFitness->title());
-  if (m_upperTabs->currentIndex() == 1)  // (the upper chart shown: the hypervolume's tab)
+  if (m_upperTabs->currentIndex() == kHypervolumeTab)  // (the upper chart shown)
     return createHypervolumeChart(m_growth, m_frontRule.value_or(TradeoffRule{}),
                                   std::max(1, m_expectedGenerations - 1), m_hypervolume->title());
+  if (m_upperTabs->currentIndex() == kDesignTab)
+    return createDesignChart(m_designHistory, m_designSpec.value_or(RobotSpec{}),
+                             std::max(1, m_expectedGenerations - 1), m_design->title());
   return createFitnessChart(m_log, m_fitness->title());
 }
 
@@ -828,8 +909,9 @@ bool ChartsPanel::showRunFolder(const QString& dir, QString* error) {
   for (const GenerationRow& row : log) addGeneration(row.stats);
   addWalks(QVector<WalkRecord>(walks.begin(), walks.end()));
   m_frontRule = tradeoffRule(info.config.setup);
+  m_designSpec = info.config.setup.robot;
   m_frontRows = std::move(rows);
-  for (WalkRow& row : m_frontRows) row.genes = {};
+  for (WalkRow& row : m_frontRows) keepDesignGenes(row);
   updateFront();
   if (const std::optional<WalkRow> champion = championOf(m_frontRows)) setChampion(walkRecordOf(*champion));
   // The champion file: the champion when the walk log is left out, and its walks at the reference

@@ -5,7 +5,8 @@
 // box plots of the champions' F per experiment and the champions' G against D. Two runs can be
 // compared: their fitness curves overlaid and their walks side by side, a colour per run.
 // Over a run's walks it draws their speed–stability front (leggen/run/tradeoff.h), and beside the
-// fitness chart, in a tab, how the front's hypervolume grew per generation.
+// fitness chart, in a tab, how the front's hypervolume grew per generation; for a co-design run,
+// in another, how the champion's design changed.
 #pragma once
 
 #include <QList>
@@ -16,6 +17,7 @@
 #include <optional>
 #include <vector>
 
+#include "leggen/run/design_history.h"
 #include "leggen/run/run_folder.h"
 #include "leggen/run/tradeoff.h"
 #include "workbench/evolution_types.h"
@@ -101,6 +103,16 @@ class ChartsPanel : public QWidget {
   /// Brings the hypervolume tab (or the fitness tab) to the front.
   void showHypervolumeTab(bool on);
 
+  /// A co-design run's design tab: the champion's design per generation (leggen/run/
+  /// design_history.h), a line per design range as its place in the range. Shown only for a run
+  /// whose robot has ranges; showDesignTab brings it to the front then.
+  bool designTabShown() const;
+  void showDesignTab();
+  const std::vector<GenerationDesign>& designHistory() const { return m_designHistory; }
+  /// The design chart's line names, and the points (generation, %) of `dimension`'s line.
+  QStringList designLineNames() const;
+  QList<QPointF> designPoints(const std::string& dimension) const;
+
   /// Shows the run folder `dir` as it is on disk (it may be being written, or published without
   /// its logs): its generations, walks, champion and reference check. Returns false, with the
   /// reason in `error`, when the folder cannot be read.
@@ -156,6 +168,10 @@ class ChartsPanel : public QWidget {
   void takeFollowedRows(int generation);
   /// Front, step line and hypervolume chart from m_frontRows.
   void updateFront();
+  /// The design chart from m_frontRows' design genes.
+  void updateDesign();
+  std::size_t designGeneCount() const;
+  void keepDesignGenes(WalkRow& row) const;
   /// The front's series, then the champion's stars, above the generations' points.
   void raiseOverlays();
   void selectWalk(const WalkRecord& walk);
@@ -221,6 +237,10 @@ class ChartsPanel : public QWidget {
   int m_recordedGeneration = -1;
   std::vector<WalkRecord> m_frontWalks;
   std::vector<GenerationHypervolume> m_growth;  // the hypervolume per generation
+  std::optional<RobotSpec> m_designSpec;        // the run's robot, with its design ranges
+  std::vector<GenerationDesign> m_designHistory;
+  QChartView* m_designView = nullptr;
+  QChart* m_design = nullptr;  // rebuilt per generation, as the hypervolume's
   QString m_frontProblem;
 
   int m_provisional = 0;  // the last walks of m_walks, not yet recorded

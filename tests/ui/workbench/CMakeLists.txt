@@ -40,5 +40,5 @@ endif()
 # The speed–stability front in the window: the scatter's front, the hypervolume chart, a front
 # point replayed, a co-design run's champion robot opened from the Runs panel.
 leg_add_test(workbench_front_test SOURCES front_test.cpp workbench_test_main.cpp
-             LIBS leggen::ui Qt6::Test OWN_MAIN)
+             LIBS leggen::ui Qt6::Test GTest::gmock OWN_MAIN)
 add_dependencies(workbench_front_test leggen-cli)

@@ -1,9 +1,10 @@
 // The speed–stability front in the window (ui/workbench/charts_panel.*, ui/charts/front_chart.*,
 // ui/charts/hypervolume_chart.*): the scatter's front and the hypervolume per generation of a walk
 // log written by hand, worked out by hand; the front growing as generations are recorded, live
-// in a run of the window too; a click on a front point replaying that walk; and a co-design run's
-// champion robot opened from the Runs panel. With LEGGEN_SCREENSHOT_DIR set it saves the window
-// with the front and the hypervolume chart.
+// in a run of the window too; a click on a front point replaying that walk; a co-design run's
+// design per generation in its Design tab, and its champion robot opened from the Runs panel. With
+// LEGGEN_SCREENSHOT_DIR set it saves the window with the front and the hypervolume chart.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <QApplication>
@@ -29,6 +30,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -187,6 +189,49 @@ TEST(FrontTest, AFollowedRunsFrontGrowsWithEachGenerationRecorded) {
   EXPECT_EQ(panel.frontLabel(), "");
 }
 
+// A co-design run's folder: the Design tab shows the champion's body per generation, a line per
+// range named by its meaning and range, and the last points are the champion file's design genes
+// placed in their ranges (worked out here from the file). A fixed robot's run has no such tab.
+TEST(FrontTest, ACodesignRunsDesignTabDrawsTheChampionsDesignPerGeneration) {
+  RunConfig c = testing::tinyRunConfig("robots/tetra_l3j.json", 6, 3, 5);
+  c.setup.robot.design.ranges = {{"body.size.x", {0.3, 0.6}}, {"legs.shin.size.y", {0.09, 0.21}}};
+  const std::string dir = testing::freshDir("front_design_tab", testing::FreshDir::Absent);
+  {
+    SerialEvaluator evaluator(c.setup);
+    EvolutionRun::create(dir, c)->run(evaluator);
+  }
+  ChartsPanel panel;
+  QString error;
+  ASSERT_TRUE(panel.showRunFolder(QString::fromStdString(dir), &error)) << error.toStdString();
+  EXPECT_TRUE(panel.designTabShown());
+  EXPECT_EQ(panel.designLineNames(), (QStringList{"body length", "shin length"}));
+  EXPECT_THAT(panel.findChild<QChartView*>("designView")->toolTip().toStdString(),
+              ::testing::AllOf(::testing::HasSubstr("body length: 0.3–0.6 m"),
+                               ::testing::HasSubstr("shin length: 0.09–0.21 m")));
+  const ChampionFile champion = readChampionFile(dir + "/" + run_files::kChampion);
+  const QList<QPointF> body = panel.designPoints("body.size.x");
+  const QList<QPointF> shin = panel.designPoints("legs.shin.size.y");
+  ASSERT_EQ(body.size(), 4);  // generations 0 to 3
+  ASSERT_EQ(shin.size(), 4);
+  for (int g = 0; g < 4; ++g) {
+    EXPECT_EQ(body[g].x(), g);
+    EXPECT_GE(body[g].y(), 0.0);
+    EXPECT_LE(body[g].y(), 100.0);
+  }
+  EXPECT_DOUBLE_EQ(body.back().y(), 100.0 * (champion.genes[0] - 0.3) / 0.3);
+  EXPECT_DOUBLE_EQ(shin.back().y(), 100.0 * (champion.genes[1] - 0.09) / 0.12);
+  // Brought to the front, it is the chart exported as the upper figure.
+  panel.showDesignTab();
+  std::unique_ptr<QChart> figure(panel.createFitnessFigure());
+  EXPECT_EQ(figure->series().size(), 2);
+
+  const std::string fixed =
+      testing::makeTinyRunFolder(testing::freshDir("front_fixed_design", testing::FreshDir::Absent), 2);
+  ASSERT_TRUE(panel.showRunFolder(QString::fromStdString(fixed), &error)) << error.toStdString();
+  EXPECT_FALSE(panel.designTabShown());
+  EXPECT_TRUE(panel.designHistory().empty());
+}
+
 TEST(FrontTest, ARunWithoutAFeasibleWalkHasAnEmptyFrontAndZeroHypervolume) {
   const std::string dir = handWrittenRun("front_empty");
   writeWalkLog(dir, {{0, 0, 1.0, 0.5, 4.0}, {0, 1, 2.0, 0.3, 2.0, WalkOutcome::Fell}, {0, 2, 0.5, 0.1, 0.0}});
@@ -321,6 +366,10 @@ TEST_F(FrontWindowTest, ADesignersRunEvolvesTheBodyAndOpensTheEvolvedRobot) {
   const ChampionFile champion = readChampionFile(dir + "/" + run_files::kChampion);
   const RobotSpec evolved = loadRobot(dir + "/" + run_files::kChampionRobot).spec();
   EXPECT_EQ(evolved.legs.thigh.size[1], champion.genes[0]);  // the design gene comes first
+  // The Design tab followed the body as it evolved, up to the champion's.
+  EXPECT_TRUE(m_window->chartsPanel()->designTabShown());
+  ASSERT_EQ(m_window->chartsPanel()->designHistory().size(), 2u);  // generations 0 and 1
+  EXPECT_EQ(m_window->chartsPanel()->designHistory().back().values, std::vector<double>{champion.genes[0]});
   // The viewport's replay of the champion shows the evolved thighs.
   ASSERT_TRUE(QTest::qWaitFor([&] { return m_window->viewportPanel()->recording() != nullptr; }, 60000));
   const std::vector<RobotPart>& parts = m_window->viewportPanel()->recording()->parts;
@@ -401,6 +450,22 @@ TEST_F(FrontWindowTest, Screenshot) {
   ASSERT_TRUE(m_window->openRunFolder(QString::fromStdString(dir)));
   QTest::qWait(200);
   m_window->runsPanel()->grab().save(shots + "/front-runs-panel.png");
+  // A co-design run of the example robot (body, thigh and shin lengths within ±40 %): its Design
+  // tab, with its champion replaying on the body it evolved.
+  const std::string codesign = testing::freshDir("front_screenshot_codesign", testing::FreshDir::Absent);
+  {
+    RunConfig c = testing::tinyRunConfig("robots/tetra_l3j_codesign.json", 16, 15, 4);
+    c.setup.params.walk.time = 4.0;
+    ProcessPoolEvaluator evaluator(c.setup, {LEG_CLI_PATH, "worker"}, 2);
+    EvolutionRun::create(codesign, c)->run(evaluator);
+  }
+  ASSERT_TRUE(m_window->openRunFolder(QString::fromStdString(codesign)));
+  ASSERT_TRUE(m_window->replayChampion());
+  m_window->viewportPanel()->waitForReplay();
+  m_window->chartsPanel()->showDesignTab();
+  QTest::qWait(1500);
+  m_window->screen()->grabWindow(m_window->winId()).save(shots + "/design-tab-window-1280x800.png");
+  m_window->chartsPanel()->grab().save(shots + "/design-tab-panel.png");
 }
 
 }  // namespace
