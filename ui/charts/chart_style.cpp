@@ -66,6 +66,22 @@ double generationTickStep(double maxGeneration) {
       if (maxGeneration <= 10.0 * s * scale) return s * scale;
 }
 
+void setGenerationRange(QValueAxis* axis, double lastGeneration) {
+  const double last = std::max(1.0, lastGeneration);
+  axis->setRange(0, last);
+  axis->setTickType(QValueAxis::TicksDynamic);
+  axis->setTickAnchor(0.0);
+  axis->setTickInterval(generationTickStep(last));
+}
+
+QValueAxis* createGenerationAxis(double lastGeneration) {
+  auto* axis = new QValueAxis;
+  axis->setTitleText("generation");
+  axis->setLabelFormat("%d");
+  setGenerationRange(axis, lastGeneration);
+  return axis;
+}
+
 QColor rampColor(int i, int count) {
   // Anchors of the viridis colour map; interpolated linearly.
   static const std::array<QColor, 5> kAnchors = {QColor(68, 1, 84), QColor(59, 82, 139), QColor(33, 145, 140),

@@ -27,6 +27,11 @@ void setRoundTicks(QValueAxis* axis, double lo, double hi, int maxIntervals = 5)
 /// Whole generations between ticks for generations 0 to `maxGeneration`: the smallest of 1, 2, 5,
 /// 10, 20, 50, ... that gives at most 10 intervals.
 double generationTickStep(double maxGeneration);
+/// Generations 0 to `lastGeneration` (at least 1) on `axis`, ticks at whole steps of
+/// generationTickStep from 0.
+void setGenerationRange(QValueAxis* axis, double lastGeneration);
+/// A "generation" axis with whole-number labels and that range.
+QValueAxis* createGenerationAxis(double lastGeneration);
 /// A named line series drawn in `color`, `width` pixels wide.
 QLineSeries* createLineSeries(const QString& name, QColor color, double width);
 

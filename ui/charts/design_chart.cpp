@@ -48,14 +48,8 @@ double placeInRange(const DesignRange& range, double value) {
 QChart* createDesignChart(const std::vector<GenerationDesign>& history, const RobotSpec& spec,
                           int lastGeneration, const QString& title) {
   auto* chart = new QChart;
-  auto* x = new QValueAxis;
-  x->setTitleText("generation");
-  x->setLabelFormat("%d");
   for (const GenerationDesign& g : history) lastGeneration = std::max(lastGeneration, g.generation);
-  x->setRange(0, std::max(1, lastGeneration));
-  x->setTickType(QValueAxis::TicksDynamic);
-  x->setTickAnchor(0.0);
-  x->setTickInterval(generationTickStep(std::max(1, lastGeneration)));
+  QValueAxis* x = createGenerationAxis(lastGeneration);
   auto* y = new QValueAxis;
   y->setTitleText("place in its range (%)");
   chart->addAxis(x, Qt::AlignBottom);

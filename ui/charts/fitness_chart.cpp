@@ -30,13 +30,7 @@ namespace {
 
 // Axes: generation (x) and F (y), fitted to the data with a margin.
 void attachAxes(QChart* chart, double maxGeneration, double lo, double hi) {
-  auto* x = new QValueAxis;
-  x->setTitleText("generation");
-  x->setLabelFormat("%d");
-  x->setRange(0, std::max(1.0, maxGeneration));
-  x->setTickType(QValueAxis::TicksDynamic);
-  x->setTickAnchor(0.0);
-  x->setTickInterval(generationTickStep(maxGeneration));
+  QValueAxis* x = createGenerationAxis(maxGeneration);
   auto* y = new QValueAxis;
   y->setTitleText("fitness F");
   const double margin = hi > lo ? 0.05 * (hi - lo) : 0.5;

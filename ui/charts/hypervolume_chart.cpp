@@ -37,13 +37,7 @@ QChart* createHypervolumeChart(const std::vector<GenerationHypervolume>& points,
   line->setPointsVisible(true);
   for (const GenerationHypervolume& p : points) line->append(p.generation, p.hypervolume);
   chart->addSeries(line);
-  auto* x = new QValueAxis;
-  x->setTitleText("generation");
-  x->setLabelFormat("%d");
-  x->setRange(0, std::max(1, lastGeneration));
-  x->setTickType(QValueAxis::TicksDynamic);
-  x->setTickAnchor(0.0);
-  x->setTickInterval(generationTickStep(std::max(1, lastGeneration)));
+  QValueAxis* x = createGenerationAxis(lastGeneration);
   auto* y = new QValueAxis;
   y->setTitleText("hypervolume (m·rad/s)");
   chart->addAxis(x, Qt::AlignBottom);

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <utility>
 
 #include "charts/box_plot_chart.h"
 #include "charts/chart_style.h"
@@ -87,6 +88,13 @@ void hideHypervolumeTab(QTabWidget* tabs) {
   tabs->setCurrentIndex(kFitnessTab);
   tabs->setTabVisible(kHypervolumeTab, false);
   tabs->setTabVisible(kDesignTab, false);
+}
+
+// `fresh` in `view` in place of `shown`, which is deleted (a view deletes no chart it is given).
+void replaceChart(QChartView* view, QChart*& shown, QChart* fresh) {
+  QChart* old = std::exchange(shown, fresh);
+  view->setChart(fresh);
+  delete old;
 }
 
 void labelMarkers(QChart* chart, const QStringList& names, const QStringList& labels) {
@@ -626,12 +634,10 @@ void ChartsPanel::updateFront() {
   m_frontSeries->replace(points);
   m_frontLine->replace(frontStepPoints(points));
   // The hypervolume chart is a few dozen points: drawn anew, by the figures' code.
-  QChart* old = m_hypervolume;
-  m_hypervolume = createHypervolumeChart(
-      growth, m_frontRule.value_or(TradeoffRule{}), std::max(1, m_expectedGenerations - 1),
-      m_title.isEmpty() ? tr("Front hypervolume") : tr("Front hypervolume — %1").arg(m_title));
-  m_hypervolumeView->setChart(m_hypervolume);
-  delete old;
+  replaceChart(m_hypervolumeView, m_hypervolume,
+               createHypervolumeChart(
+                   growth, m_frontRule.value_or(TradeoffRule{}), std::max(1, m_expectedGenerations - 1),
+                   m_title.isEmpty() ? tr("Front hypervolume") : tr("Front hypervolume — %1").arg(m_title)));
   const TradeoffRule rule = m_frontRule.value_or(TradeoffRule{});
   m_hypervolumeView->setToolTip(
       tr("The area of the (D, G) plane the front of the walks so far dominates, up to the reference point "
@@ -793,12 +799,11 @@ void ChartsPanel::updateDesign() {
     m_frontProblem = QString::fromUtf8(e.what());  // a log that is not this robot's
   }
   m_designHistory = std::move(history);
-  QChart* old = m_design;
-  m_design = createDesignChart(
-      m_designHistory, m_designSpec.value_or(RobotSpec{}), std::max(1, m_expectedGenerations - 1),
-      m_title.isEmpty() ? tr("Champion's design") : tr("Champion's design — %1").arg(m_title));
-  m_designView->setChart(m_design);
-  delete old;
+  replaceChart(
+      m_designView, m_design,
+      createDesignChart(
+          m_designHistory, m_designSpec.value_or(RobotSpec{}), std::max(1, m_expectedGenerations - 1),
+          m_title.isEmpty() ? tr("Champion's design") : tr("Champion's design — %1").arg(m_title)));
   QStringList ranges;
   if (m_designSpec)
     for (const DesignRange& r : orderedDesignRanges(*m_designSpec))
@@ -833,11 +838,7 @@ QList<QPointF> ChartsPanel::designPoints(const std::string& dimension) const {
 
 void ChartsPanel::fitAxes() {
   // Fitness: generation 0..expected-1, F fitted to min..max with a margin.
-  const int lastGeneration = std::max(1, m_expectedGenerations - 1);
-  m_genAxis->setRange(0, lastGeneration);
-  m_genAxis->setTickType(QValueAxis::TicksDynamic);
-  m_genAxis->setTickAnchor(0);
-  m_genAxis->setTickInterval(generationTickStep(lastGeneration));  // as the exported figure
+  setGenerationRange(m_genAxis, m_expectedGenerations - 1);  // as the exported figure
   double lo = 0.0, hi = 0.0;
   for (const GenerationStats& s : m_log) {
     lo = std::min({lo, s.min, s.mean});
