@@ -77,8 +77,9 @@ int reportCommand(const Args& rawArgs) {
                    "mean and standard deviation of the champions' F, D, G and B, and Mann-Whitney\n"
                    "comparisons of F (methods within each robot, robots within each method, and the\n"
                    "pairs named with --compare) with Holm-adjusted p-values; DIR/fronts.csv, the\n"
-                   "walks on each run's speed-stability front and on their union's; and the figures\n"
-                   "in DIR/figures/ (PNG and SVG), drawn without a display.");
+                   "walks on each run's speed-stability front and on their union's; for co-design\n"
+                   "runs, DIR/designs.csv, each champion's design and mass; and the figures in\n"
+                   "DIR/figures/ (PNG and SVG), drawn without a display.");
   parser.positional("DIR", "The batch folder.");
   parser.option("compare", "A:B", "Also compare experiments A and B (labels).", true);
   parser.flag("no-figures", "Write the tables only.");
@@ -103,7 +104,12 @@ int reportCommand(const Args& rawArgs) {
     writeFileAtomically((fs::path(dir) / "summary.md").string(),
                         summaryMarkdown(report, families, compareFrontHypervolumes(report, named)));
     writeFileAtomically((fs::path(dir) / "fronts.csv").string(), frontsCsv(report));
-    std::printf("%s/summary.csv, %s/summary.md, %s/fronts.csv\n", dir.c_str(), dir.c_str(), dir.c_str());
+    std::printf("%s/summary.csv, %s/summary.md, %s/fronts.csv", dir.c_str(), dir.c_str(), dir.c_str());
+    if (const std::string designs = designsCsv(report); !designs.empty()) {
+      writeFileAtomically((fs::path(dir) / "designs.csv").string(), designs);
+      std::printf(", %s/designs.csv", dir.c_str());
+    }
+    std::printf("\n");
   }
   if (!args.has("no-figures")) writeFigures(report, dir);
   return 0;

@@ -1,6 +1,6 @@
 // `leggen-cli report`'s speed–stability fronts: fronts.csv of a tiny batch whose walk logs are
 // replaced by hand-written ones (each run's front and the union's worked out by hand), and the
-// fronts figure of each experiment as PNG and SVG.
+// fronts figure of each experiment as PNG and SVG; and designs.csv of a co-design batch.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -10,7 +10,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include "hand_walk_log.h"
+
+#include "leggen/robot/robot_model.h"
 #include "leggen/run/run_folder.h"
 #include "shell_run.h"
 #include "test_support.h"
@@ -20,6 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 using testing::writeWalkLog;
 
@@ -66,6 +70,8 @@ TEST(ReportFrontsTest, FrontsCsvHoldsEachRunsFrontAndMarksTheUnionsFront) {
   // stable end: seed 1, 1 × (1 − 0.5) + 2 × (2 − 1) = 2.5; seed 2, 1.5 × 0.2 + 2 × 1.2 = 2.7.
   EXPECT_THAT(testing::readFile(fs::path(dir) / "summary.md"),
               HasSubstr("| a | 2 | 2.0 ± 0.0 | 2.600 ± 0.141 | 2.600 |"));
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "designs.csv"));  // no co-design run
+  EXPECT_THAT(report.output, Not(HasSubstr("designs.csv")));
   if (!LEG_HAS_UI) return;  // (no figures without Qt)
   const fs::path png = fs::path(dir) / "figures" / "fronts_a.png";
   EXPECT_EQ(pngSize(png), (std::pair<std::uint32_t, std::uint32_t>{900, 560})) << png;
@@ -73,6 +79,53 @@ TEST(ReportFrontsTest, FrontsCsvHoldsEachRunsFrontAndMarksTheUnionsFront) {
   EXPECT_THAT(svg, HasSubstr("<svg"));
   EXPECT_THAT(svg, HasSubstr("</svg>"));
   EXPECT_THAT(svg, HasSubstr("seed 2"));  // its legend
+}
+
+// A batch of a fixed and a co-designed TetraL3J: designs.csv has a row per co-design run, its
+// champion's design genes (read back from champion.json) under the dimensions' names and the mass
+// of its champion_robot.json (built from that file); summary.md has their medians.
+TEST(ReportDesignsTest, DesignsCsvHoldsEachCodesignChampionsDesignAndMass) {
+  const fs::path set = fs::path(::testing::TempDir()) / "designs_set.json";
+  std::ofstream(set) << R"({"schema": "leggen.experiments/1", "seeds": 2,
+    "set": {"ga.population": 4, "ga.generations": 1, "walk.time": 1},
+    "experiments": [{"label": "fixed", "robot": ")"
+                     << testing::repoPath("robots/tetra_l3j.json") << R"(", "method": "angles"},
+      {"label": "codesign", "robot": ")"
+                     << testing::repoPath("robots/tetra_l3j_codesign.json") << R"(", "method": "angles"}]})";
+  const std::string dir = testing::freshDir("report_designs", testing::FreshDir::Absent);
+  const std::string cli = LEG_CLI_PATH;
+  const testing::ShellRun batch =
+      testing::runInShell(cli + " batch " + set.string() + " --out " + dir + " --workers 2 --no-report");
+  ASSERT_EQ(batch.status, 0) << batch.output;
+  const testing::ShellRun report = testing::runInShell(cli + " report " + dir + " --no-figures");
+  ASSERT_EQ(report.status, 0) << report.output;
+  EXPECT_THAT(report.output, HasSubstr(dir + "/designs.csv"));
+  const std::vector<std::vector<std::string>> cells = testing::readCsvCells(dir + "/designs.csv");
+  ASSERT_EQ(cells.size(), 3u);
+  EXPECT_EQ(cells[0],
+            (std::vector<std::string>{"experiment", "seed", "fitness", "distance", "instability", "contacts",
+                                      "body.size.x", "legs.thigh.size.y", "legs.shin.size.y", "mass"}));
+  for (int seed = 1; seed <= 2; ++seed) {
+    const std::vector<std::string>& row = cells[static_cast<std::size_t>(seed)];
+    ASSERT_EQ(row.size(), 10u);
+    EXPECT_EQ(row[0], "codesign");
+    EXPECT_EQ(row[1], std::to_string(seed));
+    const fs::path run = fs::path(dir) / "codesign" / ("seed-" + std::to_string(seed));
+    const nlohmann::json champion = nlohmann::json::parse(testing::readFile(run / "champion.json"));
+    EXPECT_EQ(std::stod(row[2]), champion["figures"]["fitness"].get<double>());
+    for (std::size_t i = 0; i < 3; ++i)
+      EXPECT_EQ(std::stod(row[6 + i]), champion["genes"]["design." + cells[0][6 + i]].get<double>())
+          << cells[0][6 + i];
+    EXPECT_EQ(std::stod(row[9]), loadRobot((run / "champion_robot.json").string()).totalMass());
+  }
+  const std::string summary = testing::readFile(fs::path(dir) / "summary.md");
+  const std::size_t designs = summary.find("## Champions' designs");
+  ASSERT_NE(designs, std::string::npos);
+  const std::string table = summary.substr(designs);
+  EXPECT_THAT(table,
+              HasSubstr("| Exp | Runs | body.size.x | legs.thigh.size.y | legs.shin.size.y | mass (kg) |"));
+  EXPECT_THAT(table, HasSubstr("| codesign | 2 |"));
+  EXPECT_THAT(table, Not(HasSubstr("| fixed |")));  // the fixed robot has no design row
 }
 
 }  // namespace

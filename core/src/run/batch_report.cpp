@@ -7,10 +7,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "io/json_archive.h"
 #include "leggen/common/error.h"
+#include "leggen/robot/robot_design.h"
+#include "leggen/robot/robot_model.h"
 #include "leggen/run/champion_file.h"
 #include "leggen/run/reference_check.h"
 #include "leggen/run/run_folder.h"
@@ -104,6 +107,12 @@ BatchReport readBatchReport(const std::string& dir) {
           for (std::size_t i : tradeoffFront(walks, r.rule)) r.front.push_back(log[i]);
           r.frontSize = static_cast<double>(r.front.size());
           r.frontHypervolume = tradeoffHypervolume(walks, r.rule);
+        }
+        const std::vector<DesignRange> ranges = orderedDesignRanges(champion.setup.robot);
+        if (!ranges.empty()) {
+          for (std::size_t i = 0; i < ranges.size(); ++i)
+            r.design.emplace_back(ranges[i].dimension, champion.genes[i]);
+          r.designedMass = buildRobotModel(championRobot(champion), runDir.string()).totalMass();
         }
         x.runs.push_back(std::move(r));
       }
@@ -221,6 +230,47 @@ std::string summaryCsv(const BatchReport& report) {
   return csv;
 }
 
+namespace {
+
+// Every design dimension of the batch's runs, in the order the experiments first name them.
+std::vector<std::string> designColumns(const BatchReport& report) {
+  std::vector<std::string> keys;
+  for (const ExperimentRecord& e : report.experiments)
+    for (const RunRecord& r : e.runs)
+      for (const auto& [key, value] : r.design)
+        if (std::ranges::find(keys, key) == keys.end()) keys.push_back(key);
+  return keys;
+}
+
+// The run's value of dimension `key`, if its robot has that range.
+std::optional<double> designValue(const RunRecord& r, const std::string& key) {
+  for (const auto& [k, value] : r.design)
+    if (k == key) return value;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string designsCsv(const BatchReport& report) {
+  const std::vector<std::string> keys = designColumns(report);
+  if (keys.empty()) return {};
+  std::string csv = "experiment,seed,fitness,distance,instability,contacts";
+  for (const std::string& key : keys) csv += "," + key;
+  csv += ",mass\n";
+  for (const ExperimentRecord& e : report.experiments)
+    for (const RunRecord& r : e.runs) {
+      if (r.design.empty()) continue;
+      csv += e.label + "," + std::to_string(r.seed);
+      for (double v : {r.fitness, r.distance, r.instability, r.contacts}) csv += "," + format("%.17g", v);
+      for (const std::string& key : keys) {
+        const std::optional<double> v = designValue(r, key);
+        csv += "," + (v ? format("%.17g", *v) : std::string());
+      }
+      csv += "," + format("%.17g", r.designedMass) + "\n";
+    }
+  return csv;
+}
+
 std::string summaryMarkdown(const BatchReport& report, const std::vector<ComparisonFamily>& families,
                             const std::vector<ComparisonFamily>& frontFamilies) {
   std::string md = "# Batch " + report.dir + "\n\n";
@@ -280,6 +330,36 @@ std::string summaryMarkdown(const BatchReport& report, const std::vector<Compari
       md +=
           "\n## Comparisons of the front hypervolume\n\nThe same test as for F, on the runs' hypervolumes.\n";
       comparisonTables(md, frontFamilies);
+    }
+  }
+  if (const std::vector<std::string> keys = designColumns(report); !keys.empty()) {
+    md +=
+        "\n## Champions' designs\n\nThe co-design runs' champions (designs.csv has each): median [min, max] "
+        "over the runs of every design dimension (m; N·m and rad/s for the motors) and of the robot's "
+        "mass.\n\n";
+    md += "| Exp | Runs |";
+    for (const std::string& key : keys) md += " " + key + " |";
+    md += " mass (kg) |\n|---|---|";
+    for (std::size_t i = 0; i <= keys.size(); ++i) md += "---|";
+    md += "\n";
+    const auto spread = [](const std::vector<double>& v) {
+      return v.empty() ? std::string()
+                       : format("%.3f", median(v)) + " [" + format("%.3f", minimum(v)) + ", " +
+                             format("%.3f", maximum(v)) + "]";
+    };
+    for (const ExperimentRecord& e : report.experiments) {
+      std::vector<double> masses;
+      for (const RunRecord& r : e.runs)
+        if (!r.design.empty()) masses.push_back(r.designedMass);
+      if (masses.empty()) continue;
+      md += "| " + e.label + " | " + std::to_string(masses.size()) + " |";
+      for (const std::string& key : keys) {
+        std::vector<double> values;
+        for (const RunRecord& r : e.runs)
+          if (const std::optional<double> v = designValue(r, key)) values.push_back(*v);
+        md += " " + spread(values) + " |";
+      }
+      md += " " + spread(masses) + " |\n";
     }
   }
   return md;

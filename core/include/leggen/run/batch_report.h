@@ -32,6 +32,11 @@ struct RunRecord {
   double frontSize = 0.0, frontHypervolume = 0.0;
   std::vector<WalkRow> front{};  ///< the walks on it, in log order
   TradeoffRule rule{};           ///< the run's own rule (its robot and parameters)
+  /// A co-design run's champion design (its robot has design ranges; empty otherwise): each
+  /// range's dimension and the champion's value, in design-gene order, and the total mass of the
+  /// robot they describe (kg).
+  std::vector<std::pair<std::string, double>> design{};
+  double designedMass = 0.0;
 };
 
 struct ExperimentRecord {
@@ -81,6 +86,11 @@ std::string summaryCsv(const BatchReport& report);
 /// summary.md: the results table and the comparisons.
 /// With runs that have walk logs, also the table of their fronts (size and hypervolume) and the
 /// `frontFamilies` comparisons.
+/// designs.csv: a row per co-design run (experiment, seed, the champion's F, D, G, B, its value
+/// of every design dimension of the batch, in the order the experiments first name them, empty
+/// where its robot has no such range, and its robot's mass). Empty when no run has a design.
+std::string designsCsv(const BatchReport& report);
+
 std::string summaryMarkdown(const BatchReport& report, const std::vector<ComparisonFamily>& families,
                             const std::vector<ComparisonFamily>& frontFamilies = {});
 
