@@ -97,7 +97,7 @@ TEST(ReportDesignsTest, DesignsCsvHoldsEachCodesignChampionsDesignAndMass) {
   const testing::ShellRun batch =
       testing::runInShell(cli + " batch " + set.string() + " --out " + dir + " --workers 2 --no-report");
   ASSERT_EQ(batch.status, 0) << batch.output;
-  const testing::ShellRun report = testing::runInShell(cli + " report " + dir + " --no-figures");
+  const testing::ShellRun report = testing::runInShell(cli + " report " + dir);
   ASSERT_EQ(report.status, 0) << report.output;
   EXPECT_THAT(report.output, HasSubstr(dir + "/designs.csv"));
   const std::vector<std::vector<std::string>> cells = testing::readCsvCells(dir + "/designs.csv");
@@ -126,6 +126,13 @@ TEST(ReportDesignsTest, DesignsCsvHoldsEachCodesignChampionsDesignAndMass) {
               HasSubstr("| Exp | Runs | body.size.x | legs.thigh.size.y | legs.shin.size.y | mass (kg) |"));
   EXPECT_THAT(table, HasSubstr("| codesign | 2 |"));
   EXPECT_THAT(table, Not(HasSubstr("| fixed |")));  // the fixed robot has no design row
+  // The first co-design run's design per generation, as the window's Design tab draws it.
+  if (!LEG_HAS_UI) return;
+  const fs::path figures = fs::path(dir) / "figures";
+  EXPECT_EQ(pngSize(figures / "design_codesign_seed1.png"),
+            (std::pair<std::uint32_t, std::uint32_t>{900, 560}));
+  EXPECT_THAT(testing::readFile(figures / "design_codesign_seed1.svg"), HasSubstr("thigh length"));
+  EXPECT_FALSE(fs::exists(figures / "design_fixed_seed1.png"));
 }
 
 }  // namespace
