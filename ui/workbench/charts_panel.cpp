@@ -271,7 +271,7 @@ ChartsPanel::~ChartsPanel() {
 void ChartsPanel::showRunCharts() {
   m_pages->setCurrentIndex(0);
   m_upperTabs->setTabVisible(kHypervolumeTab, true);
-  m_upperTabs->setTabVisible(kDesignTab, designGeneCount() > 0);
+  m_upperTabs->setTabVisible(kDesignTab, m_designGenes > 0);
   if (!m_batchFitness && !m_compareFitness) return;
   // setChart deletes nothing; the batch's (or comparison's) charts go with their data.
   m_fitnessView->setChart(m_fitness);
@@ -400,7 +400,7 @@ void ChartsPanel::clear(int generations, const QString& title) {
   m_selectedSeries->clear();
   m_frontRule.reset();
   m_frontLog.reset();
-  m_designSpec.reset();
+  setDesignRobot(std::nullopt);
   m_frontRows.clear();
   m_rowsAhead.clear();
   m_recordedGeneration = -1;
@@ -586,11 +586,11 @@ void ChartsPanel::followRunFolder(const QString& dir) {
   try {
     const RunConfig config = readRunConfig(dir.toStdString());
     m_frontRule = tradeoffRule(config.setup);
-    m_designSpec = config.setup.robot;
+    setDesignRobot(config.setup.robot);
     m_frontLog = std::make_unique<WalkLogReader>(dir.toStdString());
   } catch (const std::exception& e) {
     m_frontRule.reset();
-    m_designSpec.reset();
+    setDesignRobot(std::nullopt);
     m_frontLog.reset();
     m_frontProblem = QString::fromUtf8(e.what());
   }
@@ -781,20 +781,21 @@ void ChartsPanel::showHypervolumeTab(bool on) {
   m_upperTabs->setCurrentIndex(on ? kHypervolumeTab : kFitnessTab);
 }
 
-std::size_t ChartsPanel::designGeneCount() const {
-  return m_designSpec ? orderedDesignRanges(*m_designSpec).size() : 0;
+void ChartsPanel::setDesignRobot(std::optional<RobotSpec> robot) {
+  m_designSpec = std::move(robot);
+  m_designGenes = m_designSpec ? orderedDesignRanges(*m_designSpec).size() : 0;
 }
 
 void ChartsPanel::keepDesignGenes(WalkRow& row) const {
   // The front needs the figures only, the design chart the design genes (first in the genome):
   // the gait's genes of 5050 walks are 1 MB.
-  row.genes.resize(std::min(row.genes.size(), designGeneCount()));
+  row.genes.resize(std::min(row.genes.size(), m_designGenes));
 }
 
 void ChartsPanel::updateDesign() {
   std::vector<GenerationDesign> history;
   try {
-    history = championDesignByGeneration(m_frontRows, designGeneCount());
+    history = championDesignByGeneration(m_frontRows, m_designGenes);
   } catch (const InputError& e) {
     m_frontProblem = QString::fromUtf8(e.what());  // a log that is not this robot's
   }
@@ -812,7 +813,7 @@ void ChartsPanel::updateDesign() {
       tr("The design of the champion so far, per generation: each design dimension's value as its place in "
          "its range (0 % its least, 100 % its most).\n%1")
           .arg(ranges.join('\n')));
-  const bool shown = designGeneCount() > 0 && !m_batch && !m_comparison;
+  const bool shown = m_designGenes > 0 && !m_batch && !m_comparison;
   if (!shown && m_upperTabs->currentIndex() == kDesignTab) m_upperTabs->setCurrentIndex(kFitnessTab);
   m_upperTabs->setTabVisible(kDesignTab, shown);
 }
@@ -910,7 +911,7 @@ bool ChartsPanel::showRunFolder(const QString& dir, QString* error) {
   for (const GenerationRow& row : log) addGeneration(row.stats);
   addWalks(QVector<WalkRecord>(walks.begin(), walks.end()));
   m_frontRule = tradeoffRule(info.config.setup);
-  m_designSpec = info.config.setup.robot;
+  setDesignRobot(info.config.setup.robot);
   m_frontRows = std::move(rows);
   for (WalkRow& row : m_frontRows) keepDesignGenes(row);
   updateFront();

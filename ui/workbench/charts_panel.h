@@ -170,7 +170,8 @@ class ChartsPanel : public QWidget {
   void updateFront();
   /// The design chart from m_frontRows' design genes.
   void updateDesign();
-  std::size_t designGeneCount() const;
+  /// The run's robot (its design ranges), or none.
+  void setDesignRobot(std::optional<RobotSpec> robot);
   void keepDesignGenes(WalkRow& row) const;
   /// The front's series, then the champion's stars, above the generations' points.
   void raiseOverlays();
@@ -238,6 +239,7 @@ class ChartsPanel : public QWidget {
   std::vector<WalkRecord> m_frontWalks;
   std::vector<GenerationHypervolume> m_growth;  // the hypervolume per generation
   std::optional<RobotSpec> m_designSpec;        // the run's robot, with its design ranges
+  std::size_t m_designGenes = 0;                // its design genes, first in each walk's genes
   std::vector<GenerationDesign> m_designHistory;
   QChartView* m_designView = nullptr;
   QChart* m_design = nullptr;  // rebuilt per generation, as the hypervolume's
