@@ -110,9 +110,10 @@ BatchReport readBatchReport(const std::string& dir) {
         }
         const std::vector<DesignRange> ranges = orderedDesignRanges(champion.setup.robot);
         if (!ranges.empty()) {
+          // (championRobot first: it refuses a genome that does not fit the robot.)
+          r.designedMass = buildRobotModel(championRobot(champion), runDir.string()).totalMass();
           for (std::size_t i = 0; i < ranges.size(); ++i)
             r.design.emplace_back(ranges[i].dimension, champion.genes[i]);
-          r.designedMass = buildRobotModel(championRobot(champion), runDir.string()).totalMass();
         }
         x.runs.push_back(std::move(r));
       }
