@@ -107,6 +107,10 @@ void EvolutionController::pause() {
   m_worker->setPaused(true);
 }
 
+void EvolutionController::pauseAfterGeneration(int generation) {
+  m_worker->setPauseAfterGeneration(generation);
+}
+
 void EvolutionController::resume() {
   if (m_state != State::Paused && m_state != State::Running) return;
   m_worker->setPaused(false);

@@ -40,6 +40,10 @@ class EvolutionController : public QObject {
                   const std::vector<std::string>& overrides = {});
   /// Pause takes effect after the walks in progress; resume continues.
   void pause();
+  /// The run in progress, or the next one started, pauses itself once generation `generation`
+  /// is recorded, before it walks on (-1: not). Unlike pause() from a generation's signal, it
+  /// holds for a run faster than the window's handling of its signals (tests, scripted use).
+  void pauseAfterGeneration(int generation);
   void resume();
   /// Stops at the next walk that finishes (a fraction of a walk's time); the folder stays at its
   /// last whole generation and can be resumed (here or with `leggen-cli resume`).

@@ -68,6 +68,7 @@ struct EvolutionWorker::RunReporter {
       emit worker->walksRecorded(rows);
       emit worker->generationFinished(
           g.stats, walkRecordOf(g.champion.generation, static_cast<int>(g.champion.index), g.champion.walk));
+      worker->generationRecorded(g.stats.generation);
     };
     p.onReferenceCheckStart = [this](const std::vector<double>&) { emit worker->referenceCheckStarted(); };
     p.onReferenceCheck = [this](const ReferenceCheck& check) {
@@ -237,6 +238,18 @@ void EvolutionWorker::setPaused(bool paused) {
   std::lock_guard lock(m_mutex);
   m_paused = paused;
   m_wake.notify_all();
+}
+
+void EvolutionWorker::setPauseAfterGeneration(int generation) {
+  std::lock_guard lock(m_mutex);
+  m_pauseAfter = generation;
+}
+
+void EvolutionWorker::generationRecorded(int generation) {
+  std::lock_guard lock(m_mutex);
+  if (m_pauseAfter < 0 || generation < m_pauseAfter) return;
+  m_paused = true;
+  m_pauseAfter = -1;
 }
 
 void EvolutionWorker::prepareRun() {

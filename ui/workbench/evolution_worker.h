@@ -27,7 +27,13 @@ class EvolutionWorker : public QObject {
   void requestStop();
   /// Pause: no new walk is started after the walks in progress finish; resume goes on.
   void setPaused(bool paused);
-  /// Clears the stop and pause requests of an earlier run (before a new run is queued).
+  /// Pause after generation `generation` is recorded, before any walk of the next: set in the
+  /// worker's own thread as the generation is recorded, so it holds however fast the run goes
+  /// (a pause asked for from the GUI arrives when the GUI has handled the generation's signal).
+  /// Once taken it is cleared; -1 clears it.
+  void setPauseAfterGeneration(int generation);
+  /// Clears the stop and pause requests of an earlier run (before a new run is queued); a pause
+  /// after a generation asked for the run about to start stays.
   void prepareRun();
 
  public slots:
@@ -74,11 +80,14 @@ class EvolutionWorker : public QObject {
   class BatchFocus;
   // Blocks while paused; returns false if a stop was requested.
   bool waitWhilePaused();
+  // Generation `generation` is recorded: pauses if that was asked for.
+  void generationRecorded(int generation);
 
   std::atomic<bool> m_stopRequested{false};
   std::mutex m_mutex;
   std::condition_variable m_wake;
   bool m_paused = false;  // guarded by m_mutex
+  int m_pauseAfter = -1;  // likewise: the generation to pause after, or -1
   std::mutex m_poolMutex;
   std::function<void()> m_interruptWalks;  // of the run or batch going, guarded by m_poolMutex
 };

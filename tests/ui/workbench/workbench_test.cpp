@@ -986,6 +986,9 @@ TEST_F(WorkbenchTest, StopLeavesAResumableFolderThatEndsLikeAnUninterruptedRun) 
   setTinyRun(4, 3);
   QSignalSpy generations(m_window->controller(), &EvolutionController::generationFinished);
   QSignalSpy ended(m_window->controller(), &EvolutionController::ended);
+  // (Held after its first generation by the run itself: this tiny run can end, all of it, before
+  // the window has handled its first generation's signal.)
+  m_window->controller()->pauseAfterGeneration(0);
   ASSERT_TRUE(m_window->startRun());
   ASSERT_TRUE(generations.wait(60000));
   QElapsedTimer stopClock;
@@ -1024,10 +1027,13 @@ TEST_F(WorkbenchTest, TheRunsPanelShowsTheRunInProgress) {
   QObject::connect(m_window->controller(), &EvolutionController::walkDone, m_window.get(), [&] {
     if (atFirstWalk.isEmpty()) atFirstWalk = runsEntry(m_window->runsPanel(), m_window->currentRunDir());
   });
+  m_window->controller()->pauseAfterGeneration(0);  // (a tiny run can end before its signals are handled)
   ASSERT_TRUE(m_window->startRun());
-  ASSERT_TRUE(QTest::qWaitFor([&] { return atGeneration.size() == 1; }, 60000));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !atGeneration.isEmpty(); }, 60000))
+      << "ended: " << ended.count() << "; " << m_window->lastMessage().toStdString();
   m_window->controller()->stop();
   ASSERT_TRUE(ended.wait(30000));
+  EXPECT_EQ(atGeneration.size(), 1);  // it held after generation 0
   const QString dir = m_window->currentRunDir();
   EXPECT_TRUE(saysRunning(atFirstWalk, 0)) << atFirstWalk.toStdString();
   EXPECT_TRUE(saysRunning(atGeneration.at(0), 1)) << atGeneration.at(0).toStdString();
@@ -1065,6 +1071,7 @@ TEST_F(WorkbenchTest, TheRunInProgressCannotBeMovedToTheTrash) {
   m_window->runsPanel()->setTeller([&](const QString&, const QString& m) { told << m; });
   QSignalSpy ended(m_window->controller(), &EvolutionController::ended);
   QSignalSpy generations(m_window->controller(), &EvolutionController::generationFinished);
+  m_window->controller()->pauseAfterGeneration(0);  // in progress while it is looked at
   ASSERT_TRUE(m_window->startRun());
   ASSERT_TRUE(QTest::qWaitFor([&] { return generations.count() >= 1; }, 60000));
   const QString dir = QDir(m_window->currentRunDir()).absolutePath();
