@@ -14,7 +14,6 @@
 #include "charts/front_chart.h"
 #include "charts/reference_chart.h"
 #include "charts/scatter_chart.h"
-#include "leggen/run/design_history.h"
 #include "leggen/run/run_folder.h"
 #include "leggen/run/tradeoff.h"
 #include "render/figure_writer.h"
@@ -114,12 +113,12 @@ void drawFigures(const BatchReport& report, FigureWriter& out) {
     writeFrontsFigure(e, name, out);
     // A co-design experiment: how the first run's champion design changed (as the window's
     // Design tab draws it).
-    if (!first.design.empty() && fs::exists(fs::path(first.dir) / run_files::kIndividuals)) {
+    if (!first.designHistory.empty()) {
       const RobotSpec robot = readRunConfig(first.dir).setup.robot;
-      out.write(ui::createDesignChart(championDesignByGeneration(readWalkLog(first.dir), first.design.size()),
-                                      robot, static_cast<int>(first.generations.size()) - 1,
-                                      name + QString(", seed %1: champion's design").arg(first.seed)),
-                "design_" + e.label + "_" + seed);
+      out.write(
+          ui::createDesignChart(first.designHistory, robot, static_cast<int>(first.generations.size()) - 1,
+                                name + QString(", seed %1: champion's design").arg(first.seed)),
+          "design_" + e.label + "_" + seed);
     }
   }
   // The champions of the whole batch, one colour per experiment; and at the reference step.

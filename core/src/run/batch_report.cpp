@@ -15,6 +15,7 @@
 #include "leggen/robot/robot_design.h"
 #include "leggen/robot/robot_model.h"
 #include "leggen/run/champion_file.h"
+#include "leggen/run/design_history.h"
 #include "leggen/run/reference_check.h"
 #include "leggen/run/run_folder.h"
 #include "leggen/stats/descriptive.h"
@@ -98,6 +99,13 @@ BatchReport readBatchReport(const std::string& dir) {
           r.referenceTimeStep = ref.timeStep;
           r.referenceGap = leggen::referenceGap(r.distance, r.referenceDistance);
         }
+        const std::vector<DesignRange> ranges = orderedDesignRanges(champion.setup.robot);
+        if (!ranges.empty()) {
+          // (championRobot first: it refuses a genome that does not fit the robot.)
+          r.designedMass = buildRobotModel(championRobot(champion), runDir.string()).totalMass();
+          for (std::size_t i = 0; i < ranges.size(); ++i)
+            r.design.emplace_back(ranges[i].dimension, champion.genes[i]);
+        }
         if (fs::exists(runDir / run_files::kIndividuals)) {
           const std::vector<WalkRow> log = readWalkLog(runDir.string());
           std::vector<WalkResult> walks;
@@ -107,13 +115,7 @@ BatchReport readBatchReport(const std::string& dir) {
           for (std::size_t i : tradeoffFront(walks, r.rule)) r.front.push_back(log[i]);
           r.frontSize = static_cast<double>(r.front.size());
           r.frontHypervolume = tradeoffHypervolume(walks, r.rule);
-        }
-        const std::vector<DesignRange> ranges = orderedDesignRanges(champion.setup.robot);
-        if (!ranges.empty()) {
-          // (championRobot first: it refuses a genome that does not fit the robot.)
-          r.designedMass = buildRobotModel(championRobot(champion), runDir.string()).totalMass();
-          for (std::size_t i = 0; i < ranges.size(); ++i)
-            r.design.emplace_back(ranges[i].dimension, champion.genes[i]);
+          r.designHistory = championDesignByGeneration(log, ranges.size());
         }
         x.runs.push_back(std::move(r));
       }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "leggen/ga/optimizer.h"
+#include "leggen/run/design_history.h"
 #include "leggen/run/tradeoff.h"
 #include "leggen/stats/pairwise_comparison.h"
 
@@ -37,6 +38,8 @@ struct RunRecord {
   /// robot they describe (kg).
   std::vector<std::pair<std::string, double>> design{};
   double designedMass = 0.0;
+  /// Its champion's design after each generation (design_history.h), from the walk log.
+  std::vector<GenerationDesign> designHistory{};
 };
 
 struct ExperimentRecord {
